@@ -7,6 +7,13 @@
 //! | [`camera`] | pinhole intrinsics `K`, a camera (intrinsics + world-to-camera pose), projection and back-projection, `look_at` |
 //! | [`pose`] | rigid poses (`Isometry3<f64>`) and their 4×4 row-major array form used in files |
 //! | [`motion`] | minimum-jerk profiles and pose interpolation shared by demonstrators and controllers |
+//! | [`primitives`] | homogeneous points, unit-normal [`Line`]s (join, meet, signed distance), [`Conic`]s (conditioned 5-point fit, Sampson distance) |
+//! | [`kernel`] | kernel kinds p2p / p2l / l2l / p2c as data: [`KernelKind`], the [`KernelSpec`] table (nodes, roles, symmetries, adjacency, grouped readout, error dimension) |
+//! | [`candidates`] | streamed candidate enumeration per kernel (exactly once modulo symmetry), exact counts, cap and degenerate filter |
+//! | [`error`] | per-kernel control errors in pixels, one entry point [`kernel_error`] |
+//! | [`select`] | select-out on slices: stable softmax, top-p, residual sum of weights (RSW) |
+//! | [`metrics`] | Acc and conAcc (lag-k Pearson autocorrelation) |
+//! | [`geometry_error`] | [`GeometryError`], the one error type of the crate |
 //!
 //! Conventions (used by every vgs crate):
 //! - world frame: right-handed, metres, `z` up, the table top is the plane `z = 0`;
@@ -18,8 +25,20 @@
 #![deny(missing_docs)]
 
 pub mod camera;
+pub mod candidates;
+pub mod error;
+pub mod geometry_error;
+pub mod kernel;
+pub mod metrics;
 pub mod motion;
 pub mod pose;
+pub mod primitives;
+pub mod select;
 
 pub use camera::{Camera, Intrinsics};
+pub use candidates::{CandidateChunk, CandidateConfig};
+pub use error::{kernel_error, ErrorVec};
+pub use geometry_error::GeometryError;
+pub use kernel::{KernelKind, KernelSpec};
 pub use nalgebra::{Isometry3, Point2, Point3, Translation3, UnitQuaternion, Vector2, Vector3};
+pub use primitives::{Conic, Line};
