@@ -1,8 +1,6 @@
 //! Pinhole cameras: intrinsics `K`, a world-to-camera pose, projection and back-projection.
 
-use nalgebra::{
-    Isometry3, Matrix3, Point2, Point3, Rotation3, Translation3, UnitQuaternion, Vector3,
-};
+use nalgebra::{Isometry3, Matrix3, Point2, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
 /// Pinhole intrinsics (no distortion): focal lengths and principal point, in pixels.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,12 +20,7 @@ impl Intrinsics {
     /// (radians) across `width` pixels.
     pub fn from_hfov(width: u32, height: u32, hfov: f64) -> Self {
         let f = 0.5 * f64::from(width) / (0.5 * hfov).tan();
-        Self {
-            fx: f,
-            fy: f,
-            cx: 0.5 * f64::from(width),
-            cy: 0.5 * f64::from(height),
-        }
+        Self { fx: f, fy: f, cx: 0.5 * f64::from(width), cy: 0.5 * f64::from(height) }
     }
 
     /// The 3×3 matrix `K`.
@@ -37,11 +30,7 @@ impl Intrinsics {
 
     /// `K` as row-major nested arrays (the form written to files).
     pub fn rows(&self) -> [[f64; 3]; 3] {
-        [
-            [self.fx, 0.0, self.cx],
-            [0.0, self.fy, self.cy],
-            [0.0, 0.0, 1.0],
-        ]
+        [[self.fx, 0.0, self.cx], [0.0, self.fy, self.cy], [0.0, 0.0, 1.0]]
     }
 }
 
@@ -57,12 +46,7 @@ pub struct Camera {
 impl Camera {
     /// A camera at `eye` looking at `target`, with `up` (world) pointing up in the image.
     /// Returns `None` when `eye == target` or `up` is parallel to the viewing direction.
-    pub fn look_at(
-        intrinsics: Intrinsics,
-        eye: Point3<f64>,
-        target: Point3<f64>,
-        up: Vector3<f64>,
-    ) -> Option<Self> {
+    pub fn look_at(intrinsics: Intrinsics, eye: Point3<f64>, target: Point3<f64>, up: Vector3<f64>) -> Option<Self> {
         let forward = (target - eye).try_normalize(1e-12)?;
         let right = forward.cross(&up).try_normalize(1e-12)?;
         let down = forward.cross(&right);
@@ -70,10 +54,7 @@ impl Camera {
         let r = Matrix3::from_rows(&[right.transpose(), down.transpose(), forward.transpose()]);
         let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(r));
         let t = -(rotation * eye.coords);
-        Some(Self {
-            intrinsics,
-            world_to_camera: Isometry3::from_parts(Translation3::from(t), rotation),
-        })
+        Some(Self { intrinsics, world_to_camera: Isometry3::from_parts(Translation3::from(t), rotation) })
     }
 
     /// The camera centre in world coordinates.
@@ -92,10 +73,7 @@ impl Camera {
             return None;
         }
         let k = &self.intrinsics;
-        Some(Point2::new(
-            k.fx * p.x / p.z + k.cx,
-            k.fy * p.y / p.z + k.cy,
-        ))
+        Some(Point2::new(k.fx * p.x / p.z + k.cx, k.fy * p.y / p.z + k.cy))
     }
 
     /// Pixel of a world point (`K · pose · X`, dehomogenised); `None` behind the camera.
@@ -156,13 +134,7 @@ mod tests {
     fn degenerate_look_at_is_refused() {
         let k = Intrinsics::from_hfov(64, 48, 1.0);
         assert!(Camera::look_at(k, Point3::origin(), Point3::origin(), Vector3::z()).is_none());
-        assert!(Camera::look_at(
-            k,
-            Point3::new(0.0, 0.0, 1.0),
-            Point3::origin(),
-            Vector3::z()
-        )
-        .is_none());
+        assert!(Camera::look_at(k, Point3::new(0.0, 0.0, 1.0), Point3::origin(), Vector3::z()).is_none());
     }
 
     #[test]

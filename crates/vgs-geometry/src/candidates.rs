@@ -57,12 +57,7 @@ pub struct CandidateConfig {
 
 impl Default for CandidateConfig {
     fn default() -> Self {
-        Self {
-            max_candidates: 120_000,
-            chunk_size: 4096,
-            min_point_separation_px: 5.0,
-            min_line_length_px: 8.0,
-        }
+        Self { max_candidates: 120_000, chunk_size: 4096, min_point_separation_px: 5.0, min_line_length_px: 8.0 }
     }
 }
 
@@ -70,20 +65,14 @@ impl CandidateConfig {
     /// `Err(InvalidConfig)` for a zero chunk size or a negative / non-finite threshold.
     pub fn validate(&self) -> Result<(), GeometryError> {
         if self.chunk_size == 0 {
-            return Err(GeometryError::InvalidConfig {
-                what: "chunk_size must be at least 1",
-            });
+            return Err(GeometryError::InvalidConfig { what: "chunk_size must be at least 1" });
         }
         let valid = |x: f64| x.is_finite() && x >= 0.0;
         if !valid(self.min_point_separation_px) {
-            return Err(GeometryError::InvalidConfig {
-                what: "min_point_separation_px must be finite and ≥ 0",
-            });
+            return Err(GeometryError::InvalidConfig { what: "min_point_separation_px must be finite and ≥ 0" });
         }
         if !valid(self.min_line_length_px) {
-            return Err(GeometryError::InvalidConfig {
-                what: "min_line_length_px must be finite and ≥ 0",
-            });
+            return Err(GeometryError::InvalidConfig { what: "min_line_length_px must be finite and ≥ 0" });
         }
         Ok(())
     }
@@ -157,11 +146,8 @@ pub fn spec_candidate_count(spec: &KernelSpec, n_points: usize) -> u64 {
         if remaining < size {
             return 0;
         }
-        let ways = if role.nodes_interchangeable {
-            binomial(remaining, size)
-        } else {
-            falling_factorial(remaining, size)
-        };
+        let ways =
+            if role.nodes_interchangeable { binomial(remaining, size) } else { falling_factorial(remaining, size) };
         total = total.saturating_mul(ways);
         remaining -= size;
     }

@@ -35,33 +35,22 @@ impl ErrorVec {
 
     /// A 1-D error.
     pub fn scalar(e: f64) -> Self {
-        Self {
-            components: [e, 0.0, 0.0, 0.0],
-            dim: 1,
-        }
+        Self { components: [e, 0.0, 0.0, 0.0], dim: 1 }
     }
 
     /// A 2-D error.
     pub fn pair(v: Vector2<f64>) -> Self {
-        Self {
-            components: [v.x, v.y, 0.0, 0.0],
-            dim: 2,
-        }
+        Self { components: [v.x, v.y, 0.0, 0.0], dim: 2 }
     }
 
     /// From up to [`ErrorVec::MAX_DIM`] components; `Err(InvalidConfig)` beyond that.
     pub fn from_components(values: &[f64]) -> Result<Self, GeometryError> {
         if values.len() > Self::MAX_DIM {
-            return Err(GeometryError::InvalidConfig {
-                what: "error dimension exceeds ErrorVec::MAX_DIM",
-            });
+            return Err(GeometryError::InvalidConfig { what: "error dimension exceeds ErrorVec::MAX_DIM" });
         }
         let mut components = [0.0; Self::MAX_DIM];
         components[..values.len()].copy_from_slice(values);
-        Ok(Self {
-            components,
-            dim: values.len(),
-        })
+        Ok(Self { components, dim: values.len() })
     }
 
     /// Number of components `d`.
@@ -100,11 +89,7 @@ pub fn p2p_error(a: &Point2<f64>, b: &Point2<f64>) -> Vector2<f64> {
 }
 
 /// p2l: signed distance of `p` to the line `q1 → q2` (positive right of the arrow on screen).
-pub fn p2l_error(
-    p: &Point2<f64>,
-    q1: &Point2<f64>,
-    q2: &Point2<f64>,
-) -> Result<f64, GeometryError> {
+pub fn p2l_error(p: &Point2<f64>, q1: &Point2<f64>, q2: &Point2<f64>) -> Result<f64, GeometryError> {
     ensure_finite_points(&[*p], "point")?;
     Ok(Line::through(q1, q2)?.signed_distance(p))
 }
@@ -119,10 +104,7 @@ pub fn l2l_error(
 ) -> Result<Vector2<f64>, GeometryError> {
     Line::through(a1, a2)?;
     let line_b = Line::through(b1, b2)?;
-    Ok(Vector2::new(
-        line_b.signed_distance(a1),
-        line_b.signed_distance(a2),
-    ))
+    Ok(Vector2::new(line_b.signed_distance(a1), line_b.signed_distance(a2)))
 }
 
 /// p2c: Sampson distance of `p` to the conic through `conic_points` (positive outside an
@@ -133,11 +115,7 @@ pub fn p2c_error(p: &Point2<f64>, conic_points: &[Point2<f64>; 5]) -> Result<f64
 
 fn wrong_count(kind: KernelKind, got: usize) -> GeometryError {
     let spec = kind.spec();
-    GeometryError::WrongNodeCount {
-        kernel: spec.name,
-        expected: spec.node_count(),
-        got,
-    }
+    GeometryError::WrongNodeCount { kernel: spec.name, expected: spec.node_count(), got }
 }
 
 /// Table adapter for p2p (node order `p_a, p_b`).

@@ -74,17 +74,14 @@ impl fmt::Display for GeometryError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::NonFinite { what } => write!(f, "{what} is not finite"),
-            Self::DegenerateLine { separation } => write!(
-                f,
-                "the two points of a line coincide (separation {separation:e} px)"
-            ),
+            Self::DegenerateLine { separation } => {
+                write!(f, "the two points of a line coincide (separation {separation:e} px)")
+            }
             Self::LineAtInfinity => write!(f, "line coefficients have l1 = l2 = 0"),
             Self::PointAtInfinity => write!(f, "homogeneous point has w = 0"),
             Self::ParallelLines => write!(f, "the lines are parallel and meet at infinity"),
             Self::CoincidentConicPoints => write!(f, "the five conic points coincide"),
-            Self::ConicFitRankDeficient {
-                singular_value_ratio,
-            } => write!(
+            Self::ConicFitRankDeficient { singular_value_ratio } => write!(
                 f,
                 "conic fit is rank deficient (singular value ratio {singular_value_ratio:e}): \
                  coincident points or four collinear points"
@@ -95,22 +92,15 @@ impl fmt::Display for GeometryError {
                  three of the points are collinear"
             ),
             Self::SampsonUndefined => {
-                write!(
-                    f,
-                    "the conic gradient vanishes at the point (Sampson undefined)"
-                )
+                write!(f, "the conic gradient vanishes at the point (Sampson undefined)")
             }
             Self::NumericalFailure { what } => write!(f, "{what} did not converge"),
-            Self::WrongNodeCount {
-                kernel,
-                expected,
-                got,
-            } => write!(f, "kernel {kernel} takes {expected} points, got {got}"),
-            Self::UnknownKernel(name) => write!(
-                f,
-                "unknown kernel {name:?} (known: {})",
-                crate::kernel::KernelKind::names().join(", ")
-            ),
+            Self::WrongNodeCount { kernel, expected, got } => {
+                write!(f, "kernel {kernel} takes {expected} points, got {got}")
+            }
+            Self::UnknownKernel(name) => {
+                write!(f, "unknown kernel {name:?} (known: {})", crate::kernel::KernelKind::names().join(", "))
+            }
             Self::InvalidConfig { what } => write!(f, "invalid configuration: {what}"),
             Self::TooManyPoints { count } => {
                 write!(f, "{count} points exceed the u32 candidate index range")
@@ -122,10 +112,7 @@ impl fmt::Display for GeometryError {
 impl std::error::Error for GeometryError {}
 
 /// `Ok(())` when every coordinate of every point is finite.
-pub(crate) fn ensure_finite_points(
-    points: &[nalgebra::Point2<f64>],
-    what: &'static str,
-) -> Result<(), GeometryError> {
+pub(crate) fn ensure_finite_points(points: &[nalgebra::Point2<f64>], what: &'static str) -> Result<(), GeometryError> {
     if points.iter().all(|p| p.x.is_finite() && p.y.is_finite()) {
         Ok(())
     } else {
@@ -139,17 +126,10 @@ mod tests {
 
     #[test]
     fn messages_name_the_problem() {
-        let e = GeometryError::WrongNodeCount {
-            kernel: "p2l",
-            expected: 3,
-            got: 2,
-        };
+        let e = GeometryError::WrongNodeCount { kernel: "p2l", expected: 3, got: 2 };
         assert_eq!(e.to_string(), "kernel p2l takes 3 points, got 2");
         let e = GeometryError::UnknownKernel("p2x".into());
-        assert_eq!(
-            e.to_string(),
-            "unknown kernel \"p2x\" (known: p2p, p2l, l2l, p2c)"
-        );
+        assert_eq!(e.to_string(), "unknown kernel \"p2x\" (known: p2p, p2l, l2l, p2c)");
         let boxed: Box<dyn std::error::Error> = Box::new(GeometryError::ParallelLines);
         assert!(boxed.to_string().contains("parallel"));
     }

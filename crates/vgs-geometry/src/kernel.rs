@@ -253,25 +253,12 @@ const P2P: KernelSpec = KernelSpec {
     summary: "point to point: E = p_a − p_b (pixels)",
     node_names: &["p_a", "p_b"],
     roles: &[
-        RoleSpec {
-            name: "a",
-            primitive: Primitive::Point,
-            nodes: &[0],
-            nodes_interchangeable: true,
-        },
-        RoleSpec {
-            name: "b",
-            primitive: Primitive::Point,
-            nodes: &[1],
-            nodes_interchangeable: true,
-        },
+        RoleSpec { name: "a", primitive: Primitive::Point, nodes: &[0], nodes_interchangeable: true },
+        RoleSpec { name: "b", primitive: Primitive::Point, nodes: &[1], nodes_interchangeable: true },
     ],
     interchangeable_roles: &[&[0, 1]],
     edges: &[[0, 1]],
-    readout: ReadoutSpec {
-        groups: &[&[0, 1]],
-        combine: ReadoutCombine::Concatenate,
-    },
+    readout: ReadoutSpec { groups: &[&[0, 1]], combine: ReadoutCombine::Concatenate },
     error_dim: 2,
     error_fn: p2p_error_vec,
 };
@@ -282,25 +269,12 @@ const P2L: KernelSpec = KernelSpec {
     summary: "point to line: E = l̂(q1, q2) · p̃, signed distance (pixels)",
     node_names: &["p", "q1", "q2"],
     roles: &[
-        RoleSpec {
-            name: "point",
-            primitive: Primitive::Point,
-            nodes: &[0],
-            nodes_interchangeable: true,
-        },
-        RoleSpec {
-            name: "line",
-            primitive: Primitive::Line,
-            nodes: &[1, 2],
-            nodes_interchangeable: true,
-        },
+        RoleSpec { name: "point", primitive: Primitive::Point, nodes: &[0], nodes_interchangeable: true },
+        RoleSpec { name: "line", primitive: Primitive::Line, nodes: &[1, 2], nodes_interchangeable: true },
     ],
     interchangeable_roles: &[],
     edges: &[[0, 1], [0, 2]],
-    readout: ReadoutSpec {
-        groups: &[&[0], &[1, 2]],
-        combine: ReadoutCombine::Concatenate,
-    },
+    readout: ReadoutSpec { groups: &[&[0], &[1, 2]], combine: ReadoutCombine::Concatenate },
     error_dim: 1,
     error_fn: p2l_error_vec,
 };
@@ -311,25 +285,12 @@ const L2L: KernelSpec = KernelSpec {
     summary: "line to line: E = (l̂_B · ã1, l̂_B · ã2), distances of A's points to B (pixels)",
     node_names: &["a1", "a2", "b1", "b2"],
     roles: &[
-        RoleSpec {
-            name: "line_a",
-            primitive: Primitive::Line,
-            nodes: &[0, 1],
-            nodes_interchangeable: true,
-        },
-        RoleSpec {
-            name: "line_b",
-            primitive: Primitive::Line,
-            nodes: &[2, 3],
-            nodes_interchangeable: true,
-        },
+        RoleSpec { name: "line_a", primitive: Primitive::Line, nodes: &[0, 1], nodes_interchangeable: true },
+        RoleSpec { name: "line_b", primitive: Primitive::Line, nodes: &[2, 3], nodes_interchangeable: true },
     ],
     interchangeable_roles: &[&[0, 1]],
     edges: &[[0, 2], [0, 3], [1, 2], [1, 3]],
-    readout: ReadoutSpec {
-        groups: &[&[0, 1], &[2, 3]],
-        combine: ReadoutCombine::SharedSum,
-    },
+    readout: ReadoutSpec { groups: &[&[0, 1], &[2, 3]], combine: ReadoutCombine::SharedSum },
     error_dim: 2,
     error_fn: l2l_error_vec,
 };
@@ -340,25 +301,12 @@ const P2C: KernelSpec = KernelSpec {
     summary: "point to conic: E = Sampson distance of p to the conic through c1..c5 (pixels)",
     node_names: &["p", "c1", "c2", "c3", "c4", "c5"],
     roles: &[
-        RoleSpec {
-            name: "point",
-            primitive: Primitive::Point,
-            nodes: &[0],
-            nodes_interchangeable: true,
-        },
-        RoleSpec {
-            name: "conic",
-            primitive: Primitive::Conic,
-            nodes: &[1, 2, 3, 4, 5],
-            nodes_interchangeable: true,
-        },
+        RoleSpec { name: "point", primitive: Primitive::Point, nodes: &[0], nodes_interchangeable: true },
+        RoleSpec { name: "conic", primitive: Primitive::Conic, nodes: &[1, 2, 3, 4, 5], nodes_interchangeable: true },
     ],
     interchangeable_roles: &[],
     edges: &[[0, 1], [0, 2], [0, 3], [0, 4], [0, 5]],
-    readout: ReadoutSpec {
-        groups: &[&[0], &[1, 2, 3, 4, 5]],
-        combine: ReadoutCombine::Concatenate,
-    },
+    readout: ReadoutSpec { groups: &[&[0], &[1, 2, 3, 4, 5]], combine: ReadoutCombine::Concatenate },
     error_dim: 1,
     error_fn: p2c_error_vec,
 };

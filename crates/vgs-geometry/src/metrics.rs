@@ -78,11 +78,7 @@ mod tests {
         assert!(con_acc(&[1.0, 2.0, f64::NAN, 4.0, 5.0, 6.0], 1).is_nan());
         assert!(con_acc(&[], usize::MAX).is_nan());
         // Alternating series at lag 1: perfectly anti-correlated.
-        assert_abs_diff_eq!(
-            con_acc(&[1.0, 3.0, 1.0, 3.0, 1.0, 3.0], 1),
-            -1.0,
-            epsilon = 1e-15
-        );
+        assert_abs_diff_eq!(con_acc(&[1.0, 3.0, 1.0, 3.0, 1.0, 3.0], 1), -1.0, epsilon = 1e-15);
         // Tail constant (B has zero variance) while the head is not.
         assert!(con_acc(&[0.0, 5.0, 5.0, 5.0, 5.0], 1).is_nan());
     }

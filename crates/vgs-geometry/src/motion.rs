@@ -35,11 +35,7 @@ mod tests {
     fn interpolation_hits_the_ends() {
         let a = crate::pose::from_xyz_rpy(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
         let b = crate::pose::from_xyz_rpy(1.0, 2.0, 3.0, 0.3, 0.2, 0.1);
-        assert!(
-            (interpolate_pose(&a, &b, 1.0).to_homogeneous() - b.to_homogeneous()).norm() < 1e-12
-        );
-        assert!(
-            (interpolate_pose(&a, &b, 0.0).to_homogeneous() - a.to_homogeneous()).norm() < 1e-12
-        );
+        assert!((interpolate_pose(&a, &b, 1.0).to_homogeneous() - b.to_homogeneous()).norm() < 1e-12);
+        assert!((interpolate_pose(&a, &b, 0.0).to_homogeneous() - a.to_homogeneous()).norm() < 1e-12);
     }
 }

@@ -24,8 +24,7 @@ pub fn to_rows(pose: &Isometry3<f64>) -> Matrix4Rows {
 /// (orthonormal with determinant +1, to 1e-6) and its last row is `[0, 0, 0, 1]`.
 pub fn from_rows(rows: &Matrix4Rows) -> Option<Isometry3<f64>> {
     let m = Matrix4::from_fn(|r, c| rows[r][c]);
-    let last_row_ok =
-        (m[(3, 0)].abs() + m[(3, 1)].abs() + m[(3, 2)].abs() + (m[(3, 3)] - 1.0).abs()) < 1e-9;
+    let last_row_ok = (m[(3, 0)].abs() + m[(3, 1)].abs() + m[(3, 2)].abs() + (m[(3, 3)] - 1.0).abs()) < 1e-9;
     let r = m.fixed_view::<3, 3>(0, 0).into_owned();
     let orthonormal = (r.transpose() * r - nalgebra::Matrix3::identity()).norm() < 1e-6;
     if !last_row_ok || !orthonormal || r.determinant() <= 0.0 {
@@ -39,10 +38,7 @@ pub fn from_rows(rows: &Matrix4Rows) -> Option<Isometry3<f64>> {
 /// A pose from a translation and roll–pitch–yaw angles (radians, applied as
 /// `Rz(yaw)·Ry(pitch)·Rx(roll)`).
 pub fn from_xyz_rpy(x: f64, y: f64, z: f64, roll: f64, pitch: f64, yaw: f64) -> Isometry3<f64> {
-    Isometry3::from_parts(
-        Translation3::new(x, y, z),
-        UnitQuaternion::from_euler_angles(roll, pitch, yaw),
-    )
+    Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(roll, pitch, yaw))
 }
 
 #[cfg(test)]

@@ -42,9 +42,7 @@ pub fn to_homogeneous(p: &Point2<f64>) -> Vector3<f64> {
 /// `(x, y, w) → (x/w, y/w)`; `Err(PointAtInfinity)` when `w ≈ 0` relative to `‖h‖`.
 pub fn from_homogeneous(h: &Vector3<f64>) -> Result<Point2<f64>, GeometryError> {
     if !h.iter().all(|c| c.is_finite()) {
-        return Err(GeometryError::NonFinite {
-            what: "homogeneous point",
-        });
+        return Err(GeometryError::NonFinite { what: "homogeneous point" });
     }
     if h.z.abs() <= INFINITY_TOLERANCE * h.norm() || h.z == 0.0 {
         return Err(GeometryError::PointAtInfinity);
@@ -82,26 +80,20 @@ impl Line {
         }
         let normal = Vector2::new(-direction.y, direction.x) / length;
         let offset = -normal.dot(&q1.coords);
-        Ok(Self {
-            coefficients: Vector3::new(normal.x, normal.y, offset),
-        })
+        Ok(Self { coefficients: Vector3::new(normal.x, normal.y, offset) })
     }
 
     /// Normalises any line `l` (e.g. a [`join`]) to unit-normal form, keeping its sign.
     /// `Err(LineAtInfinity)` when `l1 = l2 = 0` (relative to `|l3|`).
     pub fn from_coefficients(l: Vector3<f64>) -> Result<Self, GeometryError> {
         if !l.iter().all(|c| c.is_finite()) {
-            return Err(GeometryError::NonFinite {
-                what: "line coefficients",
-            });
+            return Err(GeometryError::NonFinite { what: "line coefficients" });
         }
         let normal_length = l.xy().norm();
         if normal_length == 0.0 || normal_length <= INFINITY_TOLERANCE * l.z.abs() {
             return Err(GeometryError::LineAtInfinity);
         }
-        Ok(Self {
-            coefficients: l / normal_length,
-        })
+        Ok(Self { coefficients: l / normal_length })
     }
 
     /// The unit-normal coefficients `l̂ = (l1, l2, l3)`.
@@ -121,9 +113,7 @@ impl Line {
 
     /// The same line with the opposite orientation.
     pub fn reversed(&self) -> Self {
-        Self {
-            coefficients: -self.coefficients,
-        }
+        Self { coefficients: -self.coefficients }
     }
 
     /// Where two lines cross; `Err(ParallelLines)` when they are (nearly) parallel.
@@ -148,16 +138,12 @@ impl Conic {
     /// Degenerate conics are accepted here; only a zero or non-finite matrix is refused.
     pub fn from_matrix(m: Matrix3<f64>) -> Result<Self, GeometryError> {
         if !m.iter().all(|c| c.is_finite()) {
-            return Err(GeometryError::NonFinite {
-                what: "conic matrix",
-            });
+            return Err(GeometryError::NonFinite { what: "conic matrix" });
         }
         let symmetric = (m + m.transpose()) * 0.5;
         let norm = symmetric.norm();
         if norm == 0.0 {
-            return Err(GeometryError::DegenerateConic {
-                eigenvalue_ratio: 0.0,
-            });
+            return Err(GeometryError::DegenerateConic { eigenvalue_ratio: 0.0 });
         }
         let mut matrix = symmetric / norm;
         if canonical_sign_is_negative(&matrix) {
@@ -169,17 +155,7 @@ impl Conic {
     /// From `[a, b, c, d, e, f]` of `a u² + b uv + c v² + d u + e v + f = 0`.
     pub fn from_coefficients(k: [f64; 6]) -> Result<Self, GeometryError> {
         let [a, b, c, d, e, f] = k;
-        Self::from_matrix(Matrix3::new(
-            a,
-            b / 2.0,
-            d / 2.0,
-            b / 2.0,
-            c,
-            e / 2.0,
-            d / 2.0,
-            e / 2.0,
-            f,
-        ))
+        Self::from_matrix(Matrix3::new(a, b / 2.0, d / 2.0, b / 2.0, c, e / 2.0, d / 2.0, e / 2.0, f))
     }
 
     /// The conic through five points (null vector of the 5×6 design matrix, in Hartley
@@ -196,37 +172,21 @@ impl Conic {
                 design[(row, col)] = value;
             }
         }
-        let svd = SVD::try_new_unordered(
-            design,
-            false,
-            true,
-            f64::EPSILON * 5.0,
-            MAX_DECOMPOSITION_ITERATIONS,
-        )
-        .ok_or(GeometryError::NumericalFailure { what: "conic SVD" })?;
-        let v_t = svd
-            .v_t
+        let svd = SVD::try_new_unordered(design, false, true, f64::EPSILON * 5.0, MAX_DECOMPOSITION_ITERATIONS)
             .ok_or(GeometryError::NumericalFailure { what: "conic SVD" })?;
+        let v_t = svd.v_t.ok_or(GeometryError::NumericalFailure { what: "conic SVD" })?;
         let mut order: Vec<usize> = (0..6).collect();
         order.sort_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]));
         let largest = svd.singular_values[order[5]];
         let second_smallest = svd.singular_values[order[1]];
         let singular_value_ratio = second_smallest / largest;
         if singular_value_ratio.is_nan() || singular_value_ratio < CONIC_RANK_TOLERANCE {
-            return Err(GeometryError::ConicFitRankDeficient {
-                singular_value_ratio,
-            });
+            return Err(GeometryError::ConicFitRankDeficient { singular_value_ratio });
         }
         let k = v_t.row(order[0]);
         let normalised = Conic::from_coefficients([k[0], k[1], k[2], k[3], k[4], k[5]])?;
-        let eigen = SymmetricEigen::try_new(
-            normalised.matrix,
-            f64::EPSILON,
-            MAX_DECOMPOSITION_ITERATIONS,
-        )
-        .ok_or(GeometryError::NumericalFailure {
-            what: "conic eigen-decomposition",
-        })?;
+        let eigen = SymmetricEigen::try_new(normalised.matrix, f64::EPSILON, MAX_DECOMPOSITION_ITERATIONS)
+            .ok_or(GeometryError::NumericalFailure { what: "conic eigen-decomposition" })?;
         let magnitudes = eigen.eigenvalues.map(f64::abs);
         let eigenvalue_ratio = magnitudes.min() / magnitudes.max();
         if eigenvalue_ratio.is_nan() || eigenvalue_ratio < CONIC_DEGENERACY_TOLERANCE {
@@ -246,14 +206,7 @@ impl Conic {
     /// [`Conic::matrix`]).
     pub fn coefficients(&self) -> [f64; 6] {
         let m = &self.matrix;
-        [
-            m[(0, 0)],
-            2.0 * m[(0, 1)],
-            m[(1, 1)],
-            2.0 * m[(0, 2)],
-            2.0 * m[(1, 2)],
-            m[(2, 2)],
-        ]
+        [m[(0, 0)], 2.0 * m[(0, 1)], m[(1, 1)], 2.0 * m[(0, 2)], 2.0 * m[(1, 2)], m[(2, 2)]]
     }
 
     /// The algebraic residual `p̃ᵀ C p̃` (zero on the conic; not a distance).
@@ -286,10 +239,7 @@ fn canonical_sign_is_negative(m: &Matrix3<f64>) -> bool {
     if trace != 0.0 {
         return trace < 0.0;
     }
-    [m[(0, 1)], m[(0, 2)], m[(1, 2)], m[(2, 2)]]
-        .into_iter()
-        .find(|&c| c != 0.0)
-        .is_some_and(|c| c < 0.0)
+    [m[(0, 1)], m[(0, 2)], m[(1, 2)], m[(2, 2)]].into_iter().find(|&c| c != 0.0).is_some_and(|c| c < 0.0)
 }
 
 /// Similarity `x ↦ s (x − c)` taking a point set to centroid 0, mean distance √2.
@@ -305,39 +255,19 @@ impl HartleyNormaliser {
 
     fn matrix(&self) -> Matrix3<f64> {
         let s = self.scale;
-        Matrix3::new(
-            s,
-            0.0,
-            -s * self.centroid.x,
-            0.0,
-            s,
-            -s * self.centroid.y,
-            0.0,
-            0.0,
-            1.0,
-        )
+        Matrix3::new(s, 0.0, -s * self.centroid.x, 0.0, s, -s * self.centroid.y, 0.0, 0.0, 1.0)
     }
 }
 
 fn hartley_normaliser(points: &[Point2<f64>]) -> Result<HartleyNormaliser, GeometryError> {
     let count = points.len() as f64;
-    let centroid = points
-        .iter()
-        .fold(Vector2::zeros(), |sum, p| sum + p.coords)
-        / count;
-    let mean_distance = points
-        .iter()
-        .map(|p| (p.coords - centroid).norm())
-        .sum::<f64>()
-        / count;
+    let centroid = points.iter().fold(Vector2::zeros(), |sum, p| sum + p.coords) / count;
+    let mean_distance = points.iter().map(|p| (p.coords - centroid).norm()).sum::<f64>() / count;
     let magnitude = 1.0_f64.max(centroid.amax());
     if mean_distance <= LINE_RELATIVE_TOLERANCE * magnitude {
         return Err(GeometryError::CoincidentConicPoints);
     }
-    Ok(HartleyNormaliser {
-        centroid,
-        scale: std::f64::consts::SQRT_2 / mean_distance,
-    })
+    Ok(HartleyNormaliser { centroid, scale: std::f64::consts::SQRT_2 / mean_distance })
 }
 
 #[cfg(test)]

@@ -15,18 +15,14 @@ use crate::geometry_error::GeometryError;
 /// score `−∞` (no mass to distribute).
 pub fn softmax(scores: &[f64]) -> Result<Vec<f64>, GeometryError> {
     if scores.iter().any(|b| b.is_nan() || *b == f64::INFINITY) {
-        return Err(GeometryError::NonFinite {
-            what: "relevance score",
-        });
+        return Err(GeometryError::NonFinite { what: "relevance score" });
     }
     if scores.is_empty() {
         return Ok(Vec::new());
     }
     let max = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     if max == f64::NEG_INFINITY {
-        return Err(GeometryError::NonFinite {
-            what: "relevance scores (all −∞)",
-        });
+        return Err(GeometryError::NonFinite { what: "relevance scores (all −∞)" });
     }
     let exps: Vec<f64> = scores.iter().map(|b| (b - max).exp()).collect();
     let total: f64 = exps.iter().sum();
@@ -38,10 +34,7 @@ pub fn softmax(scores: &[f64]) -> Result<Vec<f64>, GeometryError> {
 pub fn top_p_indices(weights: &[f64], p: usize) -> Vec<usize> {
     let by_rank = |&i: &usize, &j: &usize| -> Ordering {
         let key = |x: f64| if x.is_nan() { f64::NEG_INFINITY } else { x };
-        key(weights[j])
-            .total_cmp(&key(weights[i]))
-            .then(weights[i].is_nan().cmp(&weights[j].is_nan()))
-            .then(i.cmp(&j))
+        key(weights[j]).total_cmp(&key(weights[i])).then(weights[i].is_nan().cmp(&weights[j].is_nan())).then(i.cmp(&j))
     };
     let mut order: Vec<usize> = (0..weights.len()).collect();
     let p = p.min(order.len());
@@ -64,10 +57,7 @@ pub fn argmax(weights: &[f64]) -> Option<usize> {
 /// Residual sum of weights: `1 − Σ` of the `p` largest relevances (the mass outside the
 /// selected alternatives). For a softmax output it lies in `[0, 1]`; `p = 0` gives 1.
 pub fn residual_sum_of_weights(relevance: &[f64], p: usize) -> f64 {
-    let selected: f64 = top_p_indices(relevance, p)
-        .into_iter()
-        .map(|i| relevance[i])
-        .sum();
+    let selected: f64 = top_p_indices(relevance, p).into_iter().map(|i| relevance[i]).sum();
     1.0 - selected
 }
 

@@ -41,18 +41,12 @@ pub struct DatasetSummary {
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> SimError + '_ {
-    move |source| SimError::Io {
-        path: path.to_path_buf(),
-        source,
-    }
+    move |source| SimError::Io { path: path.to_path_buf(), source }
 }
 
 /// Writes `bytes` to `path` atomically.
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), SimError> {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
     let result = (|| {
         let mut file = fs::File::create(&tmp)?;
@@ -67,25 +61,12 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), SimError> {
 }
 
 /// PNG bytes of an 8-bit image with `channels` channels (fast compression).
-pub fn encode_png(
-    path: &Path,
-    width: u32,
-    height: u32,
-    channels: u8,
-    data: &[u8],
-) -> Result<Vec<u8>, SimError> {
+pub fn encode_png(path: &Path, width: u32, height: u32, channels: u8, data: &[u8]) -> Result<Vec<u8>, SimError> {
     let mut out = Vec::new();
-    let colour = if channels == 1 {
-        ExtendedColorType::L8
-    } else {
-        ExtendedColorType::Rgb8
-    };
+    let colour = if channels == 1 { ExtendedColorType::L8 } else { ExtendedColorType::Rgb8 };
     PngEncoder::new_with_quality(&mut out, CompressionType::Fast, FilterType::Sub)
         .write_image(data, width, height, colour)
-        .map_err(|e| SimError::Encode {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        })?;
+        .map_err(|e| SimError::Encode { path: path.to_path_buf(), message: e.to_string() })?;
     Ok(out)
 }
 
@@ -93,10 +74,7 @@ pub fn encode_png(
 pub fn prepare_output(dir: &Path, force: bool) -> Result<(), SimError> {
     if dir.exists() {
         if !dir.is_dir() {
-            return Err(SimError::InvalidSpec(format!(
-                "{} exists and is not a directory",
-                dir.display()
-            )));
+            return Err(SimError::InvalidSpec(format!("{} exists and is not a directory", dir.display())));
         }
         let non_empty = fs::read_dir(dir).map_err(io_err(dir))?.next().is_some();
         if non_empty && !force {
@@ -129,11 +107,11 @@ pub fn write_dataset(
     let step = frames.div_ceil(PREVIEW_FRAMES).max(1);
     let results: Vec<Result<(FrameTruth, Option<RgbImage>), SimError>> = (0..frames)
         .into_par_iter()
-        .map(|f| {
-            let image = scene.render(f);
-            let truth = frame_truth(scene, f, &image);
-            write_frame(dir, f, &image)?;
-            let preview = (f % step == 0).then(|| preview_frame(&image));
+        .map_init(RenderedImage::empty, |image, f| {
+            scene.render_into(f, image);
+            let truth = frame_truth(scene, f, image);
+            write_frame(dir, f, image)?;
+            let preview = (f % step == 0).then(|| preview_frame(image));
             progress();
             Ok((truth, preview))
         })
@@ -146,41 +124,26 @@ pub fn write_dataset(
         previews.extend(p);
     }
 
-    let scene_json =
-        serde_json::to_vec_pretty(&scene_truth(scene)).map_err(|e| SimError::Encode {
-            path: dir.join("truth.json"),
-            message: e.to_string(),
-        })?;
+    let scene_json = serde_json::to_vec_pretty(&scene_truth(scene))
+        .map_err(|e| SimError::Encode { path: dir.join("truth.json"), message: e.to_string() })?;
     atomic_write(&dir.join("truth.json"), &scene_json)?;
     let mut lines = Vec::new();
     for t in &truth {
-        serde_json::to_writer(&mut lines, t).map_err(|e| SimError::Encode {
-            path: dir.join("truth.jsonl"),
-            message: e.to_string(),
-        })?;
+        serde_json::to_writer(&mut lines, t)
+            .map_err(|e| SimError::Encode { path: dir.join("truth.jsonl"), message: e.to_string() })?;
         lines.push(b'\n');
     }
     atomic_write(&dir.join("truth.jsonl"), &lines)?;
     write_gif(&dir.join("preview.gif"), &previews, 100 * step / 3)?;
-    Ok(DatasetSummary {
-        dir: dir.to_path_buf(),
-        frames,
-        truth,
-    })
+    Ok(DatasetSummary { dir: dir.to_path_buf(), frames, truth })
 }
 
 fn write_frame(dir: &Path, frame: u32, image: &RenderedImage) -> Result<(), SimError> {
     let name = format!("{frame:06}.png");
     let path = dir.join("frames").join(&name);
-    atomic_write(
-        &path,
-        &encode_png(&path, image.width, image.height, 3, &image.rgb)?,
-    )?;
+    atomic_write(&path, &encode_png(&path, image.width, image.height, 3, &image.rgb)?)?;
     let path = dir.join("truth/parts").join(&name);
-    atomic_write(
-        &path,
-        &encode_png(&path, image.width, image.height, 1, &image.label)?,
-    )
+    atomic_write(&path, &encode_png(&path, image.width, image.height, 1, &image.label)?)
 }
 
 fn preview_frame(image: &RenderedImage) -> RgbImage {
@@ -189,12 +152,7 @@ fn preview_frame(image: &RenderedImage) -> RgbImage {
         return full;
     }
     let h = (image.height as u64 * PREVIEW_WIDTH as u64 / image.width as u64).max(1) as u32;
-    image::imageops::resize(
-        &full,
-        PREVIEW_WIDTH,
-        h,
-        image::imageops::FilterType::Triangle,
-    )
+    image::imageops::resize(&full, PREVIEW_WIDTH, h, image::imageops::FilterType::Triangle)
 }
 
 /// Writes `frames` as an animated GIF (looping), `delay_ms` per frame, atomically.
@@ -202,19 +160,12 @@ pub fn write_gif(path: &Path, frames: &[RgbImage], delay_ms: u32) -> Result<(), 
     let mut bytes = Vec::new();
     {
         let mut encoder = image::codecs::gif::GifEncoder::new_with_speed(&mut bytes, 20);
-        let encode_err = |e: image::ImageError| SimError::Encode {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        };
-        encoder
-            .set_repeat(image::codecs::gif::Repeat::Infinite)
-            .map_err(encode_err)?;
+        let encode_err = |e: image::ImageError| SimError::Encode { path: path.to_path_buf(), message: e.to_string() };
+        encoder.set_repeat(image::codecs::gif::Repeat::Infinite).map_err(encode_err)?;
         for f in frames {
             let rgba = image::DynamicImage::ImageRgb8(f.clone()).to_rgba8();
             let delay = image::Delay::from_numer_denom_ms(delay_ms.max(20), 1);
-            encoder
-                .encode_frame(image::Frame::from_parts(rgba, 0, 0, delay))
-                .map_err(encode_err)?;
+            encoder.encode_frame(image::Frame::from_parts(rgba, 0, 0, delay)).map_err(encode_err)?;
         }
     }
     atomic_write(path, &bytes)

@@ -119,15 +119,7 @@ pub struct SceneSpec {
 impl SceneSpec {
     /// A 640×480, 150-frame scene.
     pub fn new(task: Task, demonstrator: Demonstrator, setting: Setting, seed: u64) -> Self {
-        Self {
-            task,
-            demonstrator,
-            setting,
-            seed,
-            frames: 150,
-            width: 640,
-            height: 480,
-        }
+        Self { task, demonstrator, setting, seed, frames: 150, width: 640, height: 480 }
     }
 
     /// Refuses zero or too many frames and absurd image sizes.
@@ -160,10 +152,7 @@ impl SceneSpec {
 pub fn parse_size(text: &str) -> Result<(u32, u32), SimError> {
     let bad = || SimError::InvalidSpec(format!("size must look like 640x480, got '{text}'"));
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
-    Ok((
-        w.trim().parse().map_err(|_| bad())?,
-        h.trim().parse().map_err(|_| bad())?,
-    ))
+    Ok((w.trim().parse().map_err(|_| bad())?, h.trim().parse().map_err(|_| bad())?))
 }
 
 #[cfg(test)]
@@ -178,40 +167,18 @@ mod tests {
         for s in Setting::ALL {
             assert_eq!(s.name().parse::<Setting>().unwrap(), *s);
         }
-        assert_eq!(
-            "robot".parse::<Demonstrator>().unwrap(),
-            Demonstrator::Robot
-        );
+        assert_eq!("robot".parse::<Demonstrator>().unwrap(), Demonstrator::Robot);
         let err = "juggling".parse::<Task>().unwrap_err().to_string();
-        assert!(
-            err.contains("unknown task 'juggling'") && err.contains("sorting"),
-            "{err}"
-        );
+        assert!(err.contains("unknown task 'juggling'") && err.contains("sorting"), "{err}");
     }
 
     #[test]
     fn bad_specs_are_refused() {
         let ok = SceneSpec::new(Task::Sorting, Demonstrator::Human, Setting::Default, 1);
         assert!(ok.validate().is_ok());
-        assert!(SceneSpec {
-            frames: 0,
-            ..ok.clone()
-        }
-        .validate()
-        .is_err());
-        assert!(SceneSpec {
-            width: 100_000,
-            ..ok.clone()
-        }
-        .validate()
-        .is_err());
-        assert!(SceneSpec {
-            width: 4000,
-            height: 40,
-            ..ok.clone()
-        }
-        .validate()
-        .is_err());
+        assert!(SceneSpec { frames: 0, ..ok.clone() }.validate().is_err());
+        assert!(SceneSpec { width: 100_000, ..ok.clone() }.validate().is_err());
+        assert!(SceneSpec { width: 4000, height: 40, ..ok.clone() }.validate().is_err());
         assert_eq!(parse_size("320x240").unwrap(), (320, 240));
         assert!(parse_size("320").is_err());
         assert!(parse_size("ax240").is_err());

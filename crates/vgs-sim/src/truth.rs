@@ -27,7 +27,7 @@
 //! - a role's `points` are pixels (`u` right, `v` down, pixel centres at `+0.5`): one for a
 //!   point role, the line's two ends for a line role, five points on the curve for a conic;
 //!   they are exact projections, also when hidden or outside the image;
-//! - `points_visible[i]` is true when a pixel within one pixel of point `i` shows the role's
+//! - `points_visible[i]` is true when a pixel within two pixels of point `i` shows the role's
 //!   object at a surface point within 1 cm of it (so it is in the image and not occluded);
 //!   `visible` is true when all of them are;
 //! - a selected association is correct when each of its points falls in its role's region of
@@ -151,19 +151,12 @@ pub fn scene_truth(scene: &Scene) -> SceneTruth {
         width: spec.width,
         height: spec.height,
         fps: FPS,
-        labels: scene
-            .roles
-            .iter()
-            .map(|r| (r.label.to_string(), r.name.clone()))
-            .collect(),
+        labels: scene.roles.iter().map(|r| (r.label.to_string(), r.name.clone())).collect(),
         tolerance_px: scene.tolerance_px,
         kernels: scene
             .kernels
             .iter()
-            .map(|k| KernelTruth {
-                kind: k.kind.into(),
-                roles: k.roles.clone(),
-            })
+            .map(|k| KernelTruth { kind: k.kind.name().into(), roles: k.roles.clone() })
             .collect(),
         roles: scene
             .roles
@@ -177,12 +170,7 @@ pub fn scene_truth(scene: &Scene) -> SceneTruth {
                 (r.name.clone(), info)
             })
             .collect(),
-        object_ids: scene
-            .objects
-            .iter()
-            .enumerate()
-            .map(|(i, o)| (o.name.clone(), (i + 1) as u16))
-            .collect(),
+        object_ids: scene.objects.iter().enumerate().map(|(i, o)| (o.name.clone(), (i + 1) as u16)).collect(),
     }
 }
 
@@ -208,10 +196,7 @@ pub fn frame_truth(scene: &Scene, frame: u32, image: &RenderedImage) -> FrameTru
     FrameTruth {
         frame,
         roles,
-        camera: CameraTruth {
-            k: scene.camera.intrinsics.rows(),
-            pose: to_rows(&scene.camera.world_to_camera),
-        },
+        camera: CameraTruth { k: scene.camera.intrinsics.rows(), pose: to_rows(&scene.camera.world_to_camera) },
         objects: scene
             .objects
             .iter()

@@ -26,13 +26,9 @@ pub fn enumerate_point_candidates<'a>(
     config.validate()?;
     ensure_finite_points(points, "candidate point")?;
     let spec = kind.spec();
-    let max_used = points_within_cap(points.len(), config.max_candidates, |n| {
-        spec_candidate_count(spec, n)
-    });
+    let max_used = points_within_cap(points.len(), config.max_candidates, |n| spec_candidate_count(spec, n));
     let kept = drop_duplicates(points, config.min_point_separation_px, max_used)?;
-    let used = points_within_cap(kept.len(), config.max_candidates, |n| {
-        spec_candidate_count(spec, n)
-    });
+    let used = points_within_cap(kept.len(), config.max_candidates, |n| spec_candidate_count(spec, n));
     let slots = slot_rules(spec);
     let finished = slots.is_empty();
     Ok(PointCandidates {
@@ -51,19 +47,13 @@ pub fn enumerate_point_candidates<'a>(
 }
 
 /// Greedy duplicate removal in rank order; stops once `enough` points are kept.
-fn drop_duplicates(
-    points: &[Point2<f64>],
-    min_separation: f64,
-    enough: usize,
-) -> Result<Vec<u32>, GeometryError> {
+fn drop_duplicates(points: &[Point2<f64>], min_separation: f64, enough: usize) -> Result<Vec<u32>, GeometryError> {
     let mut kept: Vec<u32> = Vec::with_capacity(enough);
     for (i, p) in points.iter().enumerate() {
         if kept.len() >= enough {
             break;
         }
-        let isolated = kept
-            .iter()
-            .all(|&j| (points[j as usize] - p).norm() >= min_separation);
+        let isolated = kept.iter().all(|&j| (points[j as usize] - p).norm() >= min_separation);
         if isolated {
             kept.push(to_index(i, points.len())?);
         }
@@ -161,9 +151,7 @@ impl PointCandidates<'_> {
     }
 
     fn lower_bound(&self, slot: usize) -> usize {
-        self.slots[slot]
-            .above_slot
-            .map_or(0, |above| self.values[above] + 1)
+        self.slots[slot].above_slot.map_or(0, |above| self.values[above] + 1)
     }
 
     fn admissible(&self, slot: usize, value: usize) -> bool {
@@ -177,11 +165,7 @@ impl PointCandidates<'_> {
                 .flat_map(|a| (a..=slot).map(move |b| (a, b)))
                 .map(|(a, b)| {
                     let pa = self.point(self.values[a]);
-                    let pb = if b == slot {
-                        candidate
-                    } else {
-                        self.point(self.values[b])
-                    };
+                    let pb = if b == slot { candidate } else { self.point(self.values[b]) };
                     (pa - pb).norm()
                 })
                 .fold(0.0, f64::max);
@@ -233,10 +217,7 @@ impl Iterator for PointCandidates<'_> {
         while indices.len() < self.chunk_size.saturating_mul(k) && self.advance() {
             indices.extend(self.values.iter().map(|&position| self.kept[position]));
         }
-        (!indices.is_empty()).then_some(CandidateChunk {
-            node_count: k,
-            indices,
-        })
+        (!indices.is_empty()).then_some(CandidateChunk { node_count: k, indices })
     }
 }
 

@@ -37,12 +37,7 @@ pub fn enumerate_segment_pairs(
     }
     let used = points_within_cap(kept.len(), config.max_candidates, segment_pair_count);
     kept.truncate(used);
-    Ok(SegmentPairs {
-        kept,
-        chunk_size: config.chunk_size,
-        first: 0,
-        second: 1,
-    })
+    Ok(SegmentPairs { kept, chunk_size: config.chunk_size, first: 0, second: 1 })
 }
 
 /// Iterator of l2l [`CandidateChunk`]s over segment pairs; see [`enumerate_segment_pairs`].
@@ -83,10 +78,7 @@ impl Iterator for SegmentPairs {
             indices.extend([2 * i, 2 * i + 1, 2 * j, 2 * j + 1]);
             self.second += 1;
         }
-        (!indices.is_empty()).then_some(CandidateChunk {
-            node_count: 4,
-            indices,
-        })
+        (!indices.is_empty()).then_some(CandidateChunk { node_count: 4, indices })
     }
 }
 

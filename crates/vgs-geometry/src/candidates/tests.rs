@@ -7,9 +7,7 @@ use super::*;
 
 /// `n` points on a 20-px grid, 12 per row: every pair is ≥ 20 px apart.
 fn grid(n: usize) -> Vec<Point2<f64>> {
-    (0..n)
-        .map(|i| Point2::new(20.0 * (i % 12) as f64, 20.0 * (i / 12) as f64))
-        .collect()
+    (0..n).map(|i| Point2::new(20.0 * (i % 12) as f64, 20.0 * (i / 12) as f64)).collect()
 }
 
 fn collect(kind: KernelKind, points: &[Point2<f64>], config: &CandidateConfig) -> Vec<Vec<u32>> {
@@ -66,21 +64,14 @@ fn counts_match_the_section_3_3_formulas() {
 
 #[test]
 fn enumeration_is_complete_and_unique_modulo_symmetry() {
-    for (kind, n) in [
-        (KernelKind::P2p, 9),
-        (KernelKind::P2l, 7),
-        (KernelKind::L2l, 8),
-        (KernelKind::P2c, 8),
-    ] {
+    for (kind, n) in [(KernelKind::P2p, 9), (KernelKind::P2l, 7), (KernelKind::L2l, 8), (KernelKind::P2c, 8)] {
         let points = grid(n);
         let got = collect(kind, &points, &CandidateConfig::default());
         assert_eq!(got.len() as u64, candidate_count(kind, n), "{kind}");
         let unique: HashSet<String> = got.iter().map(|t| association(kind, t)).collect();
         assert_eq!(unique.len(), got.len(), "{kind}: duplicate association");
-        let all: HashSet<String> = ordered_tuples(n as u32, kind.spec().node_count())
-            .iter()
-            .map(|t| association(kind, t))
-            .collect();
+        let all: HashSet<String> =
+            ordered_tuples(n as u32, kind.spec().node_count()).iter().map(|t| association(kind, t)).collect();
         assert_eq!(unique, all, "{kind}: missing associations");
         for t in &got {
             assert_eq!(&kind.spec().canonical_form(t).unwrap(), t, "{kind}: layout");
@@ -94,11 +85,7 @@ fn enumeration_is_complete_and_unique_modulo_symmetry() {
 #[test]
 fn streamed_counts_equal_the_formula_at_planning_sizes() {
     let config = CandidateConfig::default();
-    for (kind, n) in [
-        (KernelKind::P2p, 60),
-        (KernelKind::P2l, 20),
-        (KernelKind::L2l, 20),
-    ] {
+    for (kind, n) in [(KernelKind::P2p, 60), (KernelKind::P2l, 20), (KernelKind::L2l, 20)] {
         let points = grid(n);
         let stream = enumerate_point_candidates(kind, &points, &config).unwrap();
         assert_eq!(stream.upper_bound(), candidate_count(kind, n));
@@ -109,18 +96,11 @@ fn streamed_counts_equal_the_formula_at_planning_sizes() {
 
 #[test]
 fn chunks_are_bounded() {
-    let config = CandidateConfig {
-        chunk_size: 100,
-        ..CandidateConfig::default()
-    };
+    let config = CandidateConfig { chunk_size: 100, ..CandidateConfig::default() };
     let chunks: Vec<CandidateChunk> =
-        enumerate_point_candidates(KernelKind::P2l, &grid(20), &config)
-            .unwrap()
-            .collect();
+        enumerate_point_candidates(KernelKind::P2l, &grid(20), &config).unwrap().collect();
     assert_eq!(chunks.len(), 35); // 3420 = 34 · 100 + 20
-    assert!(chunks[..34]
-        .iter()
-        .all(|c| c.len() == 100 && c.indices().len() == 300));
+    assert!(chunks[..34].iter().all(|c| c.len() == 100 && c.indices().len() == 300));
     assert_eq!(chunks[34].len(), 20);
     assert!(chunks.iter().all(|c| c.node_count() == 3 && !c.is_empty()));
 }
@@ -133,17 +113,11 @@ fn the_cap_drops_the_weakest_points() {
     // 18 · C(17, 5) = 111,384 ≤ 120,000 < 19 · C(18, 5) = 162,792.
     assert_eq!(stream.used_points().len(), 18);
     assert_eq!(stream.upper_bound(), 111_384);
-    let small = CandidateConfig {
-        max_candidates: 50,
-        ..config
-    };
+    let small = CandidateConfig { max_candidates: 50, ..config };
     let got = collect(KernelKind::P2p, &grid(60), &small);
     assert_eq!(got.len(), 45); // C(10, 2) ≤ 50 < C(11, 2)
     assert!(got.iter().flatten().all(|&i| i < 10));
-    let none = CandidateConfig {
-        max_candidates: 0,
-        ..CandidateConfig::default()
-    };
+    let none = CandidateConfig { max_candidates: 0, ..CandidateConfig::default() };
     assert!(collect(KernelKind::P2p, &grid(10), &none).is_empty());
 }
 
@@ -151,12 +125,9 @@ fn the_cap_drops_the_weakest_points() {
 fn duplicates_and_short_lines_are_filtered() {
     let mut points = grid(10);
     points.insert(3, Point2::new(21.0, 3.0)); // 3.2 px from point 1 (20, 0): a duplicate
-    let stream =
-        enumerate_point_candidates(KernelKind::P2p, &points, &CandidateConfig::default()).unwrap();
+    let stream = enumerate_point_candidates(KernelKind::P2p, &points, &CandidateConfig::default()).unwrap();
     assert!(!stream.kept_points().contains(&3));
-    let got: Vec<Vec<u32>> = stream
-        .flat_map(|c| c.iter().map(<[u32]>::to_vec).collect::<Vec<_>>())
-        .collect();
+    let got: Vec<Vec<u32>> = stream.flat_map(|c| c.iter().map(<[u32]>::to_vec).collect::<Vec<_>>()).collect();
     assert_eq!(got.len(), 45);
     assert!(got.iter().flatten().all(|&i| i != 3));
 
@@ -174,18 +145,12 @@ fn duplicates_and_short_lines_are_filtered() {
 
 #[test]
 fn bad_inputs_are_errors() {
-    let bad = CandidateConfig {
-        chunk_size: 0,
-        ..CandidateConfig::default()
-    };
+    let bad = CandidateConfig { chunk_size: 0, ..CandidateConfig::default() };
     assert!(matches!(
         enumerate_point_candidates(KernelKind::P2p, &grid(4), &bad),
         Err(GeometryError::InvalidConfig { .. })
     ));
-    let bad = CandidateConfig {
-        min_line_length_px: f64::NAN,
-        ..CandidateConfig::default()
-    };
+    let bad = CandidateConfig { min_line_length_px: f64::NAN, ..CandidateConfig::default() };
     assert!(bad.validate().is_err());
     let mut points = grid(4);
     points[2].y = f64::INFINITY;
@@ -215,21 +180,14 @@ fn segment_pairs() {
     let unique: HashSet<&[u32]> = tuples.iter().copied().collect();
     assert_eq!(unique.len(), 780);
     let endpoints = segment_endpoints(&segments);
-    assert_eq!(
-        (endpoints.len(), endpoints[5]),
-        (80, Point2::new(50.0, 23.0))
-    );
+    assert_eq!((endpoints.len(), endpoints[5]), (80, Point2::new(50.0, 23.0)));
 
     let mut with_short = segments.clone();
     with_short[7][1] = Point2::new(5.0, 72.0); // 5.4 px long
     let stream = enumerate_segment_pairs(&with_short, &config).unwrap();
     assert_eq!(stream.total(), 741);
     assert!(!stream.used_segments().contains(&7));
-    let capped = CandidateConfig {
-        max_candidates: 100,
-        chunk_size: 7,
-        ..config
-    };
+    let capped = CandidateConfig { max_candidates: 100, chunk_size: 7, ..config };
     let stream = enumerate_segment_pairs(&segments, &capped).unwrap();
     assert_eq!(stream.used_segments().len(), 14); // C(14,2) = 91 ≤ 100 < C(15,2)
     assert!(stream.map(|c| c.len()).all(|n| n <= 7));

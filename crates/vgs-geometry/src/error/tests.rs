@@ -32,26 +32,15 @@ fn appendix_a_2_p2l() {
     let swapped = kernel_error(KernelKind::P2l, &[p(3.0, 4.0), p(10.0, 0.0), p(0.0, 0.0)]);
     assert_eq!(swapped.unwrap().as_slice(), [-4.0]);
     // Scale-free in the spacing of q1, q2.
-    assert_eq!(
-        p2l_error(&p(3.0, 4.0), &p(0.0, 0.0), &p(500.0, 0.0)).unwrap(),
-        4.0
-    );
+    assert_eq!(p2l_error(&p(3.0, 4.0), &p(0.0, 0.0), &p(500.0, 0.0)).unwrap(), 4.0);
 }
 
 #[test]
 fn l2l_distances_of_line_a_to_line_b() {
     let e = l2l_error(&p(2.0, 5.0), &p(8.0, -1.0), &p(0.0, 0.0), &p(10.0, 0.0)).unwrap();
     assert_eq!(e, Vector2::new(5.0, -1.0));
-    let collinear = kernel_error(
-        KernelKind::L2l,
-        &[
-            p(20.0, 10.0),
-            p(30.0, 15.0),
-            p(100.0, 50.0),
-            p(200.0, 100.0),
-        ],
-    )
-    .unwrap();
+    let collinear =
+        kernel_error(KernelKind::L2l, &[p(20.0, 10.0), p(30.0, 15.0), p(100.0, 50.0), p(200.0, 100.0)]).unwrap();
     assert!(collinear.norm() < 1e-12);
     // Parallel, 3 px apart: both distances 3 (sign from B's orientation).
     let parallel = l2l_error(&p(0.0, 3.0), &p(50.0, 3.0), &p(0.0, 0.0), &p(9.0, 0.0)).unwrap();
@@ -102,11 +91,7 @@ fn p2c_does_not_depend_on_the_order_of_the_conic_points() {
 fn wrong_node_counts_are_errors() {
     assert_eq!(
         kernel_error(KernelKind::L2l, &[p(0.0, 0.0); 3]),
-        Err(GeometryError::WrongNodeCount {
-            kernel: "l2l",
-            expected: 4,
-            got: 3
-        })
+        Err(GeometryError::WrongNodeCount { kernel: "l2l", expected: 4, got: 3 })
     );
     assert!(kernel_error(KernelKind::P2c, &[]).is_err());
 }
@@ -117,20 +102,11 @@ fn error_dimension_matches_the_table() {
     let samples: [(KernelKind, Vec<Point2<f64>>); 4] = [
         (KernelKind::P2p, vec![p(1.0, 2.0), p(3.0, 5.0)]),
         (KernelKind::P2l, vec![p(1.0, 2.0), p(3.0, 5.0), p(9.0, 1.0)]),
-        (
-            KernelKind::L2l,
-            vec![p(1.0, 2.0), p(3.0, 5.0), p(9.0, 1.0), p(4.0, 4.0)],
-        ),
-        (
-            KernelKind::P2c,
-            vec![p(310.0, 190.0), c[0], c[1], c[2], c[3], c[4]],
-        ),
+        (KernelKind::L2l, vec![p(1.0, 2.0), p(3.0, 5.0), p(9.0, 1.0), p(4.0, 4.0)]),
+        (KernelKind::P2c, vec![p(310.0, 190.0), c[0], c[1], c[2], c[3], c[4]]),
     ];
     for (kind, points) in samples {
-        assert_eq!(
-            kernel_error(kind, &points).unwrap().dim(),
-            kind.spec().error_dim
-        );
+        assert_eq!(kernel_error(kind, &points).unwrap().dim(), kind.spec().error_dim);
     }
 }
 

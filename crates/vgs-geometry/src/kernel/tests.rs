@@ -44,14 +44,8 @@ fn as_set(nodes: &[usize], perm: &[usize]) -> BTreeSet<usize> {
 #[test]
 fn adjacency_matches_the_section_2_2_table() {
     assert_eq!(KernelKind::P2p.spec().adjacency_matrix(), [[0, 1], [1, 0]]);
-    assert_eq!(
-        KernelKind::P2l.spec().adjacency_matrix(),
-        [[0, 1, 1], [1, 0, 0], [1, 0, 0]]
-    );
-    assert_eq!(
-        KernelKind::L2l.spec().adjacency_matrix(),
-        [[0, 0, 1, 1], [0, 0, 1, 1], [1, 1, 0, 0], [1, 1, 0, 0]]
-    );
+    assert_eq!(KernelKind::P2l.spec().adjacency_matrix(), [[0, 1, 1], [1, 0, 0], [1, 0, 0]]);
+    assert_eq!(KernelKind::L2l.spec().adjacency_matrix(), [[0, 0, 1, 1], [0, 0, 1, 1], [1, 1, 0, 0], [1, 1, 0, 0]]);
     let star = KernelKind::P2c.spec().adjacency_matrix();
     for (i, row) in star.iter().enumerate() {
         for (j, &a) in row.iter().enumerate() {
@@ -64,16 +58,8 @@ fn adjacency_matches_the_section_2_2_table() {
 
 #[test]
 fn node_counts_roles_and_error_dimensions() {
-    let table: Vec<(usize, Vec<&str>, usize)> = KERNEL_SPECS
-        .iter()
-        .map(|s| {
-            (
-                s.node_count(),
-                s.roles.iter().map(|r| r.name).collect(),
-                s.error_dim,
-            )
-        })
-        .collect();
+    let table: Vec<(usize, Vec<&str>, usize)> =
+        KERNEL_SPECS.iter().map(|s| (s.node_count(), s.roles.iter().map(|r| r.name).collect(), s.error_dim)).collect();
     assert_eq!(
         table,
         [
@@ -83,14 +69,8 @@ fn node_counts_roles_and_error_dimensions() {
             (6, vec!["point", "conic"], 1),
         ]
     );
-    assert_eq!(
-        KernelKind::P2p.spec().interchangeable_roles,
-        [&[0usize, 1][..]]
-    );
-    assert_eq!(
-        KernelKind::L2l.spec().interchangeable_roles,
-        [&[0usize, 1][..]]
-    );
+    assert_eq!(KernelKind::P2p.spec().interchangeable_roles, [&[0usize, 1][..]]);
+    assert_eq!(KernelKind::L2l.spec().interchangeable_roles, [&[0usize, 1][..]]);
     assert!(KernelKind::P2l.spec().interchangeable_roles.is_empty());
     assert_eq!(KernelKind::P2l.spec().role_of_node(2), Some(1));
     assert_eq!(KernelKind::P2l.spec().role_of_node(3), None);
@@ -98,10 +78,7 @@ fn node_counts_roles_and_error_dimensions() {
 
 #[test]
 fn symmetry_group_sizes() {
-    let sizes: Vec<usize> = KERNEL_SPECS
-        .iter()
-        .map(|s| symmetry_group(s).len())
-        .collect();
+    let sizes: Vec<usize> = KERNEL_SPECS.iter().map(|s| symmetry_group(s).len()).collect();
     // p2p: swap; p2l: q1↔q2; l2l: 2·2·2; p2c: 5!.
     assert_eq!(sizes, [2, 2, 8, 120]);
 }
@@ -112,46 +89,23 @@ fn every_table_entry_is_consistent() {
         let n = spec.node_count();
         assert_eq!(spec.kind.spec().name, spec.name);
         // Roles partition 0..n into consecutive ascending runs, in order.
-        let flat: Vec<usize> = spec
-            .roles
-            .iter()
-            .flat_map(|r| r.nodes.iter().copied())
-            .collect();
+        let flat: Vec<usize> = spec.roles.iter().flat_map(|r| r.nodes.iter().copied()).collect();
         assert_eq!(flat, (0..n).collect::<Vec<_>>(), "{}: roles", spec.name);
         for class in spec.interchangeable_roles {
             let first = &spec.roles[class[0]];
             for &r in class.iter() {
-                assert_eq!(
-                    spec.roles[r].nodes.len(),
-                    first.nodes.len(),
-                    "{}",
-                    spec.name
-                );
+                assert_eq!(spec.roles[r].nodes.len(), first.nodes.len(), "{}", spec.name);
                 assert_eq!(spec.roles[r].primitive, first.primitive, "{}", spec.name);
             }
         }
         // Edges: in range, i < j, no duplicates.
         let edges: HashSet<[usize; 2]> = spec.edges.iter().copied().collect();
-        assert_eq!(
-            edges.len(),
-            spec.edges.len(),
-            "{}: duplicate edge",
-            spec.name
-        );
-        assert!(
-            spec.edges.iter().all(|&[i, j]| i < j && j < n),
-            "{}",
-            spec.name
-        );
+        assert_eq!(edges.len(), spec.edges.len(), "{}: duplicate edge", spec.name);
+        assert!(spec.edges.iter().all(|&[i, j]| i < j && j < n), "{}", spec.name);
         // Readout groups partition the nodes.
         let mut grouped: Vec<usize> = spec.readout.groups.concat();
         grouped.sort_unstable();
-        assert_eq!(
-            grouped,
-            (0..n).collect::<Vec<_>>(),
-            "{}: readout",
-            spec.name
-        );
+        assert_eq!(grouped, (0..n).collect::<Vec<_>>(), "{}: readout", spec.name);
         assert!(spec.error_dim >= 1 && spec.error_dim <= crate::error::ErrorVec::MAX_DIM);
         // Adjacency and readout are invariant under every symmetry.
         let a = spec.adjacency_matrix();
@@ -161,18 +115,9 @@ fn every_table_entry_is_consistent() {
                     assert_eq!(a[perm[i]][perm[j]], a[i][j], "{}: adjacency", spec.name);
                 }
             }
-            let groups: Vec<BTreeSet<usize>> = spec
-                .readout
-                .groups
-                .iter()
-                .map(|g| g.iter().copied().collect())
-                .collect();
-            let mapped: Vec<BTreeSet<usize>> = spec
-                .readout
-                .groups
-                .iter()
-                .map(|g| as_set(g, &perm))
-                .collect();
+            let groups: Vec<BTreeSet<usize>> =
+                spec.readout.groups.iter().map(|g| g.iter().copied().collect()).collect();
+            let mapped: Vec<BTreeSet<usize>> = spec.readout.groups.iter().map(|g| as_set(g, &perm)).collect();
             match spec.readout.combine {
                 ReadoutCombine::Concatenate => assert_eq!(mapped, groups, "{}", spec.name),
                 ReadoutCombine::SharedSum => {
@@ -186,15 +131,9 @@ fn every_table_entry_is_consistent() {
 
 #[test]
 fn readout_grouping_per_kernel() {
-    let blocks: Vec<usize> = KERNEL_SPECS
-        .iter()
-        .map(|s| s.readout.output_blocks())
-        .collect();
+    let blocks: Vec<usize> = KERNEL_SPECS.iter().map(|s| s.readout.output_blocks()).collect();
     assert_eq!(blocks, [1, 2, 1, 2]);
-    assert_eq!(
-        KernelKind::L2l.spec().readout.combine,
-        ReadoutCombine::SharedSum
-    );
+    assert_eq!(KernelKind::L2l.spec().readout.combine, ReadoutCombine::SharedSum);
     assert_eq!(KernelKind::P2p.spec().readout.groups, [&[0usize, 1][..]]);
 }
 
@@ -206,10 +145,7 @@ fn names_parse_and_display() {
     assert_eq!(KernelKind::all().count(), 4);
     assert_eq!(" L2L ".parse::<KernelKind>().unwrap(), KernelKind::L2l);
     assert_eq!(KernelKind::P2c.to_string(), "p2c");
-    assert_eq!(
-        "coplanar".parse::<KernelKind>(),
-        Err(GeometryError::UnknownKernel("coplanar".into()))
-    );
+    assert_eq!("coplanar".parse::<KernelKind>(), Err(GeometryError::UnknownKernel("coplanar".into())));
 }
 
 #[test]
@@ -221,14 +157,7 @@ fn canonical_form_removes_the_symmetries() {
     assert_eq!(p2l.canonical_form(&[5, 3, 1]).unwrap(), [5, 1, 3]);
     let p2p = KernelKind::P2p.spec();
     assert_eq!(p2p.canonical_form(&[4, 1]).unwrap(), [1, 4]);
-    assert!(matches!(
-        p2p.canonical_form(&[1, 2, 3]),
-        Err(GeometryError::WrongNodeCount {
-            expected: 2,
-            got: 3,
-            ..
-        })
-    ));
+    assert!(matches!(p2p.canonical_form(&[1, 2, 3]), Err(GeometryError::WrongNodeCount { expected: 2, got: 3, .. })));
     // Every symmetric image of a tuple has the same canonical form.
     for spec in KERNEL_SPECS {
         let tuple: Vec<u32> = (0..spec.node_count() as u32).map(|i| 10 + 3 * i).collect();
@@ -238,12 +167,7 @@ fn canonical_form_removes_the_symmetries() {
             for (i, &j) in perm.iter().enumerate() {
                 moved[j] = tuple[i];
             }
-            assert_eq!(
-                spec.canonical_form(&moved).unwrap(),
-                reference,
-                "{}",
-                spec.name
-            );
+            assert_eq!(spec.canonical_form(&moved).unwrap(), reference, "{}", spec.name);
         }
     }
 }

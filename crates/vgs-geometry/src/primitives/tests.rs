@@ -15,36 +15,21 @@ fn circle_points(centre: Point2<f64>, r: f64) -> [Point2<f64>; 5] {
 /// A point on the ellipse with semi-axes `(ra, rb)`, rotated by `tilt`, at parameter `t`.
 fn ellipse_point(centre: Point2<f64>, ra: f64, rb: f64, tilt: f64, t: f64) -> Point2<f64> {
     let (x, y) = (ra * t.cos(), rb * t.sin());
-    p(
-        centre.x + x * tilt.cos() - y * tilt.sin(),
-        centre.y + x * tilt.sin() + y * tilt.cos(),
-    )
+    p(centre.x + x * tilt.cos() - y * tilt.sin(), centre.y + x * tilt.sin() + y * tilt.cos())
 }
 
 #[test]
 fn homogeneous_round_trip_and_infinity() {
     assert_eq!(to_homogeneous(&p(3.0, -2.0)), Vector3::new(3.0, -2.0, 1.0));
-    assert_eq!(
-        from_homogeneous(&Vector3::new(2.0, 4.0, 2.0)).unwrap(),
-        p(1.0, 2.0)
-    );
-    assert_eq!(
-        from_homogeneous(&Vector3::new(1.0, 1.0, 0.0)),
-        Err(GeometryError::PointAtInfinity)
-    );
-    assert!(matches!(
-        from_homogeneous(&Vector3::new(f64::NAN, 1.0, 1.0)),
-        Err(GeometryError::NonFinite { .. })
-    ));
+    assert_eq!(from_homogeneous(&Vector3::new(2.0, 4.0, 2.0)).unwrap(), p(1.0, 2.0));
+    assert_eq!(from_homogeneous(&Vector3::new(1.0, 1.0, 0.0)), Err(GeometryError::PointAtInfinity));
+    assert!(matches!(from_homogeneous(&Vector3::new(f64::NAN, 1.0, 1.0)), Err(GeometryError::NonFinite { .. })));
 }
 
 #[test]
 fn join_and_unit_normal_form_of_appendix_a_line() {
     // Appendix A item 2: the line through (0,0),(10,0) is l̂ = (0, ±1, 0); |E| of (3,4) = 4.
-    let raw = join(
-        &to_homogeneous(&p(0.0, 0.0)),
-        &to_homogeneous(&p(10.0, 0.0)),
-    );
+    let raw = join(&to_homogeneous(&p(0.0, 0.0)), &to_homogeneous(&p(10.0, 0.0)));
     assert_eq!(raw, Vector3::new(0.0, 10.0, 0.0));
     let line = Line::through(&p(0.0, 0.0), &p(10.0, 0.0)).unwrap();
     assert_eq!(line.coefficients(), Vector3::new(0.0, 1.0, 0.0));
@@ -77,18 +62,10 @@ fn positive_side_is_right_of_the_arrow_on_screen() {
 
 #[test]
 fn degenerate_lines_are_errors() {
-    assert!(matches!(
-        Line::through(&p(5.0, 5.0), &p(5.0, 5.0)),
-        Err(GeometryError::DegenerateLine { .. })
-    ));
+    assert!(matches!(Line::through(&p(5.0, 5.0), &p(5.0, 5.0)), Err(GeometryError::DegenerateLine { .. })));
+    assert_eq!(Line::from_coefficients(Vector3::new(0.0, 0.0, 1.0)), Err(GeometryError::LineAtInfinity));
     assert_eq!(
-        Line::from_coefficients(Vector3::new(0.0, 0.0, 1.0)),
-        Err(GeometryError::LineAtInfinity)
-    );
-    assert_eq!(
-        Line::from_coefficients(Vector3::new(0.0, 2.0, -4.0))
-            .unwrap()
-            .coefficients(),
+        Line::from_coefficients(Vector3::new(0.0, 2.0, -4.0)).unwrap().coefficients(),
         Vector3::new(0.0, 1.0, -2.0)
     );
 }
@@ -100,10 +77,7 @@ fn meet_of_two_lines() {
     let crossing = vertical.meet(&horizontal).unwrap();
     assert_relative_eq!(crossing, p(3.0, 4.0), epsilon = 1e-12);
     let parallel = Line::through(&p(0.0, 1.0), &p(10.0, 1.0)).unwrap();
-    assert_eq!(
-        horizontal.meet(&parallel),
-        Err(GeometryError::ParallelLines)
-    );
+    assert_eq!(horizontal.meet(&parallel), Err(GeometryError::ParallelLines));
 }
 
 #[test]
@@ -112,19 +86,10 @@ fn circle_fit_at_pixel_scale_recovers_the_coefficients() {
     let conic = Conic::fit_five_points(&circle_points(p(320.0, 240.0), 50.0)).unwrap();
     let k = conic.coefficients();
     assert!(k[0] > 0.0, "sign rule: positive quadratic trace");
-    let ratios = [
-        k[1] / k[0],
-        k[2] / k[0],
-        k[3] / k[0],
-        k[4] / k[0],
-        k[5] / k[0],
-    ];
+    let ratios = [k[1] / k[0], k[2] / k[0], k[3] / k[0], k[4] / k[0], k[5] / k[0]];
     let expected = [0.0, 1.0, -640.0, -480.0, 157_500.0];
     for (got, want) in ratios.iter().zip(expected) {
-        assert!(
-            (got - want).abs() < 1e-6 * want.abs().max(1.0),
-            "{got} vs {want}"
-        );
+        assert!((got - want).abs() < 1e-6 * want.abs().max(1.0), "{got} vs {want}");
     }
     assert_relative_eq!(conic.matrix().norm(), 1.0, epsilon = 1e-12);
 }
@@ -146,16 +111,9 @@ fn sampson_distance_on_a_circle() {
     }
     // Inside: negative.
     let inside = p(centre.x + 48.0, centre.y);
-    assert_relative_eq!(
-        conic.sampson_distance(&inside).unwrap(),
-        -2.0 * 98.0 / 96.0,
-        epsilon = 1e-9
-    );
+    assert_relative_eq!(conic.sampson_distance(&inside).unwrap(), -2.0 * 98.0 / 96.0, epsilon = 1e-9);
     // At the centre the gradient vanishes.
-    assert_eq!(
-        conic.sampson_distance(&centre),
-        Err(GeometryError::SampsonUndefined)
-    );
+    assert_eq!(conic.sampson_distance(&centre), Err(GeometryError::SampsonUndefined));
 }
 
 #[test]
@@ -182,61 +140,25 @@ fn hyperbola_fit_reproduces_its_points() {
     let conic = Conic::fit_five_points(&inputs).unwrap();
     let k = conic.coefficients();
     assert!(k[0].abs() < 1e-12 && k[2].abs() < 1e-12);
-    assert!(
-        conic
-            .sampson_distance(&p(100.0 + 16.0, 75.0))
-            .unwrap()
-            .abs()
-            < 1e-9
-    );
+    assert!(conic.sampson_distance(&p(100.0 + 16.0, 75.0)).unwrap().abs() < 1e-9);
 }
 
 #[test]
 fn degenerate_fits_are_errors_not_conics() {
     let c = p(300.0, 200.0);
-    assert_eq!(
-        Conic::fit_five_points(&[c; 5]),
-        Err(GeometryError::CoincidentConicPoints)
-    );
+    assert_eq!(Conic::fit_five_points(&[c; 5]), Err(GeometryError::CoincidentConicPoints));
     let mut repeated = circle_points(c, 40.0);
     repeated[4] = repeated[1];
-    assert!(matches!(
-        Conic::fit_five_points(&repeated),
-        Err(GeometryError::ConicFitRankDeficient { .. })
-    ));
-    let four_collinear = [
-        p(0.0, 0.0),
-        p(100.0, 50.0),
-        p(200.0, 100.0),
-        p(300.0, 150.0),
-        p(50.0, 300.0),
-    ];
-    assert!(matches!(
-        Conic::fit_five_points(&four_collinear),
-        Err(GeometryError::ConicFitRankDeficient { .. })
-    ));
+    assert!(matches!(Conic::fit_five_points(&repeated), Err(GeometryError::ConicFitRankDeficient { .. })));
+    let four_collinear = [p(0.0, 0.0), p(100.0, 50.0), p(200.0, 100.0), p(300.0, 150.0), p(50.0, 300.0)];
+    assert!(matches!(Conic::fit_five_points(&four_collinear), Err(GeometryError::ConicFitRankDeficient { .. })));
     let five_collinear = [0.0, 1.0, 2.0, 3.0, 4.0].map(|t| p(10.0 + 100.0 * t, 20.0 + 30.0 * t));
-    assert!(matches!(
-        Conic::fit_five_points(&five_collinear),
-        Err(GeometryError::ConicFitRankDeficient { .. })
-    ));
-    let three_collinear = [
-        p(0.0, 0.0),
-        p(320.0, 0.0),
-        p(640.0, 0.0),
-        p(100.0, 300.0),
-        p(500.0, 420.0),
-    ];
-    assert!(matches!(
-        Conic::fit_five_points(&three_collinear),
-        Err(GeometryError::DegenerateConic { .. })
-    ));
+    assert!(matches!(Conic::fit_five_points(&five_collinear), Err(GeometryError::ConicFitRankDeficient { .. })));
+    let three_collinear = [p(0.0, 0.0), p(320.0, 0.0), p(640.0, 0.0), p(100.0, 300.0), p(500.0, 420.0)];
+    assert!(matches!(Conic::fit_five_points(&three_collinear), Err(GeometryError::DegenerateConic { .. })));
     let mut with_nan = circle_points(c, 40.0);
     with_nan[2].x = f64::NAN;
-    assert!(matches!(
-        Conic::fit_five_points(&with_nan),
-        Err(GeometryError::NonFinite { .. })
-    ));
+    assert!(matches!(Conic::fit_five_points(&with_nan), Err(GeometryError::NonFinite { .. })));
 }
 
 #[test]
@@ -245,10 +167,7 @@ fn conic_sign_and_scale_are_canonical() {
     let positive = Conic::from_coefficients(k).unwrap();
     let negative = Conic::from_coefficients(k.map(|c| -3.0 * c)).unwrap();
     assert_relative_eq!(positive.matrix(), negative.matrix(), epsilon = 1e-15);
-    assert!(matches!(
-        Conic::from_coefficients([0.0; 6]),
-        Err(GeometryError::DegenerateConic { .. })
-    ));
+    assert!(matches!(Conic::from_coefficients([0.0; 6]), Err(GeometryError::DegenerateConic { .. })));
     assert_relative_eq!(
         positive.algebraic_residual(&p(370.0, 240.0)) / positive.coefficients()[0],
         0.0,

@@ -39,32 +39,16 @@ impl Mesh {
     pub fn append(&mut self, other: &Mesh) {
         let base = self.vertices.len() as u32;
         self.vertices.extend_from_slice(&other.vertices);
-        self.triangles.extend(
-            other
-                .triangles
-                .iter()
-                .map(|t| [t[0] + base, t[1] + base, t[2] + base]),
-        );
+        self.triangles.extend(other.triangles.iter().map(|t| [t[0] + base, t[1] + base, t[2] + base]));
     }
 
     /// The mesh with every vertex mapped by the rigid transform `pose` (positions, surface
     /// coordinates and normals alike).
     pub fn transformed(mut self, pose: &nalgebra::Isometry3<f64>) -> Self {
         for v in &mut self.vertices {
-            let p = pose
-                * Point3::new(
-                    v.position[0] as f64,
-                    v.position[1] as f64,
-                    v.position[2] as f64,
-                );
-            let s = pose
-                * Point3::new(
-                    v.surface[0] as f64,
-                    v.surface[1] as f64,
-                    v.surface[2] as f64,
-                );
-            let n = pose.rotation
-                * Vector3::new(v.normal[0] as f64, v.normal[1] as f64, v.normal[2] as f64);
+            let p = pose * Point3::new(v.position[0] as f64, v.position[1] as f64, v.position[2] as f64);
+            let s = pose * Point3::new(v.surface[0] as f64, v.surface[1] as f64, v.surface[2] as f64);
+            let n = pose.rotation * Vector3::new(v.normal[0] as f64, v.normal[1] as f64, v.normal[2] as f64);
             v.position = v3(p.coords);
             v.surface = v3(s.coords);
             v.normal = v3(n);
@@ -105,12 +89,7 @@ impl Mesh {
                 };
                 let uv = |sa: f64, sb: f64| [(sa + 1.0) * h[a], (sb + 1.0) * h[b]];
                 mesh.push_quad(
-                    [
-                        corner(-1.0, -1.0),
-                        corner(1.0, -1.0),
-                        corner(1.0, 1.0),
-                        corner(-1.0, 1.0),
-                    ],
+                    [corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0)],
                     n,
                     [uv(-1.0, -1.0), uv(1.0, -1.0), uv(1.0, 1.0), uv(-1.0, 1.0)],
                 );
@@ -156,20 +135,14 @@ impl Mesh {
         }
         for (r, z, sign) in [(r0, 0.0, -1.0), (r1, length, 1.0)] {
             if r > 0.0 {
-                mesh.append(
-                    &Self::disc(r, n).transformed(&nalgebra::Isometry3::from_parts(
-                        nalgebra::Translation3::new(0.0, 0.0, z),
-                        if sign > 0.0 {
-                            nalgebra::UnitQuaternion::identity()
-                        } else {
-                            nalgebra::UnitQuaternion::from_euler_angles(
-                                std::f64::consts::PI,
-                                0.0,
-                                0.0,
-                            )
-                        },
-                    )),
-                );
+                mesh.append(&Self::disc(r, n).transformed(&nalgebra::Isometry3::from_parts(
+                    nalgebra::Translation3::new(0.0, 0.0, z),
+                    if sign > 0.0 {
+                        nalgebra::UnitQuaternion::identity()
+                    } else {
+                        nalgebra::UnitQuaternion::from_euler_angles(std::f64::consts::PI, 0.0, 0.0)
+                    },
+                )));
             }
         }
         mesh
@@ -179,13 +152,9 @@ impl Mesh {
     pub fn tube(a: Vector3<f64>, b: Vector3<f64>, radius: f64, segments: usize) -> Self {
         let axis = b - a;
         let rotation = nalgebra::UnitQuaternion::rotation_between(&Vector3::z(), &axis)
-            .unwrap_or_else(|| {
-                nalgebra::UnitQuaternion::from_euler_angles(std::f64::consts::PI, 0.0, 0.0)
-            });
-        Self::cylinder(radius, axis.norm(), segments).transformed(&nalgebra::Isometry3::from_parts(
-            nalgebra::Translation3::from(a),
-            rotation,
-        ))
+            .unwrap_or_else(|| nalgebra::UnitQuaternion::from_euler_angles(std::f64::consts::PI, 0.0, 0.0));
+        Self::cylinder(radius, axis.norm(), segments)
+            .transformed(&nalgebra::Isometry3::from_parts(nalgebra::Translation3::from(a), rotation))
     }
 
     /// A flat disc of `radius` in the plane `z = 0`, normal `+z`.
@@ -228,11 +197,7 @@ impl Mesh {
         let mut mesh = Mesh::default();
         for j in 0..=ny {
             for i in 0..=nx {
-                let p = Vector3::new(
-                    sx * (i as f64 / nx as f64 - 0.5),
-                    sy * (j as f64 / ny as f64 - 0.5),
-                    0.0,
-                );
+                let p = Vector3::new(sx * (i as f64 / nx as f64 - 0.5), sy * (j as f64 / ny as f64 - 0.5), 0.0);
                 mesh.vertices.push(Vertex {
                     position: v3(p),
                     surface: v3(p),
@@ -261,22 +226,14 @@ mod tests {
     fn builders_have_the_expected_counts_and_extent() {
         let b = Mesh::cuboid([0.1, 0.2, 0.3]);
         assert_eq!((b.vertices.len(), b.triangles.len()), (24, 12));
-        let max_z = b
-            .vertices
-            .iter()
-            .map(|v| v.position[2])
-            .fold(f32::MIN, f32::max);
+        let max_z = b.vertices.iter().map(|v| v.position[2]).fold(f32::MIN, f32::max);
         assert!((max_z - 0.15).abs() < 1e-6);
         let c = Mesh::cylinder(0.01, 0.1, 16);
         assert_eq!(c.triangles.len(), 2 * 16 + 2 * 16);
         let g = Mesh::grid(1.0, 1.0, 4, 3);
         assert_eq!((g.vertices.len(), g.triangles.len()), (20, 24));
         let cone = Mesh::cone(0.01, 0.02, 12);
-        let apex = cone
-            .vertices
-            .iter()
-            .map(|v| v.position[2])
-            .fold(f32::MIN, f32::max);
+        let apex = cone.vertices.iter().map(|v| v.position[2]).fold(f32::MIN, f32::max);
         assert!((apex - 0.02).abs() < 1e-6);
     }
 
@@ -284,11 +241,7 @@ mod tests {
     fn indices_are_in_range() {
         let mut m = Mesh::cuboid([1.0; 3]);
         m.append(&Mesh::ring(0.1, 0.2, 8));
-        assert!(m
-            .triangles
-            .iter()
-            .flatten()
-            .all(|&i| (i as usize) < m.vertices.len()));
+        assert!(m.triangles.iter().flatten().all(|&i| (i as usize) < m.vertices.len()));
     }
 
     #[test]

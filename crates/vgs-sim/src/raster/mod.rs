@@ -22,7 +22,7 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Point3, Vector3};
 
 pub use mesh::{Mesh, Vertex};
-pub use pipeline::render;
+pub use pipeline::{render, render_into};
 pub use texture::{Rgb, Texture};
 
 /// Triangles with a vertex nearer than this camera depth (metres) are not drawn.
@@ -45,11 +45,7 @@ pub struct Material {
 impl Material {
     /// A material of `texture` repeating `repeats_per_metre` times per metre, no tint.
     pub fn new(texture: Arc<Texture>, repeats_per_metre: f32) -> Self {
-        Self {
-            texture,
-            repeats_per_metre,
-            tint: [1.0; 3],
-        }
+        Self { texture, repeats_per_metre, tint: [1.0; 3] }
     }
 }
 
@@ -89,19 +85,13 @@ impl RegionShape {
     /// Whether surface point `p` lies in the region.
     pub fn contains(&self, p: &Point3<f64>) -> bool {
         match *self {
-            RegionShape::Sphere { centre, radius } => {
-                (p - centre).norm_squared() <= radius * radius
-            }
+            RegionShape::Sphere { centre, radius } => (p - centre).norm_squared() <= radius * radius,
             RegionShape::Capsule { a, b, radius } => {
                 let ab = b - a;
                 let t = ((p - a).dot(&ab) / ab.norm_squared().max(1e-18)).clamp(0.0, 1.0);
                 (p - (a + ab * t)).norm_squared() <= radius * radius
             }
-            RegionShape::Ring {
-                centre,
-                radius,
-                half_width,
-            } => {
+            RegionShape::Ring { centre, radius, half_width } => {
                 let d = p - centre;
                 let radial = (d.x * d.x + d.y * d.y).sqrt() - radius;
                 radial.abs() <= half_width && d.z.abs() <= half_width
@@ -205,6 +195,11 @@ pub struct RenderedImage {
 }
 
 impl RenderedImage {
+    /// An image with no pixels (a buffer for [`render_into`]).
+    pub fn empty() -> Self {
+        Self { width: 0, height: 0, rgb: vec![], object_id: vec![], surface: vec![], depth: vec![], label: vec![] }
+    }
+
     /// Index of pixel `(x, y)`, or `None` outside the image.
     pub fn index(&self, x: i64, y: i64) -> Option<usize> {
         (x >= 0 && y >= 0 && x < self.width as i64 && y < self.height as i64)

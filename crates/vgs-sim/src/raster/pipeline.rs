@@ -16,6 +16,8 @@ pub(super) struct CameraVertex {
     pub surface: [f32; 3],
     /// Texture coordinate in texture repeats.
     pub uv: [f32; 2],
+    /// `1 / z` (0 for vertices too near to draw).
+    pub inv_z: f32,
 }
 
 /// A triangle ready for shading.
@@ -33,10 +35,33 @@ pub(super) struct SetupTriangle {
 pub(super) const NO_TRIANGLE: u32 = u32::MAX;
 
 /// The visibility buffer: per pixel, the nearest `1/z`, its triangle and barycentrics.
+#[derive(Default)]
 pub(super) struct Visibility {
     pub inv_depth: Vec<f32>,
     pub triangle: Vec<u32>,
     pub barycentric: Vec<[f32; 2]>,
+}
+
+impl Visibility {
+    fn reset(&mut self, n: usize) {
+        self.inv_depth.clear();
+        self.inv_depth.resize(n, 0.0);
+        self.triangle.clear();
+        self.triangle.resize(n, NO_TRIANGLE);
+        self.barycentric.resize(n, [0.0; 2]);
+    }
+}
+
+/// Working buffers reused between frames rendered on the same thread (allocating ≈ 10 MB per
+/// frame afresh costs more in page faults than the shading itself).
+#[derive(Default)]
+struct Scratch {
+    vis: Visibility,
+    linear: Vec<super::Rgb>,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
 }
 
 /// Renders `items` seen by `camera` into a `width × height` image with the given lighting;
@@ -49,6 +74,21 @@ pub fn render(
     height: u32,
     noise_seed: u64,
 ) -> RenderedImage {
+    let mut out = RenderedImage::empty();
+    render_into(camera, items, lighting, width, height, noise_seed, &mut out);
+    out
+}
+
+/// [`render`] into `out`, reusing its buffers.
+pub fn render_into(
+    camera: &Camera,
+    items: &[DrawItem<'_>],
+    lighting: &Lighting,
+    width: u32,
+    height: u32,
+    noise_seed: u64,
+    out: &mut RenderedImage,
+) {
     let (w, h) = (width as usize, height as usize);
     let k = camera.intrinsics;
     let (fx, fy, cx, cy) = (k.fx as f32, k.fy as f32, k.cx as f32, k.cy as f32);
@@ -59,9 +99,7 @@ pub fn render(
     let mut screen: Vec<[f32; 4]> = Vec::with_capacity(total_vertices);
     let mut triangles = Vec::new();
     for (item_index, item) in items.iter().enumerate() {
-        let to_camera = (camera.world_to_camera * item.pose)
-            .to_homogeneous()
-            .cast::<f32>();
+        let to_camera = (camera.world_to_camera * item.pose).to_homogeneous().cast::<f32>();
         let r = to_camera.fixed_view::<3, 3>(0, 0).into_owned();
         let t = to_camera.fixed_view::<3, 1>(0, 3).into_owned();
         let base = vertices.len() as u32;
@@ -69,13 +107,14 @@ pub fn render(
         for v in &item.mesh.vertices {
             let p = r * nalgebra::Vector3::from(v.position) + t;
             let n = r * nalgebra::Vector3::from(v.normal);
+            let inv_z = if p.z > NEAR_PLANE { 1.0 / p.z } else { 0.0 };
             vertices.push(CameraVertex {
                 position: [p.x, p.y, p.z],
                 normal: [n.x, n.y, n.z],
                 surface: v.surface,
                 uv: [v.uv[0] * scale, v.uv[1] * scale],
+                inv_z,
             });
-            let inv_z = if p.z > NEAR_PLANE { 1.0 / p.z } else { 0.0 };
             screen.push([fx * p.x * inv_z + cx, fy * p.y * inv_z + cy, inv_z, p.z]);
         }
         let (tex_w, tex_h) = item.material.texture.size();
@@ -86,59 +125,41 @@ pub fn render(
             if s.iter().any(|v| v[3] <= NEAR_PLANE) {
                 continue;
             }
-            let screen_area = 0.5
-                * ((s[1][0] - s[0][0]) * (s[2][1] - s[0][1])
-                    - (s[2][0] - s[0][0]) * (s[1][1] - s[0][1]))
-                    .abs();
+            let screen_area =
+                0.5 * ((s[1][0] - s[0][0]) * (s[2][1] - s[0][1]) - (s[2][0] - s[0][0]) * (s[1][1] - s[0][1])).abs();
             let uv = g.map(|i| vertices[i as usize].uv);
             let uv_area = 0.5
-                * ((uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1])
-                    - (uv[2][0] - uv[0][0]) * (uv[1][1] - uv[0][1]))
-                    .abs();
+                * ((uv[1][0] - uv[0][0]) * (uv[2][1] - uv[0][1]) - (uv[2][0] - uv[0][0]) * (uv[1][1] - uv[0][1])).abs();
             let texels_per_pixel = uv_area * texels_per_repeat / screen_area.max(1e-6);
-            let mip_level = (0.5 * texels_per_pixel.max(1.0).log2())
-                .floor()
-                .clamp(0.0, 15.0) as u8;
-            triangles.push(SetupTriangle {
-                vertices: g,
-                item: item_index as u16,
-                mip_level,
-            });
+            let mip_level = (0.5 * texels_per_pixel.max(1.0).log2()).floor().clamp(0.0, 15.0) as u8;
+            triangles.push(SetupTriangle { vertices: g, item: item_index as u16, mip_level });
         }
     }
 
-    let mut vis = Visibility {
-        inv_depth: vec![0.0; w * h],
-        triangle: vec![NO_TRIANGLE; w * h],
-        barycentric: vec![[0.0; 2]; w * h],
-    };
-    for (index, tri) in triangles.iter().enumerate() {
-        rasterize_triangle(
-            &mut vis,
-            w,
-            h,
-            tri.vertices.map(|i| screen[i as usize]),
-            index as u32,
-        );
-    }
-    shade(ShadeInput {
-        items,
-        lighting,
-        camera,
-        width,
-        height,
-        noise_seed,
-        vertices: &vertices,
-        triangles: &triangles,
-        vis: &vis,
-    })
+    SCRATCH.with_borrow_mut(|scratch| {
+        let vis = &mut scratch.vis;
+        vis.reset(w * h);
+        for (index, tri) in triangles.iter().enumerate() {
+            rasterize_triangle(vis, w, h, tri.vertices.map(|i| screen[i as usize]), index as u32);
+        }
+        let input = ShadeInput {
+            items,
+            lighting,
+            camera,
+            width,
+            height,
+            noise_seed,
+            vertices: &vertices,
+            triangles: &triangles,
+            vis,
+        };
+        shade(input, &mut scratch.linear, out);
+    });
 }
 
 /// Writes one triangle into the visibility buffer (pixel centres at `i + 0.5`, nearest wins).
 fn rasterize_triangle(vis: &mut Visibility, w: usize, h: usize, s: [[f32; 4]; 3], index: u32) {
-    let edge = |a: [f32; 4], b: [f32; 4], x: f32, y: f32| {
-        (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0])
-    };
+    let edge = |a: [f32; 4], b: [f32; 4], x: f32, y: f32| (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]);
     let area = edge(s[0], s[1], s[2][0], s[2][1]);
     if area.abs() < 1e-9 {
         return;

@@ -1,10 +1,12 @@
 //! The shading pass: attributes, lighting, sensor response, silhouette anti-aliasing.
 
 use nalgebra::{Point3, Vector3};
+
 use vgs_geometry::Camera;
 
 use super::pipeline::{CameraVertex, SetupTriangle, Visibility, NO_TRIANGLE};
-use super::{DrawItem, Lighting, RenderedImage, Rgb, NO_OBJECT};
+use super::texture::Level;
+use super::{DrawItem, LabelRegion, Lighting, RenderedImage, Rgb, NO_OBJECT};
 
 pub(super) struct ShadeInput<'a> {
     pub items: &'a [DrawItem<'a>],
@@ -18,16 +20,20 @@ pub(super) struct ShadeInput<'a> {
     pub vis: &'a Visibility,
 }
 
+/// The spotlight in the camera frame, `f32`.
+#[derive(Clone, Copy)]
+struct CameraSpot {
+    position: [f32; 3],
+    axis: [f32; 3],
+    cos_inner: f32,
+    cos_outer: f32,
+    colour: Rgb,
+}
+
 /// Lights expressed in the camera frame, `f32`.
 struct CameraLights {
     to_sun: [f32; 3],
-    spot: Option<(
-        /*position*/ [f32; 3],
-        /*axis*/ [f32; 3],
-        /*cos inner*/ f32,
-        /*cos outer*/ f32,
-        Rgb,
-    )>,
+    spot: Option<CameraSpot>,
 }
 
 fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
@@ -47,195 +53,269 @@ fn splitmix64(mut x: u64) -> u64 {
     x ^ (x >> 31)
 }
 
-/// An approximately standard-normal number from a hash (Irwin–Hall sum of four uniforms).
+/// Three approximately standard-normal numbers from one hash: each is an Irwin–Hall sum of
+/// three 7-bit uniforms (bell-shaped, unit variance, bounded at ±3).
 #[inline]
-fn hashed_normal(key: u64) -> f32 {
+fn hashed_normals(key: u64) -> [f32; 3] {
     let h = splitmix64(key);
-    let sum: u32 = (0..4).map(|k| ((h >> (16 * k)) & 0xFFFF) as u32).sum();
-    (sum as f32 / 65535.0 - 2.0) * 1.732_050_8
+    [0, 1, 2].map(|c| {
+        let bits = h >> (21 * c);
+        let sum = (bits & 0x7F) + ((bits >> 7) & 0x7F) + ((bits >> 14) & 0x7F);
+        // Mean 3·63.5, variance 3·(128² − 1)/12.
+        (sum as f32 - 190.5) * (1.0 / 63.995)
+    })
 }
 
-pub(super) fn shade(input: ShadeInput<'_>) -> RenderedImage {
-    let ShadeInput {
-        items,
-        lighting,
-        camera,
-        width,
-        height,
-        noise_seed,
-        vertices,
-        triangles,
-        vis,
-    } = input;
+/// Everything the per-pixel loop needs about one triangle, gathered once per triangle.
+///
+/// Attributes divided by depth are affine in the screen barycentrics `(b1, b2)`, so each one is
+/// stored as `a0 + b1·d1 + b2·d2` (already divided by `z`): a pixel then costs two
+/// multiply-adds and one multiply by `z` per attribute.
+struct TriangleShading {
+    /// Surface (3), texture coordinates (2), normal (3), camera-space position (3), each as
+    /// `[a0, d1, d2]`.
+    attributes: [[f32; 3]; 11],
+    /// The face normal turned towards the camera.
+    normal: [f32; 3],
+    /// +1 or −1: turns interpolated vertex normals towards the camera.
+    facing: f32,
+    /// Whether the vertex normals differ (smooth shading).
+    smooth: bool,
+    /// Ambient + sun light of the flat face, times the material tint.
+    flat_light: Rgb,
+}
+
+fn triangle_shading(
+    tri: &SetupTriangle,
+    vertices: &[CameraVertex],
+    lighting: &Lighting,
+    to_sun: [f32; 3],
+    tint: Rgb,
+) -> TriangleShading {
+    let v = tri.vertices.map(|k| &vertices[k as usize]);
+    let e1 = [0, 1, 2].map(|k| v[1].position[k] - v[0].position[k]);
+    let e2 = [0, 1, 2].map(|k| v[2].position[k] - v[0].position[k]);
+    let face = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]];
+    let len = dot(face, face).sqrt().max(1e-20);
+    // The camera is at the origin: a face looks at it when its normal points against v0.
+    let towards = if dot(face, v[0].position) > 0.0 { -1.0 / len } else { 1.0 / len };
+    let normal = face.map(|x| x * towards);
+    let smooth = dot(v[0].normal, v[1].normal) < 0.9999 || dot(v[0].normal, v[2].normal) < 0.9999;
+    let facing = if dot(v[0].normal, normal) < 0.0 { -1.0 } else { 1.0 };
+    let sun = dot(normal, to_sun).max(0.0);
+    let flat_light = [0, 1, 2].map(|k| (lighting.ambient[k] + lighting.sun[k] * sun) * tint[k]);
+    let attribute = |get: &dyn Fn(&CameraVertex) -> f32| {
+        let a = v.map(|x| get(x) * x.inv_z);
+        [a[0], a[1] - a[0], a[2] - a[0]]
+    };
+    let attributes = [
+        attribute(&|x| x.surface[0]),
+        attribute(&|x| x.surface[1]),
+        attribute(&|x| x.surface[2]),
+        attribute(&|x| x.uv[0]),
+        attribute(&|x| x.uv[1]),
+        attribute(&|x| x.normal[0]),
+        attribute(&|x| x.normal[1]),
+        attribute(&|x| x.normal[2]),
+        attribute(&|x| x.position[0]),
+        attribute(&|x| x.position[1]),
+        attribute(&|x| x.position[2]),
+    ];
+    TriangleShading { attributes, normal, facing, smooth, flat_light }
+}
+
+/// What shading one run of pixels of one triangle needs.
+struct Run<'a> {
+    ts: &'a TriangleShading,
+    level: &'a Level,
+    object_id: u16,
+    regions: &'a [LabelRegion],
+    tint: Rgb,
+    lighting: &'a Lighting,
+    lights: &'a CameraLights,
+}
+
+/// Shades pixels `span` of one triangle; `SMOOTH` interpolates vertex normals, `SPOT` adds
+/// the spotlight.
+fn shade_run<const SMOOTH: bool, const SPOT: bool>(
+    run: &Run<'_>,
+    span: std::ops::Range<usize>,
+    vis: &Visibility,
+    linear: &mut [Rgb],
+    out: &mut RenderedImage,
+) {
+    let ts = run.ts;
+    let lighting = run.lighting;
+    for i in span {
+        let [b1, b2] = vis.barycentric[i];
+        let z = 1.0 / vis.inv_depth[i];
+        let at = |k: usize| {
+            let a = &ts.attributes[k];
+            (a[0] + b1 * a[1] + b2 * a[2]) * z
+        };
+        let surf = [at(0), at(1), at(2)];
+        let (normal, mut light) = if SMOOTH {
+            let n = [at(5), at(6), at(7)];
+            let scale = ts.facing / dot(n, n).sqrt().max(1e-12);
+            let n = n.map(|x| x * scale);
+            let sun = dot(n, run.lights.to_sun).max(0.0);
+            (n, [0, 1, 2].map(|k| (lighting.ambient[k] + lighting.sun[k] * sun) * run.tint[k]))
+        } else {
+            (ts.normal, ts.flat_light)
+        };
+        if SPOT {
+            if let Some(CameraSpot { position: sp, axis, cos_inner, cos_outer, colour }) = run.lights.spot {
+                let position = [at(8), at(9), at(10)];
+                let l = [sp[0] - position[0], sp[1] - position[1], sp[2] - position[2]];
+                let d2 = dot(l, l).max(1e-6);
+                let inv_d = 1.0 / d2.sqrt();
+                let l = l.map(|x| x * inv_d);
+                let cos_axis = -dot(l, axis);
+                let t = ((cos_axis - cos_outer) / (cos_inner - cos_outer).max(1e-6)).clamp(0.0, 1.0);
+                let cone = t * t * (3.0 - 2.0 * t);
+                let lambert = dot(normal, l).max(0.0);
+                for k in 0..3 {
+                    light[k] += colour[k] * cone * lambert / d2 * run.tint[k];
+                }
+            }
+        }
+        let albedo = run.level.sample(at(3), at(4));
+        linear[i] = [albedo[0] * light[0], albedo[1] * light[1], albedo[2] * light[2]];
+        out.object_id[i] = run.object_id;
+        out.surface[i] = surf;
+        out.depth[i] = z;
+        out.label[i] = if run.regions.is_empty() {
+            0
+        } else {
+            let p = Point3::new(surf[0] as f64, surf[1] as f64, surf[2] as f64);
+            run.regions.iter().find(|r| r.shape.contains(&p)).map_or(0, |r| r.label)
+        };
+    }
+}
+
+/// Sizes every buffer of `out` for a `width × height` frame (the shading pass then writes
+/// every pixel of every buffer, so old contents need no clearing).
+fn resize(out: &mut RenderedImage, width: u32, height: u32) {
+    let n = width as usize * height as usize;
+    out.width = width;
+    out.height = height;
+    out.rgb.resize(3 * n, 0);
+    out.object_id.resize(n, NO_OBJECT);
+    out.surface.resize(n, [0.0; 3]);
+    out.depth.resize(n, f32::INFINITY);
+    out.label.resize(n, 0);
+}
+
+pub(super) fn shade(input: ShadeInput<'_>, linear: &mut Vec<Rgb>, out: &mut RenderedImage) {
+    let ShadeInput { items, lighting, camera, width, height, noise_seed, vertices, triangles, vis } = input;
     let n = width as usize * height as usize;
     let rot = camera.world_to_camera.rotation;
     let lights = CameraLights {
         to_sun: f32x3(-(rot * lighting.sun_direction)),
-        spot: lighting.spot.map(|s| {
-            let p = camera.world_to_camera * s.position;
-            (
-                f32x3(p.coords),
-                f32x3(rot * s.direction),
-                s.inner_angle.cos() as f32,
-                s.outer_angle.cos() as f32,
-                s.colour,
-            )
+        spot: lighting.spot.map(|s| CameraSpot {
+            position: f32x3((camera.world_to_camera * s.position).coords),
+            axis: f32x3(rot * s.direction),
+            cos_inner: s.inner_angle.cos() as f32,
+            cos_outer: s.outer_angle.cos() as f32,
+            colour: s.colour,
         }),
     };
-    let mut linear: Vec<Rgb> = vec![lighting.background; n];
-    let mut object_id = vec![NO_OBJECT; n];
-    let mut surface = vec![[0.0f32; 3]; n];
-    let mut depth = vec![f32::INFINITY; n];
-    let mut label = vec![0u8; n];
+    let shading: Vec<TriangleShading> = triangles
+        .iter()
+        .map(|t| triangle_shading(t, vertices, lighting, lights.to_sun, items[t.item as usize].material.tint))
+        .collect();
+    linear.resize(n, lighting.background);
+    resize(out, width, height);
 
-    for i in 0..n {
-        let tri_index = vis.triangle[i];
+    // Pixels come in runs of the same triangle (spans of a scanline, or whole rows of the
+    // table): look the triangle up once per run and shade the run with the right variant.
+    let mut start = 0;
+    while start < n {
+        let tri_index = vis.triangle[start];
+        let mut end = start + 1;
+        while end < n && vis.triangle[end] == tri_index {
+            end += 1;
+        }
         if tri_index == NO_TRIANGLE {
-            continue;
-        }
-        let tri = &triangles[tri_index as usize];
-        let item = &items[tri.item as usize];
-        let v = tri.vertices.map(|k| &vertices[k as usize]);
-        let [b1, b2] = vis.barycentric[i];
-        let inv_z = vis.inv_depth[i];
-        // Perspective-correct weights: screen barycentric / z, renormalised by the pixel's 1/z.
-        let c = [
-            (1.0 - b1 - b2) / v[0].position[2] / inv_z,
-            b1 / v[1].position[2] / inv_z,
-            b2 / v[2].position[2] / inv_z,
-        ];
-        let lerp3 = |f: fn(&CameraVertex) -> [f32; 3]| {
-            let (a, b, d) = (f(v[0]), f(v[1]), f(v[2]));
-            [
-                c[0] * a[0] + c[1] * b[0] + c[2] * d[0],
-                c[0] * a[1] + c[1] * b[1] + c[2] * d[1],
-                c[0] * a[2] + c[1] * b[2] + c[2] * d[2],
-            ]
-        };
-        let position = lerp3(|v| v.position);
-        let surf = lerp3(|v| v.surface);
-        let mut normal = lerp3(|v| v.normal);
-        let uv = [
-            c[0] * v[0].uv[0] + c[1] * v[1].uv[0] + c[2] * v[2].uv[0],
-            c[0] * v[0].uv[1] + c[1] * v[1].uv[1] + c[2] * v[2].uv[1],
-        ];
-        let len = dot(normal, normal).sqrt().max(1e-12);
-        let towards_camera = if dot(normal, position) > 0.0 {
-            -1.0 / len
+            linear[start..end].fill(lighting.background);
+            out.object_id[start..end].fill(NO_OBJECT);
+            out.surface[start..end].fill([0.0; 3]);
+            out.depth[start..end].fill(f32::INFINITY);
+            out.label[start..end].fill(0);
         } else {
-            1.0 / len
-        };
-        normal = normal.map(|x| x * towards_camera);
-
-        let albedo = item
-            .material
-            .texture
-            .sample(uv[0], uv[1], tri.mip_level as usize);
-        let mut light = lighting.ambient;
-        let sun = dot(normal, lights.to_sun).max(0.0);
-        for k in 0..3 {
-            light[k] += lighting.sun[k] * sun;
-        }
-        if let Some((sp, axis, cos_inner, cos_outer, colour)) = lights.spot {
-            let l = [
-                sp[0] - position[0],
-                sp[1] - position[1],
-                sp[2] - position[2],
-            ];
-            let d2 = dot(l, l).max(1e-6);
-            let inv_d = 1.0 / d2.sqrt();
-            let l = l.map(|x| x * inv_d);
-            let cos_axis = -dot(l, axis);
-            let t = ((cos_axis - cos_outer) / (cos_inner - cos_outer).max(1e-6)).clamp(0.0, 1.0);
-            let cone = t * t * (3.0 - 2.0 * t);
-            let lambert = dot(normal, l).max(0.0);
-            for k in 0..3 {
-                light[k] += colour[k] * cone * lambert / d2;
+            let tri = &triangles[tri_index as usize];
+            let item = &items[tri.item as usize];
+            let run = Run {
+                ts: &shading[tri_index as usize],
+                level: item.material.texture.level(tri.mip_level as usize),
+                object_id: item.object_id,
+                regions: item.regions,
+                tint: item.material.tint,
+                lighting,
+                lights: &lights,
+            };
+            let span = start..end;
+            match (run.ts.smooth, lights.spot.is_some()) {
+                (false, false) => shade_run::<false, false>(&run, span, vis, linear, out),
+                (true, false) => shade_run::<true, false>(&run, span, vis, linear, out),
+                (false, true) => shade_run::<false, true>(&run, span, vis, linear, out),
+                (true, true) => shade_run::<true, true>(&run, span, vis, linear, out),
             }
         }
-        linear[i] = [0, 1, 2].map(|k| albedo[k] * item.material.tint[k] * light[k]);
-        object_id[i] = item.object_id;
-        surface[i] = surf;
-        depth[i] = 1.0 / inv_z;
-        if !item.regions.is_empty() {
-            let p = Point3::new(surf[0] as f64, surf[1] as f64, surf[2] as f64);
-            if let Some(region) = item.regions.iter().find(|r| r.shape.contains(&p)) {
-                label[i] = region.label;
-            }
-        }
+        start = end;
     }
+    sensor(linear, &out.object_id, width as usize, height as usize, lighting, noise_seed, &mut out.rgb);
+}
 
-    let rgb = sensor(
-        &linear,
-        &object_id,
-        width as usize,
-        height as usize,
-        lighting,
-        noise_seed,
-    );
-    RenderedImage {
-        width,
-        height,
-        rgb,
-        object_id,
-        surface,
-        depth,
-        label,
-    }
+/// `round(255·x)` for `x` clamped to `[0, 1]`, without a saturating float-to-int conversion:
+/// adding 2²³ puts the rounded integer in the low mantissa bits (a measured 10 % of a frame
+/// went to `as u8`).
+#[inline]
+#[allow(clippy::manual_clamp)] // max/min: no NaN assertion in the hottest line
+fn to_byte(x: f32) -> u8 {
+    const MAGIC: f32 = 8_388_608.0;
+    ((x.max(0.0).min(1.0) * 255.0 + MAGIC).to_bits() & 0xFF) as u8
 }
 
 /// Silhouette anti-aliasing, gain/offset, noise and quantisation to bytes.
-fn sensor(
-    linear: &[Rgb],
-    ids: &[u16],
-    w: usize,
-    h: usize,
-    lighting: &Lighting,
-    seed: u64,
-) -> Vec<u8> {
-    let mut out = vec![0u8; w * h * 3];
+fn sensor(linear: &[Rgb], ids: &[u16], w: usize, h: usize, lighting: &Lighting, seed: u64, out: &mut [u8]) {
     let seed = splitmix64(seed);
+    let (gain, offset, sigma) = (lighting.gain, lighting.offset, lighting.noise_sigma);
     for y in 0..h {
+        let row = &ids[y * w..(y + 1) * w];
+        let above = if y > 0 { &ids[(y - 1) * w..y * w] } else { row };
+        let below = if y + 1 < h { &ids[(y + 1) * w..(y + 2) * w] } else { row };
         for x in 0..w {
             let i = y * w + x;
-            let id = ids[i];
-            let on_silhouette = (x + 1 < w && ids[i + 1] != id)
-                || (x > 0 && ids[i - 1] != id)
-                || (y + 1 < h && ids[i + w] != id)
-                || (y > 0 && ids[i - w] != id);
-            let colour = if on_silhouette {
-                // 3×3 tent filter over the neighbours that exist.
-                let mut acc = [0.0f32; 3];
-                let mut weight = 0.0;
-                for dy in -1i64..=1 {
-                    for dx in -1i64..=1 {
-                        let (sx, sy) = (x as i64 + dx, y as i64 + dy);
-                        if sx < 0 || sy < 0 || sx >= w as i64 || sy >= h as i64 {
-                            continue;
-                        }
-                        let wgt = ((2 - dx.abs()) * (2 - dy.abs())) as f32;
-                        let c = linear[sy as usize * w + sx as usize];
-                        for k in 0..3 {
-                            acc[k] += wgt * c[k];
-                        }
-                        weight += wgt;
-                    }
-                }
-                acc.map(|a| a / weight)
-            } else {
-                linear[i]
-            };
+            let id = row[x];
+            let left = row[x.saturating_sub(1)];
+            let right = row[(x + 1).min(w - 1)];
+            let on_silhouette = left != id || right != id || above[x] != id || below[x] != id;
+            let colour = if on_silhouette { tent(linear, w, h, x, y) } else { linear[i] };
+            let noise = if sigma > 0.0 { hashed_normals(seed ^ i as u64) } else { [0.0; 3] };
+            let px = &mut out[3 * i..3 * i + 3];
             for k in 0..3 {
-                let mut value = colour[k] * lighting.gain + lighting.offset;
-                if lighting.noise_sigma > 0.0 {
-                    value +=
-                        lighting.noise_sigma * hashed_normal(seed ^ ((i as u64) * 3 + k as u64));
-                }
-                out[i * 3 + k] = (value.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+                px[k] = to_byte(colour[k] * gain + offset + sigma * noise[k]);
             }
         }
     }
-    out
+}
+
+/// The 3×3 tent-filtered colour at `(x, y)` over the neighbours inside the image.
+fn tent(linear: &[Rgb], w: usize, h: usize, x: usize, y: usize) -> Rgb {
+    let mut acc = [0.0f32; 3];
+    let mut weight = 0.0;
+    for sy in y.saturating_sub(1)..=(y + 1).min(h - 1) {
+        for sx in x.saturating_sub(1)..=(x + 1).min(w - 1) {
+            let wgt = ((2 - sx.abs_diff(x)) * (2 - sy.abs_diff(y))) as f32;
+            let c = linear[sy * w + sx];
+            for k in 0..3 {
+                acc[k] += wgt * c[k];
+            }
+            weight += wgt;
+        }
+    }
+    acc.map(|a| a / weight)
 }
 
 #[cfg(test)]
@@ -243,8 +323,18 @@ mod tests {
     use super::*;
 
     #[test]
+    fn bytes_round_and_clamp() {
+        assert_eq!(
+            [to_byte(-1.0), to_byte(0.0), to_byte(0.5 / 255.0 + 1e-4), to_byte(1.0), to_byte(7.0)],
+            [0, 0, 1, 255, 255]
+        );
+        assert_eq!(to_byte(100.4 / 255.0), 100);
+        assert_eq!(to_byte(100.6 / 255.0), 101);
+    }
+
+    #[test]
     fn hashed_noise_is_roughly_standard_normal() {
-        let xs: Vec<f32> = (0..20000u64).map(hashed_normal).collect();
+        let xs: Vec<f32> = (0..20000u64).flat_map(hashed_normals).collect();
         let mean = xs.iter().sum::<f32>() / xs.len() as f32;
         let var = xs.iter().map(|x| (x - mean) * (x - mean)).sum::<f32>() / xs.len() as f32;
         assert!(mean.abs() < 0.03, "mean {mean}");

@@ -17,10 +17,36 @@ pub type Rgb = [f32; 3];
 
 /// One level of a texture.
 #[derive(Debug, Clone)]
-struct Level {
+pub(crate) struct Level {
     width: usize,
     height: usize,
     texels: Vec<Rgb>,
+    /// The texels as 8-bit RGBA in little-endian `u32`s, the form sampled.
+    packed: Vec<u32>,
+    /// `width − 1` and `height − 1`: sides are powers of two, so wrapping is a mask.
+    mask: (u32, u32),
+    /// `log2(width)`.
+    shift: u32,
+}
+
+fn pack(texels: &[Rgb]) -> Vec<u32> {
+    let byte = |x: f32| (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u32;
+    texels.iter().map(|t| byte(t[0]) | byte(t[1]) << 8 | byte(t[2]) << 16 | 0xFF00_0000).collect()
+}
+
+fn level(width: usize, height: usize, texels: Vec<Rgb>) -> Level {
+    let packed = pack(&texels);
+    Level { width, height, texels, packed, mask: (width as u32 - 1, height as u32 - 1), shift: width.trailing_zeros() }
+}
+
+/// Blends two RGBA texels, `f/256` of the way from `a` to `b` (`f ∈ [0, 256]`), two channels
+/// per multiply.
+#[inline]
+fn lerp_rgba(a: u32, b: u32, f: u32) -> u32 {
+    let g = 256 - f;
+    let rb = (((a & 0x00FF_00FF) * g + (b & 0x00FF_00FF) * f) >> 8) & 0x00FF_00FF;
+    let ga = (((a >> 8) & 0x00FF_00FF) * g + ((b >> 8) & 0x00FF_00FF) * f) & 0xFF00_FF00;
+    rb | ga
 }
 
 /// A texture with its mip chain (level 0 is the full resolution).
@@ -31,16 +57,18 @@ pub struct Texture {
 
 impl Texture {
     /// A texture from level-0 texels (row-major); builds the mip chain by 2×2 box filtering.
-    /// `None` when the size is zero or does not match `texels.len()`.
+    /// `None` unless both sides are powers of two (wrapping is then a bit mask, which keeps
+    /// sampling cheap) and match `texels.len()`.
     pub fn from_texels(width: usize, height: usize, texels: Vec<Rgb>) -> Option<Self> {
-        if width == 0 || height == 0 || texels.len() != width * height {
+        if !width.is_power_of_two()
+            || !height.is_power_of_two()
+            || texels.len() != width * height
+            || width > 1 << 14
+            || height > 1 << 14
+        {
             return None;
         }
-        let mut levels = vec![Level {
-            width,
-            height,
-            texels,
-        }];
+        let mut levels = vec![level(width, height, texels)];
         while let Some(last) = levels.last() {
             if last.width == 1 && last.height == 1 {
                 break;
@@ -61,58 +89,30 @@ impl Texture {
                     texels.push(acc);
                 }
             }
-            levels.push(Level {
-                width: w,
-                height: h,
-                texels,
-            });
+            levels.push(level(w, h, texels));
         }
         Some(Self { levels })
     }
 
     /// A texture of one colour.
     pub fn solid(colour: Rgb) -> Self {
-        Self {
-            levels: vec![Level {
-                width: 1,
-                height: 1,
-                texels: vec![colour],
-            }],
-        }
+        Self { levels: vec![level(1, 1, vec![colour])] }
     }
 
     /// A texture from `f(x, y)` evaluated on a `size × size` grid of texel centres in `[0, 1)²`.
     pub fn from_fn(size: usize, f: impl Fn(f32, f32) -> Rgb) -> Self {
         let inv = 1.0 / size.max(1) as f32;
-        let texels = (0..size * size)
-            .map(|i| {
-                f(
-                    ((i % size) as f32 + 0.5) * inv,
-                    ((i / size) as f32 + 0.5) * inv,
-                )
-            })
-            .collect();
+        let texels =
+            (0..size * size).map(|i| f(((i % size) as f32 + 0.5) * inv, ((i / size) as f32 + 0.5) * inv)).collect();
         Self::from_texels(size.max(1), size.max(1), texels).unwrap_or_else(|| Self::solid([0.5; 3]))
     }
 
     /// Loads a PNG or JPEG file (sRGB bytes mapped to `[0, 1]` as they are).
     pub fn from_file(path: &Path) -> Result<Self, SimError> {
-        let img = image::open(path)
-            .map_err(|e| SimError::Texture(format!("{}: {e}", path.display())))?
-            .to_rgb8();
+        let img = image::open(path).map_err(|e| SimError::Texture(format!("{}: {e}", path.display())))?.to_rgb8();
         let (w, h) = (img.width() as usize, img.height() as usize);
-        let texels = img
-            .pixels()
-            .map(|p| {
-                [
-                    p[0] as f32 / 255.0,
-                    p[1] as f32 / 255.0,
-                    p[2] as f32 / 255.0,
-                ]
-            })
-            .collect();
-        Self::from_texels(w, h, texels)
-            .ok_or_else(|| SimError::Texture(format!("{}: empty image", path.display())))
+        let texels = img.pixels().map(|p| [p[0] as f32 / 255.0, p[1] as f32 / 255.0, p[2] as f32 / 255.0]).collect();
+        Self::from_texels(w, h, texels).ok_or_else(|| SimError::Texture(format!("{}: empty image", path.display())))
     }
 
     /// Width and height of level 0, in texels.
@@ -129,26 +129,46 @@ impl Texture {
     /// mip `level` (clamped to the chain).
     #[inline]
     pub fn sample(&self, u: f32, v: f32, level: usize) -> Rgb {
-        let l = &self.levels[level.min(self.levels.len() - 1)];
-        let x = u * l.width as f32 - 0.5;
-        let y = v * l.height as f32 - 0.5;
-        let (x0f, y0f) = (x.floor(), y.floor());
-        let (fx, fy) = (x - x0f, y - y0f);
-        let wrap = |i: i64, n: usize| i.rem_euclid(n as i64) as usize;
-        let (x0, x1) = (wrap(x0f as i64, l.width), wrap(x0f as i64 + 1, l.width));
-        let (y0, y1) = (wrap(y0f as i64, l.height), wrap(y0f as i64 + 1, l.height));
-        let t00 = l.texels[y0 * l.width + x0];
-        let t10 = l.texels[y0 * l.width + x1];
-        let t01 = l.texels[y1 * l.width + x0];
-        let t11 = l.texels[y1 * l.width + x1];
-        let mut out = [0.0; 3];
-        for c in 0..3 {
-            let top = t00[c] + (t10[c] - t00[c]) * fx;
-            let bottom = t01[c] + (t11[c] - t01[c]) * fx;
-            out[c] = top + (bottom - top) * fy;
-        }
-        out
+        self.level(level).sample(u, v)
     }
+
+    /// Mip level `level` (clamped to the chain).
+    #[inline]
+    pub(crate) fn level(&self, level: usize) -> &Level {
+        &self.levels[level.min(self.levels.len() - 1)]
+    }
+}
+
+impl Level {
+    /// Bilinear sample at `(u, v)`, wrapping (see [`Texture::sample`]).
+    #[inline]
+    pub(crate) fn sample(&self, u: f32, v: f32) -> Rgb {
+        // Fixed point with 8 fraction bits, shifted by half a texel to texel centres; wrapping
+        // first keeps the value positive, so truncation is floor.
+        let fixed = |t: f32, n: usize| {
+            let span = (n * 256) as f32;
+            ((t - fast_floor(t) as f32) * span + (span - 128.0)) as u32
+        };
+        let (fu, fv) = (fixed(u, self.width), fixed(v, self.height));
+        let (x0, y0) = ((fu >> 8) & self.mask.0, (fv >> 8) & self.mask.1);
+        let (x1, y1) = ((x0 + 1) & self.mask.0, (y0 + 1) & self.mask.1);
+        let (fx, fy) = (fu & 0xFF, fv & 0xFF);
+        let row0 = (y0 << self.shift) as usize;
+        let row1 = (y1 << self.shift) as usize;
+        let top = lerp_rgba(self.packed[row0 + x0 as usize], self.packed[row0 + x1 as usize], fx);
+        let bottom = lerp_rgba(self.packed[row1 + x0 as usize], self.packed[row1 + x1 as usize], fx);
+        let c = lerp_rgba(top, bottom, fy);
+        const SCALE: f32 = 1.0 / 255.0;
+        [(c & 0xFF) as f32 * SCALE, ((c >> 8) & 0xFF) as f32 * SCALE, ((c >> 16) & 0xFF) as f32 * SCALE]
+    }
+}
+
+/// `floor` by truncation (the baseline x86-64 target has no rounding instruction, so
+/// `f32::floor` is a library call). Exact for |x| < 2³¹.
+#[inline]
+pub(crate) fn fast_floor(x: f32) -> i32 {
+    let i = x as i32;
+    i - ((i as f32) > x) as i32
 }
 
 /// Seeded 2-D gradient (Perlin) noise on a periodic lattice of `period` cells, values ≈ `[-1, 1]`.
@@ -210,11 +230,7 @@ impl PerlinNoise {
 
 fn mix(a: Rgb, b: Rgb, t: f32) -> Rgb {
     let t = t.clamp(0.0, 1.0);
-    [
-        a[0] + (b[0] - a[0]) * t,
-        a[1] + (b[1] - a[1]) * t,
-        a[2] + (b[2] - a[2]) * t,
-    ]
+    [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t]
 }
 
 /// Fractal Perlin noise blended between two colours (`period` cells, 4 octaves).
@@ -226,13 +242,7 @@ pub fn noise_texture(size: usize, period: usize, a: Rgb, b: Rgb, seed: u64) -> T
 /// A checkerboard of `cells × cells` squares.
 pub fn checker_texture(size: usize, cells: usize, a: Rgb, b: Rgb) -> Texture {
     let cells = cells.max(1) as f32;
-    Texture::from_fn(size, |x, y| {
-        if ((x * cells) as i64 + (y * cells) as i64) % 2 == 0 {
-            a
-        } else {
-            b
-        }
-    })
+    Texture::from_fn(size, |x, y| if ((x * cells) as i64 + (y * cells) as i64) % 2 == 0 { a } else { b })
 }
 
 /// Stripes along `x` (`count` periods across the texture), their edges warped by noise
@@ -250,15 +260,8 @@ pub fn stripe_texture(size: usize, count: usize, a: Rgb, b: Rgb, warp: f32, seed
 /// logo and a bar code, laid out from `seed`. Richly textured, for the Sorting block.
 pub fn label_texture(size: usize, paper: Rgb, ink: Rgb, accent: Rgb, seed: u64) -> Texture {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let band = (
-        rng.random_range(0.05..0.2f32),
-        rng.random_range(0.25..0.35f32),
-    );
-    let logo = (
-        rng.random_range(0.6..0.8f32),
-        rng.random_range(0.6..0.8f32),
-        rng.random_range(0.08..0.14f32),
-    );
+    let band = (rng.random_range(0.05..0.2f32), rng.random_range(0.25..0.35f32));
+    let logo = (rng.random_range(0.6..0.8f32), rng.random_range(0.6..0.8f32), rng.random_range(0.08..0.14f32));
     let words: Vec<(f32, f32, f32)> = (0..28)
         .map(|i| {
             let line = 0.42 + 0.045 * (i / 4) as f32;
@@ -314,7 +317,7 @@ mod tests {
         let t = checker_texture(64, 8, [0.0; 3], [1.0; 3]);
         assert_eq!(t.level_count(), 7);
         let top = t.sample(0.5, 0.5, 6);
-        assert!((top[0] - 0.5).abs() < 1e-5);
+        assert!((top[0] - 0.5).abs() < 1.0 / 255.0);
     }
 
     #[test]
@@ -323,8 +326,8 @@ mod tests {
         // Centre of texel 0 and texel 1, then halfway between (wrapping across the seam too).
         assert!((t.sample(0.25, 0.5, 0)[0] - 0.0).abs() < 1e-6);
         assert!((t.sample(0.75, 0.5, 0)[0] - 1.0).abs() < 1e-6);
-        assert!((t.sample(0.5, 0.5, 0)[0] - 0.5).abs() < 1e-6);
-        assert!((t.sample(1.0, 0.5, 0)[0] - 0.5).abs() < 1e-6);
+        assert!((t.sample(0.5, 0.5, 0)[0] - 0.5).abs() < 2.0 / 255.0);
+        assert!((t.sample(1.0, 0.5, 0)[0] - 0.5).abs() < 2.0 / 255.0);
         assert!((t.sample(1.25, 0.5, 0)[0] - 0.0).abs() < 1e-6);
     }
 
@@ -340,9 +343,8 @@ mod tests {
     #[test]
     fn matte_is_low_texture_and_label_is_not() {
         let spread = |t: &Texture| {
-            let v: Vec<f32> = (0..64)
-                .map(|i| t.sample(i as f32 / 64.0, 0.45, 0)[0])
-                .collect();
+            let v: Vec<f32> =
+                (0..1024).map(|i| t.sample((i % 32) as f32 / 32.0, (i / 32) as f32 / 32.0, 0)[0]).collect();
             let m = v.iter().sum::<f32>() / v.len() as f32;
             (v.iter().map(|x| (x - m) * (x - m)).sum::<f32>() / v.len() as f32).sqrt()
         };
@@ -356,6 +358,7 @@ mod tests {
     fn bad_texel_counts_are_refused() {
         assert!(Texture::from_texels(0, 4, vec![]).is_none());
         assert!(Texture::from_texels(2, 2, vec![[0.0; 3]; 3]).is_none());
+        assert!(Texture::from_texels(3, 2, vec![[0.0; 3]; 6]).is_none());
         assert!(Texture::from_file(Path::new("/nonexistent/x.png")).is_err());
     }
 }

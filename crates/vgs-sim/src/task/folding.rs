@@ -6,6 +6,7 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Point3};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
+use vgs_geometry::KernelKind;
 
 use super::rigid::{jitter, object, pose_deg};
 use super::{Build, TaskLayout, TaskMotion};
@@ -18,35 +19,17 @@ use crate::world::{Placement, RoleKind};
 /// Grid cells along each side of the cloth mesh.
 const CELLS: usize = 24;
 
-pub(super) fn folding(
-    build: &mut Build,
-    target: &Isometry3<f64>,
-    rng: &mut ChaCha8Rng,
-) -> TaskLayout {
+pub(super) fn folding(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8Rng) -> TaskLayout {
     let size = 0.22;
-    let home = jitter(
-        target * pose_deg(0.0, 0.08, 0.0005, 0.0, 0.0, 0.0),
-        0.015,
-        10.0,
-        rng,
-    );
+    let home = jitter(target * pose_deg(0.0, 0.08, 0.0005, 0.0, 0.0, 0.0), 0.015, 10.0, rng);
     let cloth = ClothFold {
         size,
         placements: vec![home],
-        timing: Timing {
-            start: 0.0,
-            end: 1.0,
-            legs: 1,
-            profile: Profile::Robot,
-        },
+        timing: Timing { start: 0.0, end: 1.0, legs: 1, profile: Profile::Robot },
         curl: 0.35,
     };
     // Gingham: two crossing stripe sets over a woven grain.
-    let base = [
-        rng.random_range(0.5..0.9),
-        rng.random_range(0.1..0.4),
-        rng.random_range(0.1..0.5),
-    ];
+    let base = [rng.random_range(0.5..0.9), rng.random_range(0.1..0.4), rng.random_range(0.1..0.5)];
     let weave = PerlinNoise::new(32, rng.random());
     let gingham = Texture::from_fn(256, move |u, v| {
         let stripes = |t: f32| if (t * 8.0).fract() < 0.5 { 1.0 } else { 0.0 };
@@ -55,12 +38,8 @@ pub(super) fn folding(
         [0, 1, 2].map(|c| (0.95 - dark * (0.95 - base[c])) * k)
     });
     let mesh = cloth.rest_mesh(CELLS);
-    let cloth_index = build.add(object(
-        "cloth",
-        mesh,
-        Material::new(Arc::new(gingham), (1.0 / size) as f32),
-        Placement::Cloth,
-    ));
+    let cloth_index =
+        build.add(object("cloth", mesh, Material::new(Arc::new(gingham), (1.0 / size) as f32), Placement::Cloth));
 
     let (corner, far) = (cloth.moving_corner(), cloth.target_corner());
     build.role(
@@ -68,10 +47,7 @@ pub(super) fn folding(
         cloth_index,
         RoleKind::Point,
         vec![corner],
-        RegionShape::Sphere {
-            centre: corner,
-            radius: 0.03,
-        },
+        RegionShape::Sphere { centre: corner, radius: 0.03 },
         &[],
     );
     build.role(
@@ -79,13 +55,10 @@ pub(super) fn folding(
         cloth_index,
         RoleKind::Point,
         vec![far],
-        RegionShape::Sphere {
-            centre: far,
-            radius: 0.03,
-        },
+        RegionShape::Sphere { centre: far, radius: 0.03 },
         &[],
     );
-    build.kernel("p2p", &["cloth.corner", "cloth.target_corner"]);
+    build.kernel(KernelKind::P2p, &["cloth.corner", "cloth.target_corner"]);
 
     // The hand pinches 2.5 cm in from the corner, palm a few centimetres up, arm to the left.
     let grip = Isometry3::translation(0.025, 0.025, 0.035)

@@ -11,6 +11,7 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Point3, UnitQuaternion};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
+use vgs_geometry::KernelKind;
 
 use super::rigid::{jitter, object, pose_deg};
 use super::{Build, TaskLayout, TaskMotion};
@@ -20,26 +21,16 @@ use crate::world::{Placement, RoleKind};
 
 /// `+z` meshes turned to lie along `+x`.
 fn along_x() -> Isometry3<f64> {
-    Isometry3::rotation(
-        UnitQuaternion::from_euler_angles(0.0, std::f64::consts::FRAC_PI_2, 0.0).scaled_axis(),
-    )
+    Isometry3::rotation(UnitQuaternion::from_euler_angles(0.0, std::f64::consts::FRAC_PI_2, 0.0).scaled_axis())
 }
 
-pub(super) fn insertion(
-    build: &mut Build,
-    target: &Isometry3<f64>,
-    rng: &mut ChaCha8Rng,
-) -> TaskLayout {
+pub(super) fn insertion(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8Rng) -> TaskLayout {
     let (cap_r, cap_len, pen_r, pen_len, cone_len) = (0.0068, 0.058, 0.005, 0.135, 0.016);
     let cap_pose = target * pose_deg(0.07, 0.05, cap_r, 0.0, 0.0, -8.0);
 
     // Cap: texture rows v < 0.85 are the coloured body, v ≥ 0.88 the dark opening; the front
     // disc's texture coordinates are moved into the dark rows.
-    let colour = [
-        rng.random_range(0.05..0.3),
-        rng.random_range(0.2..0.5),
-        rng.random_range(0.5..0.9),
-    ];
+    let colour = [rng.random_range(0.05..0.3), rng.random_range(0.2..0.5), rng.random_range(0.5..0.9)];
     let grain = PerlinNoise::new(8, rng.random());
     let cap_texture = Texture::from_fn(128, move |u, v| {
         if v >= 0.87 {
@@ -58,25 +49,11 @@ pub(super) fn insertion(
     }
     let mut cap_mesh = cap_mesh.transformed(&along_x());
     // A pocket clip along the top of the cap.
-    cap_mesh.append(
-        &Mesh::cuboid([0.04, 0.003, 0.002]).transformed(&Isometry3::translation(
-            0.03,
-            0.0,
-            cap_r + 0.001,
-        )),
-    );
-    let cap = build.add(object(
-        "cap",
-        cap_mesh,
-        Material::new(Arc::new(cap_texture), repeats),
-        Placement::Fixed(cap_pose),
-    ));
+    cap_mesh.append(&Mesh::cuboid([0.04, 0.003, 0.002]).transformed(&Isometry3::translation(0.03, 0.0, cap_r + 0.001)));
+    let cap =
+        build.add(object("cap", cap_mesh, Material::new(Arc::new(cap_texture), repeats), Placement::Fixed(cap_pose)));
 
-    let accent = [
-        rng.random_range(0.6..0.95),
-        rng.random_range(0.1..0.6),
-        rng.random_range(0.05..0.3),
-    ];
+    let accent = [rng.random_range(0.6..0.95), rng.random_range(0.1..0.6), rng.random_range(0.05..0.3)];
     let print = label_texture(256, [0.9, 0.9, 0.88], [0.05; 3], accent, rng.random());
     let tip_to_body = Isometry3::translation(-cone_len, 0.0, 0.0) * along_x();
     let mut pen_mesh = Mesh::cone(pen_r, cone_len, 20).transformed(&tip_to_body);
@@ -84,12 +61,7 @@ pub(super) fn insertion(
         &Mesh::cylinder(pen_r, pen_len - cone_len, 20)
             .transformed(&(Isometry3::translation(-pen_len, 0.0, 0.0) * along_x())),
     );
-    let pen = build.add(object(
-        "pen",
-        pen_mesh,
-        Material::new(Arc::new(print), 7.0),
-        Placement::Carried,
-    ));
+    let pen = build.add(object("pen", pen_mesh, Material::new(Arc::new(print), 7.0), Placement::Carried));
 
     let origin = Point3::origin();
     build.role(
@@ -97,10 +69,7 @@ pub(super) fn insertion(
         pen,
         RoleKind::Point,
         vec![origin],
-        RegionShape::Sphere {
-            centre: origin,
-            radius: 0.015,
-        },
+        RegionShape::Sphere { centre: origin, radius: 0.015 },
         &[],
     );
     build.role(
@@ -108,30 +77,19 @@ pub(super) fn insertion(
         cap,
         RoleKind::Point,
         vec![origin],
-        RegionShape::Sphere {
-            centre: origin,
-            radius: 0.013,
-        },
+        RegionShape::Sphere { centre: origin, radius: 0.013 },
         &[],
     );
-    let pen_axis = RegionShape::Capsule {
-        a: Point3::new(-pen_len, 0.0, 0.0),
-        b: origin,
-        radius: 0.01,
-    };
+    let pen_axis = RegionShape::Capsule { a: Point3::new(-pen_len, 0.0, 0.0), b: origin, radius: 0.01 };
     build.role(
         "pen.axis",
         pen,
         RoleKind::Line,
-        vec![Point3::new(-0.03, 0.0, 0.0), Point3::new(-0.12, 0.0, 0.0)],
+        vec![Point3::new(-0.025, 0.0, 0.0), Point3::new(-0.06, 0.0, 0.0)],
         pen_axis,
         &[],
     );
-    let cap_axis = RegionShape::Capsule {
-        a: origin,
-        b: Point3::new(cap_len, 0.0, 0.0),
-        radius: 0.012,
-    };
+    let cap_axis = RegionShape::Capsule { a: origin, b: Point3::new(cap_len, 0.0, 0.0), radius: 0.012 };
     build.role(
         "cap.axis",
         cap,
@@ -140,24 +98,15 @@ pub(super) fn insertion(
         cap_axis,
         &[],
     );
-    build.kernel("p2p", &["pen.tip", "cap.opening"]);
-    build.kernel("l2l", &["pen.axis", "cap.axis"]);
+    build.kernel(KernelKind::P2p, &["pen.tip", "cap.opening"]);
+    build.kernel(KernelKind::L2l, &["pen.axis", "cap.axis"]);
 
-    let start = jitter(
-        cap_pose * pose_deg(-0.19, -0.06, 0.035, 0.0, 8.0, 25.0),
-        0.025,
-        12.0,
-        rng,
-    );
+    let start = jitter(cap_pose * pose_deg(-0.19, -0.06, 0.035, 0.0, 8.0, 25.0), 0.025, 12.0, rng);
     let goal = cap_pose;
     let m = (start.translation.vector + goal.translation.vector) / 2.0;
     TaskLayout {
-        motion: TaskMotion::Rigid {
-            start,
-            goal,
-            lift: 0.03,
-        },
-        grip: Isometry3::translation(-0.09, 0.0, pen_r),
+        motion: TaskMotion::Rigid { start, goal, lift: 0.03 },
+        grip: Isometry3::translation(-0.105, 0.0, pen_r),
         grip_width: 2.0 * pen_r,
         focus: Point3::new(m.x, m.y, 0.02),
         goal_point: goal * origin,

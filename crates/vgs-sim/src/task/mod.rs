@@ -23,6 +23,7 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Point3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use vgs_geometry::KernelKind;
 
 use crate::raster::{LabelRegion, RegionShape, Texture};
 use crate::spec::{Demonstrator, SceneSpec, Setting, Task};
@@ -44,11 +45,7 @@ pub struct SceneOptions {
 /// How the task's carried object moves.
 pub(crate) enum TaskMotion {
     /// A rigid carry from `start` to `goal`, arcing `lift` metres up.
-    Rigid {
-        start: Isometry3<f64>,
-        goal: Isometry3<f64>,
-        lift: f64,
-    },
+    Rigid { start: Isometry3<f64>, goal: Isometry3<f64>, lift: f64 },
     /// The cloth fold.
     Fold { cloth: ClothFold },
 }
@@ -93,27 +90,14 @@ impl Build {
     ) {
         let label = (self.roles.len() + 1) as u8;
         for &o in std::iter::once(&object).chain(also) {
-            self.objects[o].regions.push(LabelRegion {
-                label,
-                shape: region,
-            });
+            self.objects[o].regions.push(LabelRegion { label, shape: region });
         }
-        self.roles.push(Role {
-            name: name.to_string(),
-            object,
-            label,
-            kind,
-            points,
-            region,
-        });
+        self.roles.push(Role { name: name.to_string(), object, label, kind, points, region });
     }
 
     /// Adds a kernel over the named roles.
-    pub fn kernel(&mut self, kind: &'static str, roles: &[&str]) {
-        self.kernels.push(KernelRoles {
-            kind,
-            roles: roles.iter().map(|r| r.to_string()).collect(),
-        });
+    pub fn kernel(&mut self, kind: KernelKind, roles: &[&str]) {
+        self.kernels.push(KernelRoles { kind, roles: roles.iter().map(|r| r.to_string()).collect() });
     }
 }
 
@@ -169,27 +153,14 @@ pub fn build_scene(spec: &SceneSpec, options: &SceneOptions) -> Result<Scene, Si
     };
     let out_of_view = spec.setting == Setting::OutOfView;
     let carrier = match layout.motion {
-        TaskMotion::Rigid {
-            start: from,
-            goal,
-            lift,
-        } => {
+        TaskMotion::Rigid { start: from, goal, lift } => {
             let waypoints = if out_of_view {
                 vec![from, settings::out_of_view_waypoint(&from, &goal), goal]
             } else {
                 vec![from, goal]
             };
-            let timing = Timing {
-                start,
-                end,
-                legs: waypoints.len() - 1,
-                profile,
-            };
-            Carrier::Rigid(CarryPath {
-                waypoints,
-                lift,
-                timing,
-            })
+            let timing = Timing { start, end, legs: waypoints.len() - 1, profile };
+            Carrier::Rigid(CarryPath { waypoints, lift, timing })
         }
         TaskMotion::Fold { mut cloth } => {
             if out_of_view {
@@ -198,12 +169,7 @@ pub fn build_scene(spec: &SceneSpec, options: &SceneOptions) -> Result<Scene, Si
                 away.translation.vector.x -= 0.5;
                 cloth.placements = vec![home, away, home];
             }
-            cloth.timing = Timing {
-                start,
-                end,
-                legs: cloth.placements.len(),
-                profile,
-            };
+            cloth.timing = Timing { start, end, legs: cloth.placements.len(), profile };
             Carrier::Fold(cloth)
         }
     };
@@ -231,11 +197,7 @@ pub fn build_scene(spec: &SceneSpec, options: &SceneOptions) -> Result<Scene, Si
             regions: vec![],
             placement: Placement::Fixed(Isometry3::identity()),
         });
-        for (link, (name, mesh)) in ["arm_upper", "arm_fore"]
-            .into_iter()
-            .zip(arm.link_meshes())
-            .enumerate()
-        {
+        for (link, (name, mesh)) in ["arm_upper", "arm_fore"].into_iter().zip(arm.link_meshes()).enumerate() {
             build.add(SceneObject {
                 name: name.into(),
                 mesh,
@@ -253,18 +215,10 @@ pub fn build_scene(spec: &SceneSpec, options: &SceneOptions) -> Result<Scene, Si
         spec.setting == Setting::Camera,
         &mut stream(seed, "camera"),
     );
-    let lighting = settings::lighting(
-        spec.setting == Setting::Illumination,
-        &layout.goal_point,
-        &mut stream(seed, "light"),
-    );
+    let lighting =
+        settings::lighting(spec.setting == Setting::Illumination, &layout.goal_point, &mut stream(seed, "light"));
     if spec.setting == Setting::Occlusion {
-        build.add(settings::occluder(
-            &camera,
-            &layout.goal_point,
-            last,
-            &mut stream(seed, "occluder"),
-        ));
+        build.add(settings::occluder(&camera, &layout.goal_point, last, &mut stream(seed, "occluder")));
     }
 
     Ok(Scene {

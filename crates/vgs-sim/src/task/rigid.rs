@@ -6,6 +6,7 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
+use vgs_geometry::KernelKind;
 
 use super::{Build, TaskLayout, TaskMotion};
 use crate::raster::texture::{label_texture, matte_texture, stripe_texture};
@@ -14,23 +15,11 @@ use crate::world::{Placement, RoleKind, SceneObject};
 
 /// A pose from a position and roll–pitch–yaw in degrees.
 pub(super) fn pose_deg(x: f64, y: f64, z: f64, roll: f64, pitch: f64, yaw: f64) -> Isometry3<f64> {
-    vgs_geometry::pose::from_xyz_rpy(
-        x,
-        y,
-        z,
-        roll.to_radians(),
-        pitch.to_radians(),
-        yaw.to_radians(),
-    )
+    vgs_geometry::pose::from_xyz_rpy(x, y, z, roll.to_radians(), pitch.to_radians(), yaw.to_radians())
 }
 
 /// `nominal` moved by up to `±reach` metres in x and y and `±turn` degrees about z.
-pub(super) fn jitter(
-    nominal: Isometry3<f64>,
-    reach: f64,
-    turn: f64,
-    rng: &mut ChaCha8Rng,
-) -> Isometry3<f64> {
+pub(super) fn jitter(nominal: Isometry3<f64>, reach: f64, turn: f64, rng: &mut ChaCha8Rng) -> Isometry3<f64> {
     let offset = pose_deg(
         rng.random_range(-reach..reach),
         rng.random_range(-reach..reach),
@@ -45,19 +34,8 @@ pub(super) fn jitter(
     )
 }
 
-pub(super) fn object(
-    name: &str,
-    mesh: Mesh,
-    material: Material,
-    placement: Placement,
-) -> SceneObject {
-    SceneObject {
-        name: name.into(),
-        mesh,
-        material,
-        regions: vec![],
-        placement,
-    }
+pub(super) fn object(name: &str, mesh: Mesh, material: Material, placement: Placement) -> SceneObject {
+    SceneObject { name: name.into(), mesh, material, regions: vec![], placement }
 }
 
 fn midpoint(a: &Isometry3<f64>, b: &Isometry3<f64>, z: f64) -> Point3<f64> {
@@ -89,48 +67,19 @@ fn tray_texture(side: f64, half: f64, seed: u64) -> Texture {
 }
 
 /// Sorting: a label-printed 5 cm block carried onto the slot of a tray (p2p).
-pub(super) fn sorting(
-    build: &mut Build,
-    target: &Isometry3<f64>,
-    rng: &mut ChaCha8Rng,
-) -> TaskLayout {
-    let (side, half, tray_h) = (0.14, 0.025, 0.008);
+pub(super) fn sorting(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8Rng) -> TaskLayout {
+    let (side, half, tray_h) = (0.14, 0.0275, 0.008);
     let tray_pose = target * pose_deg(0.08, 0.06, 0.0, 0.0, 0.0, -10.0);
-    let tray_mesh = Mesh::cuboid([side, side, tray_h]).transformed(&Isometry3::translation(
-        0.0,
-        0.0,
-        tray_h / 2.0,
-    ));
-    let tray_material = Material::new(
-        Arc::new(tray_texture(side, half, rng.random())),
-        (1.0 / side) as f32,
-    );
-    let tray = build.add(object(
-        "tray",
-        tray_mesh,
-        tray_material,
-        Placement::Fixed(tray_pose),
-    ));
+    let tray_mesh = Mesh::cuboid([side, side, tray_h]).transformed(&Isometry3::translation(0.0, 0.0, tray_h / 2.0));
+    let tray_material = Material::new(Arc::new(tray_texture(side, half, rng.random())), (1.0 / side) as f32);
+    let tray = build.add(object("tray", tray_mesh, tray_material, Placement::Fixed(tray_pose)));
 
-    let paper = [
-        rng.random_range(0.8..0.95),
-        rng.random_range(0.8..0.95),
-        rng.random_range(0.75..0.9),
-    ];
-    let accent = [
-        rng.random_range(0.5..0.95),
-        rng.random_range(0.1..0.4),
-        rng.random_range(0.1..0.5),
-    ];
+    let paper = [rng.random_range(0.8..0.95), rng.random_range(0.8..0.95), rng.random_range(0.75..0.9)];
+    let accent = [rng.random_range(0.5..0.95), rng.random_range(0.1..0.4), rng.random_range(0.1..0.5)];
     let label = label_texture(256, paper, [0.08, 0.08, 0.1], accent, rng.random());
-    let block_mesh =
-        Mesh::cuboid([2.0 * half; 3]).transformed(&Isometry3::translation(0.0, 0.0, half));
-    let block = build.add(object(
-        "block",
-        block_mesh,
-        Material::new(Arc::new(label), (0.5 / half) as f32),
-        Placement::Carried,
-    ));
+    let block_mesh = Mesh::cuboid([2.0 * half; 3]).transformed(&Isometry3::translation(0.0, 0.0, half));
+    let block =
+        build.add(object("block", block_mesh, Material::new(Arc::new(label), (0.5 / half) as f32), Placement::Carried));
 
     let corner = Point3::new(-half, -half, 0.0);
     build.role(
@@ -138,10 +87,7 @@ pub(super) fn sorting(
         block,
         RoleKind::Point,
         vec![corner],
-        RegionShape::Sphere {
-            centre: corner,
-            radius: 0.02,
-        },
+        RegionShape::Sphere { centre: corner, radius: 0.02 },
         &[],
     );
     let landing = Point3::new(-half, -half, tray_h);
@@ -150,23 +96,16 @@ pub(super) fn sorting(
         tray,
         RoleKind::Point,
         vec![landing],
-        RegionShape::Sphere {
-            centre: landing,
-            radius: 0.02,
-        },
+        RegionShape::Sphere { centre: landing, radius: 0.02 },
         &[],
     );
-    build.kernel("p2p", &["block.corner", "slot.corner"]);
+    build.kernel(KernelKind::P2p, &["block.corner", "slot.corner"]);
 
     let start = jitter(pose_deg(-0.17, -0.02, 0.0, 0.0, 0.0, 25.0), 0.03, 15.0, rng);
     let goal = tray_pose * Isometry3::translation(0.0, 0.0, tray_h);
     TaskLayout {
-        motion: TaskMotion::Rigid {
-            start,
-            goal,
-            lift: 0.06,
-        },
-        grip: Isometry3::translation(0.0, 0.0, 2.0 * half),
+        motion: TaskMotion::Rigid { start, goal, lift: 0.06 },
+        grip: Isometry3::translation(0.0, 0.012, 2.0 * half),
         grip_width: 2.0 * half,
         focus: midpoint(&start, &goal, 0.03),
         goal_point: goal * Point3::new(-half, -half, 0.0),
@@ -174,46 +113,19 @@ pub(super) fn sorting(
 }
 
 /// Screw: a low-texture screwdriver whose tip is brought onto a screw head (p2p).
-pub(super) fn screw(
-    build: &mut Build,
-    target: &Isometry3<f64>,
-    rng: &mut ChaCha8Rng,
-) -> TaskLayout {
+pub(super) fn screw(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8Rng) -> TaskLayout {
     let board_h = 0.03;
     let board_pose = target * pose_deg(0.07, 0.06, 0.0, 0.0, 0.0, 8.0);
-    let wood = stripe_texture(
-        256,
-        7,
-        [0.7, 0.55, 0.35],
-        [0.6, 0.45, 0.28],
-        0.3,
-        rng.random(),
-    );
-    let board_mesh = Mesh::cuboid([0.09, 0.09, board_h]).transformed(&Isometry3::translation(
-        0.0,
-        0.0,
-        board_h / 2.0,
-    ));
-    let board = build.add(object(
-        "board",
-        board_mesh,
-        Material::new(Arc::new(wood), 8.0),
-        Placement::Fixed(board_pose),
-    ));
+    let wood = stripe_texture(256, 7, [0.7, 0.55, 0.35], [0.6, 0.45, 0.28], 0.3, rng.random());
+    let board_mesh = Mesh::cuboid([0.09, 0.09, board_h]).transformed(&Isometry3::translation(0.0, 0.0, board_h / 2.0));
+    let board =
+        build.add(object("board", board_mesh, Material::new(Arc::new(wood), 8.0), Placement::Fixed(board_pose)));
     let metal = matte_texture(32, [0.6, 0.6, 0.62], rng.random());
-    let head_mesh =
-        Mesh::cylinder(0.0065, 0.002, 24).transformed(&Isometry3::translation(0.0, 0.0, board_h));
-    let head = build.add(object(
-        "screw",
-        head_mesh,
-        Material::new(Arc::new(metal), 10.0),
-        Placement::Fixed(board_pose),
-    ));
-    let slot_mesh = Mesh::cuboid([0.010, 0.0016, 0.0006]).transformed(&Isometry3::translation(
-        0.0,
-        0.0,
-        board_h + 0.0021,
-    ));
+    let head_mesh = Mesh::cylinder(0.0065, 0.002, 24).transformed(&Isometry3::translation(0.0, 0.0, board_h));
+    let head =
+        build.add(object("screw", head_mesh, Material::new(Arc::new(metal), 10.0), Placement::Fixed(board_pose)));
+    let slot_mesh =
+        Mesh::cuboid([0.010, 0.0016, 0.0006]).transformed(&Isometry3::translation(0.0, 0.0, board_h + 0.0021));
     let slot = build.add(object(
         "screw_slot",
         slot_mesh,
@@ -223,28 +135,15 @@ pub(super) fn screw(
 
     // The screwdriver: frame at the tip, +z up the tool. Matte, nearly textureless.
     let mut shaft = Mesh::frustum(0.0009, 0.0025, 0.008, 12);
-    shaft.append(
-        &Mesh::cylinder(0.0025, 0.075, 12).transformed(&Isometry3::translation(0.0, 0.0, 0.008)),
-    );
-    let steel = Material::new(
-        Arc::new(matte_texture(32, [0.55, 0.56, 0.58], rng.random())),
-        10.0,
-    );
+    shaft.append(&Mesh::cylinder(0.0025, 0.075, 12).transformed(&Isometry3::translation(0.0, 0.0, 0.008)));
+    let steel = Material::new(Arc::new(matte_texture(32, [0.55, 0.56, 0.58], rng.random())), 10.0);
     let tool = build.add(object("screwdriver", shaft, steel, Placement::Carried));
-    let handle_colour = [
-        rng.random_range(0.6..0.9),
-        rng.random_range(0.1..0.3),
-        rng.random_range(0.05..0.2),
-    ];
-    let handle_mesh =
-        Mesh::frustum(0.011, 0.013, 0.1, 20).transformed(&Isometry3::translation(0.0, 0.0, 0.083));
+    let handle_colour = [rng.random_range(0.6..0.9), rng.random_range(0.1..0.3), rng.random_range(0.05..0.2)];
+    let handle_mesh = Mesh::frustum(0.011, 0.013, 0.1, 20).transformed(&Isometry3::translation(0.0, 0.0, 0.083));
     build.add(object(
         "screwdriver_handle",
         handle_mesh,
-        Material::new(
-            Arc::new(matte_texture(32, handle_colour, rng.random())),
-            10.0,
-        ),
+        Material::new(Arc::new(matte_texture(32, handle_colour, rng.random())), 10.0),
         Placement::Carried,
     ));
 
@@ -254,10 +153,7 @@ pub(super) fn screw(
         tool,
         RoleKind::Point,
         vec![tip],
-        RegionShape::Sphere {
-            centre: tip,
-            radius: 0.015,
-        },
+        RegionShape::Sphere { centre: tip, radius: 0.015 },
         &[],
     );
     let top = Point3::new(0.0, 0.0, board_h + 0.002);
@@ -266,27 +162,15 @@ pub(super) fn screw(
         head,
         RoleKind::Point,
         vec![top],
-        RegionShape::Sphere {
-            centre: top,
-            radius: 0.015,
-        },
+        RegionShape::Sphere { centre: top, radius: 0.015 },
         &[board, slot],
     );
-    build.kernel("p2p", &["screwdriver.tip", "screw.head"]);
+    build.kernel(KernelKind::P2p, &["screwdriver.tip", "screw.head"]);
 
-    let start = jitter(
-        pose_deg(-0.15, -0.03, 0.07, -20.0, 15.0, 0.0),
-        0.03,
-        15.0,
-        rng,
-    );
+    let start = jitter(pose_deg(-0.15, -0.03, 0.07, -20.0, 15.0, 0.0), 0.03, 15.0, rng);
     let goal = board_pose * Isometry3::translation(0.0, 0.0, board_h + 0.002);
     TaskLayout {
-        motion: TaskMotion::Rigid {
-            start,
-            goal,
-            lift: 0.04,
-        },
+        motion: TaskMotion::Rigid { start, goal, lift: 0.04 },
         grip: Isometry3::translation(0.0, 0.0, 0.183),
         grip_width: 0.026,
         focus: midpoint(&start, &goal, 0.05),
@@ -296,23 +180,11 @@ pub(super) fn screw(
 
 /// A printed stylus: frame at the tip, `+z` up the tool (Edge and Rim).
 fn stylus(build: &mut Build, rng: &mut ChaCha8Rng) -> usize {
-    let mut mesh =
-        Mesh::cone(0.005, 0.012, 16).transformed(&pose_deg(0.0, 0.0, 0.012, 180.0, 0.0, 0.0));
-    mesh.append(
-        &Mesh::cylinder(0.005, 0.13, 16).transformed(&Isometry3::translation(0.0, 0.0, 0.012)),
-    );
-    let accent = [
-        rng.random_range(0.1..0.5),
-        rng.random_range(0.3..0.8),
-        rng.random_range(0.2..0.9),
-    ];
+    let mut mesh = Mesh::cone(0.005, 0.012, 16).transformed(&pose_deg(0.0, 0.0, 0.012, 180.0, 0.0, 0.0));
+    mesh.append(&Mesh::cylinder(0.005, 0.13, 16).transformed(&Isometry3::translation(0.0, 0.0, 0.012)));
+    let accent = [rng.random_range(0.1..0.5), rng.random_range(0.3..0.8), rng.random_range(0.2..0.9)];
     let print = label_texture(128, [0.92, 0.92, 0.9], [0.05; 3], accent, rng.random());
-    build.add(object(
-        "stylus",
-        mesh,
-        Material::new(Arc::new(print), 9.0),
-        Placement::Carried,
-    ))
+    build.add(object("stylus", mesh, Material::new(Arc::new(print), 9.0), Placement::Carried))
 }
 
 /// Edge: a stylus tip brought onto the straight front top edge of a ruler (p2l).
@@ -329,55 +201,24 @@ pub(super) fn edge(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8
             [0.86, 0.82, 0.6]
         }
     });
-    let mesh = Mesh::cuboid([length, width, height]).transformed(&Isometry3::translation(
-        0.0,
-        0.0,
-        height / 2.0,
-    ));
-    let ruler = build.add(object(
-        "ruler",
-        mesh,
-        Material::new(Arc::new(ticks), 5.0),
-        Placement::Fixed(ruler_pose),
-    ));
+    let mesh = Mesh::cuboid([length, width, height]).transformed(&Isometry3::translation(0.0, 0.0, height / 2.0));
+    let ruler = build.add(object("ruler", mesh, Material::new(Arc::new(ticks), 5.0), Placement::Fixed(ruler_pose)));
     let tool = stylus(build, rng);
 
     let tip = Point3::origin();
-    build.role(
-        "stylus.tip",
-        tool,
-        RoleKind::Point,
-        vec![tip],
-        RegionShape::Sphere {
-            centre: tip,
-            radius: 0.015,
-        },
-        &[],
-    );
+    build.role("stylus.tip", tool, RoleKind::Point, vec![tip], RegionShape::Sphere { centre: tip, radius: 0.015 }, &[]);
     let (y, z) = (-width / 2.0, height);
     let ends = vec![Point3::new(-0.10, y, z), Point3::new(0.10, y, z)];
-    let band = RegionShape::Capsule {
-        a: Point3::new(-length / 2.0, y, z),
-        b: Point3::new(length / 2.0, y, z),
-        radius: 0.006,
-    };
+    let band =
+        RegionShape::Capsule { a: Point3::new(-length / 2.0, y, z), b: Point3::new(length / 2.0, y, z), radius: 0.006 };
     build.role("ruler.edge", ruler, RoleKind::Line, ends, band, &[]);
-    build.kernel("p2l", &["stylus.tip", "ruler.edge"]);
+    build.kernel(KernelKind::P2l, &["stylus.tip", "ruler.edge"]);
 
     let along = rng.random_range(-0.05..0.05);
     let goal = ruler_pose * pose_deg(along, y, z, -10.0, 0.0, 0.0);
-    let start = jitter(
-        ruler_pose * pose_deg(-0.13, -0.11, 0.06, -30.0, 15.0, 0.0),
-        0.03,
-        15.0,
-        rng,
-    );
+    let start = jitter(ruler_pose * pose_deg(-0.13, -0.11, 0.06, -30.0, 15.0, 0.0), 0.03, 15.0, rng);
     TaskLayout {
-        motion: TaskMotion::Rigid {
-            start,
-            goal,
-            lift: 0.04,
-        },
+        motion: TaskMotion::Rigid { start, goal, lift: 0.04 },
         grip: Isometry3::translation(0.0, 0.0, 0.11),
         grip_width: 0.01,
         focus: midpoint(&start, &goal, 0.04),
@@ -394,10 +235,7 @@ pub(super) fn rim(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8R
     // The top disc's texture coordinates are its (x, y) in metres; one repeat spans 0.1 m.
     let print = Texture::from_fn(256, move |u, v| {
         let (x, y) = (u as f64 * 0.1, v as f64 * 0.1);
-        let (x, y) = (
-            if x > 0.05 { x - 0.1 } else { x },
-            if y > 0.05 { y - 0.1 } else { y },
-        );
+        let (x, y) = (if x > 0.05 { x - 0.1 } else { x }, if y > 0.05 { y - 0.1 } else { y });
         let r = (x * x + y * y).sqrt();
         let shade = 1.0 + 0.05 * grain.at(u, v);
         let c = if r > radius - 0.006 {
@@ -410,26 +248,11 @@ pub(super) fn rim(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8R
         c.map(|k| k * shade)
     });
     let mesh = Mesh::cylinder(radius, height, 48);
-    let marker = build.add(object(
-        "marker",
-        mesh,
-        Material::new(Arc::new(print), 10.0),
-        Placement::Fixed(marker_pose),
-    ));
+    let marker = build.add(object("marker", mesh, Material::new(Arc::new(print), 10.0), Placement::Fixed(marker_pose)));
     let tool = stylus(build, rng);
 
     let tip = Point3::origin();
-    build.role(
-        "stylus.tip",
-        tool,
-        RoleKind::Point,
-        vec![tip],
-        RegionShape::Sphere {
-            centre: tip,
-            radius: 0.015,
-        },
-        &[],
-    );
+    build.role("stylus.tip", tool, RoleKind::Point, vec![tip], RegionShape::Sphere { centre: tip, radius: 0.015 }, &[]);
     let phase = rng.random_range(0.0..2.0 * PI / 5.0);
     let points = (0..5)
         .map(|k| {
@@ -437,13 +260,9 @@ pub(super) fn rim(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8R
             Point3::new(radius * a.cos(), radius * a.sin(), height)
         })
         .collect();
-    let band = RegionShape::Ring {
-        centre: Point3::new(0.0, 0.0, height),
-        radius,
-        half_width: 0.006,
-    };
+    let band = RegionShape::Ring { centre: Point3::new(0.0, 0.0, height), radius, half_width: 0.006 };
     build.role("marker.rim", marker, RoleKind::Conic, points, band, &[]);
-    build.kernel("p2c", &["stylus.tip", "marker.rim"]);
+    build.kernel(KernelKind::P2c, &["stylus.tip", "marker.rim"]);
 
     let angle = rng.random_range(200.0..250.0f64).to_radians();
     let landing = Vector3::new(radius * angle.cos(), radius * angle.sin(), height);
@@ -452,18 +271,9 @@ pub(super) fn rim(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8R
             Translation3::from(landing),
             UnitQuaternion::from_euler_angles(-10f64.to_radians(), 0.0, 0.0),
         );
-    let start = jitter(
-        marker_pose * pose_deg(-0.16, -0.08, 0.07, -30.0, 15.0, 0.0),
-        0.03,
-        15.0,
-        rng,
-    );
+    let start = jitter(marker_pose * pose_deg(-0.16, -0.08, 0.07, -30.0, 15.0, 0.0), 0.03, 15.0, rng);
     TaskLayout {
-        motion: TaskMotion::Rigid {
-            start,
-            goal,
-            lift: 0.04,
-        },
+        motion: TaskMotion::Rigid { start, goal, lift: 0.04 },
         grip: Isometry3::translation(0.0, 0.0, 0.11),
         grip_width: 0.01,
         focus: midpoint(&start, &goal, 0.04),

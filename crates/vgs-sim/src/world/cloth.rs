@@ -60,33 +60,14 @@ impl ClothFold {
     pub fn state(&self, t: f64) -> ClothState {
         let p = self.timing.progress(t);
         let slide_legs = self.placements.len().saturating_sub(1);
-        let home = self
-            .placements
-            .first()
-            .copied()
-            .unwrap_or_else(Isometry3::identity);
+        let home = self.placements.first().copied().unwrap_or_else(Isometry3::identity);
         if p.leg < slide_legs {
-            let pose = vgs_geometry::motion::interpolate_pose(
-                &self.placements[p.leg],
-                &self.placements[p.leg + 1],
-                p.along,
-            );
-            return ClothState {
-                pose,
-                fold: 0.0,
-                jitter: Vector3::zeros(),
-            };
+            let pose =
+                vgs_geometry::motion::interpolate_pose(&self.placements[p.leg], &self.placements[p.leg + 1], p.along);
+            return ClothState { pose, fold: 0.0, jitter: Vector3::zeros() };
         }
-        let pose = if slide_legs > 0 {
-            self.placements[slide_legs]
-        } else {
-            home
-        };
-        ClothState {
-            pose,
-            fold: p.along,
-            jitter: pose.rotation.inverse() * p.jitter,
-        }
+        let pose = if slide_legs > 0 { self.placements[slide_legs] } else { home };
+        ClothState { pose, fold: p.along, jitter: pose.rotation.inverse() * p.jitter }
     }
 
     /// Where the rest point `rest` is in the cloth frame in state `state`.
@@ -101,9 +82,7 @@ impl ClothFold {
             let angle = std::f64::consts::PI * folded * lag;
             let axis = nalgebra::Unit::new_normalize(Vector3::new(1.0, -1.0, 0.0));
             let hinge = Vector3::new(0.0, 0.0, LAYER);
-            p = Point3::from(
-                UnitQuaternion::from_axis_angle(&axis, -angle) * (p.coords - hinge) + hinge,
-            );
+            p = Point3::from(UnitQuaternion::from_axis_angle(&axis, -angle) * (p.coords - hinge) + hinge);
             let overshoot = (state.fold - 1.0).max(0.0);
             p += Vector3::new(1.0, 1.0, 0.0).normalize() * (overshoot * 0.25 * d);
         }
@@ -120,11 +99,7 @@ impl ClothFold {
     pub fn deformed_mesh(&self, rest: &Mesh, state: &ClothState) -> Mesh {
         let mut mesh = rest.clone();
         for v in &mut mesh.vertices {
-            let s = Point3::new(
-                v.surface[0] as f64,
-                v.surface[1] as f64,
-                v.surface[2] as f64,
-            );
+            let s = Point3::new(v.surface[0] as f64, v.surface[1] as f64, v.surface[2] as f64);
             let p = self.deform(&s, state);
             v.position = [p.x as f32, p.y as f32, p.z as f32];
             v.normal = [0.0; 3];
@@ -153,14 +128,9 @@ impl ClothFold {
         let at = self.deform(&corner, state);
         let inward = Point3::new(corner.x + 0.01, corner.y + 0.01, 0.0);
         let towards = self.deform(&inward, state) - at;
-        let angle = towards
-            .z
-            .atan2((towards.x * towards.x + towards.y * towards.y).sqrt());
+        let angle = towards.z.atan2((towards.x * towards.x + towards.y * towards.y).sqrt());
         let axis = nalgebra::Unit::new_normalize(Vector3::new(1.0, -1.0, 0.0));
-        Isometry3::from_parts(
-            Translation3::from(at.coords),
-            UnitQuaternion::from_axis_angle(&axis, angle),
-        )
+        Isometry3::from_parts(Translation3::from(at.coords), UnitQuaternion::from_axis_angle(&axis, angle))
     }
 }
 
@@ -173,12 +143,7 @@ mod tests {
         ClothFold {
             size: 0.22,
             placements: vec![Isometry3::identity()],
-            timing: Timing {
-                start: 0.0,
-                end: 10.0,
-                legs: 1,
-                profile: Profile::Robot,
-            },
+            timing: Timing { start: 0.0, end: 10.0, legs: 1, profile: Profile::Robot },
             curl: 0.3,
         }
     }

@@ -28,88 +28,41 @@ pub struct BodyPart {
 }
 
 /// Skin tones (linear RGB) a human hand is drawn from.
-const SKIN_TONES: [[f32; 3]; 5] = [
-    [0.93, 0.76, 0.65],
-    [0.85, 0.64, 0.50],
-    [0.72, 0.52, 0.38],
-    [0.55, 0.38, 0.27],
-    [0.38, 0.26, 0.19],
-];
+const SKIN_TONES: [[f32; 3]; 5] =
+    [[0.93, 0.76, 0.65], [0.85, 0.64, 0.50], [0.72, 0.52, 0.38], [0.55, 0.38, 0.27], [0.38, 0.26, 0.19]];
 
 /// A human hand with forearm gripping a part `width` metres across.
 pub fn human_hand(width: f64, rng: &mut ChaCha8Rng) -> Vec<BodyPart> {
     let tone = SKIN_TONES[rng.random_range(0..SKIN_TONES.len())];
     let darker = tone.map(|c| c * 0.85);
-    let skin = Material::new(
-        Arc::new(noise_texture(64, 4, tone, darker, rng.random())),
-        20.0,
-    );
-    let sleeve_colour = [
-        rng.random_range(0.1..0.8),
-        rng.random_range(0.1..0.8),
-        rng.random_range(0.1..0.8),
-    ];
+    let skin = Material::new(Arc::new(noise_texture(64, 4, tone, darker, rng.random())), 20.0);
+    let sleeve_colour = [rng.random_range(0.1..0.8), rng.random_range(0.1..0.8), rng.random_range(0.1..0.8)];
     let sleeve = Material::new(
-        Arc::new(noise_texture(
-            64,
-            8,
-            sleeve_colour,
-            sleeve_colour.map(|c| c * 0.7),
-            rng.random(),
-        )),
+        Arc::new(noise_texture(64, 8, sleeve_colour, sleeve_colour.map(|c| c * 0.7), rng.random())),
         12.0,
     );
 
     let v = Vector3::new;
     let half = width / 2.0;
-    let finger_r = 0.0085;
-    let mut hand =
-        Mesh::cuboid([0.085, 0.08, 0.024]).transformed(&Isometry3::translation(0.0, 0.0, 0.012));
-    for (i, x) in [-0.03, -0.01, 0.01, 0.03].into_iter().enumerate() {
+    let finger_r = 0.008;
+    let mut hand = Mesh::cuboid([0.075, 0.07, 0.022]).transformed(&Isometry3::translation(0.0, 0.0, 0.012));
+    for (i, x) in [-0.027, -0.009, 0.009, 0.027].into_iter().enumerate() {
         let length = [0.040, 0.046, 0.044, 0.036][i];
         let side = half + finger_r;
-        hand.append(&Mesh::tube(
-            v(x, 0.03, 0.012),
-            v(x, side.max(0.035), 0.012),
-            finger_r,
-            10,
-        ));
-        hand.append(&Mesh::tube(
-            v(x, side.max(0.035), 0.012),
-            v(x, side, 0.012 - length),
-            finger_r * 0.95,
-            10,
-        ));
+        hand.append(&Mesh::tube(v(x, 0.028, 0.012), v(x, side.max(0.032), 0.012), finger_r, 10));
+        hand.append(&Mesh::tube(v(x, side.max(0.032), 0.012), v(x, side, 0.012 - length), finger_r * 0.95, 10));
     }
     let thumb_side = -(half + 0.0095);
-    hand.append(&Mesh::tube(
-        v(0.03, -0.035, 0.012),
-        v(0.02, thumb_side, 0.0),
-        0.0105,
-        10,
-    ));
-    hand.append(&Mesh::tube(
-        v(0.02, thumb_side, 0.0),
-        v(0.015, thumb_side, -0.03),
-        0.0095,
-        10,
-    ));
+    hand.append(&Mesh::tube(v(0.03, -0.03, 0.012), v(0.024, thumb_side, 0.0), 0.0095, 10));
+    hand.append(&Mesh::tube(v(0.024, thumb_side, 0.0), v(0.022, thumb_side, -0.026), 0.0088, 10));
     let wrist = v(0.0, 0.035, 0.016);
     let forearm_dir = v(0.0, 0.55, 0.83).normalize();
     hand.append(&Mesh::tube(wrist, wrist + forearm_dir * 0.07, 0.028, 16));
     let cuff = wrist + forearm_dir * 0.07;
     let arm = Mesh::tube(cuff, cuff + forearm_dir * 0.3, 0.036, 16);
     vec![
-        BodyPart {
-            name: "hand",
-            mesh: hand,
-            material: skin,
-        },
-        BodyPart {
-            name: "sleeve",
-            mesh: arm,
-            material: sleeve,
-        },
+        BodyPart { name: "hand", mesh: hand, material: skin },
+        BodyPart { name: "sleeve", mesh: arm, material: sleeve },
     ]
 }
 
@@ -120,42 +73,20 @@ const ROBOT_LINK: [f32; 3] = [0.92, 0.45, 0.08];
 
 /// A parallel-jaw gripper closed on a part `width` metres across, with its wrist flange.
 pub fn robot_gripper(width: f64, rng: &mut ChaCha8Rng) -> Vec<BodyPart> {
-    let metal = Material::new(
-        Arc::new(noise_texture(
-            64,
-            6,
-            ROBOT_METAL,
-            ROBOT_METAL.map(|c| c * 0.9),
-            rng.random(),
-        )),
-        10.0,
-    );
+    let metal =
+        Material::new(Arc::new(noise_texture(64, 6, ROBOT_METAL, ROBOT_METAL.map(|c| c * 0.9), rng.random())), 10.0);
     let jaw_material = Material::new(Arc::new(matte_texture(32, ROBOT_JAW, rng.random())), 10.0);
     let half = width / 2.0;
-    let mut palm = Mesh::cuboid([0.05, width + 0.05, 0.03])
-        .transformed(&Isometry3::translation(0.0, 0.0, 0.025));
-    palm.append(
-        &Mesh::cylinder(0.032, 0.04, 20).transformed(&Isometry3::translation(0.0, 0.0, 0.04)),
-    );
+    let mut palm = Mesh::cuboid([0.05, width + 0.05, 0.03]).transformed(&Isometry3::translation(0.0, 0.0, 0.025));
+    palm.append(&Mesh::cylinder(0.032, 0.04, 20).transformed(&Isometry3::translation(0.0, 0.0, 0.04)));
     let mut jaws = Mesh::default();
     for sign in [-1.0, 1.0] {
         let y = sign * (half + 0.007);
-        jaws.append(
-            &Mesh::cuboid([0.026, 0.014, 0.07])
-                .transformed(&Isometry3::translation(0.0, y, -0.025)),
-        );
+        jaws.append(&Mesh::cuboid([0.026, 0.014, 0.07]).transformed(&Isometry3::translation(0.0, y, -0.025)));
     }
     vec![
-        BodyPart {
-            name: "gripper",
-            mesh: palm,
-            material: metal,
-        },
-        BodyPart {
-            name: "jaws",
-            mesh: jaws,
-            material: jaw_material,
-        },
+        BodyPart { name: "gripper", mesh: palm, material: metal },
+        BodyPart { name: "jaws", mesh: jaws, material: jaw_material },
     ]
 }
 
@@ -181,13 +112,7 @@ impl Arm {
     /// An arm whose base stands behind the workspace.
     pub fn new(rng: &mut ChaCha8Rng) -> Self {
         let material = Material::new(Arc::new(matte_texture(32, ROBOT_LINK, rng.random())), 10.0);
-        Self {
-            base: Point3::new(0.05, 0.45, 0.0),
-            column: 0.30,
-            upper: 0.36,
-            fore: 0.36,
-            material,
-        }
+        Self { base: Point3::new(0.05, 0.5, 0.0), column: 0.25, upper: 0.38, fore: 0.38, material }
     }
 
     /// The shoulder point.
@@ -203,8 +128,8 @@ impl Arm {
         let to_wrist = wrist - s;
         let d = to_wrist.norm().max(1e-9);
         let u = to_wrist / d;
-        let along = ((d * d + self.upper * self.upper - self.fore * self.fore) / (2.0 * d))
-            .clamp(-self.upper, self.upper);
+        let along =
+            ((d * d + self.upper * self.upper - self.fore * self.fore) / (2.0 * d)).clamp(-self.upper, self.upper);
         let across = (self.upper * self.upper - along * along).max(0.0).sqrt();
         let up = Vector3::z() - u * u.z;
         let up = up.try_normalize(1e-9).unwrap_or_else(Vector3::x);
@@ -222,19 +147,13 @@ impl Arm {
 
     /// Meshes of the upper arm and the forearm, each along `+z` from its own origin.
     pub fn link_meshes(&self) -> [Mesh; 2] {
-        [
-            Mesh::cylinder(0.035, self.upper, 16),
-            Mesh::cylinder(0.03, self.fore, 16),
-        ]
+        [Mesh::cylinder(0.026, self.upper, 16), Mesh::cylinder(0.022, self.fore, 16)]
     }
 
     /// World poses of the upper arm and the forearm for a wrist at `wrist`.
     pub fn link_poses(&self, wrist: &Point3<f64>) -> [Isometry3<f64>; 2] {
         let elbow = self.elbow(wrist);
-        [
-            Self::link_pose(&self.shoulder(), &elbow),
-            Self::link_pose(&elbow, wrist),
-        ]
+        [Self::link_pose(&self.shoulder(), &elbow), Self::link_pose(&elbow, wrist)]
     }
 
     /// The pose placing a `+z` link at `from`, pointing at `to`.
@@ -264,19 +183,8 @@ mod tests {
     fn hand_wraps_the_part() {
         let parts = human_hand(0.05, &mut ChaCha8Rng::seed_from_u64(2));
         let hand = &parts[0].mesh;
-        let max_y = hand
-            .vertices
-            .iter()
-            .map(|v| v.position[1])
-            .fold(f32::MIN, f32::max);
-        let min_z = hand
-            .vertices
-            .iter()
-            .map(|v| v.position[2])
-            .fold(f32::MAX, f32::min);
-        assert!(
-            max_y > 0.025 && min_z < -0.02,
-            "fingers reach over and down: {max_y} {min_z}"
-        );
+        let max_y = hand.vertices.iter().map(|v| v.position[1]).fold(f32::MIN, f32::max);
+        let min_z = hand.vertices.iter().map(|v| v.position[2]).fold(f32::MAX, f32::min);
+        assert!(max_y > 0.025 && min_z < -0.02, "fingers reach over and down: {max_y} {min_z}");
     }
 }

@@ -9,11 +9,9 @@ pub mod settings;
 use std::borrow::Cow;
 
 use nalgebra::{Isometry3, Point2, Point3};
-use vgs_geometry::Camera;
+use vgs_geometry::{Camera, ErrorVec, KernelKind};
 
-use crate::raster::{
-    self, DrawItem, LabelRegion, Lighting, Material, Mesh, RegionShape, RenderedImage,
-};
+use crate::raster::{self, DrawItem, LabelRegion, Lighting, Material, Mesh, RegionShape, RenderedImage};
 use crate::spec::SceneSpec;
 use cloth::ClothFold;
 use demonstrator::Arm;
@@ -102,8 +100,8 @@ pub struct Role {
 /// One kernel of the task and the roles it relates, in the kernel's role order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct KernelRoles {
-    /// Kernel kind (`p2p`, `p2l`, `l2l`, `p2c`).
-    pub kind: &'static str,
+    /// Kernel kind.
+    pub kind: KernelKind,
     /// Role names in the kernel's role order.
     pub roles: Vec<String>,
 }
@@ -125,8 +123,12 @@ impl RoleView {
 }
 
 /// A pixel shows a role point when it shows the role's object at a surface point this close
-/// (metres) to it, within one pixel of the point's projection.
+/// (metres) to it, within [`VISIBILITY_WINDOW_PX`] pixels of the point's projection.
 pub const VISIBILITY_RADIUS: f64 = 0.01;
+
+/// Half size of the pixel window searched around a role point's projection (a window, not one
+/// pixel, because thin tips such as a cone's apex cover less than a pixel).
+pub const VISIBILITY_WINDOW_PX: i64 = 2;
 
 /// A complete scene: a pure function of its [`SceneSpec`].
 #[derive(Debug, Clone)]
@@ -175,9 +177,7 @@ impl Scene {
             Placement::Gripped => self.carried_pose(t) * self.grip,
             Placement::ArmLink(link) => match &self.arm {
                 Some(arm) => {
-                    let wrist = self.carried_pose(t)
-                        * self.grip
-                        * Point3::new(0.0, 0.0, demonstrator::WRIST_HEIGHT);
+                    let wrist = self.carried_pose(t) * self.grip * Point3::new(0.0, 0.0, demonstrator::WRIST_HEIGHT);
                     arm.link_poses(&wrist)[(*link).min(1)]
                 }
                 None => Isometry3::identity(),
@@ -194,9 +194,7 @@ impl Scene {
     pub fn object_mesh(&self, index: usize, t: f64) -> Cow<'_, Mesh> {
         let object = &self.objects[index];
         match (&object.placement, &self.carrier) {
-            (Placement::Cloth, Carrier::Fold(fold)) => {
-                Cow::Owned(fold.deformed_mesh(&object.mesh, &fold.state(t)))
-            }
+            (Placement::Cloth, Carrier::Fold(fold)) => Cow::Owned(fold.deformed_mesh(&object.mesh, &fold.state(t))),
             _ => Cow::Borrowed(&object.mesh),
         }
     }
@@ -225,34 +223,33 @@ impl Scene {
 
     /// Renders frame `frame` (with motion blur when enabled).
     pub fn render(&self, frame: u32) -> RenderedImage {
+        let mut image = RenderedImage::empty();
+        self.render_into(frame, &mut image);
+        image
+    }
+
+    /// [`Scene::render`] into `image`, reusing its buffers (for loops over many frames).
+    pub fn render_into(&self, frame: u32, image: &mut RenderedImage) {
         let t = frame as f64;
         let noise_seed = self.spec.seed.wrapping_mul(0x100_0000_01B3) ^ frame as u64;
-        let mut image = self.render_at(t, noise_seed);
+        self.render_at(t, noise_seed, image);
         let samples = self.motion_blur_samples.max(1);
         if samples > 1 {
             // Exposure spans the half frame before `t`; the truth buffers stay those at `t`.
             let mut sum: Vec<u32> = image.rgb.iter().map(|&b| b as u32).collect();
             for k in 1..samples {
-                let sub = self.render_at(
-                    t - 0.5 * k as f64 / (samples - 1) as f64,
-                    noise_seed ^ k as u64,
-                );
+                let mut sub = RenderedImage::empty();
+                self.render_at(t - 0.5 * k as f64 / (samples - 1) as f64, noise_seed ^ k as u64, &mut sub);
                 for (acc, b) in sum.iter_mut().zip(&sub.rgb) {
                     *acc += *b as u32;
                 }
             }
-            image.rgb = sum
-                .iter()
-                .map(|&s| ((s + samples / 2) / samples) as u8)
-                .collect();
+            image.rgb = sum.iter().map(|&s| ((s + samples / 2) / samples) as u8).collect();
         }
-        image
     }
 
-    fn render_at(&self, t: f64, noise_seed: u64) -> RenderedImage {
-        let meshes: Vec<Cow<'_, Mesh>> = (0..self.objects.len())
-            .map(|i| self.object_mesh(i, t))
-            .collect();
+    fn render_at(&self, t: f64, noise_seed: u64, out: &mut RenderedImage) {
+        let meshes: Vec<Cow<'_, Mesh>> = (0..self.objects.len()).map(|i| self.object_mesh(i, t)).collect();
         let items: Vec<DrawItem<'_>> = self
             .objects
             .iter()
@@ -265,14 +262,7 @@ impl Scene {
                 regions: &o.regions,
             })
             .collect();
-        raster::render(
-            &self.camera,
-            &items,
-            &self.lighting,
-            self.spec.width,
-            self.spec.height,
-            noise_seed,
-        )
+        raster::render_into(&self.camera, &items, &self.lighting, self.spec.width, self.spec.height, noise_seed, out)
     }
 
     /// The roles' pixels and visibility at `frame`, given that frame's render.
@@ -285,16 +275,24 @@ impl Scene {
                 let points_visible = points
                     .iter()
                     .zip(&role.points)
-                    .map(|(px, surface)| {
-                        point_visible(image, (role.object + 1) as u16, px, surface)
-                    })
+                    .map(|(px, surface)| point_visible(image, (role.object + 1) as u16, px, surface))
                     .collect();
-                RoleView {
-                    points,
-                    points_visible,
-                }
+                RoleView { points, points_visible }
             })
             .collect()
+    }
+
+    /// The control error (pixels) of kernel `kernel` through the true association at frame
+    /// `t`: the kernel's error function on the roles' exact pixels, in role order. `None` when
+    /// the kernel index is out of range or the error is undefined (e.g. a degenerate conic).
+    pub fn kernel_error(&self, kernel: usize, t: f64) -> Option<ErrorVec> {
+        let k = self.kernels.get(kernel)?;
+        let mut points = Vec::new();
+        for name in &k.roles {
+            let role = self.roles.iter().find(|r| &r.name == name)?;
+            points.extend(self.role_pixels(role, t));
+        }
+        vgs_geometry::kernel_error(k.kind, &points).ok()
     }
 
     /// Index of the object named `name`.
@@ -303,15 +301,15 @@ impl Scene {
     }
 }
 
-/// Whether a pixel within one pixel of `px` shows object `id` at a surface point within
+/// Whether a pixel within [`VISIBILITY_WINDOW_PX`] of `px` shows object `id` at a surface point within
 /// [`VISIBILITY_RADIUS`] of `surface`.
 fn point_visible(image: &RenderedImage, id: u16, px: &Point2<f64>, surface: &Point3<f64>) -> bool {
     if !px.x.is_finite() || !px.y.is_finite() {
         return false;
     }
     let (cx, cy) = (px.x.floor() as i64, px.y.floor() as i64);
-    for dy in -1..=1 {
-        for dx in -1..=1 {
+    for dy in -VISIBILITY_WINDOW_PX..=VISIBILITY_WINDOW_PX {
+        for dx in -VISIBILITY_WINDOW_PX..=VISIBILITY_WINDOW_PX {
             let Some(i) = image.index(cx + dx, cy + dy) else {
                 continue;
             };

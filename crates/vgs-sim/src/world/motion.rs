@@ -22,6 +22,7 @@ pub const FPS: f64 = 30.0;
 
 /// Who performs the demonstration, as far as motion is concerned.
 #[derive(Debug, Clone, PartialEq)]
+#[allow(clippy::large_enum_variant)] // one per scene
 pub enum Profile {
     /// Smooth minimum-jerk motion.
     Robot,
@@ -45,11 +46,7 @@ impl HumanMotion {
     /// Draws a human's motion parameters.
     pub fn draw(rng: &mut ChaCha8Rng) -> Self {
         let unit = |rng: &mut ChaCha8Rng| {
-            Vector3::new(
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-            )
+            Vector3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))
         };
         let tremor = [0, 1, 2].map(|_| {
             let f = rng.random_range(8.0..12.0);
@@ -74,8 +71,7 @@ impl HumanMotion {
 
     /// Speed of the warped clock at normalised time `x ∈ [0, 1]` (un-normalised).
     fn speed(&self, x: f64) -> f64 {
-        let wobble =
-            1.0 + self.speed_wobble * (std::f64::consts::TAU * 1.5 * x + self.speed_phase).sin();
+        let wobble = 1.0 + self.speed_wobble * (std::f64::consts::TAU * 1.5 * x + self.speed_phase).sin();
         let in_pause = x > self.pause_at && x < self.pause_at + self.pause_length;
         if in_pause {
             0.05
@@ -90,9 +86,7 @@ impl HumanMotion {
         let integrate = |to: f64| {
             let n = ((to.clamp(0.0, 1.0)) * STEPS as f64).ceil() as usize;
             let dx = if n == 0 { 0.0 } else { to / n as f64 };
-            (0..n)
-                .map(|i| self.speed((i as f64 + 0.5) * dx) * dx)
-                .sum::<f64>()
+            (0..n).map(|i| self.speed((i as f64 + 0.5) * dx) * dx).sum::<f64>()
         };
         integrate(x) / integrate(1.0)
     }
@@ -155,12 +149,7 @@ impl Timing {
             let bump = local.powi(4) * (1.0 - local) / (0.8f64.powi(4) * 0.2);
             along += h.overshoot * bump;
         }
-        PathProgress {
-            leg,
-            along,
-            jitter,
-            settled: x >= 1.0,
-        }
+        PathProgress { leg, along, jitter, settled: x >= 1.0 }
     }
 }
 
@@ -206,12 +195,7 @@ mod tests {
     use rand::SeedableRng;
 
     fn timing(profile: Profile) -> Timing {
-        Timing {
-            start: 10.0,
-            end: 100.0,
-            legs: 1,
-            profile,
-        }
+        Timing { start: 10.0, end: 100.0, legs: 1, profile }
     }
 
     #[test]
@@ -231,9 +215,7 @@ mod tests {
     fn human_progress_overshoots_and_settles_without_jitter() {
         let mut rng = ChaCha8Rng::seed_from_u64(4);
         let t = timing(Profile::Human(HumanMotion::draw(&mut rng)));
-        let max = (0..=120)
-            .map(|f| t.progress(f as f64).along)
-            .fold(f64::MIN, f64::max);
+        let max = (0..=120).map(|f| t.progress(f as f64).along).fold(f64::MIN, f64::max);
         assert!(max > 1.02, "overshoot {max}");
         let end = t.progress(110.0);
         assert!((end.along - 1.0).abs() < 1e-12);
@@ -245,11 +227,7 @@ mod tests {
     fn carry_path_starts_and_ends_at_its_waypoints() {
         let a = vgs_geometry::pose::from_xyz_rpy(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
         let b = vgs_geometry::pose::from_xyz_rpy(0.2, 0.1, 0.0, 0.0, 0.0, 0.3);
-        let path = CarryPath {
-            waypoints: vec![a, b],
-            lift: 0.05,
-            timing: timing(Profile::Robot),
-        };
+        let path = CarryPath { waypoints: vec![a, b], lift: 0.05, timing: timing(Profile::Robot) };
         assert!((path.pose_at(0.0).translation.vector - a.translation.vector).norm() < 1e-12);
         assert!((path.pose_at(120.0).translation.vector - b.translation.vector).norm() < 1e-12);
         assert!(path.pose_at(55.0).translation.z > 0.04);

@@ -1,0 +1,138 @@
+//! `vgs demo`: the whole mission so far on built-in defaults.
+//!
+//! Today that is the synthetic world: one human demonstration of each task is rendered with
+//! its ground truth into `OUT/<task>/` (frames, parts maps, truth files, preview GIF), a
+//! contact sheet `OUT/contact_sheet.png` shows the first, middle and last frame of each with
+//! the true association drawn on, and a table reports, per kernel, the error of the true
+//! association at the start and at the end of the demonstration (it must close).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use clap::Args;
+use image::{Rgb, RgbImage};
+use vgs_sim::{build_scene, dataset, Demonstrator, SceneOptions, SceneSpec, Setting, Task};
+
+/// Marks a directory as written by `vgs demo`, which may then overwrite it.
+const MARKER: &str = ".vgs-demo";
+
+#[derive(Args, Debug)]
+pub struct DemoArgs {
+    /// Output directory.
+    #[arg(long, default_value = "vgs-demo")]
+    out: PathBuf,
+    /// Frames per demonstration.
+    #[arg(long, default_value_t = 90)]
+    frames: u32,
+    /// Image size, WxH.
+    #[arg(long, default_value = "640x480")]
+    size: String,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Overwrite a non-empty directory that `vgs demo` did not write.
+    #[arg(long)]
+    force: bool,
+}
+
+/// Prepares `out`: refuses a non-empty directory that isn't an earlier demo's, unless `force`.
+fn prepare(out: &Path, force: bool) -> Result<()> {
+    if out.exists() {
+        let ours = out.join(MARKER).exists();
+        let empty = std::fs::read_dir(out).with_context(|| format!("reading {}", out.display()))?.next().is_none();
+        if !ours && !empty && !force {
+            anyhow::bail!("{} exists, is not empty and was not written by vgs demo (use --force)", out.display());
+        }
+    }
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    dataset::atomic_write(&out.join(MARKER), b"written by vgs demo\n")?;
+    Ok(())
+}
+
+pub fn run(args: DemoArgs) -> Result<()> {
+    prepare(&args.out, args.force)?;
+    let mut sheet_rows = Vec::new();
+    println!("{:<10} {:<5} {:>10} {:>10} {:>9}", "task", "kernel", "start px", "final px", "visible");
+    for &task in Task::ALL {
+        let spec = crate::sim::parse_spec(task.name(), "human", "default", args.seed, args.frames, &args.size)?;
+        let spec = SceneSpec { demonstrator: Demonstrator::Human, setting: Setting::Default, ..spec };
+        let scene = build_scene(&spec, &SceneOptions::default())?;
+        let dir = args.out.join(task.name());
+        let bar = crate::progress::bar(spec.frames as u64, task.name());
+        let summary = dataset::write_dataset(&scene, &dir, true, &|| bar.inc(1))
+            .with_context(|| format!("writing {}", dir.display()))?;
+        bar.finish_and_clear();
+        let last = (spec.frames - 1) as f64;
+        for (k, kernel) in scene.kernels.iter().enumerate() {
+            let start = scene.kernel_error(k, 0.0).map_or(f64::NAN, |e| e.norm());
+            let end = scene.kernel_error(k, last).map_or(f64::NAN, |e| e.norm());
+            let visible = summary
+                .truth
+                .iter()
+                .filter(|t| kernel.roles.iter().all(|r| t.roles.get(r).is_some_and(|v| v.visible)))
+                .count() as f64
+                / summary.truth.len().max(1) as f64;
+            println!(
+                "{:<10} {:<5} {:>10.1} {:>10.2} {:>8.0}%",
+                task.name(),
+                kernel.kind.name(),
+                start,
+                end,
+                100.0 * visible
+            );
+        }
+        let picks = [0, spec.frames / 2, spec.frames - 1];
+        let row: Vec<RgbImage> = picks.iter().map(|&f| annotated_frame(&scene, f)).collect();
+        sheet_rows.push(row);
+    }
+    let sheet = contact_sheet(&sheet_rows);
+    let path = args.out.join("contact_sheet.png");
+    let png = dataset::encode_png(&path, sheet.width(), sheet.height(), 3, sheet.as_raw())?;
+    dataset::atomic_write(&path, &png)?;
+    println!("wrote {} (one folder per task, contact_sheet.png)", args.out.display());
+    Ok(())
+}
+
+/// Frame `frame` with the true association's role points drawn on (green) at half size.
+fn annotated_frame(scene: &vgs_sim::Scene, frame: u32) -> RgbImage {
+    let image = scene.render(frame);
+    let mut rgb = RgbImage::from_raw(image.width, image.height, image.rgb).unwrap_or_default();
+    for role in &scene.roles {
+        for p in scene.role_pixels(role, frame as f64) {
+            draw_cross(&mut rgb, p.x, p.y, Rgb([40, 255, 40]));
+        }
+    }
+    let (w, h) = (rgb.width() / 2, rgb.height() / 2);
+    image::imageops::resize(&rgb, w.max(1), h.max(1), image::imageops::FilterType::Triangle)
+}
+
+fn draw_cross(img: &mut RgbImage, x: f64, y: f64, colour: Rgb<u8>) {
+    if !x.is_finite() || !y.is_finite() {
+        return;
+    }
+    let (cx, cy) = (x.floor() as i64, y.floor() as i64);
+    for d in -6i64..=6 {
+        for (px, py) in [(cx + d, cy), (cx, cy + d)] {
+            if px >= 0 && py >= 0 && (px as u32) < img.width() && (py as u32) < img.height() {
+                img.put_pixel(px as u32, py as u32, colour);
+            }
+        }
+    }
+}
+
+fn contact_sheet(rows: &[Vec<RgbImage>]) -> RgbImage {
+    let (cell_w, cell_h) = rows.first().and_then(|r| r.first()).map_or((1, 1), |i| (i.width(), i.height()));
+    let cols = rows.iter().map(|r| r.len()).max().unwrap_or(1) as u32;
+    let mut sheet = RgbImage::from_pixel(cols * (cell_w + 4), rows.len() as u32 * (cell_h + 4), Rgb([20, 20, 20]));
+    for (r, row) in rows.iter().enumerate() {
+        for (c, img) in row.iter().enumerate() {
+            image::imageops::overlay(
+                &mut sheet,
+                img,
+                (c as u32 * (cell_w + 4)) as i64,
+                (r as u32 * (cell_h + 4)) as i64,
+            );
+        }
+    }
+    sheet
+}

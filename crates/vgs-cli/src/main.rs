@@ -1,0 +1,48 @@
+//! `vgs` — learn a robot manipulation skill from one video (VGS-IL), drive a robot with it.
+//!
+//! This binary only parses arguments, reports progress and calls the library crates:
+//!
+//! | command | what it does | library |
+//! |---|---|---|
+//! | `vgs sim` | renders one demonstration with exact ground truth | `vgs-sim` |
+//! | `vgs demo` | the whole mission so far, on built-in defaults | all |
+
+mod demo;
+mod progress;
+mod sim;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "vgs", version, about = "Visual geometric skills: learn a manipulation skill from one video")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a synthetic demonstration with exact ground truth.
+    Sim(sim::SimArgs),
+    /// Run the whole mission so far on built-in defaults and write everything it shows.
+    Demo(demo::DemoArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Sim(args) => sim::run(args),
+        Command::Demo(args) => demo::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            // One line: the outermost context and its causes.
+            let chain: Vec<String> = err.chain().map(|e| e.to_string()).collect();
+            eprintln!("error: {}", chain.join(": "));
+            ExitCode::FAILURE
+        }
+    }
+}
