@@ -1,0 +1,366 @@
+//! Corner keypoints: FAST-9 candidates ranked by the Harris response (as in ORB), radius
+//! non-maximum suppression, top-N, optional sub-pixel refinement.
+//!
+//! Pipeline for one frame (grey = BT.601 luma):
+//! 1. FAST-9 segment test with threshold [`DetectorConfig::fast_threshold`], optionally thinned by
+//!    a 3×3 suppression on the FAST score ([`fast`]);
+//! 2. Harris response (7×7 window, Gaussian σ = 1, k = 0.04) at every surviving candidate
+//!    ([`harris`]);
+//! 3. candidates sorted by response, ties broken by position (row, then column), so the result
+//!    is deterministic;
+//! 4. greedy radius suppression in that order: a candidate is kept only if no kept keypoint lies
+//!    closer than [`DetectorConfig::nms_radius`]; stops at [`DetectorConfig::max_keypoints`].
+//!    With sub-pixel refinement the distance test uses the *refined* positions, so the guarantee
+//!    "no two keypoints closer than the radius" holds for what is returned;
+//! 5. refinement: climb the Harris response to a local maximum (at most 2 pixel steps), then fit
+//!    a parabola through the response in x and in y (offsets clamped to ±0.5 px).
+//!
+//! Why this detector (measured, see `benches/keypoints.rs`): FAST+Harris gives corners that are
+//! well localised on man-made edges and cost ≈ 1 ms for a textured 640×480 frame on one core;
+//! a dense Harris or Shi–Tomasi map costs several times more for the same top-60. Coordinates
+//! follow the workspace convention: the centre of pixel `(i, j)` is `(i + 0.5, j + 0.5)`.
+//! Keypoints are never closer than [`DetectorConfig::border`] pixels to the image edge; a frame
+//! with little texture simply yields fewer than `max_keypoints` keypoints.
+
+pub mod fast;
+pub mod harris;
+
+use crate::gray::{to_gray, Gradients};
+use crate::VisionError;
+use fast::{detect_fast9, FastCorner};
+use harris::HarrisResponse;
+use image::{GrayImage, RgbImage};
+use serde::{Deserialize, Serialize};
+
+/// A detected corner.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Keypoint {
+    /// Column coordinate in pixels (pixel centres at `i + 0.5`).
+    pub x: f32,
+    /// Row coordinate in pixels (pixel centres at `j + 0.5`).
+    pub y: f32,
+    /// Harris response at the FAST pixel the keypoint came from — the ranking key (larger is a
+    /// stronger corner; see [`harris`]). Refinement moves the position, not the score, so the
+    /// top-N of a run is exactly the first N of a run with a larger N.
+    pub score: f32,
+}
+
+impl Keypoint {
+    /// The keypoint as a geometry point `(u, v)`.
+    pub fn position(&self) -> vgs_geometry::Point2<f64> {
+        vgs_geometry::Point2::new(self.x as f64, self.y as f64)
+    }
+
+    /// Euclidean distance to another keypoint, in pixels.
+    pub fn distance_to(&self, other: &Keypoint) -> f32 {
+        (self.x - other.x).hypot(self.y - other.y)
+    }
+}
+
+/// Parameters of the keypoint detector.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct DetectorConfig {
+    /// FAST intensity threshold (0–255). Default 20; lower it for low-texture scenes.
+    pub fast_threshold: u8,
+    /// Thin FAST candidates with a 3×3 suppression on the FAST score before Harris. Default true
+    /// (≈ 3× fewer Harris evaluations, same top-N in practice).
+    pub fast_nonmax: bool,
+    /// Half side of the Harris window (`3` → 7×7, as ORB). Default 3.
+    pub harris_half_window: usize,
+    /// σ of the Gaussian weighting inside the Harris window, in pixels. Default 1.
+    pub harris_sigma: f32,
+    /// Harris sensitivity `k`. Default 0.04.
+    pub harris_k: f32,
+    /// Candidates with a Harris response `≤ min_response` are dropped (edges score negative).
+    /// Default 0.
+    pub min_response: f32,
+    /// No two keypoints closer than this many pixels. Default 8.
+    pub nms_radius: f32,
+    /// Keep at most this many keypoints, strongest first. Default 60.
+    pub max_keypoints: usize,
+    /// Minimum distance of a keypoint's pixel from the image edge. Default 8 (≥ 3 + window).
+    pub border: u32,
+    /// Sub-pixel refinement by a quadratic fit of the response. Default true.
+    pub subpixel: bool,
+}
+
+impl Default for DetectorConfig {
+    fn default() -> Self {
+        DetectorConfig {
+            fast_threshold: 20,
+            fast_nonmax: true,
+            harris_half_window: 3,
+            harris_sigma: 1.0,
+            harris_k: 0.04,
+            min_response: 0.0,
+            nms_radius: 8.0,
+            max_keypoints: 60,
+            border: 8,
+            subpixel: true,
+        }
+    }
+}
+
+impl DetectorConfig {
+    /// Checks that every value is in range.
+    pub fn validate(&self) -> Result<(), VisionError> {
+        let fail = |message: &str| Err(VisionError::InvalidConfig(message.to_string()));
+        if !(self.nms_radius.is_finite() && self.nms_radius >= 0.0) {
+            return fail("DetectorConfig::nms_radius must be finite and ≥ 0");
+        }
+        if !self.harris_k.is_finite() || !self.min_response.is_finite() {
+            return fail("DetectorConfig::harris_k and min_response must be finite");
+        }
+        if !(self.harris_sigma.is_finite() && self.harris_sigma > 0.0) {
+            return fail("DetectorConfig::harris_sigma must be positive");
+        }
+        if self.harris_half_window == 0 || self.harris_half_window > 15 {
+            return fail("DetectorConfig::harris_half_window must be in 1..=15");
+        }
+        Ok(())
+    }
+}
+
+/// A candidate after Harris scoring.
+#[derive(Debug, Clone, Copy)]
+struct Candidate {
+    x: u32,
+    y: u32,
+    response: f32,
+}
+
+/// How many pixel steps the refinement may climb the response.
+const MAX_CLIMB_STEPS: usize = 2;
+
+/// A keypoint detector that keeps its scratch buffers between frames.
+#[derive(Debug, Clone)]
+pub struct KeypointDetector {
+    config: DetectorConfig,
+    gradients: Gradients,
+    fast_scores: Vec<u16>,
+    fast_corners: Vec<FastCorner>,
+    candidates: Vec<Candidate>,
+    grid_heads: Vec<u32>,
+    grid_next: Vec<u32>,
+}
+
+impl KeypointDetector {
+    /// A detector with the given configuration (validated).
+    pub fn new(config: DetectorConfig) -> Result<Self, VisionError> {
+        config.validate()?;
+        Ok(KeypointDetector {
+            config,
+            gradients: Gradients::default(),
+            fast_scores: Vec::new(),
+            fast_corners: Vec::new(),
+            candidates: Vec::new(),
+            grid_heads: Vec::new(),
+            grid_next: Vec::new(),
+        })
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &DetectorConfig {
+        &self.config
+    }
+
+    /// Detects keypoints in an RGB frame (via its luma).
+    pub fn detect(&mut self, image: &RgbImage) -> Vec<Keypoint> {
+        self.detect_gray(&to_gray(image))
+    }
+
+    /// Detects keypoints in a grey image; strongest first (ties by row, then column).
+    pub fn detect_gray(&mut self, gray: &GrayImage) -> Vec<Keypoint> {
+        let config = &self.config;
+        if config.max_keypoints == 0 {
+            return Vec::new();
+        }
+        detect_fast9(
+            gray,
+            config.fast_threshold,
+            config.border,
+            config.fast_nonmax,
+            &mut self.fast_scores,
+            &mut self.fast_corners,
+        );
+        self.gradients.compute_into(gray);
+        let harris = HarrisResponse::new(
+            &self.gradients,
+            config.harris_half_window,
+            config.harris_sigma,
+            config.harris_k,
+        );
+        self.candidates.clear();
+        self.candidates
+            .extend(self.fast_corners.iter().filter_map(|corner| {
+                let response = harris.at(corner.x as i64, corner.y as i64)?;
+                (response > config.min_response).then_some(Candidate {
+                    x: corner.x,
+                    y: corner.y,
+                    response,
+                })
+            }));
+        self.candidates.sort_unstable_by(|a, b| {
+            b.response
+                .total_cmp(&a.response)
+                .then(a.y.cmp(&b.y))
+                .then(a.x.cmp(&b.x))
+        });
+        // Acceptance order is candidate order, so the result is already strongest first.
+        suppress_within_radius(
+            &self.candidates,
+            &harris,
+            config,
+            (gray.width(), gray.height()),
+            &mut self.grid_heads,
+            &mut self.grid_next,
+        )
+    }
+}
+
+/// Detects keypoints with a one-off detector (allocates scratch buffers; prefer
+/// [`KeypointDetector`] for video).
+pub fn detect_keypoints(
+    image: &RgbImage,
+    config: &DetectorConfig,
+) -> Result<Vec<Keypoint>, VisionError> {
+    Ok(KeypointDetector::new(config.clone())?.detect(image))
+}
+
+/// Sorts by score (descending), then row, then column.
+pub fn sort_strongest_first(keypoints: &mut [Keypoint]) {
+    keypoints.sort_by(|a, b| {
+        b.score
+            .total_cmp(&a.score)
+            .then(a.y.total_cmp(&b.y))
+            .then(a.x.total_cmp(&b.x))
+    });
+}
+
+/// Greedy suppression over sorted candidates with a uniform grid of accepted keypoints.
+fn suppress_within_radius(
+    candidates: &[Candidate],
+    harris: &HarrisResponse<'_>,
+    config: &DetectorConfig,
+    (width, height): (u32, u32),
+    heads: &mut Vec<u32>,
+    next: &mut Vec<u32>,
+) -> Vec<Keypoint> {
+    const NONE: u32 = u32::MAX;
+    let radius = config.nms_radius;
+    let cell = radius.max(1.0);
+    let columns = (width as f32 / cell).ceil() as usize + 1;
+    let rows = (height as f32 / cell).ceil() as usize + 1;
+    heads.clear();
+    heads.resize(columns * rows, NONE);
+    next.clear();
+    let mut kept: Vec<Keypoint> = Vec::with_capacity(config.max_keypoints);
+    for candidate in candidates {
+        let keypoint = if config.subpixel {
+            refine(harris, candidate)
+        } else {
+            Keypoint {
+                x: candidate.x as f32 + 0.5,
+                y: candidate.y as f32 + 0.5,
+                score: candidate.response,
+            }
+        };
+        let cell_x = ((keypoint.x / cell) as usize).min(columns - 1);
+        let cell_y = ((keypoint.y / cell) as usize).min(rows - 1);
+        let mut too_close = false;
+        'search: for ny in cell_y.saturating_sub(1)..=(cell_y + 1).min(rows - 1) {
+            for nx in cell_x.saturating_sub(1)..=(cell_x + 1).min(columns - 1) {
+                let mut index = heads[ny * columns + nx];
+                while index != NONE {
+                    if kept[index as usize].distance_to(&keypoint) < radius {
+                        too_close = true;
+                        break 'search;
+                    }
+                    index = next[index as usize];
+                }
+            }
+        }
+        if too_close {
+            continue;
+        }
+        let slot = cell_y * columns + cell_x;
+        next.push(heads[slot]);
+        heads[slot] = kept.len() as u32;
+        kept.push(keypoint);
+        if kept.len() >= config.max_keypoints {
+            break;
+        }
+    }
+    kept
+}
+
+/// Climbs to a local maximum of the response, then fits parabolas in x and y.
+fn refine(harris: &HarrisResponse<'_>, candidate: &Candidate) -> Keypoint {
+    let (mut x, mut y) = (candidate.x as i64, candidate.y as i64);
+    let mut best = candidate.response;
+    for _ in 0..MAX_CLIMB_STEPS {
+        let mut step = None;
+        for (dx, dy) in NEIGHBOURS_8 {
+            if let Some(response) = harris.at(x + dx, y + dy) {
+                if response > best {
+                    best = response;
+                    step = Some((dx, dy));
+                }
+            }
+        }
+        match step {
+            Some((dx, dy)) => {
+                x += dx;
+                y += dy;
+            }
+            None => break,
+        }
+    }
+    let offset = |before: Option<f32>, after: Option<f32>| match (before, after) {
+        (Some(a), Some(c)) => parabola_peak(a, best, c),
+        _ => 0.0,
+    };
+    let dx = offset(harris.at(x - 1, y), harris.at(x + 1, y));
+    let dy = offset(harris.at(x, y - 1), harris.at(x, y + 1));
+    Keypoint {
+        x: x as f32 + 0.5 + dx,
+        y: y as f32 + 0.5 + dy,
+        score: candidate.response,
+    }
+}
+
+/// Neighbour offsets in raster order (deterministic climbing).
+const NEIGHBOURS_8: [(i64, i64); 8] = [
+    (-1, -1),
+    (0, -1),
+    (1, -1),
+    (-1, 0),
+    (1, 0),
+    (-1, 1),
+    (0, 1),
+    (1, 1),
+];
+
+/// Abscissa of the vertex of the parabola through `(-1, a), (0, b), (1, c)`, clamped to ±0.5;
+/// 0 when `b` is not a strict maximum of a concave fit.
+fn parabola_peak(a: f32, b: f32, c: f32) -> f32 {
+    let curvature = a - 2.0 * b + c;
+    if curvature < 0.0 {
+        (0.5 * (a - c) / curvature).clamp(-0.5, 0.5)
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parabola_peak;
+
+    #[test]
+    fn parabola_peak_finds_the_vertex() {
+        // f(t) = -(t - 0.3)²: f(-1) = -1.69, f(0) = -0.09, f(1) = -0.49.
+        assert!((parabola_peak(-1.69, -0.09, -0.49) - 0.3).abs() < 1e-5);
+        assert_eq!(parabola_peak(1.0, 0.0, 1.0), 0.0);
+    }
+}

@@ -1,0 +1,125 @@
+mod common;
+
+use common::SmoothTexture;
+use image::{Rgb, RgbImage};
+use vgs_vision::gray::to_gray;
+use vgs_vision::klt::{track_points, KltConfig, KltTracker, LossReason, Pyramid, TrackStatus};
+
+fn grid_points() -> Vec<(f32, f32)> {
+    let mut points = Vec::new();
+    for i in 0..5 {
+        for j in 0..4 {
+            points.push((60.0 + 50.0 * i as f32 + 0.3, 50.0 + 45.0 * j as f32 + 0.6));
+        }
+    }
+    points
+}
+
+#[test]
+fn tracks_a_translated_texture_by_3_3_and_minus_2_1_within_0_1_px() {
+    let texture = SmoothTexture::new(42);
+    let first = texture.render(320, 240, (0.0, 0.0));
+    let second = texture.render(320, 240, (3.3, -2.1));
+    let points = grid_points();
+    let mut tracker = KltTracker::new(KltConfig::default(), &first, &points).unwrap();
+    let tracked = tracker.track(&second).unwrap();
+    for (start, result) in points.iter().zip(tracked) {
+        assert_eq!(result.status, TrackStatus::Tracked, "{start:?}");
+        let error = (result.x - start.0 - 3.3).hypot(result.y - start.1 + 2.1);
+        assert!(
+            error < 0.1,
+            "{start:?} → ({}, {}): error {error}",
+            result.x,
+            result.y
+        );
+        assert!(result.residual < 0.02);
+    }
+}
+
+#[test]
+fn large_motion_needs_the_pyramid() {
+    let texture = SmoothTexture::new(43);
+    let first = to_gray(&texture.render(320, 240, (0.0, 0.0)));
+    let second = to_gray(&texture.render(320, 240, (9.0, 6.5)));
+    let points = grid_points();
+    let config = KltConfig::default();
+    let (a, b) = (Pyramid::new(&first, 3), Pyramid::new(&second, 3));
+    let tracked = track_points(&a, &b, &points, &config);
+    let good = points
+        .iter()
+        .zip(&tracked)
+        .filter(|(p, t)| t.is_tracked() && (t.x - p.0 - 9.0).hypot(t.y - p.1 - 6.5) < 0.1)
+        .count();
+    assert!(
+        good >= points.len() - 1,
+        "only {good} of {} tracked",
+        points.len()
+    );
+}
+
+#[test]
+fn points_are_lost_when_they_leave_the_image_or_lack_texture() {
+    // A textured band on the left, flat grey on the right.
+    let texture = SmoothTexture::new(44);
+    let make = |dx: f32| {
+        let textured = texture.render(320, 240, (dx, 0.0));
+        RgbImage::from_fn(320, 240, |x, y| {
+            if x < 200 {
+                *textured.get_pixel(x, y)
+            } else {
+                Rgb([128; 3])
+            }
+        })
+    };
+    let first = make(0.0);
+    let points = [(100.0, 100.0), (260.0, 120.0), (-5.0, 10.0)];
+    let mut tracker = KltTracker::new(KltConfig::default(), &first, &points).unwrap();
+    let tracked = tracker.track(&make(1.5)).unwrap().to_vec();
+    assert!(tracked[0].is_tracked());
+    assert_eq!(tracked[1].status, TrackStatus::Lost(LossReason::Untextured));
+    assert_eq!(tracked[2].status, TrackStatus::Lost(LossReason::LeftImage));
+    // The texture slides out of the image to the left: the point follows it and is lost.
+    let texture_left = SmoothTexture::new(45);
+    let first = texture_left.render(160, 120, (0.0, 0.0));
+    let mut tracker = KltTracker::new(KltConfig::default(), &first, &[(6.0, 60.0)]).unwrap();
+    let mut reason = None;
+    for step in 1..=10 {
+        let frame = texture_left.render(160, 120, (-2.0 * step as f32, 0.0));
+        let point = tracker.track(&frame).unwrap()[0];
+        if let TrackStatus::Lost(why) = point.status {
+            reason = Some(why);
+            break;
+        }
+    }
+    assert_eq!(reason, Some(LossReason::LeftImage));
+    // Once lost, a point stays lost even if the content comes back.
+    let point = tracker.track(&first).unwrap()[0];
+    assert!(!point.is_tracked());
+}
+
+#[test]
+fn appearance_change_is_a_loss_and_wrong_frame_size_an_error() {
+    let texture = SmoothTexture::new(46);
+    let first = texture.render(160, 120, (0.0, 0.0));
+    let mut replaced = SmoothTexture::new(999).render(160, 120, (0.0, 0.0));
+    // Same structure everywhere but a different texture in the middle.
+    for y in 40..80 {
+        for x in 60..100 {
+            let p = replaced.get_pixel(x, y).0;
+            replaced.put_pixel(x, y, Rgb([255 - p[0], 255 - p[1], 255 - p[2]]));
+        }
+    }
+    let mut tracker = KltTracker::new(KltConfig::default(), &first, &[(80.0, 60.0)]).unwrap();
+    let point = tracker.track(&replaced).unwrap()[0];
+    assert!(!point.is_tracked(), "{point:?}");
+    assert!(tracker.track(&RgbImage::new(10, 10)).is_err());
+    assert!(KltTracker::new(
+        KltConfig {
+            levels: 0,
+            ..KltConfig::default()
+        },
+        &first,
+        &[]
+    )
+    .is_err());
+}
