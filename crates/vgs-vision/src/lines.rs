@@ -4,7 +4,8 @@
 //!
 //! Steps on the luma image:
 //! 1. Sobel gradient; pixels whose magnitude is below [`LineConfig::min_gradient`] are unusable;
-//! 2. seeds in order of decreasing magnitude (ties by raster index → deterministic);
+//! 2. seeds in order of decreasing magnitude, quantised to 1024 bins (LSD's pseudo-ordering, a
+//!    linear-time counting sort; raster order within a bin → deterministic);
 //! 3. from each unused seed, grow an 8-connected region of unused pixels whose gradient direction
 //!    is within [`LineConfig::angle_tolerance_deg`] of the region's mean direction (the mean is
 //!    updated as pixels join);
@@ -27,7 +28,6 @@ use crate::gray::{to_gray, Gradients};
 use crate::VisionError;
 use image::{GrayImage, RgbImage};
 use serde::{Deserialize, Serialize};
-use std::f32::consts::PI;
 
 /// Parameters of the line detector.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -121,6 +121,18 @@ impl LineSegment {
     }
 }
 
+/// Number of magnitude bins of the seed order (LSD uses 1024).
+const MAGNITUDE_BINS: usize = 1024;
+/// Magnitudes at or above this (grey levels per pixel) share the top bin; the largest possible
+/// Sobel-derived magnitude is ≈ 180.
+const MAGNITUDE_CAP: f32 = 256.0;
+
+/// The seed-order bin of a magnitude: 0 (weakest) … `MAGNITUDE_BINS − 1` (strongest).
+fn magnitude_bin(magnitude: f32) -> u16 {
+    let scaled = magnitude / MAGNITUDE_CAP * MAGNITUDE_BINS as f32;
+    (scaled as usize).min(MAGNITUDE_BINS - 1) as u16
+}
+
 const UNUSABLE: u8 = 0;
 const AVAILABLE: u8 = 1;
 const USED: u8 = 2;
@@ -131,9 +143,16 @@ pub struct LineDetector {
     config: LineConfig,
     gradients: Gradients,
     magnitude: Vec<f32>,
-    direction: Vec<f32>,
+    /// Unit gradient vector `(x, y)` of each usable pixel (angles are compared by dot product:
+    /// no trigonometry in the growing loop).
+    direction: Vec<[f32; 2]>,
     state: Vec<u8>,
-    seeds: Vec<(u32, u32)>,
+    /// Usable pixels in seed order.
+    seeds: Vec<u32>,
+    /// Counting-sort scratch: pixels per magnitude bin.
+    bin_counts: Vec<u32>,
+    /// Magnitude bin of each usable pixel (same order as `seeds` before sorting).
+    bins: Vec<u16>,
     region: Vec<u32>,
 }
 
@@ -148,6 +167,8 @@ impl LineDetector {
             direction: Vec::new(),
             state: Vec::new(),
             seeds: Vec::new(),
+            bin_counts: Vec::new(),
+            bins: Vec::new(),
             region: Vec::new(),
         })
     }
@@ -167,18 +188,20 @@ impl LineDetector {
         self.prepare(gray);
         let tolerance = self.config.angle_tolerance_deg.to_radians();
         let mut segments = Vec::new();
+        // A segment of length L covers at least L·min_density pixels.
+        let min_pixels = (self.config.min_length * self.config.min_density).max(2.0) as usize;
         for seed_number in 0..self.seeds.len() {
-            let seed = self.seeds[seed_number].1;
+            let seed = self.seeds[seed_number];
             if self.state[seed as usize] != AVAILABLE {
                 continue;
             }
-            let mut fit = self.grow_and_fit(seed, tolerance);
+            let mut fit = self.grow_and_fit(seed, tolerance, min_pixels);
             if fit.is_some_and(|f| f.density < self.config.min_density) {
                 // Give the pixels back and try once more with a tighter tolerance.
                 for &pixel in &self.region {
                     self.state[pixel as usize] = AVAILABLE;
                 }
-                fit = self.grow_and_fit(seed, 0.5 * tolerance);
+                fit = self.grow_and_fit(seed, 0.5 * tolerance, min_pixels);
             }
             if let Some(fit) = fit {
                 let long_enough = fit.segment.length() >= self.config.min_length;
@@ -204,38 +227,66 @@ impl LineDetector {
         self.magnitude.clear();
         self.magnitude.resize(count, 0.0);
         self.direction.clear();
-        self.direction.resize(count, 0.0);
+        self.direction.resize(count, [0.0; 2]);
         self.state.clear();
         self.state.resize(count, UNUSABLE);
         self.seeds.clear();
+        self.bins.clear();
         let threshold = self.config.min_gradient;
         for index in 0..count {
             // Sobel is 8× the per-pixel derivative.
             let gx = self.gradients.gx[index] as f32 / 8.0;
             let gy = self.gradients.gy[index] as f32 / 8.0;
-            let magnitude = gx.hypot(gy);
+            let magnitude = (gx * gx + gy * gy).sqrt();
             if magnitude >= threshold && magnitude > 0.0 {
                 self.magnitude[index] = magnitude;
-                self.direction[index] = gy.atan2(gx);
+                self.direction[index] = [gx / magnitude, gy / magnitude];
                 self.state[index] = AVAILABLE;
-                // Quantise for a stable order; the raster index breaks ties.
-                let key = u32::MAX - (magnitude * 64.0) as u32;
-                self.seeds.push((key, index as u32));
+                self.seeds.push(index as u32);
+                self.bins.push(magnitude_bin(magnitude));
             }
         }
-        self.seeds.sort_unstable();
+        self.sort_seeds_by_decreasing_magnitude();
+    }
+
+    /// Stable counting sort of the seeds by decreasing magnitude bin (LSD's pseudo-ordering):
+    /// linear time, and raster order inside a bin keeps it deterministic.
+    fn sort_seeds_by_decreasing_magnitude(&mut self) {
+        self.bin_counts.clear();
+        self.bin_counts.resize(MAGNITUDE_BINS + 1, 0);
+        for &bin in &self.bins {
+            self.bin_counts[MAGNITUDE_BINS - 1 - bin as usize + 1] += 1;
+        }
+        for i in 1..=MAGNITUDE_BINS {
+            self.bin_counts[i] += self.bin_counts[i - 1];
+        }
+        let mut sorted = vec![0u32; self.seeds.len()];
+        for (&seed, &bin) in self.seeds.iter().zip(&self.bins) {
+            let slot = &mut self.bin_counts[MAGNITUDE_BINS - 1 - bin as usize];
+            sorted[*slot as usize] = seed;
+            *slot += 1;
+        }
+        self.seeds = sorted;
     }
 
     /// Grows a region from `seed` (marking its pixels used) and fits a rectangle to it.
-    fn grow_and_fit(&mut self, seed: u32, tolerance: f32) -> Option<RectangleFit> {
+    /// Regions smaller than `min_pixels` are not fitted (they cannot make a long enough segment).
+    fn grow_and_fit(
+        &mut self,
+        seed: u32,
+        tolerance: f32,
+        min_pixels: usize,
+    ) -> Option<RectangleFit> {
         let width = self.gradients.width as i64;
         let height = self.gradients.height as i64;
         self.region.clear();
         self.region.push(seed);
         self.state[seed as usize] = USED;
-        let seed_direction = self.direction[seed as usize];
-        let (mut sum_cos, mut sum_sin) = (seed_direction.cos(), seed_direction.sin());
-        let mut region_direction = seed_direction;
+        // Region direction = the normalised sum of the unit gradients; a pixel joins when the
+        // cosine of its angle to it is at least cos(tolerance).
+        let min_cosine = tolerance.cos();
+        let mut sum = self.direction[seed as usize];
+        let mut region_direction = sum;
         let mut cursor = 0;
         while cursor < self.region.len() {
             let pixel = self.region[cursor] as i64;
@@ -247,23 +298,28 @@ impl LineDetector {
                     if self.state[neighbour] != AVAILABLE {
                         continue;
                     }
-                    let direction = self.direction[neighbour];
-                    if angle_difference(direction, region_direction).abs() > tolerance {
+                    let [ux, uy] = self.direction[neighbour];
+                    if ux * region_direction[0] + uy * region_direction[1] < min_cosine {
                         continue;
                     }
                     self.state[neighbour] = USED;
                     self.region.push(neighbour as u32);
-                    sum_cos += direction.cos();
-                    sum_sin += direction.sin();
-                    region_direction = sum_sin.atan2(sum_cos);
+                    sum = [sum[0] + ux, sum[1] + uy];
+                    let length = (sum[0] * sum[0] + sum[1] * sum[1]).sqrt();
+                    if length > 0.0 {
+                        region_direction = [sum[0] / length, sum[1] / length];
+                    }
                 }
             }
+        }
+        if self.region.len() < min_pixels {
+            return None;
         }
         self.fit_rectangle(region_direction)
     }
 
     /// Weighted centroid + principal axis of the current region.
-    fn fit_rectangle(&self, region_direction: f32) -> Option<RectangleFit> {
+    fn fit_rectangle(&self, region_direction: [f32; 2]) -> Option<RectangleFit> {
         if self.region.len() < 2 {
             return None;
         }
@@ -295,10 +351,7 @@ impl LineDetector {
         let axis = 0.5 * (2.0 * sxy).atan2(sxx - syy);
         let (mut dx, mut dy) = (axis.cos(), axis.sin());
         // Orient so the gradient (towards brighter) points to the screen-left of the direction.
-        let (gx, gy) = (
-            (region_direction as f64).cos(),
-            (region_direction as f64).sin(),
-        );
+        let (gx, gy) = (region_direction[0] as f64, region_direction[1] as f64);
         if dx * (-gy) + dy * gx < 0.0 {
             dx = -dx;
             dy = -dy;
@@ -332,18 +385,6 @@ impl LineDetector {
 struct RectangleFit {
     segment: LineSegment,
     density: f32,
-}
-
-/// `a − b` wrapped to (−π, π].
-fn angle_difference(a: f32, b: f32) -> f32 {
-    let mut difference = a - b;
-    while difference > PI {
-        difference -= 2.0 * PI;
-    }
-    while difference <= -PI {
-        difference += 2.0 * PI;
-    }
-    difference
 }
 
 /// Segments with a one-off detector.

@@ -15,12 +15,15 @@
 //! 5. refinement: climb the Harris response to a local maximum (at most 2 pixel steps), then fit
 //!    a parabola through the response in x and in y (offsets clamped to ±0.5 px).
 //!
-//! Why this detector (measured, see `benches/keypoints.rs`): FAST+Harris gives corners that are
-//! well localised on man-made edges and cost ≈ 1 ms for a textured 640×480 frame on one core;
-//! a dense Harris or Shi–Tomasi map costs several times more for the same top-60. Coordinates
+//! Why this detector (measured with `cargo bench -p vgs-vision`, 640×480 cluttered frame, one
+//! core): FAST+Harris gives corners that are well localised on man-made edges; our vectorised
+//! FAST-9 plus sparse Harris, suppression and refinement takes ≈ 1.4 ms from luma (≈ 2 ms with
+//! the RGB→luma conversion and 60 patches), while `imageproc`'s `corners_fast9` alone takes
+//! ≈ 2.7 ms and its `oriented_fast` (ORB's detector) ≈ 2.7 ms. Coordinates
 //! follow the workspace convention: the centre of pixel `(i, j)` is `(i + 0.5, j + 0.5)`.
-//! Keypoints are never closer than [`DetectorConfig::border`] pixels to the image edge; a frame
-//! with little texture simply yields fewer than `max_keypoints` keypoints.
+//! The FAST pixel of every keypoint is at least [`DetectorConfig::border`] pixels from the image
+//! edge (refinement may move the keypoint ≤ 2.5 px closer); a frame with little texture simply
+//! yields fewer than `max_keypoints` keypoints.
 
 pub mod fast;
 pub mod harris;
@@ -79,7 +82,8 @@ pub struct DetectorConfig {
     pub nms_radius: f32,
     /// Keep at most this many keypoints, strongest first. Default 60.
     pub max_keypoints: usize,
-    /// Minimum distance of a keypoint's pixel from the image edge. Default 8 (≥ 3 + window).
+    /// Minimum distance of a candidate's pixel from the image edge. Default 8 (FAST's circle,
+    /// the Harris window and the refinement steps all fit inside).
     pub border: u32,
     /// Sub-pixel refinement by a quadratic fit of the response. Default true.
     pub subpixel: bool,
