@@ -122,11 +122,12 @@ struct FrameFeatures {
 /// Detects keypoints (and lines) on every frame of `input`, writing `keypoints.jsonl` and
 /// `overlay.gif` into `out_dir`; `progress` is called after every frame.
 pub fn features(
-    input: &Path,
+    input: impl AsRef<Path>,
     config: &FeaturesConfig,
-    out_dir: &Path,
+    out_dir: impl AsRef<Path>,
     mut progress: impl FnMut(&FeaturesProgress),
 ) -> Result<FeaturesSummary, VisionError> {
+    let (input, out_dir) = (input.as_ref(), out_dir.as_ref());
     let keypoint_detector = KeypointDetector::new(config.detector.clone())?;
     let line_detector = config.lines.clone().map(LineDetector::new).transpose()?;
     if let Some(options) = &config.overlay {
@@ -235,8 +236,12 @@ fn draw_overlay(
         keypoints.len(),
         segments.len()
     );
-    overlay::draw_label(&mut image, (4, 4), &label, &LabelStyle::default());
     let (width, height) = image.dimensions();
+    let style = LabelStyle {
+        scale: if width >= 480 { 2 } else { 1 },
+        ..LabelStyle::default()
+    };
+    overlay::draw_label(&mut image, (4, 4), &label, &style);
     if width > options.max_width {
         let new_height = ((height as u64 * options.max_width as u64) / width as u64).max(1) as u32;
         image = image::imageops::resize(

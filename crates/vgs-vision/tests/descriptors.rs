@@ -112,6 +112,14 @@ fn descriptors_near_the_border_do_not_panic() {
     assert_eq!(extractor.compute(&gray, &points).len(), 4);
     let sift = compute_sift(&gray, &points, &SiftConfig::default()).unwrap();
     assert_eq!(sift.len(), 4);
+    let empty = GrayImage::new(0, 0);
+    assert_eq!(extractor.compute(&empty, &points)[0].0, [0; 32]);
+    assert_eq!(
+        compute_sift(&empty, &points, &SiftConfig::default())
+            .unwrap()
+            .len(),
+        4
+    );
     let tiny = GrayImage::new(1, 1);
     assert_eq!(extractor.compute(&tiny, &points[..1]).len(), 1);
     assert_eq!(

@@ -113,6 +113,10 @@ fn appearance_change_is_a_loss_and_wrong_frame_size_an_error() {
     let point = tracker.track(&replaced).unwrap()[0];
     assert!(!point.is_tracked(), "{point:?}");
     assert!(tracker.track(&RgbImage::new(10, 10)).is_err());
+    // Degenerate frames do not panic: every point is simply outside.
+    let mut empty =
+        KltTracker::new(KltConfig::default(), &RgbImage::new(0, 0), &[(0.0, 0.0)]).unwrap();
+    assert!(!empty.track(&RgbImage::new(0, 0)).unwrap()[0].is_tracked());
     assert!(KltTracker::new(
         KltConfig {
             levels: 0,

@@ -90,8 +90,12 @@ impl OrbExtractor {
         &self.pattern
     }
 
-    /// Intensity-centroid orientation (radians) of the patch around `keypoint`.
+    /// Intensity-centroid orientation (radians) of the patch around `keypoint` (0 for an empty
+    /// image).
     pub fn orientation(&self, gray: &GrayImage, keypoint: &Keypoint) -> f32 {
+        if gray.width() == 0 || gray.height() == 0 {
+            return 0.0;
+        }
         let (cx, cy) = pixel_of(keypoint);
         let radius = self.config.patch_radius as i64;
         let (mut m10, mut m01) = (0i64, 0i64);
@@ -107,7 +111,12 @@ impl OrbExtractor {
     }
 
     /// Descriptors of `keypoints` in `gray`, in the same order.
+    ///
+    /// An empty image gives all-zero descriptors.
     pub fn compute(&self, gray: &GrayImage, keypoints: &[Keypoint]) -> Vec<BinaryDescriptor> {
+        if gray.width() == 0 || gray.height() == 0 {
+            return vec![BinaryDescriptor([0; 32]); keypoints.len()];
+        }
         let integral = IntegralImage::of(gray);
         let half = self.config.smoothing as i64;
         keypoints

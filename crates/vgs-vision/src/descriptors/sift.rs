@@ -51,6 +51,9 @@ pub fn compute_sift(
             config.cell_size
         )));
     }
+    if gray.width() == 0 || gray.height() == 0 {
+        return Ok(vec![SiftDescriptor([0.0; 128]); keypoints.len()]);
+    }
     let image = GradientSampler::new(gray);
     Ok(keypoints
         .iter()

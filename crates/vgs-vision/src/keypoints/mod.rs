@@ -259,7 +259,7 @@ fn suppress_within_radius(
     heads.clear();
     heads.resize(columns * rows, NONE);
     next.clear();
-    let mut kept: Vec<Keypoint> = Vec::with_capacity(config.max_keypoints);
+    let mut kept: Vec<Keypoint> = Vec::with_capacity(config.max_keypoints.min(candidates.len()));
     for candidate in candidates {
         let keypoint = if config.subpixel {
             refine(harris, candidate)

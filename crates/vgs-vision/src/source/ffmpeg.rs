@@ -14,6 +14,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, ChildStderr, Command, Stdio};
 use std::thread::JoinHandle;
 
+/// Largest accepted video width or height (a damaged header must not make us allocate 100 GB).
+pub const MAX_VIDEO_SIDE: u32 = 16_384;
+
 /// How many bytes of a child's stderr are kept for error messages (the tail).
 const STDERR_TAIL_BYTES: usize = 4096;
 
@@ -126,8 +129,10 @@ pub fn probe(path: &Path, programs: &FfmpegPaths) -> Result<VideoInfo, VisionErr
             last_lines(&format!("{stdout}{stderr}"))
         )));
     };
-    if width == 0 || height == 0 {
-        return Err(fail(format!("video stream has size {width}x{height}")));
+    if width == 0 || height == 0 || width > MAX_VIDEO_SIDE || height > MAX_VIDEO_SIDE {
+        return Err(fail(format!(
+            "video stream has size {width}x{height} (supported: 1 to {MAX_VIDEO_SIDE} per side)"
+        )));
     }
     let frame_count = field("nb_frames").and_then(|n| n.parse::<usize>().ok());
     let frames_per_second = field("avg_frame_rate").and_then(parse_rate);

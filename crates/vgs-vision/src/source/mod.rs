@@ -159,9 +159,10 @@ fn validate_options(options: &SourceOptions) -> Result<(), VisionError> {
         ));
     }
     if let Some((width, height)) = options.resize {
-        if width == 0 || height == 0 {
+        let limit = ffmpeg::MAX_VIDEO_SIDE;
+        if width == 0 || height == 0 || width > limit || height > limit {
             return Err(VisionError::InvalidConfig(format!(
-                "SourceOptions::resize must be positive, got {width}x{height}"
+                "SourceOptions::resize must be 1 to {limit} per side, got {width}x{height}"
             )));
         }
     }
