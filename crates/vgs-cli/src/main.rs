@@ -5,9 +5,11 @@
 //! | command | what it does | library |
 //! |---|---|---|
 //! | `vgs sim` | renders one demonstration with exact ground truth | `vgs-sim` |
+//! | `vgs features` | keypoints and line segments of a video, GIF or frame directory | `vgs-vision` |
 //! | `vgs demo` | the whole mission so far, on built-in defaults | all |
 
 mod demo;
+mod features;
 mod progress;
 mod sim;
 
@@ -26,6 +28,8 @@ struct Cli {
 enum Command {
     /// Render a synthetic demonstration with exact ground truth.
     Sim(sim::SimArgs),
+    /// Detect the front-end's keypoints (and lines) on a video and draw them.
+    Features(features::FeaturesArgs),
     /// Run the whole mission so far on built-in defaults and write everything it shows.
     Demo(demo::DemoArgs),
 }
@@ -35,6 +39,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Sim(args) => sim::run(args),
         Command::Demo(args) => demo::run(args),
+        Command::Features(args) => features::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

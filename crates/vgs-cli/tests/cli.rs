@@ -1,0 +1,74 @@
+//! The `vgs` binary: good runs write what they promise, bad arguments get one clear line and a
+//! non-zero exit.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn vgs(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_vgs")).args(args).output().unwrap()
+}
+
+fn refused(args: &[&str], expect: &str) {
+    let out = vgs(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{args:?} succeeded");
+    assert!(err.contains(expect), "{args:?}: stderr {err:?} lacks {expect:?}");
+    assert_eq!(err.trim().lines().count(), 1, "{args:?}: more than one line: {err:?}");
+}
+
+#[test]
+fn sim_writes_frames_truth_and_preview() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let o = out.to_str().unwrap();
+    let res = vgs(&["sim", "--task", "edge", "--demonstrator", "robot", "--setting", "camera", "--seed", "3", "--frames", "6", "--size", "160x120", "--out", o]);
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    for f in ["frames/000000.png", "frames/000005.png", "truth/parts/000005.png", "truth.json", "truth.jsonl", "preview.gif"] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    assert!(!out.join("frames/000006.png").exists());
+    let lines = std::fs::read_to_string(out.join("truth.jsonl")).unwrap();
+    assert_eq!(lines.lines().count(), 6);
+    let frame = image::open(out.join("frames/000003.png")).unwrap();
+    assert_eq!((frame.width(), frame.height()), (160, 120));
+    // A second run into the same directory is refused without --force, accepted with it.
+    refused(&["sim", "--frames", "3", "--size", "160x120", "--out", o], "not empty");
+    assert!(vgs(&["sim", "--frames", "3", "--size", "160x120", "--out", o, "--force"]).status.success());
+    assert!(!out.join("frames/000004.png").exists(), "stale frames of the earlier run remain");
+}
+
+#[test]
+fn sim_refuses_bad_arguments_with_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = dir.path().join("x");
+    let o = o.to_str().unwrap();
+    refused(&["sim", "--task", "juggling", "--out", o], "unknown task 'juggling'");
+    refused(&["sim", "--setting", "fog", "--out", o], "unknown setting 'fog'");
+    refused(&["sim", "--demonstrator", "cat", "--out", o], "unknown demonstrator 'cat'");
+    refused(&["sim", "--frames", "0", "--out", o], "frames must be between");
+    refused(&["sim", "--size", "100000x3", "--out", o], "width must be between");
+    refused(&["sim", "--size", "640", "--out", o], "size must look like");
+    refused(&["sim", "--table-image", "/nonexistent.png", "--frames", "2", "--out", o], "nonexistent.png");
+    assert!(!Path::new(o).join("truth.json").exists());
+}
+
+#[test]
+fn features_runs_on_a_frame_directory_and_refuses_missing_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let sim = dir.path().join("sim");
+    let s = sim.to_str().unwrap();
+    assert!(vgs(&["sim", "--task", "insertion", "--frames", "4", "--size", "320x240", "--out", s]).status.success());
+    let feats = dir.path().join("feats");
+    let f = feats.to_str().unwrap();
+    let frames = sim.join("frames");
+    let res = vgs(&["features", frames.to_str().unwrap(), "--n", "30", "--lines", "--out", f]);
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    let jsonl = std::fs::read_to_string(feats.join("keypoints.jsonl")).unwrap();
+    assert_eq!(jsonl.lines().count(), 4);
+    let first: serde_json::Value = serde_json::from_str(jsonl.lines().next().unwrap()).unwrap();
+    let points = first["points"].as_array().unwrap();
+    assert!(points.len() > 10 && points.len() <= 30, "{} points", points.len());
+    assert!(feats.join("overlay.gif").is_file());
+    refused(&["features", "/nonexistent/video.mp4", "--out", f], "nonexistent");
+    refused(&["features", frames.to_str().unwrap(), "--n", "0", "--out", f], "--n must be");
+}
