@@ -21,9 +21,27 @@ fn sim_writes_frames_truth_and_preview() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
     let o = out.to_str().unwrap();
-    let res = vgs(&["sim", "--task", "edge", "--demonstrator", "robot", "--setting", "camera", "--seed", "3", "--frames", "6", "--size", "160x120", "--out", o]);
+    let res = vgs(&[
+        "sim",
+        "--task",
+        "edge",
+        "--demonstrator",
+        "robot",
+        "--setting",
+        "camera",
+        "--seed",
+        "3",
+        "--frames",
+        "6",
+        "--size",
+        "160x120",
+        "--out",
+        o,
+    ]);
     assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
-    for f in ["frames/000000.png", "frames/000005.png", "truth/parts/000005.png", "truth.json", "truth.jsonl", "preview.gif"] {
+    for f in
+        ["frames/000000.png", "frames/000005.png", "truth/parts/000005.png", "truth.json", "truth.jsonl", "preview.gif"]
+    {
         assert!(out.join(f).is_file(), "{f} missing");
     }
     assert!(!out.join("frames/000006.png").exists());

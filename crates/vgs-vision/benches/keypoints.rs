@@ -8,9 +8,7 @@ use std::time::Duration;
 use vgs_vision::descriptors::{compute_sift, OrbConfig, OrbExtractor, SiftConfig};
 use vgs_vision::gray::to_gray;
 use vgs_vision::klt::{track_points, KltConfig, Pyramid};
-use vgs_vision::{
-    DetectorConfig, KeypointDetector, LineConfig, LineDetector, PatchConfig, PatchExtractor,
-};
+use vgs_vision::{DetectorConfig, KeypointDetector, LineConfig, LineDetector, PatchConfig, PatchExtractor};
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -20,10 +18,7 @@ fn keypoints_and_patches(c: &mut Criterion) {
     let extractor = PatchExtractor::new(PatchConfig::default()).unwrap();
     let mut group = c.benchmark_group("keypoints+patches 640x480");
     for n in [60usize, 200] {
-        let config = DetectorConfig {
-            max_keypoints: n,
-            ..DetectorConfig::default()
-        };
+        let config = DetectorConfig { max_keypoints: n, ..DetectorConfig::default() };
         let mut detector = KeypointDetector::new(config).unwrap();
         let mut batch = Default::default();
         group.bench_with_input(BenchmarkId::new("N", n), &n, |b, _| {
@@ -40,9 +35,7 @@ fn keypoints_and_patches(c: &mut Criterion) {
     let mut group = c.benchmark_group("parts 640x480");
     group.bench_function("luma", |b| b.iter(|| to_gray(black_box(&frame))));
     let mut detector = KeypointDetector::new(DetectorConfig::default()).unwrap();
-    group.bench_function("detect N=60 (from luma)", |b| {
-        b.iter(|| detector.detect_gray(black_box(&gray)))
-    });
+    group.bench_function("detect N=60 (from luma)", |b| b.iter(|| detector.detect_gray(black_box(&gray))));
     let keypoints = detector.detect_gray(&gray);
     let mut batch = Default::default();
     group.bench_function("patches N=60", |b| {
@@ -60,18 +53,12 @@ fn keypoints_and_patches(c: &mut Criterion) {
 fn baselines_and_lines(c: &mut Criterion) {
     let frame = common::cluttered_frame(640, 480, 2024);
     let gray = to_gray(&frame);
-    let keypoints = KeypointDetector::new(DetectorConfig::default())
-        .unwrap()
-        .detect_gray(&gray);
+    let keypoints = KeypointDetector::new(DetectorConfig::default()).unwrap().detect_gray(&gray);
     let mut group = c.benchmark_group("other 640x480");
     let mut lines = LineDetector::new(LineConfig::default()).unwrap();
-    group.bench_function("lines L=40", |b| {
-        b.iter(|| lines.detect_gray(black_box(&gray)))
-    });
+    group.bench_function("lines L=40", |b| b.iter(|| lines.detect_gray(black_box(&gray))));
     let orb = OrbExtractor::new(OrbConfig::default()).unwrap();
-    group.bench_function("steered BRIEF N=60", |b| {
-        b.iter(|| orb.compute(black_box(&gray), &keypoints))
-    });
+    group.bench_function("steered BRIEF N=60", |b| b.iter(|| orb.compute(black_box(&gray), &keypoints)));
     group.bench_function("SIFT-like N=60", |b| {
         b.iter(|| compute_sift(black_box(&gray), &keypoints, &SiftConfig::default()))
     });

@@ -34,24 +34,14 @@ fn main() -> Result<(), vgs_vision::VisionError> {
     }
     let keypoints = KeypointDetector::new(DetectorConfig::default())?.detect(&image);
     let segments = LineDetector::new(LineConfig::default())?.detect(&image);
-    let ranked: Vec<Vec<[f32; 2]>> = keypoints
-        .windows(2)
-        .take(6)
-        .map(|pair| vec![[pair[0].x, pair[0].y], [pair[1].x, pair[1].y]])
-        .collect();
+    let ranked: Vec<Vec<[f32; 2]>> =
+        keypoints.windows(2).take(6).map(|pair| vec![[pair[0].x, pair[0].y], [pair[1].x, pair[1].y]]).collect();
     overlay::draw_segments(&mut image, &segments, 2.0, overlay::SEGMENT_COLOUR);
     overlay::draw_keypoints(&mut image, &keypoints, 4.0, overlay::KEYPOINT_COLOUR);
     overlay::draw_associations(&mut image, &ranked, &AssociationStyle::default());
-    let label = format!(
-        "{} points, {} lines\ntop-1 p2p: 0.93",
-        keypoints.len(),
-        segments.len()
-    );
+    let label = format!("{} points, {} lines\ntop-1 p2p: 0.93", keypoints.len(), segments.len());
     overlay::draw_label(&mut image, (6, 6), &label, &LabelStyle::default());
-    let path = overlay::write_png(
-        std::path::Path::new(&out_dir).join("overlay_demo.png"),
-        &image,
-    )?;
+    let path = overlay::write_png(std::path::Path::new(&out_dir).join("overlay_demo.png"), &image)?;
     println!("wrote {}", path.display());
     Ok(())
 }

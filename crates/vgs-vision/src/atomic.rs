@@ -17,9 +17,7 @@ pub(crate) fn temp_path_beside(path: &Path) -> Result<PathBuf, VisionError> {
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
-        .ok_or_else(|| {
-            VisionError::InvalidConfig(format!("{}: not a file path", path.display()))
-        })?;
+        .ok_or_else(|| VisionError::InvalidConfig(format!("{}: not a file path", path.display())))?;
     let counter = COUNTER.fetch_add(1, Ordering::Relaxed);
     Ok(path.with_file_name(format!(".{name}.tmp-{}-{counter}", std::process::id())))
 }
@@ -38,11 +36,7 @@ impl AtomicFile {
         let path = path.as_ref().to_path_buf();
         let temp_path = temp_path_beside(&path)?;
         let file = File::create(&temp_path).map_err(|e| VisionError::io(&temp_path, e))?;
-        Ok(AtomicFile {
-            path,
-            temp_path,
-            writer: Some(BufWriter::new(file)),
-        })
+        Ok(AtomicFile { path, temp_path, writer: Some(BufWriter::new(file)) })
     }
 
     /// The final path.
@@ -61,11 +55,8 @@ impl AtomicFile {
 
     fn close_and_rename(&mut self) -> Result<PathBuf, VisionError> {
         if let Some(writer) = self.writer.take() {
-            let file = writer
-                .into_inner()
-                .map_err(|e| VisionError::io(&self.path, e.into_error()))?;
-            file.sync_all()
-                .map_err(|e| VisionError::io(&self.path, e))?;
+            let file = writer.into_inner().map_err(|e| VisionError::io(&self.path, e.into_error()))?;
+            file.sync_all().map_err(|e| VisionError::io(&self.path, e))?;
         }
         std::fs::rename(&self.temp_path, &self.path).map_err(|e| VisionError::io(&self.path, e))?;
         Ok(self.path.clone())
@@ -100,7 +91,6 @@ impl Drop for AtomicFile {
 pub fn write_atomically(path: impl AsRef<Path>, bytes: &[u8]) -> Result<PathBuf, VisionError> {
     let mut file = AtomicFile::create(path)?;
     let path = file.path().to_path_buf();
-    file.write_all(bytes)
-        .map_err(|e| VisionError::io(&path, e))?;
+    file.write_all(bytes).map_err(|e| VisionError::io(&path, e))?;
     file.commit()
 }

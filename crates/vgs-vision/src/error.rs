@@ -111,9 +111,6 @@ pub enum VisionError {
 impl VisionError {
     /// Wraps an I/O error with the path it concerns.
     pub(crate) fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
-        VisionError::Io {
-            path: path.into(),
-            source,
-        }
+        VisionError::Io { path: path.into(), source }
     }
 }

@@ -68,12 +68,7 @@ pub struct OverlayOptions {
 
 impl Default for OverlayOptions {
     fn default() -> Self {
-        OverlayOptions {
-            stride: 1,
-            max_width: 640,
-            delay_ms: 100,
-            max_frames: 300,
-        }
+        OverlayOptions { stride: 1, max_width: 640, delay_ms: 100, max_frames: 300 }
     }
 }
 
@@ -132,9 +127,7 @@ pub fn features(
     let line_detector = config.lines.clone().map(LineDetector::new).transpose()?;
     if let Some(options) = &config.overlay {
         if options.stride == 0 || options.max_width == 0 {
-            return Err(VisionError::InvalidConfig(
-                "OverlayOptions::stride and max_width must be at least 1".into(),
-            ));
+            return Err(VisionError::InvalidConfig("OverlayOptions::stride and max_width must be at least 1".into()));
         }
     }
     let mut frames = source::open(input, &config.source)?;
@@ -168,9 +161,10 @@ pub fn features(
                 || (keypoint_detector.clone(), line_detector.clone()),
                 |(keypoints, lines), (offset, frame)| {
                     let number = first_number + offset;
-                    let gif_frame = config.overlay.as_ref().filter(|options| {
-                        number % options.stride == 0 && number / options.stride < options.max_frames
-                    });
+                    let gif_frame = config
+                        .overlay
+                        .as_ref()
+                        .filter(|options| number % options.stride == 0 && number / options.stride < options.max_frames);
                     analyse(frame, keypoints, lines.as_mut(), gif_frame)
                 },
             )
@@ -183,11 +177,7 @@ pub fn features(
             if let (Some(writer), Some(image)) = (gif.as_mut(), frame.overlay) {
                 writer.add_quantised(image)?;
             }
-            progress(&FeaturesProgress {
-                frames_done: summary.frames,
-                frames_total,
-                frame_index: frame.index,
-            });
+            progress(&FeaturesProgress { frames_done: summary.frames, frames_total, frame_index: frame.index });
         }
     }
     jsonl.commit()?;
@@ -212,12 +202,7 @@ fn analyse(
             GifFrame::quantise(&image)
         })
         .transpose()?;
-    Ok(FrameFeatures {
-        index: frame.index,
-        keypoints,
-        segments,
-        overlay,
-    })
+    Ok(FrameFeatures { index: frame.index, keypoints, segments, overlay })
 }
 
 /// The frame with its segments, keypoints and a label, scaled to the overlay width.
@@ -230,51 +215,24 @@ fn draw_overlay(
     let mut image = frame.image.clone();
     overlay::draw_segments(&mut image, segments, 2.0, overlay::SEGMENT_COLOUR);
     overlay::draw_keypoints(&mut image, keypoints, 4.0, overlay::KEYPOINT_COLOUR);
-    let label = format!(
-        "frame {}  {} points  {} lines",
-        frame.index,
-        keypoints.len(),
-        segments.len()
-    );
+    let label = format!("frame {}  {} points  {} lines", frame.index, keypoints.len(), segments.len());
     let (width, height) = image.dimensions();
-    let style = LabelStyle {
-        scale: if width >= 480 { 2 } else { 1 },
-        ..LabelStyle::default()
-    };
+    let style = LabelStyle { scale: if width >= 480 { 2 } else { 1 }, ..LabelStyle::default() };
     overlay::draw_label(&mut image, (4, 4), &label, &style);
     if width > options.max_width {
         let new_height = ((height as u64 * options.max_width as u64) / width as u64).max(1) as u32;
-        image = image::imageops::resize(
-            &image,
-            options.max_width,
-            new_height,
-            image::imageops::FilterType::Triangle,
-        );
+        image = image::imageops::resize(&image, options.max_width, new_height, image::imageops::FilterType::Triangle);
     }
     image
 }
 
-fn write_record(
-    out: &mut AtomicFile,
-    path: &Path,
-    frame: &FrameFeatures,
-) -> Result<(), VisionError> {
+fn write_record(out: &mut AtomicFile, path: &Path, frame: &FrameFeatures) -> Result<(), VisionError> {
     let record = FrameRecord {
         frame: frame.index,
-        points: frame
-            .keypoints
-            .iter()
-            .map(|k| [k.x, k.y, k.score])
-            .collect(),
-        lines: frame
-            .segments
-            .iter()
-            .map(|s| [s.x1, s.y1, s.x2, s.y2])
-            .collect(),
+        points: frame.keypoints.iter().map(|k| [k.x, k.y, k.score]).collect(),
+        lines: frame.segments.iter().map(|s| [s.x1, s.y1, s.x2, s.y2]).collect(),
     };
-    serde_json::to_writer(&mut *out, &record).map_err(|source| VisionError::Json {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    serde_json::to_writer(&mut *out, &record)
+        .map_err(|source| VisionError::Json { path: path.to_path_buf(), source })?;
     out.write_all(b"\n").map_err(|e| VisionError::io(path, e))
 }

@@ -157,30 +157,18 @@ impl Plane {
         for y in 0..self.height {
             for x in 0..width {
                 let base = 2 * x as i64 - 1;
-                rows[y * width + x] = (0..4)
-                    .map(|k| TAPS[k] * self.at(base + k as i64, y as i64))
-                    .sum();
+                rows[y * width + x] = (0..4).map(|k| TAPS[k] * self.at(base + k as i64, y as i64)).sum();
             }
         }
-        let rows = Plane {
-            width,
-            height: self.height,
-            values: rows,
-        };
+        let rows = Plane { width, height: self.height, values: rows };
         let mut values = vec![0.0f32; width * height];
         for y in 0..height {
             let base = 2 * y as i64 - 1;
             for x in 0..width {
-                values[y * width + x] = (0..4)
-                    .map(|k| TAPS[k] * rows.at(x as i64, base + k as i64))
-                    .sum();
+                values[y * width + x] = (0..4).map(|k| TAPS[k] * rows.at(x as i64, base + k as i64)).sum();
             }
         }
-        Plane {
-            width,
-            height,
-            values,
-        }
+        Plane { width, height, values }
     }
 }
 
@@ -223,32 +211,17 @@ pub fn track_points(
     points: &[(f32, f32)],
     config: &KltConfig,
 ) -> Vec<TrackedPoint> {
-    points
-        .iter()
-        .map(|&(x, y)| track_one(previous, next, x, y, config))
-        .collect()
+    points.iter().map(|&(x, y)| track_one(previous, next, x, y, config)).collect()
 }
 
 fn lost(x: f32, y: f32, reason: LossReason) -> TrackedPoint {
-    TrackedPoint {
-        x,
-        y,
-        status: TrackStatus::Lost(reason),
-        residual: f32::INFINITY,
-    }
+    TrackedPoint { x, y, status: TrackStatus::Lost(reason), residual: f32::INFINITY }
 }
 
-fn track_one(
-    previous: &Pyramid,
-    next: &Pyramid,
-    x: f32,
-    y: f32,
-    config: &KltConfig,
-) -> TrackedPoint {
+fn track_one(previous: &Pyramid, next: &Pyramid, x: f32, y: f32, config: &KltConfig) -> TrackedPoint {
     let levels = previous.levels.len().min(next.levels.len());
     let (width, height) = previous.size();
-    let inside =
-        |px: f32, py: f32| px >= 0.0 && py >= 0.0 && px < width as f32 && py < height as f32;
+    let inside = |px: f32, py: f32| px >= 0.0 && py >= 0.0 && px < width as f32 && py < height as f32;
     if !x.is_finite() || !y.is_finite() || !inside(x, y) {
         return lost(x, y, LossReason::LeftImage);
     }
@@ -275,8 +248,7 @@ fn track_one(
             }
         }
         let determinant = gxx * gyy - gxy * gxy;
-        let min_eigenvalue =
-            0.5 * (gxx + gyy - ((gxx - gyy) * (gxx - gyy) + 4.0 * gxy * gxy).sqrt());
+        let min_eigenvalue = 0.5 * (gxx + gyy - ((gxx - gyy) * (gxx - gyy) + 4.0 * gxy * gxy).sqrt());
         if min_eigenvalue / window_pixels < config.min_eigenvalue || determinant <= 0.0 {
             if level == 0 {
                 return lost(x, y, LossReason::Untextured);
@@ -318,20 +290,13 @@ fn track_one(
             }
             let residual = window
                 .iter()
-                .map(|&(dx, dy, value, _, _)| {
-                    (value - image_j.sample(new_x + dx, new_y + dy)).abs()
-                })
+                .map(|&(dx, dy, value, _, _)| (value - image_j.sample(new_x + dx, new_y + dy)).abs())
                 .sum::<f32>()
                 / window_pixels;
             if residual > config.max_residual {
                 return lost(x, y, LossReason::ResidualTooLarge);
             }
-            return TrackedPoint {
-                x: new_x,
-                y: new_y,
-                status: TrackStatus::Tracked,
-                residual,
-            };
+            return TrackedPoint { x: new_x, y: new_y, status: TrackStatus::Tracked, residual };
         }
     }
     lost(x, y, LossReason::Untextured)
@@ -347,11 +312,7 @@ pub struct KltTracker {
 
 impl KltTracker {
     /// Starts tracking `points` (`(x, y)` pixels) in `first_frame`.
-    pub fn new(
-        config: KltConfig,
-        first_frame: &RgbImage,
-        points: &[(f32, f32)],
-    ) -> Result<Self, VisionError> {
+    pub fn new(config: KltConfig, first_frame: &RgbImage, points: &[(f32, f32)]) -> Result<Self, VisionError> {
         config.validate()?;
         let pyramid = Pyramid::new(&to_gray(first_frame), config.levels);
         let (width, height) = pyramid.size();
@@ -360,22 +321,13 @@ impl KltTracker {
             .map(|&(x, y)| {
                 let inside = x >= 0.0 && y >= 0.0 && x < width as f32 && y < height as f32;
                 if inside {
-                    TrackedPoint {
-                        x,
-                        y,
-                        status: TrackStatus::Tracked,
-                        residual: 0.0,
-                    }
+                    TrackedPoint { x, y, status: TrackStatus::Tracked, residual: 0.0 }
                 } else {
                     lost(x, y, LossReason::LeftImage)
                 }
             })
             .collect();
-        Ok(KltTracker {
-            config,
-            pyramid,
-            points,
-        })
+        Ok(KltTracker { config, pyramid, points })
     }
 
     /// Tracks every still-tracked point into `frame` (which must have the first frame's size)
@@ -397,11 +349,7 @@ impl KltTracker {
             let result = track_one(&self.pyramid, &next, point.x, point.y, &self.config);
             *point = match result.status {
                 TrackStatus::Tracked => result,
-                TrackStatus::Lost(_) => TrackedPoint {
-                    x: point.x,
-                    y: point.y,
-                    ..result
-                },
+                TrackStatus::Lost(_) => TrackedPoint { x: point.x, y: point.y, ..result },
             };
         }
         self.pyramid = next;

@@ -48,13 +48,7 @@ pub struct LineConfig {
 
 impl Default for LineConfig {
     fn default() -> Self {
-        LineConfig {
-            min_length: 20.0,
-            max_lines: 40,
-            angle_tolerance_deg: 22.5,
-            min_gradient: 6.0,
-            min_density: 0.7,
-        }
+        LineConfig { min_length: 20.0, max_lines: 40, angle_tolerance_deg: 22.5, min_gradient: 6.0, min_density: 0.7 }
     }
 }
 
@@ -210,12 +204,8 @@ impl LineDetector {
                 }
             }
         }
-        segments.sort_by(|a, b| {
-            b.length()
-                .total_cmp(&a.length())
-                .then(a.y1.total_cmp(&b.y1))
-                .then(a.x1.total_cmp(&b.x1))
-        });
+        segments
+            .sort_by(|a, b| b.length().total_cmp(&a.length()).then(a.y1.total_cmp(&b.y1)).then(a.x1.total_cmp(&b.x1)));
         segments.truncate(self.config.max_lines);
         segments
     }
@@ -271,12 +261,7 @@ impl LineDetector {
 
     /// Grows a region from `seed` (marking its pixels used) and fits a rectangle to it.
     /// Regions smaller than `min_pixels` are not fitted (they cannot make a long enough segment).
-    fn grow_and_fit(
-        &mut self,
-        seed: u32,
-        tolerance: f32,
-        min_pixels: usize,
-    ) -> Option<RectangleFit> {
+    fn grow_and_fit(&mut self, seed: u32, tolerance: f32, min_pixels: usize) -> Option<RectangleFit> {
         let width = self.gradients.width as i64;
         let height = self.gradients.height as i64;
         self.region.clear();
@@ -388,9 +373,6 @@ struct RectangleFit {
 }
 
 /// Segments with a one-off detector.
-pub fn detect_lines(
-    image: &RgbImage,
-    config: &LineConfig,
-) -> Result<Vec<LineSegment>, VisionError> {
+pub fn detect_lines(image: &RgbImage, config: &LineConfig) -> Result<Vec<LineSegment>, VisionError> {
     Ok(LineDetector::new(config.clone())?.detect(image))
 }

@@ -36,11 +36,7 @@ pub struct PatchConfig {
 
 impl Default for PatchConfig {
     fn default() -> Self {
-        PatchConfig {
-            size: 32,
-            mean: IMAGENET_MEAN,
-            std: IMAGENET_STD,
-        }
+        PatchConfig { size: 32, mean: IMAGENET_MEAN, std: IMAGENET_STD }
     }
 }
 
@@ -55,9 +51,7 @@ impl PatchConfig {
         }
         let finite = self.mean.iter().chain(&self.std).all(|v| v.is_finite());
         if !finite || self.std.iter().any(|&s| s <= 0.0) {
-            return Err(VisionError::InvalidConfig(
-                "PatchConfig::mean must be finite and std positive".into(),
-            ));
+            return Err(VisionError::InvalidConfig("PatchConfig::mean must be finite and std positive".into()));
         }
         Ok(())
     }
@@ -171,10 +165,8 @@ impl PatchExtractor {
                 let (green, blue) = rest.split_at_mut(plane);
                 let offset = row * size;
                 let columns = offset + first_column..offset + end_column;
-                let destination = red[columns.clone()]
-                    .iter_mut()
-                    .zip(&mut green[columns.clone()])
-                    .zip(&mut blue[columns]);
+                let destination =
+                    red[columns.clone()].iter_mut().zip(&mut green[columns.clone()]).zip(&mut blue[columns]);
                 for (((r, g), b), px) in destination.zip(source.chunks_exact(3)) {
                     *r = self.lut[0][px[0] as usize];
                     *g = self.lut[1][px[1] as usize];

@@ -28,15 +28,8 @@ fn brief_of_a_shifted_patch_is_identical_and_differs_for_other_content() {
     let gray = scene(21);
     let moved = shifted(&gray, 7, -4);
     let extractor = OrbExtractor::new(OrbConfig::default()).unwrap();
-    let points = [
-        keypoint(100.5, 100.5),
-        keypoint(200.3, 120.8),
-        keypoint(160.0, 90.0),
-    ];
-    let moved_points: Vec<Keypoint> = points
-        .iter()
-        .map(|k| keypoint(k.x + 7.0, k.y - 4.0))
-        .collect();
+    let points = [keypoint(100.5, 100.5), keypoint(200.3, 120.8), keypoint(160.0, 90.0)];
+    let moved_points: Vec<Keypoint> = points.iter().map(|k| keypoint(k.x + 7.0, k.y - 4.0)).collect();
     let original = extractor.compute(&gray, &points);
     let after = extractor.compute(&moved, &moved_points);
     for (a, b) in original.iter().zip(&after) {
@@ -45,11 +38,7 @@ fn brief_of_a_shifted_patch_is_identical_and_differs_for_other_content() {
     // Different content: another scene, and another place in the same scene.
     let other = extractor.compute(&scene(99), &points);
     for (a, b) in original.iter().zip(&other) {
-        assert!(
-            a.hamming(b) > 60,
-            "hamming {} between unrelated patches",
-            a.hamming(b)
-        );
+        assert!(a.hamming(b) > 60, "hamming {} between unrelated patches", a.hamming(b));
     }
     let elsewhere = original[0].hamming(&original[1]);
     assert!(elsewhere > 60, "{elsewhere}");
@@ -59,43 +48,26 @@ fn brief_of_a_shifted_patch_is_identical_and_differs_for_other_content() {
 fn brief_pattern_is_seeded_and_steering_follows_rotation() {
     let a = OrbExtractor::new(OrbConfig::default()).unwrap();
     let b = OrbExtractor::new(OrbConfig::default()).unwrap();
-    let c = OrbExtractor::new(OrbConfig {
-        seed: 1,
-        ..OrbConfig::default()
-    })
-    .unwrap();
+    let c = OrbExtractor::new(OrbConfig { seed: 1, ..OrbConfig::default() }).unwrap();
     assert_eq!(a.pattern(), b.pattern());
     assert_ne!(a.pattern(), c.pattern());
     assert_eq!(a.pattern().len(), 256);
     let limit = 15.0 - 2.0;
-    assert!(a
-        .pattern()
-        .iter()
-        .flatten()
-        .all(|&(x, y)| x.hypot(y) <= limit));
+    assert!(a.pattern().iter().flatten().all(|&(x, y)| x.hypot(y) <= limit));
     // Rotating the image by 90° rotates the orientation by 90° and keeps the descriptor close.
     let gray = scene(5);
-    let rotated = GrayImage::from_fn(gray.height(), gray.width(), |x, y| {
-        *gray.get_pixel(y, gray.height() - 1 - x)
-    });
+    let rotated = GrayImage::from_fn(gray.height(), gray.width(), |x, y| *gray.get_pixel(y, gray.height() - 1 - x));
     let k = keypoint(150.5, 110.5);
     // Pixel (px, py) moves to (H − 1 − py, px).
     let k_rotated = keypoint(gray.height() as f32 - 110.5, 150.5);
     let angle = a.orientation(&gray, &k);
     let angle_rotated = a.orientation(&rotated, &k_rotated);
-    let turn = (angle_rotated - angle)
-        .rem_euclid(2.0 * std::f32::consts::PI)
-        .to_degrees();
+    let turn = (angle_rotated - angle).rem_euclid(2.0 * std::f32::consts::PI).to_degrees();
     assert!((turn - 90.0).abs() < 1.0, "turned by {turn}°");
     let d = a.compute(&gray, &[k])[0].hamming(&a.compute(&rotated, &[k_rotated])[0]);
     assert!(d < 40, "steered hamming after 90° rotation: {d}");
-    let unsteered = OrbExtractor::new(OrbConfig {
-        steered: false,
-        ..OrbConfig::default()
-    })
-    .unwrap();
-    let d_unsteered =
-        unsteered.compute(&gray, &[k])[0].hamming(&unsteered.compute(&rotated, &[k_rotated])[0]);
+    let unsteered = OrbExtractor::new(OrbConfig { steered: false, ..OrbConfig::default() }).unwrap();
+    let d_unsteered = unsteered.compute(&gray, &[k])[0].hamming(&unsteered.compute(&rotated, &[k_rotated])[0]);
     assert!(d_unsteered > d, "unsteered {d_unsteered} vs steered {d}");
 }
 
@@ -103,29 +75,16 @@ fn brief_pattern_is_seeded_and_steering_follows_rotation() {
 fn descriptors_near_the_border_do_not_panic() {
     let gray = scene(3);
     let extractor = OrbExtractor::new(OrbConfig::default()).unwrap();
-    let points = [
-        keypoint(0.0, 0.0),
-        keypoint(319.9, 239.9),
-        keypoint(-50.0, 1e9),
-        keypoint(f32::NAN, 1.0),
-    ];
+    let points = [keypoint(0.0, 0.0), keypoint(319.9, 239.9), keypoint(-50.0, 1e9), keypoint(f32::NAN, 1.0)];
     assert_eq!(extractor.compute(&gray, &points).len(), 4);
     let sift = compute_sift(&gray, &points, &SiftConfig::default()).unwrap();
     assert_eq!(sift.len(), 4);
     let empty = GrayImage::new(0, 0);
     assert_eq!(extractor.compute(&empty, &points)[0].0, [0; 32]);
-    assert_eq!(
-        compute_sift(&empty, &points, &SiftConfig::default())
-            .unwrap()
-            .len(),
-        4
-    );
+    assert_eq!(compute_sift(&empty, &points, &SiftConfig::default()).unwrap().len(), 4);
     let tiny = GrayImage::new(1, 1);
     assert_eq!(extractor.compute(&tiny, &points[..1]).len(), 1);
-    assert_eq!(
-        compute_sift(&tiny, &points[..1], &SiftConfig::default()).unwrap()[0].0,
-        [0.0; 128]
-    );
+    assert_eq!(compute_sift(&tiny, &points[..1], &SiftConfig::default()).unwrap()[0].0, [0.0; 128]);
 }
 
 #[test]
@@ -133,10 +92,7 @@ fn sift_is_unit_length_clipped_shift_invariant_and_discriminative() {
     let gray = scene(8);
     let moved = shifted(&gray, -5, 9);
     let points = [keypoint(100.5, 100.5), keypoint(200.3, 120.8)];
-    let moved_points: Vec<Keypoint> = points
-        .iter()
-        .map(|k| keypoint(k.x - 5.0, k.y + 9.0))
-        .collect();
+    let moved_points: Vec<Keypoint> = points.iter().map(|k| keypoint(k.x - 5.0, k.y + 9.0)).collect();
     let config = SiftConfig::default();
     let original = compute_sift(&gray, &points, &config).unwrap();
     let after = compute_sift(&moved, &moved_points, &config).unwrap();
@@ -151,9 +107,7 @@ fn sift_is_unit_length_clipped_shift_invariant_and_discriminative() {
         assert!(a.l2(b) > 0.5, "unrelated patches too close: {}", a.l2(b));
     }
     // Rotation invariance: 90° rotation keeps the descriptor close.
-    let rotated = GrayImage::from_fn(gray.height(), gray.width(), |x, y| {
-        *gray.get_pixel(y, gray.height() - 1 - x)
-    });
+    let rotated = GrayImage::from_fn(gray.height(), gray.width(), |x, y| *gray.get_pixel(y, gray.height() - 1 - x));
     let k = keypoint(150.5, 110.5);
     let k_rotated = keypoint(gray.height() as f32 - 110.5, 150.5);
     let a = compute_sift(&gray, &[k], &config).unwrap()[0];
@@ -163,9 +117,7 @@ fn sift_is_unit_length_clipped_shift_invariant_and_discriminative() {
 
 #[test]
 fn distances_are_hamming_and_euclidean() {
-    use vgs_vision::descriptors::{
-        hamming_distance, l2_distance, BinaryDescriptor, SiftDescriptor,
-    };
+    use vgs_vision::descriptors::{hamming_distance, l2_distance, BinaryDescriptor, SiftDescriptor};
     let zero = BinaryDescriptor([0; 32]);
     let mut some = [0u8; 32];
     some[0] = 0b1011;

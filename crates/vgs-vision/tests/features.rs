@@ -8,32 +8,19 @@ use vgs_vision::SourceOptions;
 fn writes_one_json_line_per_frame_and_an_overlay_gif() {
     let input = scratch_dir("features-in");
     for i in 0..5u64 {
-        common::cluttered_frame(320, 240, 100 + i)
-            .save(input.join(format!("{i:03}.png")))
-            .unwrap();
+        common::cluttered_frame(320, 240, 100 + i).save(input.join(format!("{i:03}.png"))).unwrap();
     }
     let out = scratch_dir("features-out").join("nested");
-    let config = FeaturesConfig {
-        source: SourceOptions {
-            stride: 2,
-            ..SourceOptions::default()
-        },
-        ..FeaturesConfig::default()
-    };
+    let config =
+        FeaturesConfig { source: SourceOptions { stride: 2, ..SourceOptions::default() }, ..FeaturesConfig::default() };
     let mut reports = Vec::new();
     let summary = features(&input, &config, &out, |p| reports.push(*p)).unwrap();
     assert_eq!(summary.frames, 3);
     assert_eq!(reports.len(), 3);
     assert_eq!(reports.last().unwrap().frames_total, Some(3));
-    assert_eq!(
-        reports.iter().map(|p| p.frame_index).collect::<Vec<_>>(),
-        vec![0, 2, 4]
-    );
+    assert_eq!(reports.iter().map(|p| p.frame_index).collect::<Vec<_>>(), vec![0, 2, 4]);
     let text = std::fs::read_to_string(out.join(KEYPOINTS_FILE)).unwrap();
-    let lines: Vec<serde_json::Value> = text
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let lines: Vec<serde_json::Value> = text.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
     assert_eq!(lines.len(), 3);
     let mut total_points = 0;
     for (line, frame) in lines.iter().zip([0, 2, 4]) {
@@ -51,33 +38,21 @@ fn writes_one_json_line_per_frame_and_an_overlay_gif() {
     assert_eq!(summary.keypoints, total_points);
     let gif = summary.overlay_path.clone().unwrap();
     assert_eq!(gif, out.join(OVERLAY_FILE));
-    let frames: Vec<_> = vgs_vision::open(&gif, &SourceOptions::default())
-        .unwrap()
-        .collect::<Result<_, _>>()
-        .unwrap();
+    let frames: Vec<_> = vgs_vision::open(&gif, &SourceOptions::default()).unwrap().collect::<Result<_, _>>().unwrap();
     assert_eq!(frames.len(), 3);
     assert_eq!(frames[0].image.dimensions(), (320, 240));
     // Same input, same output.
     let again = scratch_dir("features-again");
     features(&input, &config, &again, |_| {}).unwrap();
-    assert_eq!(
-        std::fs::read_to_string(again.join(KEYPOINTS_FILE)).unwrap(),
-        text
-    );
+    assert_eq!(std::fs::read_to_string(again.join(KEYPOINTS_FILE)).unwrap(), text);
 }
 
 #[test]
 fn lines_and_overlay_can_be_switched_off_and_bad_input_fails_cleanly() {
     let input = scratch_dir("features-plain");
-    common::cluttered_frame(64, 48, 1)
-        .save(input.join("0.png"))
-        .unwrap();
+    common::cluttered_frame(64, 48, 1).save(input.join("0.png")).unwrap();
     let out = scratch_dir("features-plain-out");
-    let config = FeaturesConfig {
-        lines: None,
-        overlay: None,
-        ..FeaturesConfig::default()
-    };
+    let config = FeaturesConfig { lines: None, overlay: None, ..FeaturesConfig::default() };
     let summary = features(&input, &config, &out, |_| {}).unwrap();
     assert_eq!(summary.overlay_path, None);
     assert!(!out.join(OVERLAY_FILE).exists());

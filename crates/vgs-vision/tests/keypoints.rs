@@ -14,31 +14,19 @@ fn white_rectangle() -> (RgbImage, [(f32, f32); 4]) {
             Rgb([0, 0, 0])
         }
     });
-    (
-        image,
-        [(100.0, 80.0), (300.0, 80.0), (100.0, 220.0), (300.0, 220.0)],
-    )
+    (image, [(100.0, 80.0), (300.0, 80.0), (100.0, 220.0), (300.0, 220.0)])
 }
 
 #[test]
 fn finds_the_four_corners_of_a_white_rectangle_within_1_5_px() {
     let (image, corners) = white_rectangle();
     for subpixel in [true, false] {
-        let config = DetectorConfig {
-            subpixel,
-            ..DetectorConfig::default()
-        };
+        let config = DetectorConfig { subpixel, ..DetectorConfig::default() };
         let keypoints = KeypointDetector::new(config).unwrap().detect(&image);
         assert_eq!(keypoints.len(), 4, "subpixel {subpixel}: {keypoints:?}");
         for (cx, cy) in corners {
-            let nearest = keypoints
-                .iter()
-                .map(|k| (k.x - cx).hypot(k.y - cy))
-                .fold(f32::INFINITY, f32::min);
-            assert!(
-                nearest <= 1.5,
-                "corner ({cx}, {cy}): nearest keypoint {nearest} px"
-            );
+            let nearest = keypoints.iter().map(|k| (k.x - cx).hypot(k.y - cy)).fold(f32::INFINITY, f32::min);
+            assert!(nearest <= 1.5, "corner ({cx}, {cy}): nearest keypoint {nearest} px");
         }
     }
 }
@@ -47,23 +35,12 @@ fn finds_the_four_corners_of_a_white_rectangle_within_1_5_px() {
 fn nms_leaves_no_two_keypoints_closer_than_the_radius() {
     let image = common::cluttered_frame(640, 480, 7);
     for radius in [4.0f32, 8.0, 15.0] {
-        let config = DetectorConfig {
-            nms_radius: radius,
-            max_keypoints: 200,
-            ..DetectorConfig::default()
-        };
+        let config = DetectorConfig { nms_radius: radius, max_keypoints: 200, ..DetectorConfig::default() };
         let keypoints = KeypointDetector::new(config).unwrap().detect(&image);
-        assert!(
-            keypoints.len() >= 100,
-            "radius {radius}: only {}",
-            keypoints.len()
-        );
+        assert!(keypoints.len() >= 100, "radius {radius}: only {}", keypoints.len());
         for (i, a) in keypoints.iter().enumerate() {
             for b in &keypoints[i + 1..] {
-                assert!(
-                    a.distance_to(b) >= radius,
-                    "{a:?} and {b:?} closer than {radius}"
-                );
+                assert!(a.distance_to(b) >= radius, "{a:?} and {b:?} closer than {radius}");
             }
         }
     }
@@ -78,16 +55,11 @@ fn keeps_the_top_n_strongest_first_and_is_deterministic() {
     assert!(first.windows(2).all(|w| w[0].score >= w[1].score));
     // Same input → identical output, with a fresh detector and with the reused one.
     let again = detector.detect(&image);
-    let fresh = KeypointDetector::new(DetectorConfig::default())
-        .unwrap()
-        .detect(&image);
+    let fresh = KeypointDetector::new(DetectorConfig::default()).unwrap().detect(&image);
     assert_eq!(first, again);
     assert_eq!(first, fresh);
     // Top-N is a prefix: the first 60 of a top-200 run are exactly the top 60.
-    let config = DetectorConfig {
-        max_keypoints: 200,
-        ..DetectorConfig::default()
-    };
+    let config = DetectorConfig { max_keypoints: 200, ..DetectorConfig::default() };
     let many = KeypointDetector::new(config).unwrap().detect(&image);
     assert_eq!(many.len(), 200);
     assert_eq!(&many[..60], &first[..]);
@@ -96,26 +68,10 @@ fn keeps_the_top_n_strongest_first_and_is_deterministic() {
 #[test]
 fn ties_are_broken_by_position() {
     let mut keypoints = vec![
-        Keypoint {
-            x: 5.0,
-            y: 2.0,
-            score: 1.0,
-        },
-        Keypoint {
-            x: 1.0,
-            y: 2.0,
-            score: 1.0,
-        },
-        Keypoint {
-            x: 9.0,
-            y: 1.0,
-            score: 1.0,
-        },
-        Keypoint {
-            x: 0.0,
-            y: 0.0,
-            score: 2.0,
-        },
+        Keypoint { x: 5.0, y: 2.0, score: 1.0 },
+        Keypoint { x: 1.0, y: 2.0, score: 1.0 },
+        Keypoint { x: 9.0, y: 1.0, score: 1.0 },
+        Keypoint { x: 0.0, y: 0.0, score: 2.0 },
     ];
     sort_strongest_first(&mut keypoints);
     let order: Vec<(f32, f32)> = keypoints.iter().map(|k| (k.x, k.y)).collect();
@@ -125,39 +81,20 @@ fn ties_are_broken_by_position() {
 #[test]
 fn keypoints_keep_the_border_and_flat_images_give_none() {
     let image = common::cluttered_frame(320, 240, 3);
-    let config = DetectorConfig {
-        max_keypoints: 500,
-        nms_radius: 2.0,
-        ..DetectorConfig::default()
-    };
+    let config = DetectorConfig { max_keypoints: 500, nms_radius: 2.0, ..DetectorConfig::default() };
     let keypoints = KeypointDetector::new(config).unwrap().detect(&image);
     assert!(!keypoints.is_empty());
     for k in &keypoints {
-        assert!(
-            k.x >= 8.0 - 2.5
-                && k.y >= 8.0 - 2.5
-                && k.x <= 320.0 - 8.0 + 2.5
-                && k.y <= 240.0 - 8.0 + 2.5,
-            "{k:?}"
-        );
+        assert!(k.x >= 8.0 - 2.5 && k.y >= 8.0 - 2.5 && k.x <= 320.0 - 8.0 + 2.5 && k.y <= 240.0 - 8.0 + 2.5, "{k:?}");
     }
     let flat = RgbImage::from_pixel(320, 240, Rgb([90, 90, 90]));
-    assert!(KeypointDetector::new(DetectorConfig::default())
-        .unwrap()
-        .detect(&flat)
-        .is_empty());
+    assert!(KeypointDetector::new(DetectorConfig::default()).unwrap().detect(&flat).is_empty());
     let tiny = RgbImage::from_pixel(5, 5, Rgb([9, 9, 9]));
-    assert!(KeypointDetector::new(DetectorConfig::default())
-        .unwrap()
-        .detect(&tiny)
-        .is_empty());
+    assert!(KeypointDetector::new(DetectorConfig::default()).unwrap().detect(&tiny).is_empty());
 }
 
 #[test]
 fn invalid_configuration_is_an_error() {
-    let config = DetectorConfig {
-        nms_radius: f32::NAN,
-        ..DetectorConfig::default()
-    };
+    let config = DetectorConfig { nms_radius: f32::NAN, ..DetectorConfig::default() };
     assert!(KeypointDetector::new(config).is_err());
 }

@@ -26,12 +26,7 @@ fn tracks_a_translated_texture_by_3_3_and_minus_2_1_within_0_1_px() {
     for (start, result) in points.iter().zip(tracked) {
         assert_eq!(result.status, TrackStatus::Tracked, "{start:?}");
         let error = (result.x - start.0 - 3.3).hypot(result.y - start.1 + 2.1);
-        assert!(
-            error < 0.1,
-            "{start:?} → ({}, {}): error {error}",
-            result.x,
-            result.y
-        );
+        assert!(error < 0.1, "{start:?} → ({}, {}): error {error}", result.x, result.y);
         assert!(result.residual < 0.02);
     }
 }
@@ -50,11 +45,7 @@ fn large_motion_needs_the_pyramid() {
         .zip(&tracked)
         .filter(|(p, t)| t.is_tracked() && (t.x - p.0 - 9.0).hypot(t.y - p.1 - 6.5) < 0.1)
         .count();
-    assert!(
-        good >= points.len() - 1,
-        "only {good} of {} tracked",
-        points.len()
-    );
+    assert!(good >= points.len() - 1, "only {good} of {} tracked", points.len());
 }
 
 #[test]
@@ -63,13 +54,7 @@ fn points_are_lost_when_they_leave_the_image_or_lack_texture() {
     let texture = SmoothTexture::new(44);
     let make = |dx: f32| {
         let textured = texture.render(320, 240, (dx, 0.0));
-        RgbImage::from_fn(320, 240, |x, y| {
-            if x < 200 {
-                *textured.get_pixel(x, y)
-            } else {
-                Rgb([128; 3])
-            }
-        })
+        RgbImage::from_fn(320, 240, |x, y| if x < 200 { *textured.get_pixel(x, y) } else { Rgb([128; 3]) })
     };
     let first = make(0.0);
     let points = [(100.0, 100.0), (260.0, 120.0), (-5.0, 10.0)];
@@ -114,16 +99,7 @@ fn appearance_change_is_a_loss_and_wrong_frame_size_an_error() {
     assert!(!point.is_tracked(), "{point:?}");
     assert!(tracker.track(&RgbImage::new(10, 10)).is_err());
     // Degenerate frames do not panic: every point is simply outside.
-    let mut empty =
-        KltTracker::new(KltConfig::default(), &RgbImage::new(0, 0), &[(0.0, 0.0)]).unwrap();
+    let mut empty = KltTracker::new(KltConfig::default(), &RgbImage::new(0, 0), &[(0.0, 0.0)]).unwrap();
     assert!(!empty.track(&RgbImage::new(0, 0)).unwrap()[0].is_tracked());
-    assert!(KltTracker::new(
-        KltConfig {
-            levels: 0,
-            ..KltConfig::default()
-        },
-        &first,
-        &[]
-    )
-    .is_err());
+    assert!(KltTracker::new(KltConfig { levels: 0, ..KltConfig::default() }, &first, &[]).is_err());
 }

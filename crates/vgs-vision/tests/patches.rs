@@ -19,11 +19,7 @@ fn normalised(value: u8, channel: usize) -> f32 {
 fn batch_has_the_tensor_shape_and_channel_major_layout() {
     let image = coordinate_image();
     let extractor = PatchExtractor::new(PatchConfig::default()).unwrap();
-    let keypoints = [
-        keypoint(50.5, 40.5),
-        keypoint(30.2, 20.9),
-        keypoint(70.0, 60.0),
-    ];
+    let keypoints = [keypoint(50.5, 40.5), keypoint(30.2, 20.9), keypoint(70.0, 60.0)];
     let batch = extractor.extract(&image, &keypoints);
     assert_eq!(batch.shape(), [3, 3, 32, 32]);
     assert_eq!(batch.data.len(), 3 * 3 * 32 * 32);
@@ -38,10 +34,7 @@ fn batch_has_the_tensor_shape_and_channel_major_layout() {
             for (c, &value) in pixel.iter().enumerate() {
                 let expected = normalised(value, c);
                 let got = batch.get(n, c, row, column).unwrap();
-                assert!(
-                    (got - expected).abs() < 1e-6,
-                    "n {n} c {c} ({row}, {column})"
-                );
+                assert!((got - expected).abs() < 1e-6, "n {n} c {c} ({row}, {column})");
                 let flat = ((n * 3 + c) * 32 + row) * 32 + column;
                 assert_eq!(batch.data[flat], got);
             }
@@ -84,11 +77,7 @@ fn pixels_outside_the_image_are_zero_after_normalisation() {
 #[test]
 fn odd_sizes_custom_normalisation_and_buffer_reuse() {
     let image = coordinate_image();
-    let config = PatchConfig {
-        size: 5,
-        mean: [0.0; 3],
-        std: [1.0; 3],
-    };
+    let config = PatchConfig { size: 5, mean: [0.0; 3], std: [1.0; 3] };
     let extractor = PatchExtractor::new(config).unwrap();
     let mut batch = PatchBatch::default();
     extractor.extract_into(&image, &[keypoint(10.5, 20.5)], &mut batch);
@@ -100,14 +89,7 @@ fn odd_sizes_custom_normalisation_and_buffer_reuse() {
     extractor.extract_into(&image, &[], &mut batch);
     assert_eq!(batch.shape(), [0, 3, 5, 5]);
     assert!(batch.data.is_empty());
-    assert!(PatchExtractor::new(PatchConfig {
-        size: 0,
-        ..PatchConfig::default()
-    })
-    .is_err());
-    let bad_std = PatchConfig {
-        std: [1.0, 0.0, 1.0],
-        ..PatchConfig::default()
-    };
+    assert!(PatchExtractor::new(PatchConfig { size: 0, ..PatchConfig::default() }).is_err());
+    let bad_std = PatchConfig { std: [1.0, 0.0, 1.0], ..PatchConfig::default() };
     assert!(PatchExtractor::new(bad_std).is_err());
 }

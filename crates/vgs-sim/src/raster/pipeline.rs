@@ -185,9 +185,27 @@ fn rasterize_triangle(vis: &mut Visibility, w: usize, h: usize, s: [[f32; 4]; 3]
     let px0 = x0 as f32 + 0.5;
     for y in y0..=y1 {
         let py = y as f32 + 0.5;
-        let mut f = e.map(|(a, b)| edge(a, b, px0, py) * sign);
+        let row_start = e.map(|(a, b)| edge(a, b, px0, py) * sign);
+        // The covered span of this row, widened by a pixel on each side so that rounding in
+        // the bound never drops a pixel the per-pixel test below would keep.
+        let (mut lo, mut hi) = (0.0f32, (x1 - x0) as f32);
+        for k in 0..3 {
+            if step_x[k] > 0.0 {
+                lo = lo.max(-row_start[k] / step_x[k] - 1.0);
+            } else if step_x[k] < 0.0 {
+                hi = hi.min(row_start[k] / -step_x[k] + 1.0);
+            } else if row_start[k] < 0.0 {
+                hi = -1.0;
+            }
+        }
+        if hi < lo {
+            continue;
+        }
+        let (first, last) = (x0 + lo.max(0.0) as usize, x0 + (hi as usize).min(x1 - x0));
+        let skip = (first - x0) as f32;
+        let mut f = [0, 1, 2].map(|k| row_start[k] + step_x[k] * skip);
         let row = y * w;
-        for x in x0..=x1 {
+        for x in first..=last {
             if f[0] >= 0.0 && f[1] >= 0.0 && f[2] >= 0.0 {
                 let b = [f[0] * inv_area, f[1] * inv_area, f[2] * inv_area];
                 let inv_z = b[0] * s[0][2] + b[1] * s[1][2] + b[2] * s[2][2];

@@ -133,6 +133,7 @@ struct Run<'a> {
     tint: Rgb,
     lighting: &'a Lighting,
     lights: &'a CameraLights,
+    sensor: Sensor,
 }
 
 /// Shades pixels `span` of one triangle; `SMOOTH` interpolates vertex normals, `SPOT` adds
@@ -146,9 +147,19 @@ fn shade_run<const SMOOTH: bool, const SPOT: bool>(
 ) {
     let ts = run.ts;
     let lighting = run.lighting;
-    for i in span {
-        let [b1, b2] = vis.barycentric[i];
-        let z = 1.0 / vis.inv_depth[i];
+    // Slices of the span, so the loop below indexes without bounds checks.
+    let first = span.start;
+    let bary = &vis.barycentric[span.clone()];
+    let inv_depth = &vis.inv_depth[span.clone()];
+    let linear = &mut linear[span.clone()];
+    let rgb = &mut out.rgb[3 * span.start..3 * span.end];
+    let ids = &mut out.object_id[span.clone()];
+    let surfaces = &mut out.surface[span.clone()];
+    let depths = &mut out.depth[span.clone()];
+    let labels = &mut out.label[span.clone()];
+    for j in 0..bary.len() {
+        let [b1, b2] = bary[j];
+        let z = 1.0 / inv_depth[j];
         let at = |k: usize| {
             let a = &ts.attributes[k];
             (a[0] + b1 * a[1] + b2 * a[2]) * z
@@ -180,11 +191,13 @@ fn shade_run<const SMOOTH: bool, const SPOT: bool>(
             }
         }
         let albedo = run.level.sample(at(3), at(4));
-        linear[i] = [albedo[0] * light[0], albedo[1] * light[1], albedo[2] * light[2]];
-        out.object_id[i] = run.object_id;
-        out.surface[i] = surf;
-        out.depth[i] = z;
-        out.label[i] = if run.regions.is_empty() {
+        let colour = [albedo[0] * light[0], albedo[1] * light[1], albedo[2] * light[2]];
+        linear[j] = colour;
+        rgb[3 * j..3 * j + 3].copy_from_slice(&run.sensor.bytes(colour, first + j));
+        ids[j] = run.object_id;
+        surfaces[j] = surf;
+        depths[j] = z;
+        labels[j] = if run.regions.is_empty() {
             0
         } else {
             let p = Point3::new(surf[0] as f64, surf[1] as f64, surf[2] as f64);
@@ -227,6 +240,7 @@ pub(super) fn shade(input: ShadeInput<'_>, linear: &mut Vec<Rgb>, out: &mut Rend
     linear.resize(n, lighting.background);
     resize(out, width, height);
 
+    let sensor = Sensor::new(lighting, noise_seed);
     // Pixels come in runs of the same triangle (spans of a scanline, or whole rows of the
     // table): look the triangle up once per run and shade the run with the right variant.
     let mut start = 0;
@@ -238,6 +252,9 @@ pub(super) fn shade(input: ShadeInput<'_>, linear: &mut Vec<Rgb>, out: &mut Rend
         }
         if tri_index == NO_TRIANGLE {
             linear[start..end].fill(lighting.background);
+            for i in start..end {
+                out.rgb[3 * i..3 * i + 3].copy_from_slice(&sensor.bytes(lighting.background, i));
+            }
             out.object_id[start..end].fill(NO_OBJECT);
             out.surface[start..end].fill([0.0; 3]);
             out.depth[start..end].fill(f32::INFINITY);
@@ -253,6 +270,7 @@ pub(super) fn shade(input: ShadeInput<'_>, linear: &mut Vec<Rgb>, out: &mut Rend
                 tint: item.material.tint,
                 lighting,
                 lights: &lights,
+                sensor,
             };
             let span = start..end;
             match (run.ts.smooth, lights.spot.is_some()) {
@@ -264,7 +282,7 @@ pub(super) fn shade(input: ShadeInput<'_>, linear: &mut Vec<Rgb>, out: &mut Rend
         }
         start = end;
     }
-    sensor(linear, &out.object_id, width as usize, height as usize, lighting, noise_seed, &mut out.rgb);
+    smooth_silhouettes(linear, &out.object_id, width as usize, height as usize, &sensor, &mut out.rgb);
 }
 
 /// `round(255·x)` for `x` clamped to `[0, 1]`, without a saturating float-to-int conversion:
@@ -277,25 +295,42 @@ fn to_byte(x: f32) -> u8 {
     ((x.max(0.0).min(1.0) * 255.0 + MAGIC).to_bits() & 0xFF) as u8
 }
 
-/// Silhouette anti-aliasing, gain/offset, noise and quantisation to bytes.
-fn sensor(linear: &[Rgb], ids: &[u16], w: usize, h: usize, lighting: &Lighting, seed: u64, out: &mut [u8]) {
-    let seed = splitmix64(seed);
-    let (gain, offset, sigma) = (lighting.gain, lighting.offset, lighting.noise_sigma);
+/// The sensor: gain, offset, noise and quantisation of a linear colour to bytes.
+#[derive(Clone, Copy)]
+struct Sensor {
+    gain: f32,
+    offset: f32,
+    sigma: f32,
+    seed: u64,
+}
+
+impl Sensor {
+    fn new(lighting: &Lighting, seed: u64) -> Self {
+        Self { gain: lighting.gain, offset: lighting.offset, sigma: lighting.noise_sigma, seed: splitmix64(seed) }
+    }
+
+    /// The bytes of pixel `i` showing `colour` (the noise is a pure function of seed and pixel).
+    #[inline]
+    fn bytes(&self, colour: Rgb, i: usize) -> [u8; 3] {
+        let noise = if self.sigma > 0.0 { hashed_normals(self.seed ^ i as u64) } else { [0.0; 3] };
+        [0, 1, 2].map(|k| to_byte(colour[k] * self.gain + self.offset + self.sigma * noise[k]))
+    }
+}
+
+/// Silhouette anti-aliasing: pixels next to a pixel of another object get the tent-filtered
+/// colour of their neighbourhood (every other pixel's bytes were written while shading).
+fn smooth_silhouettes(linear: &[Rgb], ids: &[u16], w: usize, h: usize, sensor: &Sensor, out: &mut [u8]) {
     for y in 0..h {
         let row = &ids[y * w..(y + 1) * w];
         let above = if y > 0 { &ids[(y - 1) * w..y * w] } else { row };
         let below = if y + 1 < h { &ids[(y + 1) * w..(y + 2) * w] } else { row };
         for x in 0..w {
-            let i = y * w + x;
             let id = row[x];
             let left = row[x.saturating_sub(1)];
             let right = row[(x + 1).min(w - 1)];
-            let on_silhouette = left != id || right != id || above[x] != id || below[x] != id;
-            let colour = if on_silhouette { tent(linear, w, h, x, y) } else { linear[i] };
-            let noise = if sigma > 0.0 { hashed_normals(seed ^ i as u64) } else { [0.0; 3] };
-            let px = &mut out[3 * i..3 * i + 3];
-            for k in 0..3 {
-                px[k] = to_byte(colour[k] * gain + offset + sigma * noise[k]);
+            if left != id || right != id || above[x] != id || below[x] != id {
+                let i = y * w + x;
+                out[3 * i..3 * i + 3].copy_from_slice(&sensor.bytes(tent(linear, w, h, x, y), i));
             }
         }
     }

@@ -41,7 +41,7 @@ fn level(width: usize, height: usize, texels: Vec<Rgb>) -> Level {
 
 /// Blends two RGBA texels, `f/256` of the way from `a` to `b` (`f ∈ [0, 256]`), two channels
 /// per multiply.
-#[inline]
+#[inline(always)]
 fn lerp_rgba(a: u32, b: u32, f: u32) -> u32 {
     let g = 256 - f;
     let rb = (((a & 0x00FF_00FF) * g + (b & 0x00FF_00FF) * f) >> 8) & 0x00FF_00FF;
@@ -141,14 +141,12 @@ impl Texture {
 
 impl Level {
     /// Bilinear sample at `(u, v)`, wrapping (see [`Texture::sample`]).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn sample(&self, u: f32, v: f32) -> Rgb {
-        // Fixed point with 8 fraction bits, shifted by half a texel to texel centres; wrapping
-        // first keeps the value positive, so truncation is floor.
-        let fixed = |t: f32, n: usize| {
-            let span = (n * 256) as f32;
-            ((t - fast_floor(t) as f32) * span + (span - 128.0)) as u32
-        };
+        // Fixed point with 8 fraction bits, shifted by half a texel to texel centres. Sides are
+        // powers of two, so wrapping is a mask on the integer, also for negative coordinates
+        // (truncation instead of floor there moves a sample by 1/256 texel).
+        let fixed = |t: f32, n: usize| ((t * (n * 256) as f32) as i32).wrapping_sub(128) as u32;
         let (fu, fv) = (fixed(u, self.width), fixed(v, self.height));
         let (x0, y0) = ((fu >> 8) & self.mask.0, (fv >> 8) & self.mask.1);
         let (x1, y1) = ((x0 + 1) & self.mask.0, (y0 + 1) & self.mask.1);
@@ -161,14 +159,6 @@ impl Level {
         const SCALE: f32 = 1.0 / 255.0;
         [(c & 0xFF) as f32 * SCALE, ((c >> 8) & 0xFF) as f32 * SCALE, ((c >> 16) & 0xFF) as f32 * SCALE]
     }
-}
-
-/// `floor` by truncation (the baseline x86-64 target has no rounding instruction, so
-/// `f32::floor` is a library call). Exact for |x| < 2³¹.
-#[inline]
-pub(crate) fn fast_floor(x: f32) -> i32 {
-    let i = x as i32;
-    i - ((i as f32) > x) as i32
 }
 
 /// Seeded 2-D gradient (Perlin) noise on a periodic lattice of `period` cells, values ≈ `[-1, 1]`.

@@ -57,19 +57,12 @@ impl SiftDescriptor {
 
 /// Number of differing bits.
 pub fn hamming_distance(a: &BinaryDescriptor, b: &BinaryDescriptor) -> u32 {
-    a.0.iter()
-        .zip(&b.0)
-        .map(|(x, y)| (x ^ y).count_ones())
-        .sum()
+    a.0.iter().zip(&b.0).map(|(x, y)| (x ^ y).count_ones()).sum()
 }
 
 /// Euclidean distance between two SIFT-like descriptors.
 pub fn l2_distance(a: &SiftDescriptor, b: &SiftDescriptor) -> f32 {
-    a.0.iter()
-        .zip(&b.0)
-        .map(|(x, y)| (x - y) * (x - y))
-        .sum::<f32>()
-        .sqrt()
+    a.0.iter().zip(&b.0).map(|(x, y)| (x - y) * (x - y)).sum::<f32>().sqrt()
 }
 
 /// The pixel containing a keypoint, clamped to ±2²⁰ so arithmetic on it cannot overflow.

@@ -36,12 +36,7 @@ pub struct OrbConfig {
 
 impl Default for OrbConfig {
     fn default() -> Self {
-        OrbConfig {
-            patch_radius: 15,
-            smoothing: 2,
-            steered: true,
-            seed: 0x0B1E_5EED,
-        }
+        OrbConfig { patch_radius: 15, smoothing: 2, steered: true, seed: 0x0B1E_5EED }
     }
 }
 
@@ -122,11 +117,7 @@ impl OrbExtractor {
         keypoints
             .iter()
             .map(|keypoint| {
-                let angle = if self.config.steered {
-                    self.orientation(gray, keypoint)
-                } else {
-                    0.0
-                };
+                let angle = if self.config.steered { self.orientation(gray, keypoint) } else { 0.0 };
                 let (sin, cos) = angle.sin_cos();
                 let (cx, cy) = pixel_of(keypoint);
                 let at = |(x, y): (f32, f32)| {
@@ -180,11 +171,7 @@ impl IntegralImage {
                 sums[(y + 1) * stride + x + 1] = sums[y * stride + x + 1].wrapping_add(row_sum);
             }
         }
-        IntegralImage {
-            width,
-            height,
-            sums,
-        }
+        IntegralImage { width, height, sums }
     }
 
     /// Sum over the box of half side `half` centred at `(x, y)`, the box first shifted to lie
@@ -202,9 +189,6 @@ impl IntegralImage {
         let stride = self.width + 1;
         let at = |xx: usize, yy: usize| self.sums[yy * stride + xx];
         // Modular arithmetic: exact as long as one box sums to less than 2³².
-        at(x1, y1)
-            .wrapping_add(at(x0, y0))
-            .wrapping_sub(at(x0, y1))
-            .wrapping_sub(at(x1, y0))
+        at(x1, y1).wrapping_add(at(x0, y0)).wrapping_sub(at(x0, y1)).wrapping_sub(at(x1, y0))
     }
 }

@@ -27,10 +27,7 @@ pub struct SiftConfig {
 
 impl Default for SiftConfig {
     fn default() -> Self {
-        SiftConfig {
-            cell_size: 4.0,
-            rotation_invariant: true,
-        }
+        SiftConfig { cell_size: 4.0, rotation_invariant: true }
     }
 }
 
@@ -104,17 +101,14 @@ impl<'a> GradientSampler<'a> {
                 }
                 let (magnitude, angle) = self.gradient(px + dx, py + dy);
                 let weight = (-distance2 / (2.0 * sigma * sigma)).exp();
-                let bin = (angle.rem_euclid(2.0 * PI) / (2.0 * PI) * ORIENTATION_BINS as f32)
-                    as usize
-                    % ORIENTATION_BINS;
+                let bin =
+                    (angle.rem_euclid(2.0 * PI) / (2.0 * PI) * ORIENTATION_BINS as f32) as usize % ORIENTATION_BINS;
                 histogram[bin] += weight * magnitude;
             }
         }
         let smoothed: Vec<f32> = (0..ORIENTATION_BINS)
             .map(|i| {
-                let at = |d: isize| {
-                    histogram[(i as isize + d).rem_euclid(ORIENTATION_BINS as isize) as usize]
-                };
+                let at = |d: isize| histogram[(i as isize + d).rem_euclid(ORIENTATION_BINS as isize) as usize];
                 0.25 * at(-1) + 0.5 * at(0) + 0.25 * at(1)
             })
             .collect();
@@ -127,11 +121,7 @@ impl<'a> GradientSampler<'a> {
         let before = smoothed[(peak + ORIENTATION_BINS - 1) % ORIENTATION_BINS];
         let after = smoothed[(peak + 1) % ORIENTATION_BINS];
         let curvature = before - 2.0 * smoothed[peak] + after;
-        let shift = if curvature < 0.0 {
-            0.5 * (before - after) / curvature
-        } else {
-            0.0
-        };
+        let shift = if curvature < 0.0 { 0.5 * (before - after) / curvature } else { 0.0 };
         (peak as f32 + 0.5 + shift) * 2.0 * PI / ORIENTATION_BINS as f32
     }
 }
@@ -139,18 +129,10 @@ impl<'a> GradientSampler<'a> {
 /// Offset of the centre of pixel `(x, y)` from the keypoint.
 fn offset(keypoint: &Keypoint, x: i64, y: i64) -> (f32, f32) {
     let finite = |v: f32| if v.is_finite() { v } else { 0.0 };
-    (
-        x as f32 + 0.5 - finite(keypoint.x),
-        y as f32 + 0.5 - finite(keypoint.y),
-    )
+    (x as f32 + 0.5 - finite(keypoint.x), y as f32 + 0.5 - finite(keypoint.y))
 }
 
-fn describe(
-    image: &GradientSampler<'_>,
-    keypoint: &Keypoint,
-    angle: f32,
-    cell: f32,
-) -> SiftDescriptor {
+fn describe(image: &GradientSampler<'_>, keypoint: &Keypoint, angle: f32, cell: f32) -> SiftDescriptor {
     let mut histogram = [0.0f32; CELLS * CELLS * BINS];
     let (sin, cos) = angle.sin_cos();
     let half_width = CELLS as f32 / 2.0;

@@ -70,17 +70,10 @@ impl RowMasks {
         let count = width - 2 * first;
         let row = &pixels[y * width + first..y * width + first + count];
         self.high.clear();
-        self.high
-            .extend(row.iter().map(|&c| c.saturating_add(threshold)));
+        self.high.extend(row.iter().map(|&c| c.saturating_add(threshold)));
         self.low.clear();
-        self.low
-            .extend(row.iter().map(|&c| c.saturating_sub(threshold)));
-        for half in [
-            &mut self.bright_low,
-            &mut self.bright_high,
-            &mut self.dark_low,
-            &mut self.dark_high,
-        ] {
+        self.low.extend(row.iter().map(|&c| c.saturating_sub(threshold)));
+        for half in [&mut self.bright_low, &mut self.bright_high, &mut self.dark_low, &mut self.dark_high] {
             half.clear();
             half.resize(count, 0);
         }
@@ -95,25 +88,20 @@ impl RowMasks {
             // A constant flag and-ed with an all-ones/all-zeros byte: no per-lane shifts.
             let flag = 1u8 << bit;
             let inputs = ring.iter().zip(&self.high).zip(&self.low);
-            for (((&value, &high), &low), (bright, dark)) in
-                inputs.zip(bright.iter_mut().zip(dark.iter_mut()))
-            {
+            for (((&value, &high), &low), (bright, dark)) in inputs.zip(bright.iter_mut().zip(dark.iter_mut())) {
                 *bright |= flag & ((value > high) as u8).wrapping_neg();
                 *dark |= flag & ((value < low) as u8).wrapping_neg();
             }
         }
         self.bright.clear();
         let bright_halves = self.bright_low.iter().zip(&self.bright_high);
-        self.bright
-            .extend(bright_halves.map(|(&low, &high)| low as u16 | (high as u16) << 8));
+        self.bright.extend(bright_halves.map(|(&low, &high)| low as u16 | (high as u16) << 8));
         self.dark.clear();
         let dark_halves = self.dark_low.iter().zip(&self.dark_high);
-        self.dark
-            .extend(dark_halves.map(|(&low, &high)| low as u16 | (high as u16) << 8));
+        self.dark.extend(dark_halves.map(|(&low, &high)| low as u16 | (high as u16) << 8));
         self.corner.clear();
         let masks = self.bright.iter().zip(&self.dark);
-        self.corner
-            .extend(masks.map(|(&b, &d)| (has_run_of_nine_u16(b) | has_run_of_nine_u16(d)) as u8));
+        self.corner.extend(masks.map(|(&b, &d)| (has_run_of_nine_u16(b) | has_run_of_nine_u16(d)) as u8));
     }
 }
 
@@ -161,17 +149,11 @@ pub fn detect_fast9(
     for y in border..height - border {
         masks.compute(pixels, width, y, border, threshold);
         // Skip eight flags at a time: corners are a few percent of the pixels.
-        let flagged = masks
-            .corner
-            .chunks(8)
-            .enumerate()
-            .flat_map(|(chunk, flags)| {
-                let any = flags.iter().fold(0u8, |acc, &f| acc | f) != 0;
-                let positions = flags.iter().enumerate().filter(|&(_, &f)| f != 0);
-                positions
-                    .map(move |(j, _)| chunk * 8 + j)
-                    .take(if any { 8 } else { 0 })
-            });
+        let flagged = masks.corner.chunks(8).enumerate().flat_map(|(chunk, flags)| {
+            let any = flags.iter().fold(0u8, |acc, &f| acc | f) != 0;
+            let positions = flags.iter().enumerate().filter(|&(_, &f)| f != 0);
+            positions.map(move |(j, _)| chunk * 8 + j).take(if any { 8 } else { 0 })
+        });
         for i in flagged {
             let (bright, dark) = (masks.bright[i], masks.dark[i]);
             let is_bright = has_run_of_nine_u16(bright);
@@ -191,11 +173,7 @@ pub fn detect_fast9(
             if nonmax_3x3 {
                 scores[centre_index] = score;
             }
-            corners.push(FastCorner {
-                x: x as u32,
-                y: y as u32,
-                score,
-            });
+            corners.push(FastCorner { x: x as u32, y: y as u32, score });
         }
     }
     if nonmax_3x3 {
@@ -206,18 +184,8 @@ pub fn detect_fast9(
 fn is_local_max_3x3(scores: &[u16], width: usize, corner: &FastCorner) -> bool {
     let index = corner.y as usize * width + corner.x as usize;
     let score = corner.score;
-    let before = [
-        index - width - 1,
-        index - width,
-        index - width + 1,
-        index - 1,
-    ];
-    let after = [
-        index + 1,
-        index + width - 1,
-        index + width,
-        index + width + 1,
-    ];
+    let before = [index - width - 1, index - width, index - width + 1, index - 1];
+    let after = [index + 1, index + width - 1, index + width, index + width + 1];
     before.iter().all(|&i| scores[i] < score) && after.iter().all(|&i| scores[i] <= score)
 }
 
@@ -238,11 +206,7 @@ mod tests {
     #[test]
     fn both_run_tests_agree_on_every_mask() {
         for mask in 0..=u16::MAX {
-            assert_eq!(
-                has_run_of_nine(mask as u32),
-                has_run_of_nine_u16(mask),
-                "{mask:#06x}"
-            );
+            assert_eq!(has_run_of_nine(mask as u32), has_run_of_nine_u16(mask), "{mask:#06x}");
         }
     }
 
@@ -263,9 +227,7 @@ mod tests {
                 let centre = gray.get_pixel(x, y).0[0] as i32;
                 let (mut bright, mut dark) = (0u32, 0u32);
                 for (k, (dx, dy)) in CIRCLE.iter().enumerate() {
-                    let v = gray
-                        .get_pixel((x as i32 + dx) as u32, (y as i32 + dy) as u32)
-                        .0[0] as i32;
+                    let v = gray.get_pixel((x as i32 + dx) as u32, (y as i32 + dy) as u32).0[0] as i32;
                     bright |= ((v > centre + threshold as i32) as u32) << k;
                     dark |= ((v < centre - threshold as i32) as u32) << k;
                 }
@@ -288,11 +250,7 @@ mod tests {
             let (mut scores, mut corners) = (Vec::new(), Vec::new());
             detect_fast9(&gray, threshold, 4, false, &mut scores, &mut corners);
             let found: Vec<(u32, u32)> = corners.iter().map(|c| (c.x, c.y)).collect();
-            assert_eq!(
-                found,
-                reference_fast9(&gray, threshold, 4),
-                "threshold {threshold}"
-            );
+            assert_eq!(found, reference_fast9(&gray, threshold, 4), "threshold {threshold}");
         }
     }
 

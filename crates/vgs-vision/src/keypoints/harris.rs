@@ -28,19 +28,10 @@ impl<'a> HarrisResponse<'a> {
     /// with sensitivity `k` (typically 0.04).
     pub fn new(gradients: &'a Gradients, half_window: usize, sigma: f32, k: f32) -> Self {
         let sigma = sigma.max(0.1);
-        let raw: Vec<f32> = (0..=half_window)
-            .map(|d| (-((d * d) as f32) / (2.0 * sigma * sigma)).exp())
-            .collect();
-        let total: f32 = (0..=2 * half_window)
-            .map(|i| raw[i.abs_diff(half_window)])
-            .sum();
+        let raw: Vec<f32> = (0..=half_window).map(|d| (-((d * d) as f32) / (2.0 * sigma * sigma)).exp()).collect();
+        let total: f32 = (0..=2 * half_window).map(|i| raw[i.abs_diff(half_window)]).sum();
         let weights = raw.iter().map(|w| w / total).collect();
-        HarrisResponse {
-            gradients,
-            half_window,
-            k,
-            weights,
-        }
+        HarrisResponse { gradients, half_window, k, weights }
     }
 
     /// Whether the window around `(x, y)` lies inside the area with valid gradients.

@@ -189,28 +189,15 @@ impl KeypointDetector {
             &mut self.fast_corners,
         );
         self.gradients.compute_into(gray);
-        let harris = HarrisResponse::new(
-            &self.gradients,
-            config.harris_half_window,
-            config.harris_sigma,
-            config.harris_k,
-        );
+        let harris =
+            HarrisResponse::new(&self.gradients, config.harris_half_window, config.harris_sigma, config.harris_k);
         self.candidates.clear();
+        self.candidates.extend(self.fast_corners.iter().filter_map(|corner| {
+            let response = harris.at(corner.x as i64, corner.y as i64)?;
+            (response > config.min_response).then_some(Candidate { x: corner.x, y: corner.y, response })
+        }));
         self.candidates
-            .extend(self.fast_corners.iter().filter_map(|corner| {
-                let response = harris.at(corner.x as i64, corner.y as i64)?;
-                (response > config.min_response).then_some(Candidate {
-                    x: corner.x,
-                    y: corner.y,
-                    response,
-                })
-            }));
-        self.candidates.sort_unstable_by(|a, b| {
-            b.response
-                .total_cmp(&a.response)
-                .then(a.y.cmp(&b.y))
-                .then(a.x.cmp(&b.x))
-        });
+            .sort_unstable_by(|a, b| b.response.total_cmp(&a.response).then(a.y.cmp(&b.y)).then(a.x.cmp(&b.x)));
         // Acceptance order is candidate order, so the result is already strongest first.
         suppress_within_radius(
             &self.candidates,
@@ -225,21 +212,13 @@ impl KeypointDetector {
 
 /// Detects keypoints with a one-off detector (allocates scratch buffers; prefer
 /// [`KeypointDetector`] for video).
-pub fn detect_keypoints(
-    image: &RgbImage,
-    config: &DetectorConfig,
-) -> Result<Vec<Keypoint>, VisionError> {
+pub fn detect_keypoints(image: &RgbImage, config: &DetectorConfig) -> Result<Vec<Keypoint>, VisionError> {
     Ok(KeypointDetector::new(config.clone())?.detect(image))
 }
 
 /// Sorts by score (descending), then row, then column.
 pub fn sort_strongest_first(keypoints: &mut [Keypoint]) {
-    keypoints.sort_by(|a, b| {
-        b.score
-            .total_cmp(&a.score)
-            .then(a.y.total_cmp(&b.y))
-            .then(a.x.total_cmp(&b.x))
-    });
+    keypoints.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.y.total_cmp(&b.y)).then(a.x.total_cmp(&b.x)));
 }
 
 /// Greedy suppression over sorted candidates with a uniform grid of accepted keypoints.
@@ -264,11 +243,7 @@ fn suppress_within_radius(
         let keypoint = if config.subpixel {
             refine(harris, candidate)
         } else {
-            Keypoint {
-                x: candidate.x as f32 + 0.5,
-                y: candidate.y as f32 + 0.5,
-                score: candidate.response,
-            }
+            Keypoint { x: candidate.x as f32 + 0.5, y: candidate.y as f32 + 0.5, score: candidate.response }
         };
         let cell_x = ((keypoint.x / cell) as usize).min(columns - 1);
         let cell_y = ((keypoint.y / cell) as usize).min(rows - 1);
@@ -327,24 +302,11 @@ fn refine(harris: &HarrisResponse<'_>, candidate: &Candidate) -> Keypoint {
     };
     let dx = offset(harris.at(x - 1, y), harris.at(x + 1, y));
     let dy = offset(harris.at(x, y - 1), harris.at(x, y + 1));
-    Keypoint {
-        x: x as f32 + 0.5 + dx,
-        y: y as f32 + 0.5 + dy,
-        score: candidate.response,
-    }
+    Keypoint { x: x as f32 + 0.5 + dx, y: y as f32 + 0.5 + dy, score: candidate.response }
 }
 
 /// Neighbour offsets in raster order (deterministic climbing).
-const NEIGHBOURS_8: [(i64, i64); 8] = [
-    (-1, -1),
-    (0, -1),
-    (1, -1),
-    (-1, 0),
-    (1, 0),
-    (-1, 1),
-    (0, 1),
-    (1, 1),
-];
+const NEIGHBOURS_8: [(i64, i64); 8] = [(-1, -1), (0, -1), (1, -1), (-1, 0), (1, 0), (-1, 1), (0, 1), (1, 1)];
 
 /// Abscissa of the vertex of the parabola through `(-1, a), (0, b), (1, c)`, clamped to ±0.5;
 /// 0 when `b` is not a strict maximum of a concave fit.

@@ -23,19 +23,12 @@ pub fn blend_pixel(image: &mut RgbImage, x: i64, y: i64, colour: Rgb<u8>, alpha:
 }
 
 /// A filled disc of radius `radius` centred at `(cx, cy)`.
-pub fn fill_disc(
-    image: &mut RgbImage,
-    (cx, cy): (f32, f32),
-    radius: f32,
-    colour: Rgb<u8>,
-    alpha: f32,
-) {
+pub fn fill_disc(image: &mut RgbImage, (cx, cy): (f32, f32), radius: f32, colour: Rgb<u8>, alpha: f32) {
     if !(cx.is_finite() && cy.is_finite() && radius.is_finite()) || radius <= 0.0 {
         return;
     }
     let reach = radius + 1.0;
-    let Some((x0, y0, x1, y1)) = clip_box(image, cx - reach, cy - reach, cx + reach, cy + reach)
-    else {
+    let Some((x0, y0, x1, y1)) = clip_box(image, cx - reach, cy - reach, cx + reach, cy + reach) else {
         return;
     };
     for y in y0..=y1 {
@@ -48,20 +41,12 @@ pub fn fill_disc(
 }
 
 /// A circle outline of radius `radius` and line width `width`.
-pub fn stroke_circle(
-    image: &mut RgbImage,
-    (cx, cy): (f32, f32),
-    radius: f32,
-    width: f32,
-    colour: Rgb<u8>,
-    alpha: f32,
-) {
+pub fn stroke_circle(image: &mut RgbImage, (cx, cy): (f32, f32), radius: f32, width: f32, colour: Rgb<u8>, alpha: f32) {
     if !(cx.is_finite() && cy.is_finite() && radius.is_finite() && width.is_finite()) {
         return;
     }
     let reach = radius + width + 1.0;
-    let Some((x0, y0, x1, y1)) = clip_box(image, cx - reach, cy - reach, cx + reach, cy + reach)
-    else {
+    let Some((x0, y0, x1, y1)) = clip_box(image, cx - reach, cy - reach, cx + reach, cy + reach) else {
         return;
     };
     for y in y0..=y1 {
@@ -77,14 +62,7 @@ pub fn stroke_circle(
 ///
 /// Walks the major axis and covers only the band around the line, so long lines cost
 /// `O(length × width)`, not the bounding box.
-pub fn stroke_line(
-    image: &mut RgbImage,
-    a: (f32, f32),
-    b: (f32, f32),
-    width: f32,
-    colour: Rgb<u8>,
-    alpha: f32,
-) {
+pub fn stroke_line(image: &mut RgbImage, a: (f32, f32), b: (f32, f32), width: f32, colour: Rgb<u8>, alpha: f32) {
     let values = [a.0, a.1, b.0, b.1, width];
     if values.iter().any(|v| !v.is_finite()) || width <= 0.0 {
         return;
@@ -93,11 +71,7 @@ pub fn stroke_line(
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let length_sq = dx * dx + dy * dy;
     let distance = |px: f32, py: f32| {
-        let t = if length_sq > 0.0 {
-            (((px - a.0) * dx + (py - a.1) * dy) / length_sq).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
+        let t = if length_sq > 0.0 { (((px - a.0) * dx + (py - a.1) * dy) / length_sq).clamp(0.0, 1.0) } else { 0.0 };
         (px - (a.0 + t * dx)).hypot(py - (a.1 + t * dy))
     };
     let reach = half + 1.0;
@@ -128,11 +102,8 @@ pub fn stroke_line(
     let band = reach * (1.0 + slope * slope).sqrt() + 1.0;
     for major in first..=last {
         let centre_major = (major as f32 + 0.5).clamp(start, end);
-        let centre_minor = if horizontal {
-            a.1 + (centre_major - a.0) * slope
-        } else {
-            a.0 + (centre_major - a.1) * slope
-        };
+        let centre_minor =
+            if horizontal { a.1 + (centre_major - a.0) * slope } else { a.0 + (centre_major - a.1) * slope };
         let low = ((centre_minor - band).floor() as i64).max(0);
         let high = ((centre_minor + band).ceil() as i64).min(size_minor as i64 - 1);
         for minor in low..=high {
@@ -146,13 +117,7 @@ pub fn stroke_line(
 }
 
 /// A filled axis-aligned rectangle `[x, x + width) × [y, y + height)` in whole pixels.
-pub fn fill_rect(
-    image: &mut RgbImage,
-    (x, y): (i64, i64),
-    (width, height): (u32, u32),
-    colour: Rgb<u8>,
-    alpha: f32,
-) {
+pub fn fill_rect(image: &mut RgbImage, (x, y): (i64, i64), (width, height): (u32, u32), colour: Rgb<u8>, alpha: f32) {
     let x_end = (x + width as i64).min(image.width() as i64);
     let y_end = (y + height as i64).min(image.height() as i64);
     for row in y.max(0)..y_end {
@@ -166,28 +131,15 @@ pub fn fill_rect(
 pub fn text_size(text: &str, scale: u32) -> (u32, u32) {
     let scale = scale.max(1);
     let lines = text.split('\n').count() as u32;
-    let longest = text
-        .split('\n')
-        .map(|l| l.chars().count())
-        .max()
-        .unwrap_or(0) as u32;
+    let longest = text.split('\n').map(|l| l.chars().count()).max().unwrap_or(0) as u32;
     if longest == 0 {
         return (0, lines * LINE_HEIGHT * scale);
     }
-    (
-        (longest * ADVANCE - (ADVANCE - GLYPH_WIDTH)) * scale,
-        ((lines - 1) * LINE_HEIGHT + GLYPH_HEIGHT) * scale,
-    )
+    ((longest * ADVANCE - (ADVANCE - GLYPH_WIDTH)) * scale, ((lines - 1) * LINE_HEIGHT + GLYPH_HEIGHT) * scale)
 }
 
 /// Draws `text` with its top-left corner at pixel `(x, y)`, each font pixel `scale`×`scale`.
-pub fn draw_text(
-    image: &mut RgbImage,
-    (x, y): (i64, i64),
-    text: &str,
-    scale: u32,
-    colour: Rgb<u8>,
-) {
+pub fn draw_text(image: &mut RgbImage, (x, y): (i64, i64), text: &str, scale: u32, colour: Rgb<u8>) {
     let scale = scale.max(1) as i64;
     for (line_number, line) in text.split('\n').enumerate() {
         let top = y + line_number as i64 * LINE_HEIGHT as i64 * scale;

@@ -16,17 +16,12 @@ pub const ADVANCE: u32 = 6;
 pub const LINE_HEIGHT: u32 = 8;
 
 /// Shown for characters outside the table.
-const UNKNOWN: [u8; 7] = [
-    0b11111, 0b10001, 0b10001, 0b10001, 0b10001, 0b10001, 0b11111,
-];
+const UNKNOWN: [u8; 7] = [0b11111, 0b10001, 0b10001, 0b10001, 0b10001, 0b10001, 0b11111];
 
 /// The 7 rows of the glyph for `c`.
 pub fn glyph(c: char) -> [u8; 7] {
     let c = c.to_ascii_uppercase();
-    GLYPHS
-        .iter()
-        .find(|(character, _)| *character == c)
-        .map_or(UNKNOWN, |(_, rows)| *rows)
+    GLYPHS.iter().find(|(character, _)| *character == c).map_or(UNKNOWN, |(_, rows)| *rows)
 }
 
 #[rustfmt::skip]

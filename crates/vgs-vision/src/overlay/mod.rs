@@ -116,46 +116,22 @@ impl AssociationStyle {
 }
 
 /// Draws the best `style.top_k` of `ranked` (best first), the top-1 last and highlighted.
-pub fn draw_associations<P: AsRef<[[f32; 2]]>>(
-    image: &mut RgbImage,
-    ranked: &[P],
-    style: &AssociationStyle,
-) {
+pub fn draw_associations<P: AsRef<[[f32; 2]]>>(image: &mut RgbImage, ranked: &[P], style: &AssociationStyle) {
     let shown = ranked.len().min(style.top_k);
     for rank in (0..shown).rev() {
         let points = ranked[rank].as_ref();
         let (colour, width, opacity) = style.appearance(rank);
         if rank == 0 {
             for pair in points.windows(2) {
-                stroke_line(
-                    image,
-                    tuple(pair[0]),
-                    tuple(pair[1]),
-                    width + 3.0,
-                    HALO_COLOUR,
-                    0.5,
-                );
+                stroke_line(image, tuple(pair[0]), tuple(pair[1]), width + 3.0, HALO_COLOUR, 0.5);
             }
         }
         for pair in points.windows(2) {
-            stroke_line(
-                image,
-                tuple(pair[0]),
-                tuple(pair[1]),
-                width,
-                colour,
-                opacity,
-            );
+            stroke_line(image, tuple(pair[0]), tuple(pair[1]), width, colour, opacity);
         }
         for &point in points {
             let radius = style.point_radius + if rank == 0 { 1.0 } else { 0.0 };
-            fill_disc(
-                image,
-                tuple(point),
-                radius + 1.0,
-                HALO_COLOUR,
-                0.5 * opacity,
-            );
+            fill_disc(image, tuple(point), radius + 1.0, HALO_COLOUR, 0.5 * opacity);
             fill_disc(image, tuple(point), radius, colour, opacity);
         }
     }
@@ -180,28 +156,15 @@ pub struct LabelStyle {
 
 impl Default for LabelStyle {
     fn default() -> Self {
-        LabelStyle {
-            scale: 2,
-            colour: Rgb([255, 255, 255]),
-            background: Some((Rgb([0, 0, 0]), 0.6)),
-            padding: 3,
-        }
+        LabelStyle { scale: 2, colour: Rgb([255, 255, 255]), background: Some((Rgb([0, 0, 0]), 0.6)), padding: 3 }
     }
 }
 
 /// Draws `text` (ASCII; `\n` starts a new line) with the box's top-left corner at `(x, y)`;
 /// returns the box size.
-pub fn draw_label(
-    image: &mut RgbImage,
-    (x, y): (i64, i64),
-    text: &str,
-    style: &LabelStyle,
-) -> (u32, u32) {
+pub fn draw_label(image: &mut RgbImage, (x, y): (i64, i64), text: &str, style: &LabelStyle) -> (u32, u32) {
     let (text_width, text_height) = draw::text_size(text, style.scale);
-    let size = (
-        text_width + 2 * style.padding,
-        text_height + 2 * style.padding,
-    );
+    let size = (text_width + 2 * style.padding, text_height + 2 * style.padding);
     if let Some((colour, opacity)) = style.background {
         fill_rect(image, (x, y), size, colour, opacity);
     }

@@ -19,16 +19,8 @@ pub fn write_png(path: impl AsRef<Path>, image: &RgbImage) -> Result<PathBuf, Vi
     let path = path.as_ref();
     let mut file = AtomicFile::create(path)?;
     PngEncoder::new(&mut file)
-        .write_image(
-            image.as_raw(),
-            image.width(),
-            image.height(),
-            image::ExtendedColorType::Rgb8,
-        )
-        .map_err(|source| VisionError::Encode {
-            path: path.to_path_buf(),
-            source,
-        })?;
+        .write_image(image.as_raw(), image.width(), image.height(), image::ExtendedColorType::Rgb8)
+        .map_err(|source| VisionError::Encode { path: path.to_path_buf(), source })?;
     file.commit()
 }
 
@@ -42,16 +34,9 @@ impl GifFrame {
         let (width, height) = image.dimensions();
         let too_large = width > u16::MAX as u32 || height > u16::MAX as u32;
         if width == 0 || height == 0 || too_large {
-            return Err(VisionError::InvalidConfig(format!(
-                "frame size {width}x{height} is not valid in a GIF"
-            )));
+            return Err(VisionError::InvalidConfig(format!("frame size {width}x{height} is not valid in a GIF")));
         }
-        let frame = gif::Frame::from_rgb_speed(
-            width as u16,
-            height as u16,
-            image.as_raw(),
-            GIF_QUANTISER_SPEED,
-        );
+        let frame = gif::Frame::from_rgb_speed(width as u16, height as u16, image.as_raw(), GIF_QUANTISER_SPEED);
         Ok(GifFrame(frame))
     }
 }
@@ -67,10 +52,7 @@ pub struct GifWriter {
 
 impl std::fmt::Debug for GifWriter {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("GifWriter")
-            .field("path", &self.path)
-            .field("frames", &self.frames)
-            .finish_non_exhaustive()
+        f.debug_struct("GifWriter").field("path", &self.path).field("frames", &self.frames).finish_non_exhaustive()
     }
 }
 
@@ -79,13 +61,7 @@ impl GifWriter {
     pub fn create(path: impl AsRef<Path>, delay_ms: u32) -> Result<Self, VisionError> {
         let path = path.as_ref().to_path_buf();
         let delay_centiseconds = ((delay_ms + 5) / 10).clamp(2, u16::MAX as u32) as u16;
-        Ok(GifWriter {
-            path,
-            encoder: None,
-            size: None,
-            delay_centiseconds,
-            frames: 0,
-        })
+        Ok(GifWriter { path, encoder: None, size: None, delay_centiseconds, frames: 0 })
     }
 
     /// Number of frames added so far.
@@ -105,19 +81,13 @@ impl GifWriter {
         let (width, height) = (frame.0.width, frame.0.height);
         if self.encoder.is_none() {
             let file = AtomicFile::create(&self.path)?;
-            let mut encoder =
-                gif::Encoder::new(file, width, height, &[]).map_err(|e| self.gif_error(e))?;
-            encoder
-                .set_repeat(gif::Repeat::Infinite)
-                .map_err(|e| self.gif_error(e))?;
+            let mut encoder = gif::Encoder::new(file, width, height, &[]).map_err(|e| self.gif_error(e))?;
+            encoder.set_repeat(gif::Repeat::Infinite).map_err(|e| self.gif_error(e))?;
             self.encoder = Some(encoder);
             self.size = Some((width, height));
         }
         if self.size != Some((width, height)) {
-            return Err(self.invalid(format!(
-                "frame {} is {width}x{height}, the GIF is {:?}",
-                self.frames, self.size
-            )));
+            return Err(self.invalid(format!("frame {} is {width}x{height}, the GIF is {:?}", self.frames, self.size)));
         }
         let mut frame = frame.0;
         frame.delay = self.delay_centiseconds;
@@ -146,14 +116,10 @@ impl GifWriter {
     fn gif_error(&self, error: gif::EncodingError) -> VisionError {
         let source = match error {
             gif::EncodingError::Io(io) => return VisionError::io(&self.path, io),
-            other => image::ImageError::Encoding(image::error::EncodingError::new(
-                image::ImageFormat::Gif.into(),
-                other,
-            )),
+            other => {
+                image::ImageError::Encoding(image::error::EncodingError::new(image::ImageFormat::Gif.into(), other))
+            }
         };
-        VisionError::Encode {
-            path: self.path.clone(),
-            source,
-        }
+        VisionError::Encode { path: self.path.clone(), source }
     }
 }

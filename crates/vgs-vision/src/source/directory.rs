@@ -40,9 +40,7 @@ pub fn list_frame_files(dir: &Path) -> Result<Vec<PathBuf>, VisionError> {
 }
 
 fn file_name(path: &Path) -> String {
-    path.file_name()
-        .map(|name| name.to_string_lossy().into_owned())
-        .unwrap_or_default()
+    path.file_name().map(|name| name.to_string_lossy().into_owned()).unwrap_or_default()
 }
 
 fn is_frame_file(path: &Path) -> bool {
@@ -52,11 +50,7 @@ fn is_frame_file(path: &Path) -> bool {
     }
     path.extension()
         .and_then(|ext| ext.to_str())
-        .is_some_and(|ext| {
-            FRAME_EXTENSIONS
-                .iter()
-                .any(|known| ext.eq_ignore_ascii_case(known))
-        })
+        .is_some_and(|ext| FRAME_EXTENSIONS.iter().any(|known| ext.eq_ignore_ascii_case(known)))
 }
 
 /// Natural order of two names: digit runs by numeric value, everything else by byte; ties by
@@ -70,10 +64,7 @@ pub fn natural_cmp(a: &str, b: &str) -> Ordering {
             let b_end = digit_run_end(b_bytes, j);
             let a_digits = strip_leading_zeros(&a_bytes[i..a_end]);
             let b_digits = strip_leading_zeros(&b_bytes[j..b_end]);
-            let by_value = a_digits
-                .len()
-                .cmp(&b_digits.len())
-                .then_with(|| a_digits.cmp(b_digits));
+            let by_value = a_digits.len().cmp(&b_digits.len()).then_with(|| a_digits.cmp(b_digits));
             if by_value != Ordering::Equal {
                 return by_value;
             }
@@ -88,9 +79,7 @@ pub fn natural_cmp(a: &str, b: &str) -> Ordering {
             j += 1;
         }
     }
-    (a_bytes.len() - i)
-        .cmp(&(b_bytes.len() - j))
-        .then_with(|| a.cmp(b))
+    (a_bytes.len() - i).cmp(&(b_bytes.len() - j)).then_with(|| a.cmp(b))
 }
 
 fn digit_run_end(bytes: &[u8], start: usize) -> usize {
@@ -108,15 +97,9 @@ fn strip_leading_zeros(digits: &[u8]) -> &[u8] {
 
 /// Decodes one image file into 8-bit RGB; `frame` is only used in the error.
 pub fn read_rgb(path: &Path, frame: usize) -> Result<RgbImage, VisionError> {
-    let decode_error = |source| VisionError::Decode {
-        path: path.to_path_buf(),
-        frame,
-        source,
-    };
+    let decode_error = |source| VisionError::Decode { path: path.to_path_buf(), frame, source };
     let reader = image::ImageReader::open(path).map_err(|e| VisionError::io(path, e))?;
-    let reader = reader
-        .with_guessed_format()
-        .map_err(|e| VisionError::io(path, e))?;
+    let reader = reader.with_guessed_format().map_err(|e| VisionError::io(path, e))?;
     let image = reader.decode().map_err(decode_error)?;
     Ok(image.into_rgb8())
 }
@@ -161,10 +144,7 @@ impl RawFrames for DirectoryFrames {
 
     fn current_path(&self) -> PathBuf {
         // `next` has already moved past the frame being reported.
-        let index = self
-            .next
-            .saturating_sub(1)
-            .min(self.files.len().saturating_sub(1));
+        let index = self.next.saturating_sub(1).min(self.files.len().saturating_sub(1));
         self.files.get(index).cloned().unwrap_or_default()
     }
 }

@@ -37,10 +37,7 @@ impl Default for FfmpegPaths {
                 .filter(|value| !value.is_empty())
                 .map_or_else(|| PathBuf::from(fallback), PathBuf::from)
         };
-        FfmpegPaths {
-            ffmpeg: from_env("VGS_FFMPEG", "ffmpeg"),
-            ffprobe: from_env("VGS_FFPROBE", "ffprobe"),
-        }
+        FfmpegPaths { ffmpeg: from_env("VGS_FFMPEG", "ffmpeg"), ffprobe: from_env("VGS_FFPROBE", "ffprobe") }
     }
 }
 
@@ -95,10 +92,7 @@ pub struct VideoInfo {
 pub fn probe(path: &Path, programs: &FfmpegPaths) -> Result<VideoInfo, VisionError> {
     let output = command(&programs.ffprobe)
         .args(["-v", "error", "-select_streams", "v:0"])
-        .args([
-            "-show_entries",
-            "stream=width,height,nb_frames,avg_frame_rate",
-        ])
+        .args(["-show_entries", "stream=width,height,nb_frames,avg_frame_rate"])
         .args(["-of", "default=noprint_wrappers=1"])
         .arg(path)
         .stdin(Stdio::null())
@@ -106,24 +100,14 @@ pub fn probe(path: &Path, programs: &FfmpegPaths) -> Result<VideoInfo, VisionErr
         .map_err(|e| spawn_error(&programs.ffprobe, e))?;
     let stdout = String::from_utf8_lossy(&output.stdout);
     let stderr = String::from_utf8_lossy(&output.stderr);
-    let fail = |message: String| VisionError::Ffmpeg {
-        path: path.to_path_buf(),
-        frame: None,
-        message,
-    };
+    let fail = |message: String| VisionError::Ffmpeg { path: path.to_path_buf(), frame: None, message };
     if !output.status.success() {
         return Err(fail(format!("ffprobe: {}", last_lines(&stderr))));
     }
-    let field = |key: &str| {
-        stdout
-            .lines()
-            .find_map(|line| line.strip_prefix(key)?.strip_prefix('='))
-            .map(str::trim)
-    };
-    let (Some(width), Some(height)) = (
-        field("width").and_then(|w| w.parse::<u32>().ok()),
-        field("height").and_then(|h| h.parse::<u32>().ok()),
-    ) else {
+    let field = |key: &str| stdout.lines().find_map(|line| line.strip_prefix(key)?.strip_prefix('=')).map(str::trim);
+    let (Some(width), Some(height)) =
+        (field("width").and_then(|w| w.parse::<u32>().ok()), field("height").and_then(|h| h.parse::<u32>().ok()))
+    else {
         return Err(fail(format!(
             "no decodable video stream (ffprobe said: {})",
             last_lines(&format!("{stdout}{stderr}"))
@@ -136,12 +120,7 @@ pub fn probe(path: &Path, programs: &FfmpegPaths) -> Result<VideoInfo, VisionErr
     }
     let frame_count = field("nb_frames").and_then(|n| n.parse::<usize>().ok());
     let frames_per_second = field("avg_frame_rate").and_then(parse_rate);
-    Ok(VideoInfo {
-        width,
-        height,
-        frame_count,
-        frames_per_second,
-    })
+    Ok(VideoInfo { width, height, frame_count, frames_per_second })
 }
 
 fn parse_rate(text: &str) -> Option<f64> {
@@ -160,9 +139,7 @@ pub(crate) fn command(program: &Path) -> Command {
 /// Maps a failed spawn to [`VisionError::FfmpegMissing`] or [`VisionError::Io`].
 pub(crate) fn spawn_error(program: &Path, error: std::io::Error) -> VisionError {
     if error.kind() == std::io::ErrorKind::NotFound {
-        VisionError::FfmpegMissing {
-            program: program.display().to_string(),
-        }
+        VisionError::FfmpegMissing { program: program.display().to_string() }
     } else {
         VisionError::io(program, error)
     }
@@ -218,21 +195,13 @@ impl StderrTail {
 
     /// Waits for the child to close stderr and returns what it wrote (the last few lines).
     pub(crate) fn finish(&mut self) -> String {
-        self.reader
-            .take()
-            .and_then(|reader| reader.join().ok())
-            .map(|text| last_lines(&text))
-            .unwrap_or_default()
+        self.reader.take().and_then(|reader| reader.join().ok()).map(|text| last_lines(&text)).unwrap_or_default()
     }
 }
 
 /// The last few non-empty lines of a program's output, joined with " | ".
 pub(crate) fn last_lines(text: &str) -> String {
-    let lines: Vec<&str> = text
-        .lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty())
-        .collect();
+    let lines: Vec<&str> = text.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
     let start = lines.len().saturating_sub(4);
     lines[start..].join(" | ")
 }

@@ -25,18 +25,12 @@ impl GifFrames {
     /// Opens the file and reads the GIF header.
     pub(crate) fn open(path: &Path) -> Result<Self, VisionError> {
         let file = File::open(path).map_err(|e| VisionError::io(path, e))?;
-        let decoder =
-            GifDecoder::new(BufReader::new(file)).map_err(|source| VisionError::Decode {
-                path: path.to_path_buf(),
-                frame: 0,
-                source,
-            })?;
-        Ok(GifFrames {
+        let decoder = GifDecoder::new(BufReader::new(file)).map_err(|source| VisionError::Decode {
             path: path.to_path_buf(),
-            frames: decoder.into_frames(),
-            decoded: 0,
-            ended: false,
-        })
+            frame: 0,
+            source,
+        })?;
+        Ok(GifFrames { path: path.to_path_buf(), frames: decoder.into_frames(), decoded: 0, ended: false })
     }
 }
 
@@ -58,11 +52,7 @@ impl RawFrames for GifFrames {
             }
             Some(Err(source)) => {
                 self.ended = true;
-                Some(Err(VisionError::Decode {
-                    path: self.path.clone(),
-                    frame: self.decoded,
-                    source,
-                }))
+                Some(Err(VisionError::Decode { path: self.path.clone(), frame: self.decoded, source }))
             }
             Some(Ok(frame)) => {
                 self.decoded += 1;

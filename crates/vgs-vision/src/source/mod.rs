@@ -56,12 +56,7 @@ pub struct SourceOptions {
 impl Default for SourceOptions {
     /// Every frame, source size, no limit, ffmpeg from `PATH` (or `VGS_FFMPEG` / `VGS_FFPROBE`).
     fn default() -> Self {
-        SourceOptions {
-            stride: 1,
-            resize: None,
-            max_frames: None,
-            ffmpeg: FfmpegPaths::default(),
-        }
+        SourceOptions { stride: 1, resize: None, max_frames: None, ffmpeg: FfmpegPaths::default() }
     }
 }
 
@@ -125,10 +120,7 @@ pub fn open(path: impl AsRef<Path>, options: &SourceOptions) -> Result<FrameSour
     let path = path.as_ref();
     validate_options(options)?;
     let metadata = std::fs::metadata(path).map_err(|e| VisionError::io(path, e))?;
-    let is_gif = path
-        .extension()
-        .and_then(|ext| ext.to_str())
-        .is_some_and(|ext| ext.eq_ignore_ascii_case("gif"));
+    let is_gif = path.extension().and_then(|ext| ext.to_str()).is_some_and(|ext| ext.eq_ignore_ascii_case("gif"));
     let (format, reader): (SourceFormat, Box<dyn RawFrames>) = if metadata.is_dir() {
         let reader = directory::DirectoryFrames::open(path)?;
         (SourceFormat::Directory, Box::new(reader))
@@ -154,9 +146,7 @@ pub fn open(path: impl AsRef<Path>, options: &SourceOptions) -> Result<FrameSour
 
 fn validate_options(options: &SourceOptions) -> Result<(), VisionError> {
     if options.stride == 0 {
-        return Err(VisionError::InvalidConfig(
-            "SourceOptions::stride must be at least 1".into(),
-        ));
+        return Err(VisionError::InvalidConfig("SourceOptions::stride must be at least 1".into()));
     }
     if let Some((width, height)) = options.resize {
         let limit = ffmpeg::MAX_VIDEO_SIDE;
@@ -244,12 +234,7 @@ impl Iterator for FrameSource {
         self.next_index += 1;
         let image = match self.resize {
             Some((width, height)) if image.dimensions() != (width, height) => {
-                image::imageops::resize(
-                    &image,
-                    width,
-                    height,
-                    image::imageops::FilterType::Triangle,
-                )
+                image::imageops::resize(&image, width, height, image::imageops::FilterType::Triangle)
             }
             Some(_) => image,
             None => {

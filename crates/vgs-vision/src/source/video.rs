@@ -41,35 +41,16 @@ pub(crate) struct VideoFrames {
 
 impl VideoFrames {
     /// Probes the file and starts ffmpeg; `resize` makes ffmpeg scale every frame.
-    pub(crate) fn open(
-        path: &Path,
-        resize: Option<(u32, u32)>,
-        programs: &FfmpegPaths,
-    ) -> Result<Self, VisionError> {
+    pub(crate) fn open(path: &Path, resize: Option<(u32, u32)>, programs: &FfmpegPaths) -> Result<Self, VisionError> {
         let info = probe(path, programs)?;
         let (width, height) = resize.unwrap_or((info.width, info.height));
-        let mut args: Vec<std::ffi::OsString> = [
-            "-hide_banner",
-            "-nostdin",
-            "-v",
-            "error",
-            "-xerror",
-            "-noautorotate",
-            "-i",
-        ]
-        .iter()
-        .map(Into::into)
-        .collect();
+        let mut args: Vec<std::ffi::OsString> =
+            ["-hide_banner", "-nostdin", "-v", "error", "-xerror", "-noautorotate", "-i"]
+                .iter()
+                .map(Into::into)
+                .collect();
         args.push(path.as_os_str().to_os_string());
-        let output_args = [
-            "-map",
-            "0:v:0",
-            "-an",
-            "-sn",
-            "-dn",
-            "-vsync",
-            "passthrough",
-        ];
+        let output_args = ["-map", "0:v:0", "-an", "-sn", "-dn", "-vsync", "passthrough"];
         args.extend(output_args.iter().map(Into::into));
         if resize.is_some() {
             args.push("-vf".into());
@@ -97,11 +78,7 @@ impl VideoFrames {
     }
 
     fn error(&self, message: String) -> VisionError {
-        VisionError::Ffmpeg {
-            path: self.path.clone(),
-            frame: Some(self.decoded),
-            message,
-        }
+        VisionError::Ffmpeg { path: self.path.clone(), frame: Some(self.decoded), message }
     }
 
     /// Reads one frame's bytes into `buffer`; `Ok(false)` at a clean end of stream.
@@ -138,19 +115,12 @@ impl VideoFrames {
     /// Waits for ffmpeg; returns "" on success, else a "; …" description of the failure.
     fn finish_child(&mut self) -> Result<String, VisionError> {
         self.stdout = None;
-        let status = self
-            .child
-            .wait()
-            .map_err(|e| VisionError::io(&self.path, e))?;
+        let status = self.child.wait().map_err(|e| VisionError::io(&self.path, e))?;
         let stderr = self.stderr.finish();
         if status.success() {
             return Ok(String::new());
         }
-        let said = if stderr.is_empty() {
-            String::from("no message")
-        } else {
-            stderr
-        };
+        let said = if stderr.is_empty() { String::from("no message") } else { stderr };
         Ok(format!("; ffmpeg exited with {status}: {said}"))
     }
 

@@ -118,25 +118,9 @@ impl VideoWriter {
         args.extend(codec_args(codec, options));
         let mut os_args: Vec<std::ffi::OsString> = args.into_iter().map(Into::into).collect();
         os_args.push(temp_path.as_os_str().to_os_string());
-        let (mut child, stderr) = spawn(
-            &options.ffmpeg.ffmpeg,
-            &os_args,
-            Stdio::piped(),
-            Stdio::null(),
-        )?;
+        let (mut child, stderr) = spawn(&options.ffmpeg.ffmpeg, &os_args, Stdio::piped(), Stdio::null())?;
         let stdin = child.stdin.take();
-        Ok(VideoWriter {
-            path,
-            temp_path,
-            width,
-            height,
-            codec,
-            child,
-            stdin,
-            stderr,
-            written: 0,
-            finished: false,
-        })
+        Ok(VideoWriter { path, temp_path, width, height, codec, child, stdin, stderr, written: 0, finished: false })
     }
 
     /// The encoder in use (never [`VideoCodec::Auto`]).
@@ -178,10 +162,7 @@ impl VideoWriter {
     /// Closes the stream, waits for ffmpeg and moves the file into place; returns its path.
     pub fn finish(mut self) -> Result<PathBuf, VisionError> {
         self.stdin = None;
-        let status = self
-            .child
-            .wait()
-            .map_err(|e| VisionError::io(&self.path, e))?;
+        let status = self.child.wait().map_err(|e| VisionError::io(&self.path, e))?;
         let said = self.stderr.finish();
         if !status.success() {
             return Err(self.failure(format!("ffmpeg exited with {status}: {said}")));
@@ -195,11 +176,7 @@ impl VideoWriter {
     }
 
     fn failure(&self, message: String) -> VisionError {
-        VisionError::Ffmpeg {
-            path: self.path.clone(),
-            frame: Some(self.written),
-            message,
-        }
+        VisionError::Ffmpeg { path: self.path.clone(), frame: Some(self.written), message }
     }
 }
 
@@ -217,12 +194,7 @@ impl Drop for VideoWriter {
     }
 }
 
-fn validate(
-    path: &Path,
-    width: u32,
-    height: u32,
-    options: &VideoWriterOptions,
-) -> Result<(), VisionError> {
+fn validate(path: &Path, width: u32, height: u32, options: &VideoWriterOptions) -> Result<(), VisionError> {
     let invalid = |message: String| Err(VisionError::InvalidConfig(message));
     if path.extension().is_none() {
         return invalid(format!(
@@ -237,10 +209,7 @@ fn validate(
         ));
     }
     if !(options.frames_per_second.is_finite() && options.frames_per_second > 0.0) {
-        return invalid(format!(
-            "frames_per_second must be positive, got {}",
-            options.frames_per_second
-        ));
+        return invalid(format!("frames_per_second must be positive, got {}", options.frames_per_second));
     }
     if !(1..=51).contains(&options.h264_qp) || !(1..=31).contains(&options.mpeg_qscale) {
         return invalid("h264_qp must be in 1..=51 and mpeg_qscale in 1..=31".into());
@@ -252,16 +221,8 @@ fn resolve_codec(options: &VideoWriterOptions) -> Result<VideoCodec, VisionError
     if options.codec != VideoCodec::Auto {
         return Ok(options.codec);
     }
-    let has_x264 = options
-        .ffmpeg
-        .encoders()?
-        .iter()
-        .any(|name| name == "libx264");
-    Ok(if has_x264 {
-        VideoCodec::H264
-    } else {
-        VideoCodec::Mpeg4
-    })
+    let has_x264 = options.ffmpeg.encoders()?.iter().any(|name| name == "libx264");
+    Ok(if has_x264 { VideoCodec::H264 } else { VideoCodec::Mpeg4 })
 }
 
 fn codec_args(codec: VideoCodec, options: &VideoWriterOptions) -> Vec<String> {
@@ -300,13 +261,8 @@ fn temp_path_for(path: &Path) -> Result<PathBuf, VisionError> {
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
-        .ok_or_else(|| {
-            VisionError::InvalidConfig(format!("{}: not a file path", path.display()))
-        })?;
-    let extension = path
-        .extension()
-        .map(|e| e.to_string_lossy().into_owned())
-        .unwrap_or_default();
+        .ok_or_else(|| VisionError::InvalidConfig(format!("{}: not a file path", path.display())))?;
+    let extension = path.extension().map(|e| e.to_string_lossy().into_owned()).unwrap_or_default();
     let counter = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
     let temp_name = format!(".{name}.tmp-{}-{counter}.{extension}", std::process::id());
     Ok(path.with_file_name(temp_name))

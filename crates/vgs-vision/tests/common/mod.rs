@@ -8,9 +8,7 @@ use std::path::PathBuf;
 
 /// A fresh, empty directory under cargo's per-target temporary directory.
 pub fn scratch_dir(name: &str) -> PathBuf {
-    let base = option_env!("CARGO_TARGET_TMPDIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(std::env::temp_dir);
+    let base = option_env!("CARGO_TARGET_TMPDIR").map(PathBuf::from).unwrap_or_else(std::env::temp_dir);
     let dir = base.join(format!("vgs-vision-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
@@ -28,11 +26,8 @@ impl SmoothTexture {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let waves = (0..8)
             .map(|_| {
-                let amplitude = [
-                    rng.random_range(0.03..0.09),
-                    rng.random_range(0.03..0.09),
-                    rng.random_range(0.03..0.09),
-                ];
+                let amplitude =
+                    [rng.random_range(0.03..0.09), rng.random_range(0.03..0.09), rng.random_range(0.03..0.09)];
                 let wavelength: f32 = rng.random_range(9.0..40.0);
                 let angle: f32 = rng.random_range(0.0..std::f32::consts::PI);
                 let omega = 2.0 * std::f32::consts::PI / wavelength;
@@ -73,14 +68,8 @@ pub fn cluttered_frame(width: u32, height: u32, seed: u64) -> RgbImage {
     let mut image = background.render(width, height, (0.0, 0.0));
     for _ in 0..120 {
         let colour = Rgb([rng.random::<u8>(), rng.random::<u8>(), rng.random::<u8>()]);
-        let (cx, cy) = (
-            rng.random_range(0.0..width as f32),
-            rng.random_range(0.0..height as f32),
-        );
-        let (half_w, half_h) = (
-            rng.random_range(4.0..40.0f32),
-            rng.random_range(4.0..40.0f32),
-        );
+        let (cx, cy) = (rng.random_range(0.0..width as f32), rng.random_range(0.0..height as f32));
+        let (half_w, half_h) = (rng.random_range(4.0..40.0f32), rng.random_range(4.0..40.0f32));
         let angle: f32 = rng.random_range(0.0..std::f32::consts::PI);
         let disc = rng.random_bool(0.3);
         let (sin, cos) = angle.sin_cos();
@@ -93,11 +82,7 @@ pub fn cluttered_frame(width: u32, height: u32, seed: u64) -> RgbImage {
             for x in x0..=x1 {
                 let (px, py) = (x as f32 + 0.5 - cx, y as f32 + 0.5 - cy);
                 let (u, v) = (cos * px + sin * py, -sin * px + cos * py);
-                let inside = if disc {
-                    u.hypot(v) < half_w
-                } else {
-                    u.abs() < half_w && v.abs() < half_h
-                };
+                let inside = if disc { u.hypot(v) < half_w } else { u.abs() < half_w && v.abs() < half_h };
                 if inside {
                     image.put_pixel(x, y, colour);
                 }
@@ -115,12 +100,7 @@ pub fn cluttered_frame(width: u32, height: u32, seed: u64) -> RgbImage {
 
 /// Renders a filled convex polygon (anti-aliased by `samples`² supersampling) in `colour` over
 /// `image`.
-pub fn fill_polygon_antialiased(
-    image: &mut RgbImage,
-    polygon: &[(f32, f32)],
-    colour: [u8; 3],
-    samples: u32,
-) {
+pub fn fill_polygon_antialiased(image: &mut RgbImage, polygon: &[(f32, f32)], colour: [u8; 3], samples: u32) {
     let inside = |x: f32, y: f32| {
         let n = polygon.len();
         let mut sign = 0.0f32;
@@ -163,12 +143,7 @@ pub fn fill_polygon_antialiased(
 }
 
 /// Corners of a rectangle of `length` × `width` centred at `centre`, long axis at `angle`.
-pub fn rotated_rectangle(
-    centre: (f32, f32),
-    length: f32,
-    width: f32,
-    angle: f32,
-) -> Vec<(f32, f32)> {
+pub fn rotated_rectangle(centre: (f32, f32), length: f32, width: f32, angle: f32) -> Vec<(f32, f32)> {
     let (sin, cos) = angle.sin_cos();
     let (hl, hw) = (0.5 * length, 0.5 * width);
     [(-hl, -hw), (hl, -hw), (hl, hw), (-hl, hw)]
@@ -180,12 +155,7 @@ pub fn rotated_rectangle(
 /// Peak signal-to-noise ratio of two equal-size RGB images, in dB.
 pub fn psnr(a: &RgbImage, b: &RgbImage) -> f64 {
     assert_eq!(a.dimensions(), b.dimensions());
-    let mse = a
-        .as_raw()
-        .iter()
-        .zip(b.as_raw())
-        .map(|(&x, &y)| (x as f64 - y as f64).powi(2))
-        .sum::<f64>()
+    let mse = a.as_raw().iter().zip(b.as_raw()).map(|(&x, &y)| (x as f64 - y as f64).powi(2)).sum::<f64>()
         / a.as_raw().len() as f64;
     if mse == 0.0 {
         return f64::INFINITY;
