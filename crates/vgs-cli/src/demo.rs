@@ -1,17 +1,22 @@
 //! `vgs demo`: the whole mission so far on built-in defaults.
 //!
-//! Today that is the synthetic world: one human demonstration of each task is rendered with
-//! its ground truth into `OUT/<task>/` (frames, parts maps, truth files, preview GIF), a
-//! contact sheet `OUT/contact_sheet.png` shows the first, middle and last frame of each with
-//! the true association drawn on, and a table reports, per kernel, the error of the true
-//! association at the start and at the end of the demonstration (it must close).
+//! Today that is the synthetic world and the vision front-end: one human demonstration of each
+//! task is rendered with its ground truth into `OUT/<task>/` (frames, parts maps, truth files,
+//! preview GIF), the front-end's keypoints (N = 60, plus line segments where a kernel needs
+//! lines) go to `OUT/<task>/features/` (`keypoints.jsonl`, `overlay.gif`), a contact sheet
+//! `OUT/contact_sheet.png` shows the first, middle and last frame of each with the true
+//! association drawn on, and a table reports, per kernel, the error of the true association at
+//! the start and at the end of the demonstration (it must close) and how often its points are
+//! visible.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
 use image::{Rgb, RgbImage};
+use vgs_geometry::KernelKind;
 use vgs_sim::{build_scene, dataset, Demonstrator, SceneOptions, SceneSpec, Setting, Task};
+use vgs_vision::FeaturesConfig;
 
 /// Marks a directory as written by `vgs demo`, which may then overwrite it.
 const MARKER: &str = ".vgs-demo";
@@ -52,7 +57,7 @@ fn prepare(out: &Path, force: bool) -> Result<()> {
 pub fn run(args: DemoArgs) -> Result<()> {
     prepare(&args.out, args.force)?;
     let mut sheet_rows = Vec::new();
-    println!("{:<10} {:<5} {:>10} {:>10} {:>9}", "task", "kernel", "start px", "final px", "visible");
+    println!("{:<10} {:<6} {:>9} {:>9} {:>8} {:>10}", "task", "kernel", "start px", "final px", "visible", "keypoints");
     for &task in Task::ALL {
         let spec = crate::sim::parse_spec(task.name(), "human", "default", args.seed, args.frames, &args.size)?;
         let spec = SceneSpec { demonstrator: Demonstrator::Human, setting: Setting::Default, ..spec };
@@ -62,6 +67,13 @@ pub fn run(args: DemoArgs) -> Result<()> {
         let summary = dataset::write_dataset(&scene, &dir, true, &|| bar.inc(1))
             .with_context(|| format!("writing {}", dir.display()))?;
         bar.finish_and_clear();
+        let mut features = FeaturesConfig::default();
+        if !scene.kernels.iter().any(|k| k.kind == KernelKind::L2l) {
+            features.lines = None;
+        }
+        let found = vgs_vision::features(dir.join("frames"), &features, dir.join("features"), |_| {})
+            .with_context(|| format!("detecting features in {}", dir.display()))?;
+        let per_frame = found.keypoints as f64 / found.frames.max(1) as f64;
         let last = (spec.frames - 1) as f64;
         for (k, kernel) in scene.kernels.iter().enumerate() {
             let start = scene.kernel_error(k, 0.0).map_or(f64::NAN, |e| e.norm());
@@ -73,12 +85,13 @@ pub fn run(args: DemoArgs) -> Result<()> {
                 .count() as f64
                 / summary.truth.len().max(1) as f64;
             println!(
-                "{:<10} {:<5} {:>10.1} {:>10.2} {:>8.0}%",
+                "{:<10} {:<6} {:>9.1} {:>9.2} {:>7.0}% {:>10.1}",
                 task.name(),
                 kernel.kind.name(),
                 start,
                 end,
-                100.0 * visible
+                100.0 * visible,
+                per_frame
             );
         }
         let picks = [0, spec.frames / 2, spec.frames - 1];
