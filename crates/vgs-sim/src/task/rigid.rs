@@ -187,6 +187,17 @@ fn stylus(build: &mut Build, rng: &mut ChaCha8Rng) -> usize {
     build.add(object("stylus", mesh, Material::new(Arc::new(print), 9.0), Placement::Carried))
 }
 
+/// How the stylus of Edge and Rim moves and is held: from `start` to `goal`, gripped 11 cm up.
+fn stylus_layout(start: Isometry3<f64>, goal: Isometry3<f64>) -> TaskLayout {
+    TaskLayout {
+        motion: TaskMotion::Rigid { start, goal, lift: 0.04 },
+        grip: Isometry3::translation(0.0, 0.0, 0.11),
+        grip_width: 0.01,
+        focus: midpoint(&start, &goal, 0.04),
+        goal_point: goal * Point3::origin(),
+    }
+}
+
 /// Edge: a stylus tip brought onto the straight front top edge of a ruler (p2l).
 pub(super) fn edge(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8Rng) -> TaskLayout {
     let (length, width, height) = (0.30, 0.035, 0.004);
@@ -217,13 +228,7 @@ pub(super) fn edge(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8
     let along = rng.random_range(-0.05..0.05);
     let goal = ruler_pose * pose_deg(along, y, z, -10.0, 0.0, 0.0);
     let start = jitter(ruler_pose * pose_deg(-0.13, -0.11, 0.06, -30.0, 15.0, 0.0), 0.03, 15.0, rng);
-    TaskLayout {
-        motion: TaskMotion::Rigid { start, goal, lift: 0.04 },
-        grip: Isometry3::translation(0.0, 0.0, 0.11),
-        grip_width: 0.01,
-        focus: midpoint(&start, &goal, 0.04),
-        goal_point: goal * Point3::origin(),
-    }
+    stylus_layout(start, goal)
 }
 
 /// Rim: a stylus tip brought onto the circular rim of a round marker (p2c).
@@ -272,11 +277,5 @@ pub(super) fn rim(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8R
             UnitQuaternion::from_euler_angles(-10f64.to_radians(), 0.0, 0.0),
         );
     let start = jitter(marker_pose * pose_deg(-0.16, -0.08, 0.07, -30.0, 15.0, 0.0), 0.03, 15.0, rng);
-    TaskLayout {
-        motion: TaskMotion::Rigid { start, goal, lift: 0.04 },
-        grip: Isometry3::translation(0.0, 0.0, 0.11),
-        grip_width: 0.01,
-        focus: midpoint(&start, &goal, 0.04),
-        goal_point: goal * Point3::origin(),
-    }
+    stylus_layout(start, goal)
 }
