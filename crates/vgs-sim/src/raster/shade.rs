@@ -53,17 +53,35 @@ fn splitmix64(mut x: u64) -> u64 {
     x ^ (x >> 31)
 }
 
-/// Three approximately standard-normal numbers from one hash: each is an Irwin–Hall sum of
-/// three 7-bit uniforms (bell-shaped, unit variance, bounded at ±3).
-#[inline]
-fn hashed_normals(key: u64) -> [f32; 3] {
-    let h = splitmix64(key);
-    [0, 1, 2].map(|c| {
-        let bits = h >> (21 * c);
-        let sum = (bits & 0x7F) + ((bits >> 7) & 0x7F) + ((bits >> 14) & 0x7F);
-        // Mean 3·63.5, variance 3·(128² − 1)/12.
-        (sum as f32 - 190.5) * (1.0 / 63.995)
+/// Entries of the noise table.
+const NOISE_TABLE: usize = 2048;
+
+/// A fixed table of standard-normal triples (Box–Muller from a fixed seed). The sensor noise
+/// of a pixel is the table entry picked by a hash of (seed, pixel): a pure function of both,
+/// at the price of a lookup instead of three generated normals (it was 12 % of a frame).
+fn noise_table() -> &'static [[f32; 3]; NOISE_TABLE] {
+    static TABLE: std::sync::OnceLock<[[f32; 3]; NOISE_TABLE]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut table = [[0.0f32; 3]; NOISE_TABLE];
+        let mut key = 0x5EED_u64;
+        let mut uniform = || {
+            key = key.wrapping_add(1);
+            ((splitmix64(key) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+        };
+        for entry in table.iter_mut() {
+            for value in entry.iter_mut() {
+                let (u1, u2) = (uniform(), uniform());
+                *value = ((-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()) as f32;
+            }
+        }
+        table
     })
+}
+
+/// The noise triple of pixel `i` under hashed seed `seed`.
+#[inline(always)]
+fn pixel_noise(table: &[[f32; 3]; NOISE_TABLE], seed: u64, i: usize) -> [f32; 3] {
+    table[(splitmix64(seed ^ i as u64) >> 53) as usize & (NOISE_TABLE - 1)]
 }
 
 /// Everything the per-pixel loop needs about one triangle, gathered once per triangle.
@@ -302,18 +320,30 @@ struct Sensor {
     offset: f32,
     sigma: f32,
     seed: u64,
+    table: &'static [[f32; 3]; NOISE_TABLE],
 }
 
 impl Sensor {
     fn new(lighting: &Lighting, seed: u64) -> Self {
-        Self { gain: lighting.gain, offset: lighting.offset, sigma: lighting.noise_sigma, seed: splitmix64(seed) }
+        Self {
+            gain: lighting.gain,
+            offset: lighting.offset,
+            sigma: lighting.noise_sigma,
+            seed: splitmix64(seed),
+            table: noise_table(),
+        }
     }
 
     /// The bytes of pixel `i` showing `colour` (the noise is a pure function of seed and pixel).
-    #[inline]
+    #[inline(always)]
     fn bytes(&self, colour: Rgb, i: usize) -> [u8; 3] {
-        let noise = if self.sigma > 0.0 { hashed_normals(self.seed ^ i as u64) } else { [0.0; 3] };
-        [0, 1, 2].map(|k| to_byte(colour[k] * self.gain + self.offset + self.sigma * noise[k]))
+        let n = pixel_noise(self.table, self.seed, i);
+        let s = self.sigma;
+        [
+            to_byte(colour[0] * self.gain + self.offset + s * n[0]),
+            to_byte(colour[1] * self.gain + self.offset + s * n[1]),
+            to_byte(colour[2] * self.gain + self.offset + s * n[2]),
+        ]
     }
 }
 
@@ -368,8 +398,9 @@ mod tests {
     }
 
     #[test]
-    fn hashed_noise_is_roughly_standard_normal() {
-        let xs: Vec<f32> = (0..20000u64).flat_map(hashed_normals).collect();
+    fn pixel_noise_is_roughly_standard_normal() {
+        let table = noise_table();
+        let xs: Vec<f32> = (0..20000).flat_map(|i| pixel_noise(table, 99, i)).collect();
         let mean = xs.iter().sum::<f32>() / xs.len() as f32;
         let var = xs.iter().map(|x| (x - mean) * (x - mean)).sum::<f32>() / xs.len() as f32;
         assert!(mean.abs() < 0.03, "mean {mean}");
