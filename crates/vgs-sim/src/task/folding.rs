@@ -19,6 +19,13 @@ use crate::world::{Placement, RoleKind};
 /// Grid cells along each side of the cloth mesh.
 const CELLS: usize = 24;
 
+/// Depth of the gingham's checks (1 = the darkest check is the base colour). At full depth the
+/// ≈ 250 check corners of the flat, lit half of the cloth outrank everything else, so the 60
+/// strongest keypoints of a frame missed the lifted, shaded flap and the pinched corner in up
+/// to 42 % of the frames; printed pale, the cloth keeps its checks but its outline, corners and
+/// fold stand out (vgs-eval coverage: 100 % on seeds 1–4).
+const CHECK_CONTRAST: f32 = 0.25;
+
 pub(super) fn folding(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8Rng) -> TaskLayout {
     let size = 0.22;
     let home = jitter(target * pose_deg(0.0, 0.08, 0.0005, 0.0, 0.0, 0.0), 0.015, 10.0, rng);
@@ -28,12 +35,12 @@ pub(super) fn folding(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaC
         timing: Timing { start: 0.0, end: 1.0, legs: 1, profile: Profile::Robot },
         curl: 0.35,
     };
-    // Gingham: two crossing stripe sets over a woven grain.
+    // Gingham: two crossing stripe sets over a woven grain, printed pale (CHECK_CONTRAST).
     let base = [rng.random_range(0.5..0.9), rng.random_range(0.1..0.4), rng.random_range(0.1..0.5)];
     let weave = PerlinNoise::new(32, rng.random());
     let gingham = Texture::from_fn(256, move |u, v| {
         let stripes = |t: f32| if (t * 8.0).fract() < 0.5 { 1.0 } else { 0.0 };
-        let dark = 0.5 * (stripes(u) + stripes(v));
+        let dark = CHECK_CONTRAST * 0.5 * (stripes(u) + stripes(v));
         let k = 1.0 + 0.06 * weave.at(u, v);
         [0, 1, 2].map(|c| (0.95 - dark * (0.95 - base[c])) * k)
     });
