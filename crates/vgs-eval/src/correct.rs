@@ -1,0 +1,380 @@
+//! The correctness predicate of ALGORITHM.md §5.4, decided by the world's ground truth.
+//!
+//! A candidate association — image points in the kernel's node order (p2p `[a, b]`, p2l
+//! `[p, q1, q2]`, l2l `[a1, a2, b1, b2]`, p2c `[p, c1..c5]`, see `vgs_geometry::kernel`) — is
+//! **correct** when every point falls in the region of the role its node belongs to, within
+//! the scene's `tolerance_px`, for at least one of the role orders the kernel's symmetries
+//! allow: roles listed together in the kernel spec's `interchangeable_roles` may be matched in
+//! any order (p2p: either point on either role; l2l: either line on either role). Points
+//! inside a role are all tested against that role's one region, so their order never matters.
+//!
+//! **Region test.** The parts map gives every pixel the label of the role region it shows (0 =
+//! none). A point `p` is in the region of label `L` within tolerance `r` when the distance
+//! from `p` to the nearest pixel carrying `L` — the pixel as the unit square
+//! `[i, i+1) × [j, j+1)`, so `r = 0` means "the pixel containing `p`" — is at most `r`.
+//! Non-finite points are in no region.
+//!
+//! **Cost.** A [`RegionMap`] only borrows a frame's label map; [`RegionMap::labels_near`]
+//! scans at most `(2r + 2)²` pixels around one point (64 at the worlds' `r = 3`) and returns every
+//! label found as a [`LabelSet`]. Candidates of the enumeration are indices into one point
+//! list, so the labels of each point are computed once per frame ([`RegionMap::label_sets`])
+//! and a candidate then costs a few bit tests per allowed role order
+//! ([`KernelJudge::candidate_is_correct`]): millions of candidates per second.
+//!
+//! Role names map to labels through the scene truth ([`SceneJudge::from_truth`]): a kernel's
+//! `roles` (in the kernel's role order) → `roles[name].label`.
+
+use nalgebra::Point2;
+use vgs_geometry::{KernelKind, KernelSpec};
+use vgs_sim::raster::RenderedImage;
+use vgs_sim::truth::SceneTruth;
+
+use crate::EvalError;
+
+/// A set of parts-map labels (any of `0..=255`; the region test never reports 0).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
+pub struct LabelSet([u64; 4]);
+
+impl LabelSet {
+    /// The empty set.
+    pub const EMPTY: LabelSet = LabelSet([0; 4]);
+
+    /// Adds `label`.
+    pub fn insert(&mut self, label: u8) {
+        self.0[(label >> 6) as usize] |= 1 << (label & 63);
+    }
+
+    /// Whether `label` is in the set.
+    pub fn contains(&self, label: u8) -> bool {
+        self.0[(label >> 6) as usize] & (1 << (label & 63)) != 0
+    }
+
+    /// Whether the set is empty.
+    pub fn is_empty(&self) -> bool {
+        self.0 == [0; 4]
+    }
+
+    /// Whether the two sets share a label.
+    pub fn intersects(&self, other: &LabelSet) -> bool {
+        self.0.iter().zip(&other.0).any(|(a, b)| a & b != 0)
+    }
+
+    /// The labels, ascending.
+    pub fn iter(&self) -> impl Iterator<Item = u8> + '_ {
+        (0..=255u8).filter(move |&l| self.contains(l))
+    }
+}
+
+impl FromIterator<u8> for LabelSet {
+    fn from_iter<T: IntoIterator<Item = u8>>(iter: T) -> Self {
+        let mut set = LabelSet::EMPTY;
+        iter.into_iter().for_each(|l| set.insert(l));
+        set
+    }
+}
+
+/// One frame's parts map with the region tolerance: answers "which role regions is this point
+/// in" (see the module docs for the exact test).
+#[derive(Debug, Clone, Copy)]
+pub struct RegionMap<'a> {
+    width: u32,
+    height: u32,
+    labels: &'a [u8],
+    tolerance: f64,
+}
+
+impl<'a> RegionMap<'a> {
+    /// A region map over a row-major `width × height` label map.
+    pub fn new(labels: &'a [u8], width: u32, height: u32, tolerance_px: f64) -> Result<Self, EvalError> {
+        let expected = width as usize * height as usize;
+        if labels.len() != expected {
+            return Err(EvalError::LabelMapSize { width, height, expected, got: labels.len() });
+        }
+        if !(tolerance_px.is_finite() && tolerance_px >= 0.0) {
+            return Err(EvalError::InvalidTolerance(tolerance_px));
+        }
+        Ok(Self { width, height, labels, tolerance: tolerance_px })
+    }
+
+    /// The region map of a render's label buffer.
+    pub fn from_render(image: &'a RenderedImage, tolerance_px: f64) -> Result<Self, EvalError> {
+        Self::new(&image.label, image.width, image.height, tolerance_px)
+    }
+
+    /// The tolerance, pixels.
+    pub fn tolerance_px(&self) -> f64 {
+        self.tolerance
+    }
+
+    /// Every non-zero label whose region lies within the tolerance of `p`.
+    pub fn labels_near(&self, p: Point2<f64>) -> LabelSet {
+        let mut set = LabelSet::EMPTY;
+        let (u, v, r) = (p.x, p.y, self.tolerance);
+        if !(u.is_finite() && v.is_finite()) || self.labels.is_empty() {
+            return set;
+        }
+        // Pixels i whose square [i, i + 1] can come within r of c (one spare on the low side).
+        let span = |c: f64, size: u32| {
+            let lo = (c - r - 1.0).floor().max(0.0);
+            let hi = (c + r).floor().min(size as f64 - 1.0);
+            (lo as i64, hi as i64)
+        };
+        let ((x0, x1), (y0, y1)) = (span(u, self.width), span(v, self.height));
+        let r2 = r * r + 1e-12;
+        for j in y0..=y1 {
+            let dy = axis_gap(v, j as f64);
+            if dy * dy > r2 {
+                continue;
+            }
+            let row = j as usize * self.width as usize;
+            for i in x0..=x1 {
+                let dx = axis_gap(u, i as f64);
+                let label = self.labels[row + i as usize];
+                if label != 0 && dx * dx + dy * dy <= r2 {
+                    set.insert(label);
+                }
+            }
+        }
+        set
+    }
+
+    /// Whether `p` is in the region of `label` within the tolerance.
+    pub fn in_region(&self, p: Point2<f64>, label: u8) -> bool {
+        label != 0 && self.labels_near(p).contains(label)
+    }
+
+    /// [`RegionMap::labels_near`] of every point: compute once per frame, then judge any number
+    /// of candidates over these points with [`KernelJudge::candidate_is_correct`].
+    pub fn label_sets(&self, points: &[Point2<f64>]) -> Vec<LabelSet> {
+        points.iter().map(|&p| self.labels_near(p)).collect()
+    }
+}
+
+/// Distance from coordinate `c` to the interval `[k, k + 1]`.
+fn axis_gap(c: f64, k: f64) -> f64 {
+    (k - c).max(c - (k + 1.0)).max(0.0)
+}
+
+/// One kernel of a task with the labels of its roles: decides whether a candidate of that
+/// kernel is correct.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KernelJudge {
+    kind: KernelKind,
+    role_names: Vec<String>,
+    role_labels: Vec<u8>,
+    /// For each allowed role order, the label every node must carry (deduplicated).
+    node_labels: Vec<Vec<u8>>,
+}
+
+impl KernelJudge {
+    /// A judge for `kind` whose roles (in the kernel's role order) have labels `role_labels`.
+    pub fn new(kind: KernelKind, role_labels: &[u8]) -> Result<Self, EvalError> {
+        let names: Vec<String> = role_labels.iter().map(|l| format!("label {l}")).collect();
+        Self::named(kind, names, role_labels)
+    }
+
+    /// A judge for kernel `index` of a scene's truth.
+    pub fn from_truth(truth: &SceneTruth, index: usize) -> Result<Self, EvalError> {
+        let kernel = truth
+            .kernels
+            .get(index)
+            .ok_or_else(|| EvalError::InvalidConfig(format!("the truth has no kernel {index}")))?;
+        let kind: KernelKind = kernel.kind.parse().map_err(|source| EvalError::UnknownKernel { index, source })?;
+        let labels = kernel
+            .roles
+            .iter()
+            .map(|name| truth.roles.get(name).map(|r| r.label).ok_or_else(|| EvalError::UnknownRole(name.clone())))
+            .collect::<Result<Vec<u8>, _>>()?;
+        for (name, &label) in kernel.roles.iter().zip(&labels) {
+            if label == 0 {
+                return Err(EvalError::ZeroLabel(name.clone()));
+            }
+        }
+        Self::named(kind, kernel.roles.clone(), &labels)
+    }
+
+    fn named(kind: KernelKind, role_names: Vec<String>, role_labels: &[u8]) -> Result<Self, EvalError> {
+        let spec = kind.spec();
+        if role_labels.len() != spec.roles.len() {
+            return Err(EvalError::RoleCount { kernel: spec.name, expected: spec.roles.len(), got: role_labels.len() });
+        }
+        if let Some(position) = role_labels.iter().position(|&l| l == 0) {
+            return Err(EvalError::ZeroLabel(role_names[position].clone()));
+        }
+        let mut node_labels: Vec<Vec<u8>> = Vec::new();
+        for order in role_orders(spec) {
+            let mut labels = vec![0u8; spec.node_count()];
+            for (role, &source) in spec.roles.iter().zip(&order) {
+                for &node in role.nodes {
+                    labels[node] = role_labels[source];
+                }
+            }
+            if !node_labels.contains(&labels) {
+                node_labels.push(labels);
+            }
+        }
+        Ok(Self { kind, role_names, role_labels: role_labels.to_vec(), node_labels })
+    }
+
+    /// The kernel kind.
+    pub fn kind(&self) -> KernelKind {
+        self.kind
+    }
+
+    /// Role names in the kernel's role order (`"label L"` when built from labels alone).
+    pub fn role_names(&self) -> &[String] {
+        &self.role_names
+    }
+
+    /// Role labels in the kernel's role order.
+    pub fn role_labels(&self) -> &[u8] {
+        &self.role_labels
+    }
+
+    /// The labels of all roles: a point near none of them takes part in no correct candidate.
+    pub fn relevant_labels(&self) -> LabelSet {
+        self.role_labels.iter().copied().collect()
+    }
+
+    /// For each role order the kernel's symmetries allow, the label each node must carry.
+    pub fn allowed_node_labels(&self) -> &[Vec<u8>] {
+        &self.node_labels
+    }
+
+    /// Whether nodes whose points carry `sets` (node order) form a correct association.
+    pub fn sets_are_correct(&self, sets: &[LabelSet]) -> Result<bool, EvalError> {
+        self.check_count(sets.len())?;
+        Ok(self.node_labels.iter().any(|labels| labels.iter().zip(sets).all(|(&l, s)| s.contains(l))))
+    }
+
+    /// A necessary condition for some candidate over points carrying `sets` to be correct:
+    /// for some allowed role order, every label has at least as many points carrying it as
+    /// nodes requiring it (cheap; lets callers skip enumerations that cannot succeed).
+    pub fn could_be_correct(&self, sets: &[LabelSet]) -> bool {
+        self.node_labels.iter().any(|labels| {
+            labels.iter().all(|&l| {
+                let needed = labels.iter().filter(|&&m| m == l).count();
+                sets.iter().filter(|s| s.contains(l)).count() >= needed
+            })
+        }) && sets.iter().filter(|s| s.intersects(&self.relevant_labels())).count() >= self.kind.spec().node_count()
+    }
+
+    /// Whether `points` (node order) form a correct association on `regions`.
+    pub fn is_correct(&self, regions: &RegionMap<'_>, points: &[Point2<f64>]) -> Result<bool, EvalError> {
+        self.check_count(points.len())?;
+        self.sets_are_correct(&regions.label_sets(points))
+    }
+
+    /// Whether `candidate` — indices into the points whose label sets are `point_sets` — is a
+    /// correct association.
+    pub fn candidate_is_correct(&self, point_sets: &[LabelSet], candidate: &[u32]) -> Result<bool, EvalError> {
+        self.check_count(candidate.len())?;
+        if let Some(&index) = candidate.iter().find(|&&i| i as usize >= point_sets.len()) {
+            return Err(EvalError::IndexOutOfRange { index, count: point_sets.len() });
+        }
+        Ok(self
+            .node_labels
+            .iter()
+            .any(|labels| labels.iter().zip(candidate).all(|(&l, &i)| point_sets[i as usize].contains(l))))
+    }
+
+    fn check_count(&self, got: usize) -> Result<(), EvalError> {
+        let spec = self.kind.spec();
+        if got == spec.node_count() {
+            Ok(())
+        } else {
+            Err(EvalError::WrongPointCount { kernel: spec.name, expected: spec.node_count(), got })
+        }
+    }
+}
+
+/// Every assignment of source roles to the spec's roles allowed by `interchangeable_roles`:
+/// `order[r]` is the role whose label spec role `r` takes.
+fn role_orders(spec: &KernelSpec) -> Vec<Vec<usize>> {
+    let mut orders = vec![(0..spec.roles.len()).collect::<Vec<usize>>()];
+    for class in spec.interchangeable_roles {
+        let mut next = Vec::new();
+        for order in &orders {
+            for permuted in permutations(class) {
+                let mut o = order.clone();
+                for (&slot, &source) in class.iter().zip(&permuted) {
+                    o[slot] = order[source];
+                }
+                next.push(o);
+            }
+        }
+        orders = next;
+    }
+    orders
+}
+
+/// All orderings of `items`.
+fn permutations(items: &[usize]) -> Vec<Vec<usize>> {
+    if items.len() <= 1 {
+        return vec![items.to_vec()];
+    }
+    let mut out = Vec::new();
+    for (i, &first) in items.iter().enumerate() {
+        let rest: Vec<usize> = items.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, &x)| x).collect();
+        for mut tail in permutations(&rest) {
+            tail.insert(0, first);
+            out.push(tail);
+        }
+    }
+    out
+}
+
+/// The judges of every kernel of a scene, built once per scene from its truth.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneJudge {
+    tolerance_px: f64,
+    kernels: Vec<KernelJudge>,
+}
+
+impl SceneJudge {
+    /// Judges for all kernels of `truth`, with its tolerance.
+    pub fn from_truth(truth: &SceneTruth) -> Result<Self, EvalError> {
+        let kernels = (0..truth.kernels.len()).map(|i| KernelJudge::from_truth(truth, i)).collect::<Result<_, _>>()?;
+        if !(truth.tolerance_px.is_finite() && truth.tolerance_px >= 0.0) {
+            return Err(EvalError::InvalidTolerance(truth.tolerance_px));
+        }
+        Ok(Self { tolerance_px: truth.tolerance_px, kernels })
+    }
+
+    /// The truth's region tolerance, pixels.
+    pub fn tolerance_px(&self) -> f64 {
+        self.tolerance_px
+    }
+
+    /// The kernels, in the truth's order.
+    pub fn kernels(&self) -> &[KernelJudge] {
+        &self.kernels
+    }
+
+    /// The region map of one frame's render, with the scene's tolerance.
+    pub fn regions<'a>(&self, image: &'a RenderedImage) -> Result<RegionMap<'a>, EvalError> {
+        RegionMap::from_render(image, self.tolerance_px)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn role_orders_follow_the_kernel_symmetries() {
+        assert_eq!(role_orders(KernelKind::P2p.spec()).len(), 2);
+        assert_eq!(role_orders(KernelKind::L2l.spec()).len(), 2);
+        assert_eq!(role_orders(KernelKind::P2l.spec()), vec![vec![0, 1]]);
+        assert_eq!(role_orders(KernelKind::P2c.spec()), vec![vec![0, 1]]);
+        assert_eq!(permutations(&[0, 1, 2]).len(), 6);
+    }
+
+    #[test]
+    fn label_sets_hold_any_label() {
+        let set: LabelSet = [1u8, 64, 200, 255].into_iter().collect();
+        assert_eq!(set.iter().collect::<Vec<_>>(), vec![1, 64, 200, 255]);
+        assert!(!set.contains(2) && !set.is_empty() && LabelSet::EMPTY.is_empty());
+        assert!(set.intersects(&[255u8].into_iter().collect()));
+    }
+}

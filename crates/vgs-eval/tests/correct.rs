@@ -1,0 +1,175 @@
+//! The correctness predicate on hand-made label maps and on rendered scenes.
+
+use nalgebra::Point2;
+use vgs_eval::{EvalError, KernelJudge, RegionMap, SceneJudge};
+use vgs_geometry::KernelKind;
+use vgs_sim::truth::{frame_truth, scene_truth};
+use vgs_sim::{build_scene, Demonstrator, SceneOptions, SceneSpec, Setting, Task};
+
+const W: u32 = 40;
+const H: u32 = 20;
+
+/// A 40×20 map: label 1 on pixels x 2..=4, y 2..=4; label 2 on x 30..=32, y 12..=14.
+fn two_squares() -> Vec<u8> {
+    let mut map = vec![0u8; (W * H) as usize];
+    for y in 0..H {
+        for x in 0..W {
+            let i = (y * W + x) as usize;
+            if (2..=4).contains(&x) && (2..=4).contains(&y) {
+                map[i] = 1;
+            } else if (30..=32).contains(&x) && (12..=14).contains(&y) {
+                map[i] = 2;
+            }
+        }
+    }
+    map
+}
+
+fn p(x: f64, y: f64) -> Point2<f64> {
+    Point2::new(x, y)
+}
+
+/// A point in region 1, one in region 2, one in neither.
+const IN_1: (f64, f64) = (3.5, 3.5);
+const IN_2: (f64, f64) = (31.5, 13.5);
+const NOWHERE: (f64, f64) = (20.0, 10.0);
+
+#[test]
+fn region_test_is_distance_to_the_labelled_pixels() {
+    let map = two_squares();
+    let regions = RegionMap::new(&map, W, H, 3.0).unwrap();
+    // Region 1 covers x ∈ [2, 5): 3 px to its right is still in, a little further is not.
+    assert!(regions.in_region(p(8.0, 3.5), 1));
+    assert!(!regions.in_region(p(8.05, 3.5), 1));
+    // Diagonally from the corner (5, 5): 2.1 · √2 ≈ 2.97 is in, 2.2 · √2 ≈ 3.11 is not.
+    assert!(regions.in_region(p(7.1, 7.1), 1));
+    assert!(!regions.in_region(p(7.2, 7.2), 1));
+    assert!(regions.labels_near(p(NOWHERE.0, NOWHERE.1)).is_empty());
+    assert!(!regions.in_region(p(3.5, 3.5), 0), "label 0 is no region");
+    // Outside the image, and not finite.
+    assert!(regions.in_region(p(-0.5, 3.0), 1));
+    assert!(regions.labels_near(p(-100.0, 1e12)).is_empty());
+    assert!(regions.labels_near(p(f64::NAN, 3.0)).is_empty());
+    // Tolerance 0: the pixel containing the point.
+    let exact = RegionMap::new(&map, W, H, 0.0).unwrap();
+    assert!(exact.in_region(p(2.0, 4.99), 1) && !exact.in_region(p(5.01, 3.0), 1));
+}
+
+#[test]
+fn p2p_accepts_either_order_and_nothing_else() {
+    let map = two_squares();
+    let regions = RegionMap::new(&map, W, H, 3.0).unwrap();
+    let judge = KernelJudge::new(KernelKind::P2p, &[1, 2]).unwrap();
+    let (a, b, none) = (p(IN_1.0, IN_1.1), p(IN_2.0, IN_2.1), p(NOWHERE.0, NOWHERE.1));
+    assert!(judge.is_correct(&regions, &[a, b]).unwrap());
+    assert!(judge.is_correct(&regions, &[b, a]).unwrap());
+    assert!(!judge.is_correct(&regions, &[a, p(4.0, 2.5)]).unwrap(), "both points on role 1");
+    assert!(!judge.is_correct(&regions, &[a, none]).unwrap());
+    // Candidates as indices into a point list, label sets computed once.
+    let sets = regions.label_sets(&[a, none, b]);
+    assert!(judge.candidate_is_correct(&sets, &[0, 2]).unwrap());
+    assert!(!judge.candidate_is_correct(&sets, &[0, 1]).unwrap());
+    assert!(matches!(judge.candidate_is_correct(&sets, &[0, 3]), Err(EvalError::IndexOutOfRange { index: 3, .. })));
+    assert!(matches!(judge.is_correct(&regions, &[a]), Err(EvalError::WrongPointCount { expected: 2, got: 1, .. })));
+}
+
+#[test]
+fn p2l_l2l_and_p2c_follow_their_roles() {
+    let map = two_squares();
+    let regions = RegionMap::new(&map, W, H, 3.0).unwrap();
+    let (a, a2, b, b2) = (p(3.0, 3.0), p(4.5, 4.5), p(31.0, 13.0), p(32.5, 14.5));
+    let p2l = KernelJudge::new(KernelKind::P2l, &[1, 2]).unwrap();
+    assert!(p2l.is_correct(&regions, &[a, b, b2]).unwrap());
+    assert!(p2l.is_correct(&regions, &[a, b2, b]).unwrap());
+    assert!(!p2l.is_correct(&regions, &[b, a, a2]).unwrap(), "point and line roles do not swap");
+    let l2l = KernelJudge::new(KernelKind::L2l, &[1, 2]).unwrap();
+    assert!(l2l.is_correct(&regions, &[a, a2, b, b2]).unwrap());
+    assert!(l2l.is_correct(&regions, &[b2, b, a2, a]).unwrap(), "lines swap, points inside a line swap");
+    assert!(!l2l.is_correct(&regions, &[a, b, a2, b2]).unwrap(), "each line on one role");
+    let p2c = KernelJudge::new(KernelKind::P2c, &[1, 2]).unwrap();
+    let rim = [p(30.2, 12.2), p(32.8, 12.2), p(32.8, 14.8), p(30.2, 14.8), p(31.5, 13.5)];
+    let mut points = vec![a];
+    points.extend(rim);
+    assert!(p2c.is_correct(&regions, &points).unwrap());
+    points[3] = a2;
+    assert!(!p2c.is_correct(&regions, &points).unwrap());
+}
+
+#[test]
+fn bad_inputs_are_typed_errors() {
+    let map = two_squares();
+    assert!(matches!(RegionMap::new(&map, W, H + 1, 3.0), Err(EvalError::LabelMapSize { .. })));
+    assert!(matches!(RegionMap::new(&map, W, H, -1.0), Err(EvalError::InvalidTolerance(_))));
+    assert!(matches!(RegionMap::new(&map, W, H, f64::NAN), Err(EvalError::InvalidTolerance(_))));
+    assert!(matches!(KernelJudge::new(KernelKind::P2p, &[1]), Err(EvalError::RoleCount { expected: 2, .. })));
+    assert!(matches!(KernelJudge::new(KernelKind::P2p, &[1, 0]), Err(EvalError::ZeroLabel(_))));
+    let scene = build_scene(
+        &SceneSpec {
+            frames: 4,
+            width: 64,
+            height: 48,
+            ..SceneSpec::new(Task::Edge, Demonstrator::Human, Setting::Default, 1)
+        },
+        &SceneOptions::default(),
+    )
+    .unwrap();
+    let mut truth = scene_truth(&scene);
+    truth.kernels[0].roles[1] = "ruler.nothing".into();
+    assert!(matches!(SceneJudge::from_truth(&truth), Err(EvalError::UnknownRole(name)) if name == "ruler.nothing"));
+    truth.kernels[0].kind = "p3p".into();
+    assert!(matches!(SceneJudge::from_truth(&truth), Err(EvalError::UnknownKernel { index: 0, .. })));
+}
+
+/// The true role points of every kernel test correct (in every allowed order); two points on
+/// the carried object do not.
+#[test]
+fn true_role_points_are_correct_on_every_task() {
+    for &task in Task::ALL {
+        let spec = SceneSpec { frames: 40, ..SceneSpec::new(task, Demonstrator::Human, Setting::Default, 3) };
+        let scene = build_scene(&spec, &SceneOptions::default()).unwrap();
+        let scene_facts = scene_truth(&scene);
+        let judge = SceneJudge::from_truth(&scene_facts).unwrap();
+        let mut checked = 0;
+        for frame in [0, 15, 39] {
+            let image = scene.render(frame);
+            let truth = frame_truth(&scene, frame, &image);
+            let regions = judge.regions(&image).unwrap();
+            for kernel in judge.kernels() {
+                let views: Vec<_> = kernel.role_names().iter().map(|n| &truth.roles[n]).collect();
+                if !views.iter().all(|v| v.visible) {
+                    continue;
+                }
+                let mut points: Vec<Point2<f64>> =
+                    views.iter().flat_map(|v| v.points.iter().map(|q| p(q[0], q[1]))).collect();
+                assert!(kernel.is_correct(&regions, &points).unwrap(), "{task} frame {frame}: {:?}", kernel.kind());
+                if kernel.kind() == KernelKind::P2p || kernel.kind() == KernelKind::L2l {
+                    let half = points.len() / 2;
+                    points.rotate_left(half);
+                    assert!(kernel.is_correct(&regions, &points).unwrap(), "{task} frame {frame}: swapped");
+                }
+                checked += 1;
+            }
+        }
+        assert!(checked >= 2, "{task}: only {checked} visible kernel frames checked");
+        // Frame 0: the carried object is far from the target. Its role point and another of its
+        // pixels, away from the other role's region, are not a correct p2p association.
+        let kernel = &judge.kernels()[0];
+        if kernel.kind() != KernelKind::P2p {
+            continue;
+        }
+        let image = scene.render(0);
+        let truth = frame_truth(&scene, 0, &image);
+        let regions = judge.regions(&image).unwrap();
+        let carried = &scene_facts.roles[&kernel.role_names()[0]];
+        let id = scene_facts.object_ids[&carried.object];
+        let own = truth.roles[&kernel.role_names()[0]].points[0];
+        let other_label = kernel.role_labels()[1];
+        let on_object = (0..image.object_id.len())
+            .filter(|&i| image.object_id[i] == id)
+            .map(|i| p((i % image.width as usize) as f64 + 0.5, (i / image.width as usize) as f64 + 0.5))
+            .filter(|&q| (q - p(own[0], own[1])).norm() > 6.0 && !regions.in_region(q, other_label))
+            .nth(10)
+            .unwrap_or_else(|| panic!("{task}: no second pixel on {}", carried.object));
+        assert!(!kernel.is_correct(&regions, &[p(own[0], own[1]), on_object]).unwrap(), "{task}: both on the object");
+    }
+}

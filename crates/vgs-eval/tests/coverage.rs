@@ -1,0 +1,35 @@
+//! The front-end bar: on every task scene at N = 60 some candidate of each kernel is correct
+//! on ≥ 95 % of the frames where its role points are visible.
+
+use vgs_eval::{scene_coverage, CoverageConfig};
+use vgs_sim::{build_scene, Demonstrator, SceneOptions, SceneSpec, Setting, Task};
+
+const FRAMES: u32 = 75;
+const SEED: u64 = 1;
+const BAR: f64 = 0.95;
+
+#[test]
+fn every_kernel_of_every_task_is_covered_on_95_percent_of_visible_frames() {
+    let config = CoverageConfig::default();
+    assert_eq!(config.detector.max_keypoints, 60);
+    let mut failures = Vec::new();
+    for &task in Task::ALL {
+        let spec = SceneSpec { frames: FRAMES, ..SceneSpec::new(task, Demonstrator::Human, Setting::Default, SEED) };
+        let scene = build_scene(&spec, &SceneOptions::default()).unwrap();
+        let coverage = scene_coverage(&scene, &config).unwrap();
+        assert_eq!(coverage.frames, FRAMES);
+        assert_eq!(coverage.kernels.len(), scene.kernels.len());
+        for k in &coverage.kernels {
+            let fraction = k.fraction().unwrap_or(0.0);
+            eprintln!("{task:<10} {} {:>3}/{:<3} = {:.3}", k.kind, k.covered_frames, k.visible_frames, fraction);
+            // Enough frames are counted for the fraction to mean something.
+            if k.visible_frames < FRAMES / 2 || fraction < BAR {
+                failures.push(format!(
+                    "{task} {}: {fraction:.3} of {} frames, missed {:?}",
+                    k.kind, k.visible_frames, k.missed_frames
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "below the bar: {failures:#?}");
+}
