@@ -68,7 +68,9 @@
 //!
 //! Under `illumination` the spotlight and the ×1.4 gain clip the goal area to white in some
 //! seeds (Screw's board and Edge's ruler ticks vanish at seed 1), so almost no keypoint there
-//! survives; under `camera` Edge's repetitive ruler ticks re-rank. Reproduce the tables with
+//! survives; under `camera` Edge's repetitive ruler ticks re-rank. `tests/repeatability.rs`
+//! asserts each seed-1 value stays above measured − max(0.1, 2σ), σ the binomial standard
+//! error of the count (Folding has only ≈ 40 keypoints in its regions). Reproduce the tables with
 //! the `coverage_report` and `repeatability_report` examples.
 #![deny(missing_docs)]
 

@@ -43,7 +43,9 @@ fn repeatability_stays_near_the_measured_levels() {
                 r.visible,
                 r.in_regions
             );
-            if r.visible < 20 || fraction < measured - MARGIN {
+            // The margin also covers the sampling noise of small counts (two binomial σ).
+            let sigma = (measured * (1.0 - measured) / r.visible.max(1) as f64).sqrt();
+            if r.visible < 20 || fraction < measured - MARGIN.max(2.0 * sigma) {
                 failures
                     .push(format!("{task} {setting}: {fraction:.3} over {} keypoints, measured {measured}", r.visible));
             }
