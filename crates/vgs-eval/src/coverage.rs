@@ -80,14 +80,14 @@ impl Default for CoverageConfig {
     }
 }
 
-/// The detector the bar is measured with: `vgs-vision`'s defaults (N = 60, NMS radius 8 px)
-/// except a FAST threshold of 8 instead of 20. The screwdriver tip of Screw differs from the
+/// The detector the bar is measured with: `vgs-vision`'s defaults (N = 60, NMS radius 8 px,
+/// FAST threshold 8, chosen here). The screwdriver tip of Screw differs from the
 /// table by fewer than 20 grey levels, so at 20 no corner fires there (53 % coverage); at 12
 /// it is 97 %, at 8 100 %. A larger NMS radius spreads points but removes one of the two
 /// points of a p2p association at the end of a demonstration, where both roles meet (NMS 12:
 /// Insertion 94 %, Edge 92 %).
 pub fn bar_detector() -> DetectorConfig {
-    DetectorConfig { fast_threshold: 8, ..DetectorConfig::default() }
+    DetectorConfig::default()
 }
 
 /// `vgs-geometry`'s default candidate filters without the cap: the bar asks about the

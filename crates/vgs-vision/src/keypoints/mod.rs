@@ -64,7 +64,9 @@ impl Keypoint {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct DetectorConfig {
-    /// FAST intensity threshold (0–255). Default 20; lower it for low-texture scenes.
+    /// FAST intensity threshold (0–255). Default 8: the low-texture Screw scene needs it (at 20
+    /// its screwdriver tip fires no corner and the front-end bar falls to 53 %; see
+    /// `vgs-eval::coverage`). Raise it on noisy real footage.
     pub fast_threshold: u8,
     /// Thin FAST candidates with a 3×3 suppression on the FAST score before Harris. Default true
     /// (≈ 3× fewer Harris evaluations, same top-N in practice).
@@ -92,7 +94,7 @@ pub struct DetectorConfig {
 impl Default for DetectorConfig {
     fn default() -> Self {
         DetectorConfig {
-            fast_threshold: 20,
+            fast_threshold: 8,
             fast_nonmax: true,
             harris_half_window: 3,
             harris_sigma: 1.0,
