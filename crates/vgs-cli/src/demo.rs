@@ -6,14 +6,16 @@
 //! lines) go to `OUT/<task>/features/` (`keypoints.jsonl`, `overlay.gif`), a contact sheet
 //! `OUT/contact_sheet.png` shows the first, middle and last frame of each with the true
 //! association drawn on, and a table reports, per kernel, the error of the true association at
-//! the start and at the end of the demonstration (it must close) and how often its points are
-//! visible.
+//! the start and at the end of the demonstration (it must close), how often its points are
+//! visible, and on how many of those frames at least one candidate association built from the
+//! front-end's keypoints is correct (the front-end's bar: ≥ 95 %; every third frame).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
 use image::{Rgb, RgbImage};
+use vgs_eval::coverage::CoverageConfig;
 use vgs_geometry::KernelKind;
 use vgs_sim::{build_scene, dataset, Demonstrator, SceneOptions, SceneSpec, Setting, Task};
 use vgs_vision::FeaturesConfig;
@@ -57,7 +59,10 @@ fn prepare(out: &Path, force: bool) -> Result<()> {
 pub fn run(args: DemoArgs) -> Result<()> {
     prepare(&args.out, args.force)?;
     let mut sheet_rows = Vec::new();
-    println!("{:<10} {:<6} {:>9} {:>9} {:>8} {:>10}", "task", "kernel", "start px", "final px", "visible", "keypoints");
+    println!(
+        "{:<10} {:<6} {:>9} {:>9} {:>8} {:>10} {:>9}",
+        "task", "kernel", "start px", "final px", "visible", "keypoints", "covered"
+    );
     for &task in Task::ALL {
         let spec = crate::sim::parse_spec(task.name(), "human", "default", args.seed, args.frames, &args.size)?;
         let spec = SceneSpec { demonstrator: Demonstrator::Human, setting: Setting::Default, ..spec };
@@ -74,6 +79,9 @@ pub fn run(args: DemoArgs) -> Result<()> {
         let found = vgs_vision::features(dir.join("frames"), &features, dir.join("features"), |_| {})
             .with_context(|| format!("detecting features in {}", dir.display()))?;
         let per_frame = found.keypoints as f64 / found.frames.max(1) as f64;
+        let coverage =
+            vgs_eval::coverage::scene_coverage(&scene, &CoverageConfig { frame_stride: 3, ..Default::default() })
+                .with_context(|| format!("measuring the front-end on {}", task.name()))?;
         let last = (spec.frames - 1) as f64;
         for (k, kernel) in scene.kernels.iter().enumerate() {
             let start = scene.kernel_error(k, 0.0).map_or(f64::NAN, |e| e.norm());
@@ -85,13 +93,14 @@ pub fn run(args: DemoArgs) -> Result<()> {
                 .count() as f64
                 / summary.truth.len().max(1) as f64;
             println!(
-                "{:<10} {:<6} {:>9.1} {:>9.2} {:>7.0}% {:>10.1}",
+                "{:<10} {:<6} {:>9.1} {:>9.2} {:>7.0}% {:>10.1} {:>8.1}%",
                 task.name(),
                 kernel.kind.name(),
                 start,
                 end,
                 100.0 * visible,
-                per_frame
+                per_frame,
+                100.0 * coverage.kernels.get(k).and_then(|c| c.fraction()).unwrap_or(f64::NAN)
             );
         }
         let picks = [0, spec.frames / 2, spec.frames - 1];
