@@ -25,8 +25,9 @@ pub(super) struct ShadeInput<'a> {
 struct CameraSpot {
     position: [f32; 3],
     axis: [f32; 3],
-    cos_inner: f32,
     cos_outer: f32,
+    /// `1 / (cos inner − cos outer)`.
+    inv_range: f32,
     colour: Rgb,
 }
 
@@ -193,18 +194,22 @@ fn shade_run<const SMOOTH: bool, const SPOT: bool>(
             (ts.normal, ts.flat_light)
         };
         if SPOT {
-            if let Some(CameraSpot { position: sp, axis, cos_inner, cos_outer, colour }) = run.lights.spot {
+            if let Some(spot) = &run.lights.spot {
                 let position = [at(8), at(9), at(10)];
+                let sp = spot.position;
                 let l = [sp[0] - position[0], sp[1] - position[1], sp[2] - position[2]];
                 let d2 = dot(l, l).max(1e-6);
                 let inv_d = 1.0 / d2.sqrt();
-                let l = l.map(|x| x * inv_d);
-                let cos_axis = -dot(l, axis);
-                let t = ((cos_axis - cos_outer) / (cos_inner - cos_outer).max(1e-6)).clamp(0.0, 1.0);
-                let cone = t * t * (3.0 - 2.0 * t);
-                let lambert = dot(normal, l).max(0.0);
-                for k in 0..3 {
-                    light[k] += colour[k] * cone * lambert / d2 * run.tint[k];
+                let cos_axis = -dot(l, spot.axis) * inv_d;
+                // Most pixels lie outside the cone: nothing more to do for them.
+                if cos_axis > spot.cos_outer {
+                    let t = ((cos_axis - spot.cos_outer) * spot.inv_range).min(1.0);
+                    let cone = t * t * (3.0 - 2.0 * t);
+                    let lambert = dot(normal, l).max(0.0) * inv_d;
+                    let strength = cone * lambert * inv_d * inv_d;
+                    for k in 0..3 {
+                        light[k] += spot.colour[k] * strength * run.tint[k];
+                    }
                 }
             }
         }
@@ -246,8 +251,8 @@ pub(super) fn shade(input: ShadeInput<'_>, linear: &mut Vec<Rgb>, out: &mut Rend
         spot: lighting.spot.map(|s| CameraSpot {
             position: f32x3((camera.world_to_camera * s.position).coords),
             axis: f32x3(rot * s.direction),
-            cos_inner: s.inner_angle.cos() as f32,
             cos_outer: s.outer_angle.cos() as f32,
+            inv_range: 1.0 / ((s.inner_angle.cos() - s.outer_angle.cos()) as f32).max(1e-6),
             colour: s.colour,
         }),
     };
