@@ -207,8 +207,8 @@ fn shade_run<const SMOOTH: bool, const SPOT: bool>(
                     let cone = t * t * (3.0 - 2.0 * t);
                     let lambert = dot(normal, l).max(0.0) * inv_d;
                     let strength = cone * lambert * inv_d * inv_d;
-                    for k in 0..3 {
-                        light[k] += spot.colour[k] * strength * run.tint[k];
+                    for ((l, c), t) in light.iter_mut().zip(spot.colour).zip(run.tint) {
+                        *l += c * strength * t;
                     }
                 }
             }
