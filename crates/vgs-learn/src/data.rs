@@ -1,0 +1,247 @@
+//! From frames to what the networks consume, computed once per frame: per kernel the node
+//! points, their patches, every valid candidate and its geometric error `E_j` (pixels).
+//!
+//! [`FrontEnd`] runs the detectors of a skill on one image ([`FrontEnd::frame`]); [`Demo`]
+//! holds a whole demonstration ([`Demo::from_source`] reads a video file or a frame directory
+//! through `vgs_vision::open`; [`Demo::from_images`] takes images in memory). Keypoints are
+//! detected once per frame with `N` = the largest keypoint kernel's `max_points`; each kernel
+//! uses its strongest `max_points`. l2l kernels with `source = segments` take the endpoints of
+//! the longest `max_points` line segments. A candidate whose error is undefined (a degenerate
+//! conic, …) is dropped here, so every stored candidate has an error.
+
+use std::path::Path;
+
+use image::RgbImage;
+use serde::{Deserialize, Serialize};
+use vgs_geometry::candidates::{enumerate_point_candidates, enumerate_segment_pairs, segment_endpoints};
+use vgs_geometry::{kernel_error, ErrorVec, KernelKind, Point2};
+use vgs_vision::{DetectorConfig, KeypointDetector, LineConfig, LineDetector, PatchConfig, PatchExtractor};
+
+use crate::error::{LearnError, Result};
+use crate::skill::{KernelSettings, PointSource, Skill};
+
+/// Detector, patch and line settings shared by a skill's kernels (stored in model files).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct FrontEndConfig {
+    /// Keypoint detector (`max_keypoints` is raised to the largest keypoint kernel's
+    /// `max_points`).
+    pub detector: DetectorConfig,
+    /// Patches (side, normalisation).
+    pub patch: PatchConfig,
+    /// Line segments (l2l kernels).
+    pub lines: LineConfig,
+}
+
+/// One kernel's view of one frame.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct KernelFrame {
+    /// Node points (pixels): keypoints, or segment endpoints `2s, 2s + 1`.
+    pub points: Vec<Point2<f64>>,
+    /// Their patches, `[points.len()][3][S][S]`.
+    pub patches: Vec<f32>,
+    /// Valid candidates, flat (stride = the kernel's node count), into `points`.
+    pub candidates: Vec<u32>,
+    /// `E_j` of each candidate.
+    pub errors: Vec<ErrorVec>,
+    /// `‖E_j‖` of each candidate (pixels).
+    pub norms: Vec<f32>,
+}
+
+impl KernelFrame {
+    /// Number of candidates.
+    pub fn len(&self) -> usize {
+        self.norms.len()
+    }
+
+    /// Whether the frame has no candidate.
+    pub fn is_empty(&self) -> bool {
+        self.norms.is_empty()
+    }
+
+    /// The point indices of candidate `c` (`None` past the end).
+    pub fn candidate(&self, c: usize) -> Option<&[u32]> {
+        let k = self.candidates.len().checked_div(self.norms.len())?;
+        self.candidates.get(c * k..(c + 1) * k)
+    }
+
+    /// The points of candidate `c`, in kernel node (role) order.
+    pub fn candidate_points(&self, c: usize) -> Vec<Point2<f64>> {
+        self.candidate(c).map(|idx| idx.iter().map(|&i| self.points[i as usize]).collect()).unwrap_or_default()
+    }
+}
+
+/// Detectors for one skill.
+#[derive(Debug)]
+pub struct FrontEnd {
+    config: FrontEndConfig,
+    skill: Skill,
+    detector: KeypointDetector,
+    patches: PatchExtractor,
+    lines: Option<LineDetector>,
+}
+
+impl FrontEnd {
+    /// Detectors for `skill` (validated).
+    pub fn new(config: &FrontEndConfig, skill: &Skill) -> Result<Self> {
+        skill.validate()?;
+        let mut config = config.clone();
+        let keypoints_needed = skill
+            .kernels
+            .iter()
+            .filter(|k| k.source == PointSource::Keypoints)
+            .map(|k| k.max_points)
+            .max()
+            .unwrap_or(0);
+        config.detector.max_keypoints = config.detector.max_keypoints.max(keypoints_needed);
+        let segments_needed =
+            skill.kernels.iter().filter(|k| k.source == PointSource::Segments).map(|k| k.max_points).max();
+        let lines = match segments_needed {
+            Some(n) => {
+                config.lines.max_lines = config.lines.max_lines.max(n);
+                Some(LineDetector::new(config.lines.clone())?)
+            }
+            None => None,
+        };
+        Ok(Self {
+            detector: KeypointDetector::new(config.detector.clone())?,
+            patches: PatchExtractor::new(config.patch.clone())?,
+            lines,
+            skill: skill.clone(),
+            config,
+        })
+    }
+
+    /// The settings in use (after raising the counts).
+    pub fn config(&self) -> &FrontEndConfig {
+        &self.config
+    }
+
+    /// The skill.
+    pub fn skill(&self) -> &Skill {
+        &self.skill
+    }
+
+    /// Every kernel's view of `image`, in skill order.
+    pub fn frame(&mut self, image: &RgbImage) -> Result<Vec<KernelFrame>> {
+        let keypoints = self.detector.detect(image);
+        let segments = match &mut self.lines {
+            Some(detector) => detector.detect(image),
+            None => Vec::new(),
+        };
+        let mut out = Vec::with_capacity(self.skill.kernels.len());
+        for settings in &self.skill.kernels {
+            let (points, anchors): (Vec<Point2<f64>>, Vec<vgs_vision::Keypoint>) = match settings.source {
+                PointSource::Keypoints => {
+                    let used = &keypoints[..keypoints.len().min(settings.max_points)];
+                    (used.iter().map(|k| k.position()).collect(), used.to_vec())
+                }
+                PointSource::Segments => {
+                    let used = &segments[..segments.len().min(settings.max_points)];
+                    let ends: Vec<[Point2<f64>; 2]> = used.iter().map(|s| s.endpoints()).collect();
+                    let points = segment_endpoints(&ends);
+                    let anchors = points
+                        .iter()
+                        .map(|p| vgs_vision::Keypoint { x: p.x as f32, y: p.y as f32, score: 0.0 })
+                        .collect();
+                    (points, anchors)
+                }
+            };
+            let patches = self.patches.extract(image, &anchors).data;
+            let mut frame = KernelFrame { points, patches, ..KernelFrame::default() };
+            fill_candidates(settings, &mut frame)?;
+            out.push(frame);
+        }
+        Ok(out)
+    }
+}
+
+/// Enumerates the candidates of `frame.points` and keeps those with a defined error.
+fn fill_candidates(settings: &KernelSettings, frame: &mut KernelFrame) -> Result<()> {
+    let config = settings.candidate_config();
+    let chunks: Box<dyn Iterator<Item = vgs_geometry::CandidateChunk>> = match settings.source {
+        PointSource::Keypoints => Box::new(enumerate_point_candidates(settings.kind, &frame.points, &config)?),
+        PointSource::Segments => {
+            let segments: Vec<[Point2<f64>; 2]> =
+                frame.points.chunks_exact(2).map(|pair| [pair[0], pair[1]]).collect();
+            Box::new(enumerate_segment_pairs(&segments, &config)?)
+        }
+    };
+    let kind: KernelKind = settings.kind;
+    let mut scratch = Vec::with_capacity(kind.spec().node_count());
+    for chunk in chunks {
+        for candidate in chunk.iter() {
+            scratch.clear();
+            scratch.extend(candidate.iter().map(|&i| frame.points[i as usize]));
+            if let Ok(error) = kernel_error(kind, &scratch) {
+                let norm = error.norm();
+                if norm.is_finite() {
+                    frame.candidates.extend_from_slice(candidate);
+                    frame.errors.push(error);
+                    frame.norms.push(norm as f32);
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A whole demonstration: `frames[t][kernel]`.
+#[derive(Debug, Clone, Default)]
+pub struct Demo {
+    /// Per frame, per kernel (skill order).
+    pub frames: Vec<Vec<KernelFrame>>,
+    /// Index of each frame in its source.
+    pub source_indices: Vec<usize>,
+}
+
+impl Demo {
+    /// Runs the front end on images in memory; `progress(done)` after each frame.
+    pub fn from_images<I>(images: I, front: &mut FrontEnd, progress: &mut dyn FnMut(usize)) -> Result<Self>
+    where
+        I: IntoIterator<Item = RgbImage>,
+    {
+        let mut demo = Demo::default();
+        for (i, image) in images.into_iter().enumerate() {
+            demo.frames.push(front.frame(&image)?);
+            demo.source_indices.push(i);
+            progress(i + 1);
+        }
+        Ok(demo)
+    }
+
+    /// Reads a video file or frame directory and runs the front end on every frame.
+    pub fn from_source(
+        path: impl AsRef<Path>,
+        options: &vgs_vision::SourceOptions,
+        front: &mut FrontEnd,
+        progress: &mut dyn FnMut(usize),
+    ) -> Result<Self> {
+        let mut demo = Demo::default();
+        for frame in vgs_vision::open(path, options)? {
+            let frame = frame?;
+            demo.frames.push(front.frame(&frame.image)?);
+            demo.source_indices.push(frame.index);
+            progress(demo.frames.len());
+        }
+        if demo.frames.len() < 2 {
+            return Err(LearnError::BadDemo(format!("{} frame(s): a demo needs at least 2", demo.frames.len())));
+        }
+        Ok(demo)
+    }
+
+    /// Number of frames.
+    pub fn len(&self) -> usize {
+        self.frames.len()
+    }
+
+    /// Whether the demo has no frame.
+    pub fn is_empty(&self) -> bool {
+        self.frames.is_empty()
+    }
+
+    /// Kernel `kernel` of every frame.
+    pub fn kernel_frames(&self, kernel: usize) -> Vec<&KernelFrame> {
+        self.frames.iter().filter_map(|f| f.get(kernel)).collect()
+    }
+}

@@ -1,0 +1,219 @@
+//! Inference: a trained skill on a new frame → per kernel the top-1 association, its control
+//! error, its confidence `g` and the top-5 alternatives (ALGORITHM.md Appendix B).
+//!
+//! [`Inference`] keeps the detectors and the networks; [`Inference::infer`] runs the front end
+//! and every kernel on one image. A kernel whose frame has no usable candidate returns
+//! `valid = false` with empty points and error (the caller holds its last error, gap G18).
+
+use std::path::Path;
+
+use candle_core::Device;
+use image::RgbImage;
+use serde::{Deserialize, Serialize};
+use vgs_geometry::KernelKind;
+use vgs_model::{CandidateBatch, FrameCandidates, KernelEntry, KernelNet, ModelConfig, ModelMeta, SkillModel};
+
+use crate::data::{FrontEnd, FrontEndConfig, KernelFrame};
+use crate::error::{LearnError, Result};
+use crate::skill::{KernelSettings, Skill};
+
+/// Alternatives reported per kernel.
+pub const TOP_K: usize = 5;
+
+/// One ranked association.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Ranked {
+    /// Candidate index in the frame.
+    pub candidate: usize,
+    /// Its points (pixels) in kernel role order.
+    pub points: Vec<[f64; 2]>,
+    /// Its control error `E` (pixels).
+    pub error: Vec<f64>,
+    /// Relevance `g` (softmax over the frame's candidates).
+    pub confidence: f64,
+}
+
+/// One kernel's answer for one frame.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct KernelOutput {
+    /// Kernel name in the skill.
+    pub name: String,
+    /// Kernel kind name.
+    pub kind: String,
+    /// Whether the frame had a usable candidate.
+    pub valid: bool,
+    /// Top-1 points in kernel role order (empty when invalid).
+    pub points: Vec<[f64; 2]>,
+    /// Top-1 control error (empty when invalid).
+    pub error: Vec<f64>,
+    /// Top-1 relevance `g` (0 when invalid).
+    pub confidence: f64,
+    /// The best [`TOP_K`] associations, best first.
+    pub top: Vec<Ranked>,
+}
+
+/// Relevance `g` of every candidate of `frame` (softmax of the scores), empty when the frame
+/// has no candidate.
+pub fn relevance(net: &KernelNet, frame: &KernelFrame) -> Result<Vec<f64>> {
+    if frame.is_empty() {
+        return Ok(Vec::new());
+    }
+    let embeddings = net.encode_slice(&frame.patches, frame.points.len())?;
+    let described = FrameCandidates { indices: &frame.candidates, node_offset: 0, node_count: frame.points.len() };
+    let batch = CandidateBatch::new(net.kind().spec().node_count(), &[described], net.device())?;
+    let scores: Vec<f32> = net.score(&embeddings, &batch)?.scores.to_vec1()?;
+    let scores: Vec<f64> = scores.into_iter().map(f64::from).collect();
+    Ok(vgs_geometry::select::softmax(&scores)?)
+}
+
+/// The answer of one kernel for a prepared frame.
+pub fn kernel_output(net: &KernelNet, settings: &KernelSettings, frame: &KernelFrame) -> Result<KernelOutput> {
+    let g = relevance(net, frame)?;
+    let top: Vec<Ranked> = vgs_geometry::select::top_p_indices(&g, TOP_K)
+        .into_iter()
+        .map(|c| Ranked {
+            candidate: c,
+            points: frame.candidate_points(c).iter().map(|p| [p.x, p.y]).collect(),
+            error: frame.errors[c].as_slice().to_vec(),
+            confidence: g[c],
+        })
+        .collect();
+    let best = top.first();
+    Ok(KernelOutput {
+        name: settings.name.clone(),
+        kind: settings.kind.name().to_string(),
+        valid: best.is_some(),
+        points: best.map(|b| b.points.clone()).unwrap_or_default(),
+        error: best.map(|b| b.error.clone()).unwrap_or_default(),
+        confidence: best.map_or(0.0, |b| b.confidence),
+        top,
+    })
+}
+
+/// A fresh model for `skill`: one network per kernel, kernel `i` initialised from
+/// `config.seed + i`; the skill, front end and `training` stored in the metadata.
+pub fn new_skill_model(
+    skill: &Skill,
+    front: &FrontEndConfig,
+    config: &ModelConfig,
+    training: serde_json::Value,
+    device: &Device,
+) -> Result<SkillModel> {
+    skill.validate()?;
+    let mut kernels = Vec::with_capacity(skill.kernels.len());
+    for (i, settings) in skill.kernels.iter().enumerate() {
+        let config = ModelConfig {
+            seed: config.seed.wrapping_add(i as u64),
+            patch_size: front.patch.size,
+            ..config.clone()
+        };
+        let settings_json =
+            serde_json::to_value(settings).map_err(|e| LearnError::InvalidConfig(format!("skill settings: {e}")))?;
+        kernels.push(KernelEntry {
+            name: settings.name.clone(),
+            kind: settings.kind.name().into(),
+            config,
+            settings: settings_json,
+        });
+    }
+    let front_json =
+        serde_json::to_value(front).map_err(|e| LearnError::InvalidConfig(format!("front-end settings: {e}")))?;
+    let meta = ModelMeta {
+        format_version: vgs_model::FORMAT_VERSION,
+        skill: skill.name.clone(),
+        kernels,
+        front_end: front_json,
+        training,
+        metrics: serde_json::Value::Null,
+    };
+    Ok(SkillModel::new(meta, device)?)
+}
+
+/// The skill and front end a model was trained with.
+pub fn skill_of(meta: &ModelMeta) -> Result<(Skill, FrontEndConfig)> {
+    let kernels = meta
+        .kernels
+        .iter()
+        .map(|entry| {
+            let settings: KernelSettings = serde_json::from_value(entry.settings.clone())
+                .map_err(|e| LearnError::InvalidConfig(format!("kernel {}: settings: {e}", entry.name)))?;
+            let kind: KernelKind = entry.kind.parse()?;
+            if settings.kind != kind || settings.name != entry.name {
+                return Err(LearnError::InvalidConfig(format!("kernel {}: settings disagree with the entry", entry.name)));
+            }
+            Ok(settings)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let front: FrontEndConfig = serde_json::from_value(meta.front_end.clone())
+        .map_err(|e| LearnError::InvalidConfig(format!("front-end settings: {e}")))?;
+    let skill = Skill { name: meta.skill.clone(), kernels };
+    skill.validate()?;
+    Ok((skill, front))
+}
+
+/// A trained skill ready to run on frames.
+#[derive(Debug)]
+pub struct Inference {
+    model: SkillModel,
+    front: FrontEnd,
+}
+
+impl Inference {
+    /// Detectors and networks for `model`.
+    pub fn new(model: SkillModel) -> Result<Self> {
+        let (skill, front) = skill_of(&model.meta)?;
+        Ok(Self { front: FrontEnd::new(&front, &skill)?, model })
+    }
+
+    /// Loads `NAME.json` + `NAME.safetensors` onto `device`.
+    pub fn load(path: impl AsRef<Path>, device: &Device) -> Result<Self> {
+        Self::new(SkillModel::load(path, device)?)
+    }
+
+    /// The model.
+    pub fn model(&self) -> &SkillModel {
+        &self.model
+    }
+
+    /// The skill.
+    pub fn skill(&self) -> &Skill {
+        self.front.skill()
+    }
+
+    /// Every kernel's answer for `image`, in skill order.
+    pub fn infer(&mut self, image: &RgbImage) -> Result<Vec<KernelOutput>> {
+        let frames = self.front.frame(image)?;
+        self.infer_prepared(&frames)
+    }
+
+    /// Every kernel's answer for frames already through the front end (`frames[kernel]`).
+    pub fn infer_prepared(&self, frames: &[KernelFrame]) -> Result<Vec<KernelOutput>> {
+        outputs(&self.model, self.front.skill(), frames)
+    }
+}
+
+/// One-off inference: builds the detectors for `model` and runs every kernel on `image`
+/// (use [`Inference`] for a video, it keeps the detectors).
+pub fn infer(model: &SkillModel, image: &RgbImage) -> Result<Vec<KernelOutput>> {
+    let (skill, front) = skill_of(&model.meta)?;
+    let frames = FrontEnd::new(&front, &skill)?.frame(image)?;
+    outputs(model, &skill, &frames)
+}
+
+fn outputs(model: &SkillModel, skill: &Skill, frames: &[KernelFrame]) -> Result<Vec<KernelOutput>> {
+    if frames.len() != skill.kernels.len() || model.nets.len() != skill.kernels.len() {
+        return Err(LearnError::InvalidConfig(format!(
+            "{} kernel frames and {} networks for a skill of {} kernels",
+            frames.len(),
+            model.nets.len(),
+            skill.kernels.len()
+        )));
+    }
+    skill
+        .kernels
+        .iter()
+        .zip(&model.nets)
+        .zip(frames)
+        .map(|((settings, net), frame)| kernel_output(net, settings, frame))
+        .collect()
+}

@@ -1,0 +1,229 @@
+//! The VGS-IL objective (ALGORITHM.md §4.5), per mini-batch of transitions `(t, t + gap)`:
+//!
+//! ```text
+//! J = mean_{(t,t')} [ (1 − w)·r*  −  α_gcr·‖b̄_{t'} − b̄_t‖² ]  (+ γ·closure)
+//! r* = −tanh(β·(‖Ec_{t'}‖ − ‖Ec_t‖)) − λ·½(RSW_t + RSW_{t'})
+//! ‖Ec_t‖ = Σ_{j ∈ top-p} g_j‖E_j‖,   RSW_t = 1 − Σ_{j ∈ top-p} g_j,   b̄_t = Σ_j g_j z_j / ‖·‖
+//! ```
+//! `g = softmax(b)` over each frame's candidates; `w = d log Z/d r*` is evaluated in closed form
+//! at the current `r*` and treated as a constant, so `∇J` is the InMaxEnt gradient
+//! `(1 − w)∇r*` ([`crate::inmaxent`]). The trainer maximises `J`.
+//!
+//! Switches for ablations: [`ObjectiveConfig::rsw`] (λ term), [`ObjectiveConfig::gcr`], and the
+//! §9 **closure** extension ([`ObjectiveConfig::closure`], a deviation from the paper, off by
+//! default): each batch also takes one frame from the first and one from the last
+//! `closure_window` frames of the demo and adds `−γ·log(ε + ‖Ec_end‖/‖Ec_start‖)`, which
+//! rewards associations that *close* rather than merely shrink.
+
+use candle_core::{Device, Tensor, D};
+use serde::{Deserialize, Serialize};
+use vgs_model::{CandidateBatch, FrameCandidates, KernelNet};
+
+use crate::data::KernelFrame;
+use crate::error::{LearnError, Result};
+use crate::inmaxent::{InMaxEnt, DEFAULT_SIGMA0};
+
+/// Settings of the objective.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ObjectiveConfig {
+    /// Reward scale β; `None`: `1 / median |Δ‖Ec‖|` with the untrained network, then frozen.
+    pub beta: Option<f64>,
+    /// Alternatives `p` kept by the select-out. Default 10.
+    pub top_p: usize,
+    /// Use the RSW penalty on the reward. Default true.
+    pub rsw: bool,
+    /// λ of the RSW penalty. Default 0.1.
+    pub lambda_rsw: f64,
+    /// σ0 of InMaxEnt. Default 0.55.
+    pub sigma0: f64,
+    /// Use the geometry-consistent regulariser. Default true.
+    pub gcr: bool,
+    /// α_gcr. Default 0.1.
+    pub alpha_gcr: f64,
+    /// L2-normalise `b̄` before GCR. Default true.
+    pub gcr_normalise: bool,
+    /// Add the §9 closure term (deviation, see module docs). Default false.
+    pub closure: bool,
+    /// γ of the closure term. Default 0.5.
+    pub gamma_closure: f64,
+    /// ε of the closure term. Default 0.05.
+    pub closure_epsilon: f64,
+    /// Frames at each end of the demo the closure term draws from. Default 5.
+    pub closure_window: usize,
+}
+
+impl Default for ObjectiveConfig {
+    fn default() -> Self {
+        Self {
+            beta: None,
+            top_p: 10,
+            rsw: true,
+            lambda_rsw: 0.1,
+            sigma0: DEFAULT_SIGMA0,
+            gcr: true,
+            alpha_gcr: 0.1,
+            gcr_normalise: true,
+            closure: false,
+            gamma_closure: 0.5,
+            closure_epsilon: 0.05,
+            closure_window: 5,
+        }
+    }
+}
+
+impl ObjectiveConfig {
+    /// Checks ranges.
+    pub fn validate(&self) -> Result<()> {
+        let finite_pos = |x: f64| x.is_finite() && x > 0.0;
+        let finite_nonneg = |x: f64| x.is_finite() && x >= 0.0;
+        let ok = self.top_p >= 1
+            && finite_pos(self.sigma0)
+            && finite_nonneg(self.lambda_rsw)
+            && finite_nonneg(self.alpha_gcr)
+            && finite_nonneg(self.gamma_closure)
+            && finite_pos(self.closure_epsilon)
+            && self.closure_window >= 1
+            && self.beta.is_none_or(finite_pos);
+        if ok {
+            Ok(())
+        } else {
+            Err(LearnError::InvalidConfig(
+                "objective: top_p ≥ 1, closure_window ≥ 1, σ0, β, ε > 0, λ, α, γ ≥ 0 (all finite)".into(),
+            ))
+        }
+    }
+}
+
+/// The differentiable select-out statistics of one frame.
+#[derive(Debug, Clone)]
+pub struct FrameStats {
+    /// `‖Ec‖` (scalar tensor, pixels).
+    pub ec: Tensor,
+    /// RSW (scalar tensor).
+    pub rsw: Tensor,
+    /// `b̄ = Σ g_j z_j` (`[latent]`, normalised if asked).
+    pub latent: Tensor,
+    /// Scores `b` of the frame's candidates.
+    pub scores: Tensor,
+}
+
+/// Runs the network on `frames` (one encoder call, one graph-network call) and returns each
+/// frame's statistics. Every frame must have at least one candidate.
+pub fn frame_stats(net: &KernelNet, frames: &[&KernelFrame], config: &ObjectiveConfig) -> Result<Vec<FrameStats>> {
+    let device = net.device().clone();
+    let k = net.kind().spec().node_count();
+    if frames.iter().any(|f| f.is_empty()) {
+        return Err(LearnError::InvalidConfig("frame_stats needs candidates in every frame".into()));
+    }
+    let mut patches = Vec::with_capacity(frames.iter().map(|f| f.patches.len()).sum());
+    let mut described = Vec::with_capacity(frames.len());
+    let mut offset = 0;
+    for frame in frames {
+        patches.extend_from_slice(&frame.patches);
+        described.push(FrameCandidates { indices: &frame.candidates, node_offset: offset, node_count: frame.points.len() });
+        offset += frame.points.len();
+    }
+    let embeddings = net.encode_slice(&patches, offset)?;
+    let batch = CandidateBatch::new(k, &described, &device)?;
+    let out = net.score(&embeddings, &batch)?;
+    let mut stats = Vec::with_capacity(frames.len());
+    for (frame, range) in frames.iter().zip(batch.segments()) {
+        let scores = out.scores.narrow(0, range.start, range.len())?;
+        let latent = out.latent.narrow(0, range.start, range.len())?;
+        stats.push(select_out(frame, scores, &latent, config, &device)?);
+    }
+    Ok(stats)
+}
+
+fn select_out(
+    frame: &KernelFrame,
+    scores: Tensor,
+    latent: &Tensor,
+    config: &ObjectiveConfig,
+    device: &Device,
+) -> Result<FrameStats> {
+    let g = candle_nn::ops::log_softmax(&scores, D::Minus1)?.exp()?;
+    let values: Vec<f32> = scores.to_vec1()?;
+    let values: Vec<f64> = values.into_iter().map(f64::from).collect();
+    let top = vgs_geometry::select::top_p_indices(&values, config.top_p);
+    let top_u32: Vec<u32> = top.iter().map(|&i| i as u32).collect();
+    let norms: Vec<f32> = top.iter().map(|&i| frame.norms[i]).collect();
+    let n = top.len();
+    let g_top = g.index_select(&Tensor::from_vec(top_u32, n, device)?, 0)?;
+    let ec = (&g_top * Tensor::from_vec(norms, n, device)?)?.sum_all()?;
+    let rsw = g_top.sum_all()?.affine(-1.0, 1.0)?;
+    let mut bar = g.unsqueeze(0)?.matmul(latent)?.squeeze(0)?;
+    if config.gcr_normalise {
+        let norm = (bar.sqr()?.sum_all()? + 1e-12)?.sqrt()?;
+        bar = bar.broadcast_div(&norm)?;
+    }
+    Ok(FrameStats { ec, rsw, latent: bar, scores })
+}
+
+/// Monitoring values of one batch.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct BatchLog {
+    /// Mean true log-likelihood `ℓ(r*)` over the transitions.
+    pub log_likelihood: f64,
+    /// Mean reward `r` (before RSW).
+    pub reward: f64,
+    /// Mean RSW over the frames.
+    pub rsw: f64,
+    /// Mean GCR penalty `‖b̄' − b̄‖²` (before α).
+    pub gcr: f64,
+    /// Closure ratio `‖Ec_end‖ / ‖Ec_start‖` (0 when the term is off).
+    pub closure_ratio: f64,
+    /// The objective `J` that is maximised.
+    pub objective: f64,
+}
+
+/// `J` for `transitions` (pairs of indices into `stats`) and, when the closure term is on,
+/// the `(start, end)` frames `closure` (indices into `stats`). Returns the tensor to maximise
+/// and its monitoring values.
+pub fn objective(
+    stats: &[FrameStats],
+    transitions: &[(usize, usize)],
+    closure: Option<(usize, usize)>,
+    beta: f64,
+    config: &ObjectiveConfig,
+) -> Result<(Tensor, BatchLog)> {
+    let likelihood = InMaxEnt { sigma0: config.sigma0 };
+    let mut terms = Vec::with_capacity(transitions.len());
+    let mut log = BatchLog::default();
+    for &(a, b) in transitions {
+        let (s0, s1) = (&stats[a], &stats[b]);
+        let delta = (&s1.ec - &s0.ec)?;
+        let reward = (delta * beta)?.tanh()?.neg()?;
+        let mean_rsw = ((&s0.rsw + &s1.rsw)? * 0.5)?;
+        let r_star = if config.rsw { (&reward - (&mean_rsw * config.lambda_rsw)?)? } else { reward.clone() };
+        let r_value = f64::from(r_star.to_scalar::<f32>()?);
+        let weight = likelihood.slope(r_value);
+        let mut term = (&r_star * weight)?;
+        let gcr = (&s1.latent - &s0.latent)?.sqr()?.sum_all()?;
+        if config.gcr {
+            term = (term - (&gcr * config.alpha_gcr)?)?;
+        }
+        log.log_likelihood += likelihood.log_likelihood(r_value);
+        log.reward += f64::from(reward.to_scalar::<f32>()?);
+        log.rsw += f64::from(mean_rsw.to_scalar::<f32>()?);
+        log.gcr += f64::from(gcr.to_scalar::<f32>()?);
+        terms.push(term);
+    }
+    if terms.is_empty() {
+        return Err(LearnError::InvalidConfig("objective needs at least one transition".into()));
+    }
+    let count = terms.len() as f64;
+    let mut total = (Tensor::stack(&terms, 0)?.sum_all()? / count)?;
+    for v in [&mut log.log_likelihood, &mut log.reward, &mut log.rsw, &mut log.gcr] {
+        *v /= count;
+    }
+    if let (true, Some((start, end))) = (config.closure, closure) {
+        let ratio = (&stats[end].ec / (&stats[start].ec + 1e-6)?)?;
+        log.closure_ratio = f64::from(ratio.to_scalar::<f32>()?);
+        let term = ((ratio + config.closure_epsilon)?.log()? * (-config.gamma_closure))?;
+        total = (total + term)?;
+    }
+    log.objective = f64::from(total.to_scalar::<f32>()?);
+    Ok((total, log))
+}

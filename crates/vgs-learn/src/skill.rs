@@ -1,0 +1,283 @@
+//! Skills: a named list of kernels with their settings (ALGORITHM.md §2.4). Each kernel of a
+//! skill is trained on the same demo, independently.
+//!
+//! Built in ([`Skill::builtin`]): `sorting`, `folding`, `screw` (p2p), `insertion`
+//! (p2p + l2l), `edge` (p2l), `rim` (p2c). A skill file is TOML:
+//!
+//! ```toml
+//! name = "insertion"
+//!
+//! [[kernel]]
+//! kind = "p2p"            # p2p | p2l | l2l | p2c (required)
+//! name = "tip"            # optional, default: the kind; unique in the skill
+//! source = "keypoints"    # keypoints | segments (l2l only); default: segments for l2l
+//! max_points = 60         # keypoints (or segments) used, strongest first
+//! max_candidates = 120000 # cap on candidates per frame (vgs-geometry's cap rule)
+//! min_point_separation_px = 5.0
+//! min_line_length_px = 8.0
+//!
+//! [[kernel]]
+//! kind = "l2l"
+//! max_points = 30
+//! ```
+//! Omitted fields take the kind's defaults ([`KernelSettings::for_kind`]); unknown fields are
+//! errors.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+use vgs_geometry::{CandidateConfig, KernelKind};
+
+use crate::error::{LearnError, Result};
+
+/// Where a kernel's nodes come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum PointSource {
+    /// Detected keypoints (strongest first).
+    Keypoints,
+    /// Endpoints of detected line segments (l2l only: a candidate is a pair of segments).
+    Segments,
+}
+
+/// One kernel of a skill and its front-end settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct KernelSettings {
+    /// Unique name in the skill (prefixes tensor names in model files).
+    pub name: String,
+    /// Kernel kind.
+    #[serde(with = "kind_name")]
+    pub kind: KernelKind,
+    /// Where nodes come from.
+    pub source: PointSource,
+    /// Keypoints (or segments) used, strongest first.
+    pub max_points: usize,
+    /// Cap on the unfiltered candidate count per frame.
+    pub max_candidates: u64,
+    /// Points closer than this to a stronger one are dropped, pixels.
+    pub min_point_separation_px: f64,
+    /// Lines shorter than this are skipped, pixels.
+    pub min_line_length_px: f64,
+}
+
+impl KernelSettings {
+    /// Defaults per kind (§3.3's caps): p2p 60 keypoints (1,770 pairs), p2l 20 keypoints
+    /// (3,420), l2l 30 segments (435 pairs), p2c 10 keypoints (1,260).
+    pub fn for_kind(kind: KernelKind) -> Self {
+        let (source, max_points) = match kind {
+            KernelKind::P2p => (PointSource::Keypoints, 60),
+            KernelKind::P2l => (PointSource::Keypoints, 20),
+            KernelKind::L2l => (PointSource::Segments, 30),
+            KernelKind::P2c => (PointSource::Keypoints, 10),
+        };
+        let geometry = CandidateConfig::default();
+        Self {
+            name: kind.name().to_string(),
+            kind,
+            source,
+            max_points,
+            max_candidates: geometry.max_candidates,
+            min_point_separation_px: geometry.min_point_separation_px,
+            min_line_length_px: geometry.min_line_length_px,
+        }
+    }
+
+    /// The candidate-enumeration settings.
+    pub fn candidate_config(&self) -> CandidateConfig {
+        CandidateConfig {
+            max_candidates: self.max_candidates,
+            min_point_separation_px: self.min_point_separation_px,
+            min_line_length_px: self.min_line_length_px,
+            ..CandidateConfig::default()
+        }
+    }
+
+    /// Checks ranges and that segments are only used by l2l.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |m: String| Err(LearnError::InvalidConfig(format!("kernel {}: {m}", self.name)));
+        if self.max_points == 0 || self.max_points > 10_000 {
+            return bad("max_points must be in 1..=10000".into());
+        }
+        if self.source == PointSource::Segments && self.kind != KernelKind::L2l {
+            return bad(format!("source = segments needs kind l2l, not {}", self.kind));
+        }
+        if self.name.is_empty() || self.name.contains(['.', '/']) {
+            return bad("name must be non-empty without '.' or '/'".into());
+        }
+        self.candidate_config().validate()?;
+        Ok(())
+    }
+}
+
+/// A named list of kernels.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Skill {
+    /// Skill name.
+    pub name: String,
+    /// The kernels, in output order.
+    pub kernels: Vec<KernelSettings>,
+}
+
+/// The built-in skill names.
+pub const BUILTIN_SKILLS: [&str; 6] = ["sorting", "insertion", "folding", "screw", "edge", "rim"];
+
+impl Skill {
+    /// A skill of one kernel with the kind's defaults.
+    pub fn single(name: &str, kind: KernelKind) -> Self {
+        Self { name: name.into(), kernels: vec![KernelSettings::for_kind(kind)] }
+    }
+
+    /// One of [`BUILTIN_SKILLS`]; `None` for another name.
+    pub fn builtin(name: &str) -> Option<Self> {
+        Some(match name {
+            "sorting" | "folding" | "screw" => Self::single(name, KernelKind::P2p),
+            "insertion" => Self {
+                name: name.into(),
+                kernels: vec![KernelSettings::for_kind(KernelKind::P2p), KernelSettings::for_kind(KernelKind::L2l)],
+            },
+            "edge" => Self::single(name, KernelKind::P2l),
+            "rim" => Self::single(name, KernelKind::P2c),
+            _ => return None,
+        })
+    }
+
+    /// Parses a TOML skill (format in the module docs); `path` only names the source in errors.
+    pub fn from_toml(text: &str, path: &Path) -> Result<Self> {
+        let bad = |message: String| LearnError::Skill { path: path.to_path_buf(), message };
+        let file: SkillFile = toml::from_str(text).map_err(|e| bad(e.to_string()))?;
+        if file.kernel.is_empty() {
+            return Err(bad("a skill needs at least one [[kernel]]".into()));
+        }
+        let kernels = file
+            .kernel
+            .into_iter()
+            .map(|k| {
+                let kind: KernelKind = k.kind.parse().map_err(|e| bad(format!("{e}")))?;
+                let d = KernelSettings::for_kind(kind);
+                let source = match k.source.as_deref() {
+                    None => d.source,
+                    Some("keypoints") => PointSource::Keypoints,
+                    Some("segments") => PointSource::Segments,
+                    Some(other) => return Err(bad(format!("unknown source {other:?} (keypoints, segments)"))),
+                };
+                Ok(KernelSettings {
+                    name: k.name.unwrap_or(d.name),
+                    kind,
+                    source,
+                    max_points: k.max_points.unwrap_or(d.max_points),
+                    max_candidates: k.max_candidates.unwrap_or(d.max_candidates),
+                    min_point_separation_px: k.min_point_separation_px.unwrap_or(d.min_point_separation_px),
+                    min_line_length_px: k.min_line_length_px.unwrap_or(d.min_line_length_px),
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let skill = Self { name: file.name, kernels };
+        skill.validate().map_err(|e| bad(e.to_string()))?;
+        Ok(skill)
+    }
+
+    /// Reads a TOML skill file.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Self> {
+        let path = path.as_ref();
+        let text =
+            std::fs::read_to_string(path).map_err(|source| LearnError::Io { path: path.to_path_buf(), source })?;
+        Self::from_toml(&text, path)
+    }
+
+    /// A built-in name or a TOML file path.
+    pub fn resolve(name_or_path: &str) -> Result<Self> {
+        match Self::builtin(name_or_path) {
+            Some(skill) => Ok(skill),
+            None => Self::from_file(name_or_path),
+        }
+    }
+
+    /// Checks every kernel and that names are unique.
+    pub fn validate(&self) -> Result<()> {
+        if self.kernels.is_empty() {
+            return Err(LearnError::InvalidConfig(format!("skill {} has no kernel", self.name)));
+        }
+        for (i, k) in self.kernels.iter().enumerate() {
+            k.validate()?;
+            if self.kernels[..i].iter().any(|o| o.name == k.name) {
+                return Err(LearnError::InvalidConfig(format!("kernel name {:?} used twice", k.name)));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SkillFile {
+    name: String,
+    #[serde(default)]
+    kernel: Vec<KernelFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct KernelFile {
+    kind: String,
+    name: Option<String>,
+    source: Option<String>,
+    max_points: Option<usize>,
+    max_candidates: Option<u64>,
+    min_point_separation_px: Option<f64>,
+    min_line_length_px: Option<f64>,
+}
+
+/// Serialises a [`KernelKind`] by its short name.
+mod kind_name {
+    use serde::{Deserialize, Deserializer, Serializer};
+    use vgs_geometry::KernelKind;
+
+    pub fn serialize<S: Serializer>(kind: &KernelKind, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(kind.name())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<KernelKind, D::Error> {
+        let name = String::deserialize(d)?;
+        name.parse().map_err(serde::de::Error::custom)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn builtins() {
+        for name in BUILTIN_SKILLS {
+            let skill = Skill::builtin(name).unwrap();
+            skill.validate().unwrap();
+        }
+        let kinds: Vec<_> = Skill::builtin("insertion").unwrap().kernels.iter().map(|k| k.kind).collect();
+        assert_eq!(kinds, [KernelKind::P2p, KernelKind::L2l]);
+        assert_eq!(Skill::builtin("rim").unwrap().kernels[0].kind, KernelKind::P2c);
+        assert!(Skill::builtin("juggling").is_none());
+    }
+
+    #[test]
+    fn toml_round_trip_and_errors() {
+        let text = "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 30\n[[kernel]]\nkind = \"l2l\"\nname = \"axis\"\n";
+        let skill = Skill::from_toml(text, Path::new("x.toml")).unwrap();
+        assert_eq!(skill.kernels[0].max_points, 30);
+        assert_eq!(skill.kernels[1].name, "axis");
+        assert_eq!(skill.kernels[1].source, PointSource::Segments);
+        let json = serde_json::to_string(&skill).unwrap();
+        assert_eq!(serde_json::from_str::<Skill>(&json).unwrap(), skill);
+        for bad in [
+            "name = \"x\"\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p9p\"\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nsource = \"segments\"\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\ncolour = 3\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\n[[kernel]]\nkind = \"p2p\"\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 0\n",
+            "[[kernel",
+        ] {
+            let err = Skill::from_toml(bad, Path::new("bad.toml")).unwrap_err();
+            assert!(matches!(err, LearnError::Skill { .. }), "{bad}: {err}");
+        }
+    }
+}

@@ -1,0 +1,395 @@
+//! The trainer (ALGORITHM.md §4.5): per kernel of the skill, on the same demo, Adam on the
+//! objective of [`crate::objective`] over shuffled mini-batches of transitions, with
+//! gradient-norm clipping, atomic periodic checkpoints ([`crate::checkpoint`]) that `resume`
+//! continues exactly, snapshots at chosen iterations, and a progress callback.
+//!
+//! Determinism: weights start from `model.seed + kernel`; mini-batch `i` of kernel `k` is
+//! positions `i·B … i·B + B − 1` of a sequence of epoch permutations of the valid transitions,
+//! each permutation drawn from `(seed, k, epoch)`; closure frames come from
+//! `(seed, k, i)`. A run resumed from a checkpoint therefore computes exactly what the
+//! uninterrupted run computes (same thread count: candle's CPU reductions are not reordered).
+
+use std::path::Path;
+use std::time::Instant;
+
+use candle_core::Device;
+use rand::seq::SliceRandom;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use vgs_model::{KernelNet, ModelConfig, SkillModel};
+
+use crate::adam::Adam;
+use crate::checkpoint::{model_tensors, read_checkpoint, write_checkpoint, CheckpointState, CHECKPOINT_VERSION};
+use crate::data::{Demo, FrontEndConfig, KernelFrame};
+use crate::diagnose::{diagnose, Diagnosis, TruthFn};
+use crate::error::{LearnError, Result};
+use crate::infer::new_skill_model;
+use crate::objective::{frame_stats, objective, BatchLog, ObjectiveConfig};
+use crate::skill::Skill;
+
+/// Everything a training run is a function of (besides the demo).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TrainConfig {
+    /// Network sizes (`seed` seeds the weights).
+    pub model: ModelConfig,
+    /// The objective.
+    pub objective: ObjectiveConfig,
+    /// Iterations per kernel. Default 300.
+    pub iterations: usize,
+    /// Transitions per mini-batch. Default 2.
+    pub batch: usize,
+    /// Frames between the two frames of a transition. Default 2.
+    pub frame_gap: usize,
+    /// Adam learning rate. Default 1e-3.
+    pub learning_rate: f64,
+    /// Global gradient-norm clip (≤ 0: none). Default 1.0.
+    pub clip_norm: f64,
+    /// Seed of the mini-batch order.
+    pub seed: u64,
+    /// Write a checkpoint every this many iterations (0: never; needs a directory).
+    pub checkpoint_every: usize,
+    /// Iterations (1-based counts) after which a snapshot model is saved (needs a directory).
+    pub snapshots: Vec<usize>,
+    /// Run the ground-truth diagnostics every this many iterations (0: only at the end; needs
+    /// a truth predicate).
+    pub diagnose_every: usize,
+    /// Evaluate every this-many-th demo frame in diagnostics. Default 5.
+    pub diagnose_stride: usize,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        Self {
+            model: ModelConfig::default(),
+            objective: ObjectiveConfig::default(),
+            iterations: 300,
+            batch: 2,
+            frame_gap: 2,
+            learning_rate: 1e-3,
+            clip_norm: 1.0,
+            seed: 0,
+            checkpoint_every: 0,
+            snapshots: Vec::new(),
+            diagnose_every: 0,
+            diagnose_stride: 5,
+        }
+    }
+}
+
+impl TrainConfig {
+    /// Checks ranges.
+    pub fn validate(&self) -> Result<()> {
+        self.model.validate()?;
+        self.objective.validate()?;
+        if self.batch == 0 || self.frame_gap == 0 || !(self.learning_rate.is_finite() && self.learning_rate > 0.0) {
+            return Err(LearnError::InvalidConfig("batch ≥ 1, frame_gap ≥ 1 and learning_rate > 0".into()));
+        }
+        if !self.clip_norm.is_finite() {
+            return Err(LearnError::InvalidConfig("clip_norm must be finite".into()));
+        }
+        Ok(())
+    }
+}
+
+/// What the progress callback sees after each iteration.
+#[derive(Debug, Clone)]
+pub struct Progress<'a> {
+    /// Kernel index in the skill.
+    pub kernel: usize,
+    /// Kernel name.
+    pub kernel_name: &'a str,
+    /// Iterations of this kernel done.
+    pub iteration: usize,
+    /// Iterations per kernel.
+    pub iterations: usize,
+    /// Monitoring values of the last batch.
+    pub log: BatchLog,
+    /// The latest ground-truth diagnosis of this kernel, if truth was supplied.
+    pub diagnosis: Option<&'a Diagnosis>,
+    /// Seconds since the run (or resume) started.
+    pub elapsed_s: f64,
+    /// Estimated seconds left for the whole skill.
+    pub eta_s: f64,
+}
+
+/// Optional parts of a run.
+pub struct TrainOptions<'a> {
+    /// Directory for checkpoints and snapshots.
+    pub dir: Option<&'a Path>,
+    /// Continue from the directory's checkpoint if there is one.
+    pub resume: bool,
+    /// Ground truth for diagnostics.
+    pub truth: Option<TruthFn<'a>>,
+    /// Called after every iteration; returning `false` stops the run (a checkpoint is not
+    /// written for the stop itself).
+    pub progress: Option<&'a mut dyn FnMut(&Progress<'_>) -> bool>,
+    /// Device of the networks.
+    pub device: Device,
+}
+
+impl Default for TrainOptions<'_> {
+    fn default() -> Self {
+        Self { dir: None, resume: false, truth: None, progress: None, device: Device::Cpu }
+    }
+}
+
+/// Per-kernel summary of a run.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct KernelReport {
+    /// Kernel name.
+    pub name: String,
+    /// The frozen β.
+    pub beta: f64,
+    /// Valid transitions in the demo.
+    pub transitions: usize,
+    /// Iterations done.
+    pub iterations: usize,
+    /// Mean monitoring values over the last 10 % of iterations (of this session).
+    pub final_log: BatchLog,
+    /// Last ground-truth diagnosis, if truth was supplied.
+    pub diagnosis: Option<Diagnosis>,
+    /// Seconds spent on this kernel (this session).
+    pub seconds: f64,
+}
+
+/// What a run produced.
+#[derive(Debug)]
+pub struct TrainOutcome {
+    /// The trained model (metadata: skill, front end, training config, metrics).
+    pub model: SkillModel,
+    /// Per-kernel summaries (kernels finished before a resume are absent).
+    pub kernels: Vec<KernelReport>,
+    /// Whether the progress callback stopped the run.
+    pub stopped: bool,
+}
+
+/// Valid transitions `(t, t + gap)`: both frames have candidates.
+pub fn transitions(frames: &[&KernelFrame], gap: usize) -> Vec<(usize, usize)> {
+    (0..frames.len().saturating_sub(gap))
+        .filter(|&t| !frames[t].is_empty() && !frames[t + gap].is_empty())
+        .map(|t| (t, t + gap))
+        .collect()
+}
+
+/// β = 1 / median |Δ‖Ec‖| over `pairs` with the network as it is (1 if that is 0).
+pub fn initial_beta(net: &KernelNet, frames: &[&KernelFrame], pairs: &[(usize, usize)], config: &ObjectiveConfig) -> Result<f64> {
+    let mut ec = vec![f64::NAN; frames.len()];
+    let used: Vec<usize> = (0..frames.len()).filter(|&t| !frames[t].is_empty()).collect();
+    for chunk in used.chunks(8) {
+        let subset: Vec<&KernelFrame> = chunk.iter().map(|&t| frames[t]).collect();
+        for (&t, s) in chunk.iter().zip(frame_stats(net, &subset, config)?) {
+            ec[t] = f64::from(s.ec.to_scalar::<f32>()?);
+        }
+    }
+    let mut deltas: Vec<f64> = pairs.iter().map(|&(a, b)| (ec[b] - ec[a]).abs()).filter(|d| d.is_finite()).collect();
+    deltas.sort_by(f64::total_cmp);
+    let median = deltas.get(deltas.len() / 2).copied().unwrap_or(0.0);
+    Ok(if median > 1e-9 { 1.0 / median } else { 1.0 })
+}
+
+/// Which transitions (indices into the valid list) mini-batch `iteration` uses.
+pub fn batch_indices(seed: u64, kernel: usize, iteration: usize, batch: usize, count: usize) -> Vec<usize> {
+    let mut out = Vec::with_capacity(batch);
+    let mut cached: Option<(usize, Vec<usize>)> = None;
+    for p in iteration * batch..iteration * batch + batch {
+        let epoch = p / count;
+        if cached.as_ref().is_none_or(|(e, _)| *e != epoch) {
+            let mut order: Vec<usize> = (0..count).collect();
+            order.shuffle(&mut ChaCha8Rng::seed_from_u64(mix(seed, kernel as u64, epoch as u64, 1)));
+            cached = Some((epoch, order));
+        }
+        if let Some((_, order)) = &cached {
+            out.push(order[p % count]);
+        }
+    }
+    out
+}
+
+fn mix(seed: u64, kernel: u64, index: u64, stream: u64) -> u64 {
+    let mut x = seed ^ 0x9E37_79B9_7F4A_7C15u64.wrapping_mul(kernel + 1) ^ index.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    x ^= stream.wrapping_mul(0x94D0_49BB_1331_11EB);
+    x ^ (x >> 31)
+}
+
+/// Trains every kernel of `skill` on `demo` (prepared with the same skill).
+pub fn train(
+    skill: &Skill,
+    front: &FrontEndConfig,
+    demo: &Demo,
+    config: &TrainConfig,
+    mut options: TrainOptions<'_>,
+) -> Result<TrainOutcome> {
+    config.validate()?;
+    let config_json = serde_json::to_value(config).map_err(|e| LearnError::InvalidConfig(e.to_string()))?;
+    let model = new_skill_model(skill, front, &config.model, config_json.clone(), &options.device)?;
+    let kernel_count = skill.kernels.len();
+    let mut state = CheckpointState {
+        version: CHECKPOINT_VERSION,
+        kernel: 0,
+        iteration: 0,
+        betas: vec![None; kernel_count],
+        adam_step: 0,
+        weights: String::new(),
+        config: config_json,
+    };
+    let mut restored = None;
+    if let (true, Some(dir)) = (options.resume, options.dir) {
+        if let Some((saved, tensors)) = read_checkpoint(dir)? {
+            if saved.config != state.config || saved.betas.len() != kernel_count {
+                return Err(LearnError::Checkpoint {
+                    path: dir.join(crate::checkpoint::STATE_FILE),
+                    message: "it was written by a run with another configuration or skill".into(),
+                });
+            }
+            model.assign(&model_tensors(&tensors), &dir.join(&saved.weights))?;
+            state = saved;
+            restored = Some(tensors);
+        }
+    }
+    let started = Instant::now();
+    let total_iterations = (kernel_count * config.iterations).max(1);
+    let done_before = state.kernel * config.iterations + state.iteration;
+    let mut reports = Vec::new();
+    let mut stopped = false;
+    for k in state.kernel..kernel_count {
+        let kernel_started = Instant::now();
+        let net = &model.nets[k];
+        let frames = demo.kernel_frames(k);
+        let pairs = transitions(&frames, config.frame_gap);
+        if pairs.is_empty() {
+            return Err(LearnError::BadDemo(format!(
+                "kernel {}: no two frames {} apart both have candidates",
+                skill.kernels[k].name, config.frame_gap
+            )));
+        }
+        let beta = match (state.betas[k], config.objective.beta) {
+            (Some(b), _) | (None, Some(b)) => b,
+            (None, None) => initial_beta(net, &frames, &pairs, &config.objective)?,
+        };
+        state.betas[k] = Some(beta);
+        let mut adam = Adam::new(net.vars(), config.learning_rate)?;
+        let first = if k == state.kernel { state.iteration } else { 0 };
+        if let (Some(tensors), true) = (restored.take(), first > 0) {
+            adam.restore(&tensors, state.adam_step)?;
+        }
+        let non_empty: Vec<usize> = (0..frames.len()).filter(|&t| !frames[t].is_empty()).collect();
+        let mut logs: Vec<BatchLog> = Vec::new();
+        let mut diagnosis: Option<Diagnosis> = None;
+        for it in first..config.iterations {
+            let chosen = batch_indices(config.seed, k, it, config.batch, pairs.len());
+            let closure = closure_frames(config, k, it, &non_empty);
+            let mut wanted: Vec<usize> = chosen.iter().flat_map(|&i| [pairs[i].0, pairs[i].1]).collect();
+            if let Some((a, b)) = closure {
+                wanted.extend([a, b]);
+            }
+            wanted.sort_unstable();
+            wanted.dedup();
+            let subset: Vec<&KernelFrame> = wanted.iter().map(|&t| frames[t]).collect();
+            let position = |t: usize| wanted.binary_search(&t).unwrap_or(0);
+            let stats = frame_stats(net, &subset, &config.objective)?;
+            let batch_pairs: Vec<(usize, usize)> =
+                chosen.iter().map(|&i| (position(pairs[i].0), position(pairs[i].1))).collect();
+            let closure_pos = closure.map(|(a, b)| (position(a), position(b)));
+            let (j, log) = objective(&stats, &batch_pairs, closure_pos, beta, &config.objective)?;
+            let grads = j.neg()?.backward()?;
+            adam.step(&grads, config.clip_norm)?;
+            logs.push(log);
+            let done = it + 1;
+            if let Some(dir) = options.dir {
+                if config.checkpoint_every > 0 && done % config.checkpoint_every == 0 {
+                    state.kernel = k;
+                    state.iteration = done;
+                    state.adam_step = adam.step_count();
+                    state.weights = format!("ckpt-{k}-{done:06}.safetensors");
+                    write_checkpoint(dir, &model, Some(&adam), &state)?;
+                }
+                if config.snapshots.contains(&done) {
+                    model.save(dir.join(format!("snapshot-{}-{done:06}", skill.kernels[k].name)))?;
+                }
+            }
+            if let Some(truth) = options.truth {
+                let due = config.diagnose_every > 0 && done % config.diagnose_every == 0;
+                if due || done == config.iterations {
+                    diagnosis = Some(diagnose(net, k, &frames, truth, config.diagnose_stride)?);
+                }
+            }
+            if let Some(callback) = options.progress.as_mut() {
+                let elapsed = started.elapsed().as_secs_f64();
+                let finished = k * config.iterations + done - done_before;
+                let left = total_iterations.saturating_sub(k * config.iterations + done);
+                let progress = Progress {
+                    kernel: k,
+                    kernel_name: &skill.kernels[k].name,
+                    iteration: done,
+                    iterations: config.iterations,
+                    log,
+                    diagnosis: diagnosis.as_ref(),
+                    elapsed_s: elapsed,
+                    eta_s: elapsed / finished.max(1) as f64 * left as f64,
+                };
+                if !callback(&progress) {
+                    stopped = true;
+                    break;
+                }
+            }
+        }
+        reports.push(KernelReport {
+            name: skill.kernels[k].name.clone(),
+            beta,
+            transitions: pairs.len(),
+            iterations: first + logs.len(),
+            final_log: tail_mean(&logs),
+            diagnosis,
+            seconds: kernel_started.elapsed().as_secs_f64(),
+        });
+        if stopped {
+            break;
+        }
+        if let (Some(dir), true) = (options.dir, config.checkpoint_every > 0) {
+            state.kernel = k + 1;
+            state.iteration = 0;
+            state.adam_step = 0;
+            state.weights = format!("ckpt-{}-{:06}.safetensors", k + 1, 0);
+            write_checkpoint(dir, &model, None, &state)?;
+        }
+    }
+    let mut model = model;
+    model.meta.metrics = serde_json::to_value(&reports).unwrap_or(serde_json::Value::Null);
+    Ok(TrainOutcome { model, kernels: reports, stopped })
+}
+
+/// The closure term's `(start, end)` frames for an iteration, if the term is on.
+fn closure_frames(config: &TrainConfig, kernel: usize, iteration: usize, non_empty: &[usize]) -> Option<(usize, usize)> {
+    if !config.objective.closure || non_empty.len() < 2 {
+        return None;
+    }
+    let window = config.objective.closure_window.min(non_empty.len() / 2).max(1);
+    let mut rng = ChaCha8Rng::seed_from_u64(mix(config.seed, kernel as u64, iteration as u64, 2));
+    let start = non_empty[rng.random_range(0..window)];
+    let end = non_empty[non_empty.len() - 1 - rng.random_range(0..window)];
+    Some((start, end))
+}
+
+fn tail_mean(logs: &[BatchLog]) -> BatchLog {
+    let n = (logs.len() / 10).max(1).min(logs.len());
+    let tail = &logs[logs.len() - n..];
+    let mut out = BatchLog::default();
+    if tail.is_empty() {
+        return out;
+    }
+    for l in tail {
+        out.log_likelihood += l.log_likelihood;
+        out.reward += l.reward;
+        out.rsw += l.rsw;
+        out.gcr += l.gcr;
+        out.closure_ratio += l.closure_ratio;
+        out.objective += l.objective;
+    }
+    let c = tail.len() as f64;
+    for v in [&mut out.log_likelihood, &mut out.reward, &mut out.rsw, &mut out.gcr, &mut out.closure_ratio, &mut out.objective] {
+        *v /= c;
+    }
+    out
+}

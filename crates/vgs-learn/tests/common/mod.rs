@@ -1,0 +1,90 @@
+//! Shared by the tests and examples: rendered demos and the ground-truth region test of
+//! `vgs_sim::truth` (each point in its role's region of the label map within `tolerance_px`,
+//! interchangeable roles in either order).
+#![allow(dead_code)]
+
+use image::RgbImage;
+use vgs_geometry::{KernelKind, Point2};
+use vgs_sim::{build_scene, Demonstrator, SceneOptions, SceneSpec, Setting, Task};
+
+/// One rendered video: frames and, per frame, the label map.
+pub struct Rendered {
+    pub images: Vec<RgbImage>,
+    pub labels: Vec<Vec<u8>>,
+    pub width: u32,
+    pub height: u32,
+    /// Per kernel of the scene: its kind and the label of each of its roles (role order).
+    pub kernels: Vec<(KernelKind, Vec<u8>)>,
+    pub tolerance_px: f64,
+}
+
+pub fn render(task: Task, setting: Setting, seed: u64, frames: u32, width: u32, height: u32) -> Rendered {
+    let spec = SceneSpec { frames, width, height, ..SceneSpec::new(task, Demonstrator::Human, setting, seed) };
+    let scene = build_scene(&spec, &SceneOptions::default()).unwrap();
+    let mut images = Vec::new();
+    let mut labels = Vec::new();
+    for f in 0..frames {
+        let r = scene.render(f);
+        labels.push(r.label.clone());
+        images.push(RgbImage::from_raw(r.width, r.height, r.rgb).unwrap());
+    }
+    let kernels = scene
+        .kernels
+        .iter()
+        .map(|k| {
+            let labels = k.roles.iter().map(|name| scene.roles.iter().find(|r| &r.name == name).unwrap().label).collect();
+            (k.kind, labels)
+        })
+        .collect();
+    Rendered { images, labels, width, height, kernels, tolerance_px: scene.tolerance_px }
+}
+
+impl Rendered {
+    /// Whether pixel `p` is within `tolerance_px` of a pixel labelled `label` on frame `frame`.
+    pub fn near_label(&self, frame: usize, p: &Point2<f64>, label: u8) -> bool {
+        let map = &self.labels[frame];
+        let r = self.tolerance_px.ceil() as i64;
+        let (cx, cy) = (p.x.floor() as i64, p.y.floor() as i64);
+        for dy in -r..=r {
+            for dx in -r..=r {
+                if ((dx * dx + dy * dy) as f64) > self.tolerance_px * self.tolerance_px {
+                    continue;
+                }
+                let (x, y) = (cx + dx, cy + dy);
+                if x >= 0 && y >= 0 && x < self.width as i64 && y < self.height as i64 {
+                    if map[(y as usize) * self.width as usize + x as usize] == label {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    /// The region test for kernel `kernel` of the scene on `frame`.
+    pub fn correct(&self, frame: usize, kernel: usize, points: &[Point2<f64>]) -> bool {
+        let Some((kind, role_labels)) = self.kernels.get(kernel) else { return false };
+        let spec = kind.spec();
+        if points.len() != spec.node_count() {
+            return false;
+        }
+        let assign = |order: &[usize]| -> bool {
+            spec.roles.iter().enumerate().all(|(r, role)| {
+                let label = role_labels[order[r]];
+                role.nodes.iter().all(|&n| self.near_label(frame, &points[n], label))
+            })
+        };
+        let identity: Vec<usize> = (0..spec.roles.len()).collect();
+        if assign(&identity) {
+            return true;
+        }
+        // Interchangeable role classes of two roles: try the swap.
+        spec.interchangeable_roles.iter().any(|class| {
+            class.len() == 2 && {
+                let mut order = identity.clone();
+                order.swap(class[0], class[1]);
+                assign(&order)
+            }
+        })
+    }
+}
