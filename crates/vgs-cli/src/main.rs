@@ -6,12 +6,21 @@
 //! |---|---|---|
 //! | `vgs sim` | renders one demonstration with exact ground truth | `vgs-sim` |
 //! | `vgs features` | keypoints and line segments of a video, GIF or frame directory | `vgs-vision` |
+//! | `vgs learn` | learns a skill's kernels from one demonstration | `vgs-learn` |
+//! | `vgs infer` | a learned skill's control error on every frame of a video | `vgs-learn` |
 //! | `vgs demo` | the whole mission so far, on built-in defaults | all |
 
 mod demo;
 mod features;
+mod groundtruth;
+mod infer;
+mod learn;
+mod plot;
 mod progress;
 mod sim;
+
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 use std::process::ExitCode;
 
@@ -30,6 +39,10 @@ enum Command {
     Sim(sim::SimArgs),
     /// Detect the front-end's keypoints (and lines) on a video and draw them.
     Features(features::FeaturesArgs),
+    /// Learn a skill from one demonstration video.
+    Learn(learn::LearnArgs),
+    /// Run a learned skill on a video: per-frame control errors, overlays, a plot.
+    Infer(infer::InferArgs),
     /// Run the whole mission so far on built-in defaults and write everything it shows.
     Demo(demo::DemoArgs),
 }
@@ -40,6 +53,8 @@ fn main() -> ExitCode {
         Command::Sim(args) => sim::run(args),
         Command::Demo(args) => demo::run(args),
         Command::Features(args) => features::run(args),
+        Command::Learn(args) => learn::run(args),
+        Command::Infer(args) => infer::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -90,3 +90,40 @@ fn features_runs_on_a_frame_directory_and_refuses_missing_input() {
     refused(&["features", "/nonexistent/video.mp4", "--out", f], "nonexistent");
     refused(&["features", frames.to_str().unwrap(), "--n", "0", "--out", f], "--n must be");
 }
+
+#[test]
+fn learn_then_infer_write_a_model_and_per_frame_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let demo = dir.path().join("demo");
+    let d = demo.to_str().unwrap();
+    assert!(vgs(&["sim", "--task", "sorting", "--frames", "8", "--size", "320x240", "--seed", "4", "--out", d])
+        .status
+        .success());
+    let model = dir.path().join("skill");
+    let m = model.to_str().unwrap();
+    let res = vgs(&["learn", d, "--skill", "sorting", "--out", m, "--iterations", "2", "--seed", "1"]);
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    assert!(model.with_extension("safetensors").is_file() && model.with_extension("json").is_file());
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(model.with_extension("json")).unwrap()).unwrap();
+    assert_eq!(meta["skill"], "sorting");
+
+    let out = dir.path().join("inferred");
+    let o = out.to_str().unwrap();
+    let res = vgs(&["infer", m, d, "--out", o]);
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    let stdout = String::from_utf8_lossy(&res.stdout);
+    assert!(stdout.contains("Acc") && stdout.contains("conAcc"), "{stdout}");
+    let jsonl = std::fs::read_to_string(out.join("errors.jsonl")).unwrap();
+    assert_eq!(jsonl.lines().count(), 8);
+    let first: serde_json::Value = serde_json::from_str(jsonl.lines().next().unwrap()).unwrap();
+    assert_eq!(first["kernel"], "p2p");
+    assert_eq!(first["points"].as_array().unwrap().len(), 2);
+    assert!(first["top5"].as_array().unwrap().len() <= 5 && first["confidence"].as_f64().unwrap() > 0.0);
+    assert_eq!(std::fs::read_to_string(out.join("errors.csv")).unwrap().lines().count(), 9);
+    for f in ["overlay.gif", "error.png"] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    refused(&["infer", "/nonexistent/model", d, "--out", o], "nonexistent");
+    refused(&["learn", d, "--skill", "juggling", "--out", m], "juggling");
+}

@@ -121,7 +121,11 @@ pub fn frame_stats(net: &KernelNet, frames: &[&KernelFrame], config: &ObjectiveC
     let mut offset = 0;
     for frame in frames {
         patches.extend_from_slice(&frame.patches);
-        described.push(FrameCandidates { indices: &frame.candidates, node_offset: offset, node_count: frame.points.len() });
+        described.push(FrameCandidates {
+            indices: &frame.candidates,
+            node_offset: offset,
+            node_count: frame.points.len(),
+        });
         offset += frame.points.len();
     }
     let embeddings = net.encode_slice(&patches, offset)?;

@@ -174,7 +174,12 @@ pub fn transitions(frames: &[&KernelFrame], gap: usize) -> Vec<(usize, usize)> {
 }
 
 /// β = 1 / median |Δ‖Ec‖| over `pairs` with the network as it is (1 if that is 0).
-pub fn initial_beta(net: &KernelNet, frames: &[&KernelFrame], pairs: &[(usize, usize)], config: &ObjectiveConfig) -> Result<f64> {
+pub fn initial_beta(
+    net: &KernelNet,
+    frames: &[&KernelFrame],
+    pairs: &[(usize, usize)],
+    config: &ObjectiveConfig,
+) -> Result<f64> {
     let mut ec = vec![f64::NAN; frames.len()];
     let used: Vec<usize> = (0..frames.len()).filter(|&t| !frames[t].is_empty()).collect();
     for chunk in used.chunks(8) {
@@ -361,7 +366,12 @@ pub fn train(
 }
 
 /// The closure term's `(start, end)` frames for an iteration, if the term is on.
-fn closure_frames(config: &TrainConfig, kernel: usize, iteration: usize, non_empty: &[usize]) -> Option<(usize, usize)> {
+fn closure_frames(
+    config: &TrainConfig,
+    kernel: usize,
+    iteration: usize,
+    non_empty: &[usize],
+) -> Option<(usize, usize)> {
     if !config.objective.closure || non_empty.len() < 2 {
         return None;
     }
@@ -388,7 +398,14 @@ fn tail_mean(logs: &[BatchLog]) -> BatchLog {
         out.objective += l.objective;
     }
     let c = tail.len() as f64;
-    for v in [&mut out.log_likelihood, &mut out.reward, &mut out.rsw, &mut out.gcr, &mut out.closure_ratio, &mut out.objective] {
+    for v in [
+        &mut out.log_likelihood,
+        &mut out.reward,
+        &mut out.rsw,
+        &mut out.gcr,
+        &mut out.closure_ratio,
+        &mut out.objective,
+    ] {
         *v /= c;
     }
     out

@@ -32,7 +32,8 @@ pub fn render(task: Task, setting: Setting, seed: u64, frames: u32, width: u32, 
         .kernels
         .iter()
         .map(|k| {
-            let labels = k.roles.iter().map(|name| scene.roles.iter().find(|r| &r.name == name).unwrap().label).collect();
+            let labels =
+                k.roles.iter().map(|name| scene.roles.iter().find(|r| &r.name == name).unwrap().label).collect();
             (k.kind, labels)
         })
         .collect();

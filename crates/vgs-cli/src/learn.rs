@@ -1,0 +1,85 @@
+//! `vgs learn`: learn a skill's kernels from one demonstration video.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use clap::Args;
+use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
+use vgs_learn::skill::Skill;
+use vgs_learn::train::{train, TrainConfig, TrainOptions};
+
+use crate::groundtruth::{frames_of, DatasetTruth};
+
+#[derive(Args, Debug)]
+pub struct LearnArgs {
+    /// The demonstration: a video file, a frame directory, or a `vgs sim` output directory
+    /// (whose ground truth then gives the Acc proxy shown while learning).
+    demo: PathBuf,
+    /// A built-in skill (sorting, insertion, folding, screw, edge, rim) or a skill TOML file.
+    #[arg(long, default_value = "sorting")]
+    skill: String,
+    /// Where to write MODEL.safetensors and MODEL.json.
+    #[arg(long)]
+    out: PathBuf,
+    /// Seed of the weights and the mini-batch order.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Iterations per kernel (default: the trainer's).
+    #[arg(long)]
+    iterations: Option<usize>,
+    /// Continue from the checkpoint in MODEL.ckpt/ if there is one.
+    #[arg(long)]
+    resume: bool,
+}
+
+pub fn run(args: LearnArgs) -> Result<()> {
+    let skill = Skill::resolve(&args.skill)?;
+    let front_config = FrontEndConfig::default();
+    let mut front = FrontEnd::new(&front_config, &skill)?;
+    let frames = frames_of(&args.demo);
+    let truth = DatasetTruth::load(&args.demo)?;
+    let bar = crate::progress::bar(truth.as_ref().map_or(0, |t| t.scene.frames as u64), "front end");
+    let demo = Demo::from_source(&frames, &Default::default(), &mut front, &mut |n| bar.set_position(n as u64))
+        .with_context(|| format!("reading the demo {}", frames.display()))?;
+    bar.finish_and_clear();
+
+    let mut config =
+        TrainConfig { seed: args.seed, checkpoint_every: 50, diagnose_every: 25, ..TrainConfig::default() };
+    config.model.seed = args.seed;
+    if let Some(n) = args.iterations {
+        config.iterations = n;
+    }
+    let judges: Vec<_> = skill.kernels.iter().map(|k| truth.as_ref().and_then(|t| t.judge(k.kind))).collect();
+    let truth_fn =
+        |frame: usize, kernel: usize, points: &[vgs_geometry::Point2<f64>]| match (&truth, judges.get(kernel)) {
+            (Some(t), Some(Some(judge))) => {
+                t.correct(judge, demo.source_indices.get(frame).copied().unwrap_or(frame), points)
+            }
+            _ => false,
+        };
+    let total = (config.iterations * skill.kernels.len()) as u64;
+    let bar = crate::progress::bar(total, "learning");
+    let mut report = |p: &vgs_learn::train::Progress<'_>| {
+        bar.set_position((p.kernel * p.iterations + p.iteration) as u64);
+        let acc = p.diagnosis.map_or(String::new(), |d| format!(" acc≈{:.0}%", d.acc));
+        bar.set_message(format!("{} J {:.3}{acc}", p.kernel_name, p.log.objective));
+        true
+    };
+    let checkpoints = args.out.with_extension("ckpt");
+    let options = TrainOptions {
+        dir: Some(&checkpoints),
+        resume: args.resume,
+        truth: if truth.is_some() { Some(&truth_fn) } else { None },
+        progress: Some(&mut report),
+        ..TrainOptions::default()
+    };
+    let outcome = train(&skill, &front_config, &demo, &config, options)?;
+    bar.finish_and_clear();
+    outcome.model.save(&args.out).with_context(|| format!("writing the model {}", args.out.display()))?;
+    for k in &outcome.kernels {
+        let acc = k.diagnosis.as_ref().map_or(String::new(), |d| format!(", Acc on the demo {:.1} %", d.acc));
+        println!("{}: {} iterations in {:.1} s, β {:.3}{acc}", k.name, k.iterations, k.seconds, k.beta);
+    }
+    println!("wrote {}.safetensors and {}.json", args.out.display(), args.out.display());
+    Ok(())
+}
