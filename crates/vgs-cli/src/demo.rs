@@ -37,6 +37,9 @@ pub struct DemoArgs {
     /// Seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Learning iterations for the Sorting skill (0 skips learning).
+    #[arg(long, default_value_t = 100)]
+    learn_iterations: usize,
     /// Overwrite a non-empty directory that `vgs demo` did not write.
     #[arg(long)]
     force: bool,
@@ -111,7 +114,38 @@ pub fn run(args: DemoArgs) -> Result<()> {
     let path = args.out.join("contact_sheet.png");
     let png = dataset::encode_png(&path, sheet.width(), sheet.height(), 3, sheet.as_raw())?;
     dataset::atomic_write(&path, &png)?;
-    println!("wrote {} (one folder per task, contact_sheet.png)", args.out.display());
+    if args.learn_iterations > 0 {
+        learn_and_infer(&args)?;
+    }
+    println!("wrote {} (one folder per task, contact_sheet.png, model/, test-sorting/)", args.out.display());
+    Ok(())
+}
+
+/// Learns the Sorting skill from the rendered human demonstration and infers on a fresh human
+/// video with another background and a random target (the seed's Table I protocol).
+fn learn_and_infer(args: &DemoArgs) -> Result<()> {
+    println!("\nlearning the sorting skill from {} …", args.out.join("sorting").display());
+    let model = args.out.join("model").join("sorting");
+    crate::learn::run(crate::learn::LearnArgs {
+        demo: args.out.join("sorting"),
+        skill: "sorting".into(),
+        out: model.clone(),
+        seed: args.seed,
+        iterations: Some(args.learn_iterations),
+        resume: false,
+    })?;
+    let test = args.out.join("test-sorting");
+    let spec = crate::sim::parse_spec("sorting", "human", "background", args.seed + 100, args.frames, &args.size)?;
+    let scene = build_scene(&SceneSpec { setting: Setting::Background, ..spec }, &SceneOptions::default())?;
+    let bar = crate::progress::bar(scene.spec.frames as u64, "test video");
+    dataset::write_dataset(&scene, &test, true, &|| bar.inc(1)).with_context(|| format!("writing {}", test.display()))?;
+    bar.finish_and_clear();
+    let out = test.join("inferred");
+    let scores = crate::infer::infer(&crate::infer::InferArgs { model, video: test.clone(), out: out.clone() })?;
+    for s in scores {
+        let acc = s.acc.map_or("n/a".to_string(), |a| format!("{a:.1} %"));
+        println!("test video (background): {} Acc {acc}, conAcc {:.3} → {}", s.name, s.con_acc, out.display());
+    }
     Ok(())
 }
 

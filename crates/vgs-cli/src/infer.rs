@@ -15,13 +15,13 @@ use crate::groundtruth::{frames_of, DatasetTruth};
 #[derive(Args, Debug)]
 pub struct InferArgs {
     /// The model (MODEL.safetensors + MODEL.json; give MODEL).
-    model: PathBuf,
+    pub(crate) model: PathBuf,
     /// A video file, a frame directory, or a `vgs sim` output directory (then Acc and conAcc
     /// against its ground truth are printed too).
-    video: PathBuf,
+    pub(crate) video: PathBuf,
     /// Output directory: errors.csv, errors.jsonl, overlay.gif, error.png.
     #[arg(long)]
-    out: PathBuf,
+    pub(crate) out: PathBuf,
 }
 
 /// What `infer` measured, per kernel.

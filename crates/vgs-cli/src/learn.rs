@@ -14,22 +14,22 @@ use crate::groundtruth::{frames_of, DatasetTruth};
 pub struct LearnArgs {
     /// The demonstration: a video file, a frame directory, or a `vgs sim` output directory
     /// (whose ground truth then gives the Acc proxy shown while learning).
-    demo: PathBuf,
+    pub(crate) demo: PathBuf,
     /// A built-in skill (sorting, insertion, folding, screw, edge, rim) or a skill TOML file.
     #[arg(long, default_value = "sorting")]
-    skill: String,
+    pub(crate) skill: String,
     /// Where to write MODEL.safetensors and MODEL.json.
     #[arg(long)]
-    out: PathBuf,
+    pub(crate) out: PathBuf,
     /// Seed of the weights and the mini-batch order.
     #[arg(long, default_value_t = 0)]
-    seed: u64,
+    pub(crate) seed: u64,
     /// Iterations per kernel (default: the trainer's).
     #[arg(long)]
-    iterations: Option<usize>,
+    pub(crate) iterations: Option<usize>,
     /// Continue from the checkpoint in MODEL.ckpt/ if there is one.
     #[arg(long)]
-    resume: bool,
+    pub(crate) resume: bool,
 }
 
 pub fn run(args: LearnArgs) -> Result<()> {
