@@ -8,7 +8,7 @@
 //! association drawn on, and a table reports, per kernel, the error of the true association at
 //! the start and at the end of the demonstration (it must close), how often its points are
 //! visible, and on how many of those frames at least one candidate association built from the
-//! front-end's keypoints is correct (the front-end's bar: ≥ 95 %; every third frame).
+//! front-end's keypoints is correct (the front-end's bar: ≥ 95 %).
 
 use std::path::{Path, PathBuf};
 
@@ -83,7 +83,7 @@ pub fn run(args: DemoArgs) -> Result<()> {
             .with_context(|| format!("detecting features in {}", dir.display()))?;
         let per_frame = found.keypoints as f64 / found.frames.max(1) as f64;
         let coverage =
-            vgs_eval::coverage::scene_coverage(&scene, &CoverageConfig { frame_stride: 3, ..Default::default() })
+            vgs_eval::coverage::scene_coverage(&scene, &CoverageConfig::default())
                 .with_context(|| format!("measuring the front-end on {}", task.name()))?;
         let last = (spec.frames - 1) as f64;
         for (k, kernel) in scene.kernels.iter().enumerate() {
