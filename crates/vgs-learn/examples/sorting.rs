@@ -28,25 +28,83 @@ fn main() {
     let mut front = FrontEnd::new(&front_config, &skill).unwrap();
     let demo = Demo::from_images(demo_video.images.clone(), &mut front, &mut |_| {}).unwrap();
     let cands: usize = demo.frames.iter().map(|f| f[0].len()).sum();
-    println!("front end in {:.1} s, {:.0} candidates/frame", t0.elapsed().as_secs_f64(), cands as f64 / demo.len() as f64);
-    let mut config = TrainConfig { iterations, diagnose_every: 50, ..TrainConfig::default() };
+    println!(
+        "front end in {:.1} s, {:.0} candidates/frame",
+        t0.elapsed().as_secs_f64(),
+        cands as f64 / demo.len() as f64
+    );
+    let lr: f64 = std::env::var("LR").ok().and_then(|s| s.parse().ok()).unwrap_or(1e-3);
+    let mut config = TrainConfig { iterations, diagnose_every: 50, learning_rate: lr, ..TrainConfig::default() };
     config.objective.closure = closure;
+    if let Some(f) = std::env::var("LOGR").ok().and_then(|s| s.parse().ok()) {
+        config.objective.error_scale = vgs_learn::objective::ErrorScale::Log { floor_px: f };
+    }
+    if let Some(g) = std::env::var("MAXGAP").ok().and_then(|s| s.parse().ok()) {
+        config.max_frame_gap = g;
+    }
+    if std::env::var("NORSW").is_ok() {
+        config.objective.rsw = false;
+    }
+    if let Some(g) = std::env::var("GAMMA").ok().and_then(|s| s.parse().ok()) {
+        config.objective.gamma_closure = g;
+    }
+    if let Some(a) = std::env::var("GCR").ok().and_then(|s| s.parse().ok()) {
+        config.objective.alpha_gcr = a;
+    }
+    if std::env::var("TOPP").is_ok() {
+        config.objective.ec_form = vgs_learn::objective::EcForm::TopP;
+    }
+    if let Some(b) = std::env::var("BETA").ok().and_then(|s| s.parse().ok()) {
+        config.objective.beta = Some(b);
+    }
     let truth = |f: usize, k: usize, p: &[vgs_geometry::Point2<f64>]| demo_video.correct(f, k, p);
     let mut report = |p: &vgs_learn::train::Progress<'_>| {
         if p.iteration % 25 == 0 {
-            let d = p.diagnosis.map(|d| format!("acc {:.0}% rank med {:.0} mean {:.1} none {} final {:.1}px", d.acc, d.median_true_rank, d.mean_true_rank, d.frames_without_truth, d.final_error_px)).unwrap_or_default();
+            let d = p
+                .diagnosis
+                .map(|d| {
+                    format!(
+                        "acc {:.0}% rank med {:.0} mean {:.1} none {} final {:.1}px",
+                        d.acc, d.median_true_rank, d.mean_true_rank, d.frames_without_truth, d.final_error_px
+                    )
+                })
+                .unwrap_or_default();
             println!(
                 "[{}] it {} J {:.3} ℓ {:.3} r {:.3} rsw {:.3} gcr {:.3} clos {:.3} | {} | {:.0}s eta {:.0}s",
-                p.kernel_name, p.iteration, p.log.objective, p.log.log_likelihood, p.log.reward, p.log.rsw, p.log.gcr, p.log.closure_ratio, d, p.elapsed_s, p.eta_s
+                p.kernel_name,
+                p.iteration,
+                p.log.objective,
+                p.log.log_likelihood,
+                p.log.reward,
+                p.log.rsw,
+                p.log.gcr,
+                p.log.closure_ratio,
+                d,
+                p.elapsed_s,
+                p.eta_s
             );
         }
         true
     };
     let t0 = Instant::now();
-    let outcome = train(&skill, &front_config, &demo, &config, TrainOptions { truth: Some(&truth), progress: Some(&mut report), ..TrainOptions::default() }).unwrap();
-    println!("trained in {:.1} s; betas {:?}", t0.elapsed().as_secs_f64(), outcome.kernels.iter().map(|k| k.beta).collect::<Vec<_>>());
+    let outcome = train(
+        &skill,
+        &front_config,
+        &demo,
+        &config,
+        TrainOptions { truth: Some(&truth), progress: Some(&mut report), ..TrainOptions::default() },
+    )
+    .unwrap();
+    println!(
+        "trained in {:.1} s; betas {:?}",
+        t0.elapsed().as_secs_f64(),
+        outcome.kernels.iter().map(|k| k.beta).collect::<Vec<_>>()
+    );
     let mut inference = Inference::new(outcome.model).unwrap();
-    for (setting, seeds) in [(Setting::Background, [11u64, 12, 13, 14, 15]), (Setting::RandomTarget, [21, 22, 23, 24, 25])] {
+    for (setting, seeds) in
+        [(Setting::Background, [11u64, 12, 13, 14, 15]), (Setting::RandomTarget, [21, 22, 23, 24, 25])]
+            .map(|(s, v)| (s, if std::env::var("QUICK").is_ok() { v[..2].to_vec() } else { v.to_vec() }))
+    {
         for seed in seeds {
             let video = common::render(task, setting, seed, 150, 640, 480);
             for k in 0..skill.kernels.len() {
@@ -55,7 +113,8 @@ fn main() {
                 for (f, image) in video.images.iter().enumerate() {
                     let out = inference.infer(image).unwrap();
                     let o = &out[k];
-                    let pts: Vec<vgs_geometry::Point2<f64>> = o.points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
+                    let pts: Vec<vgs_geometry::Point2<f64>> =
+                        o.points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
                     correct.push(o.valid && video.correct(f, k, &pts));
                     norms.push(o.error.iter().map(|e| e * e).sum::<f64>().sqrt());
                 }

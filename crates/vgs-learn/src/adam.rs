@@ -88,7 +88,9 @@ impl Adam {
     /// Restores moments and step count saved by [`Adam::state`].
     pub fn restore(&mut self, tensors: &HashMap<String, Tensor>, step: u64) -> Result<()> {
         for (i, (name, var)) in self.vars.iter().enumerate() {
-            for (key, slot) in [(format!("adam.m.{name}"), &mut self.first[i]), (format!("adam.v.{name}"), &mut self.second[i])] {
+            for (key, slot) in
+                [(format!("adam.m.{name}"), &mut self.first[i]), (format!("adam.v.{name}"), &mut self.second[i])]
+            {
                 let t = tensors
                     .get(&key)
                     .ok_or_else(|| LearnError::InvalidConfig(format!("optimizer state lacks {key}")))?;

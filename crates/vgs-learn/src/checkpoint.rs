@@ -73,8 +73,8 @@ pub fn write_checkpoint(dir: &Path, model: &SkillModel, adam: Option<&Adam>, sta
 pub fn read_state(dir: &Path) -> Result<CheckpointState> {
     let path = dir.join(STATE_FILE);
     let bytes = std::fs::read(&path).map_err(|source| LearnError::Io { path: path.clone(), source })?;
-    let state: CheckpointState =
-        serde_json::from_slice(&bytes).map_err(|e| LearnError::Checkpoint { path: path.clone(), message: e.to_string() })?;
+    let state: CheckpointState = serde_json::from_slice(&bytes)
+        .map_err(|e| LearnError::Checkpoint { path: path.clone(), message: e.to_string() })?;
     if state.version != CHECKPOINT_VERSION {
         return Err(LearnError::Checkpoint {
             path,

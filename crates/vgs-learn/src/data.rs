@@ -162,8 +162,7 @@ fn fill_candidates(settings: &KernelSettings, frame: &mut KernelFrame) -> Result
     let chunks: Box<dyn Iterator<Item = vgs_geometry::CandidateChunk>> = match settings.source {
         PointSource::Keypoints => Box::new(enumerate_point_candidates(settings.kind, &frame.points, &config)?),
         PointSource::Segments => {
-            let segments: Vec<[Point2<f64>; 2]> =
-                frame.points.chunks_exact(2).map(|pair| [pair[0], pair[1]]).collect();
+            let segments: Vec<[Point2<f64>; 2]> = frame.points.chunks_exact(2).map(|pair| [pair[0], pair[1]]).collect();
             Box::new(enumerate_segment_pairs(&segments, &config)?)
         }
     };

@@ -102,11 +102,8 @@ pub fn new_skill_model(
     skill.validate()?;
     let mut kernels = Vec::with_capacity(skill.kernels.len());
     for (i, settings) in skill.kernels.iter().enumerate() {
-        let config = ModelConfig {
-            seed: config.seed.wrapping_add(i as u64),
-            patch_size: front.patch.size,
-            ..config.clone()
-        };
+        let config =
+            ModelConfig { seed: config.seed.wrapping_add(i as u64), patch_size: front.patch.size, ..config.clone() };
         let settings_json =
             serde_json::to_value(settings).map_err(|e| LearnError::InvalidConfig(format!("skill settings: {e}")))?;
         kernels.push(KernelEntry {
@@ -139,7 +136,10 @@ pub fn skill_of(meta: &ModelMeta) -> Result<(Skill, FrontEndConfig)> {
                 .map_err(|e| LearnError::InvalidConfig(format!("kernel {}: settings: {e}", entry.name)))?;
             let kind: KernelKind = entry.kind.parse()?;
             if settings.kind != kind || settings.name != entry.name {
-                return Err(LearnError::InvalidConfig(format!("kernel {}: settings disagree with the entry", entry.name)));
+                return Err(LearnError::InvalidConfig(format!(
+                    "kernel {}: settings disagree with the entry",
+                    entry.name
+                )));
             }
             Ok(settings)
         })

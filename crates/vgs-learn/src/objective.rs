@@ -12,7 +12,8 @@
 //! Switches for ablations: [`ObjectiveConfig::rsw`] (λ term), [`ObjectiveConfig::gcr`], and the
 //! §9 **closure** extension ([`ObjectiveConfig::closure`], a deviation from the paper, off by
 //! default): each batch also takes one frame from the first and one from the last
-//! `closure_window` frames of the demo and adds `−γ·log(ε + ‖Ec_end‖/‖Ec_start‖)`, which
+//! `closure_window` frames of the demo and adds `−γ·log(ε + ‖Ec_end‖/‖Ec_start‖)` (with
+//! [`ErrorScale::Log`], whose `‖Ec‖` is already a log, `−γ·(‖Ec_end‖ − ‖Ec_start‖)`), which
 //! rewards associations that *close* rather than merely shrink.
 
 use candle_core::{Device, Tensor, D};
@@ -23,14 +24,63 @@ use crate::data::KernelFrame;
 use crate::error::{LearnError, Result};
 use crate::inmaxent::{InMaxEnt, DEFAULT_SIGMA0};
 
+/// How a frame's task error `‖Ec‖` is formed from the relevances (ALGORITHM.md §3.5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EcForm {
+    /// `Σ_{j ∈ top-p} g_j‖E_j‖` (§3.5's reconstruction of P2's Ec): the gradient reaches only
+    /// the current top-p candidates of each frame.
+    TopP,
+    /// `Σ_j g_j‖E_j‖` over all candidates (§3.5's "equivalent in the limit" form, RSW → 0):
+    /// every candidate gets gradient `g_j(‖E_j‖ − ‖Ec‖)`, which lets the untrained network
+    /// find the closing association. The default.
+    All,
+}
+
+/// How each candidate's error enters `‖Ec‖` (ALGORITHM.md §9: normalised errors).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case", tag = "form")]
+pub enum ErrorScale {
+    /// `‖E_j‖` in pixels: the paper's form.
+    Pixels,
+    /// `log(f + ‖E_j‖)` (a §9 "normalised error" deviation): a step's reward then measures
+    /// each association's error change *relative to its size*, and summed over a demo it is
+    /// the log of that association's closure ratio, so an association that closes to zero
+    /// out-scores one that merely shrinks. The floor `f` (pixels) keeps detector jitter on a
+    /// closed pair from dominating.
+    Log {
+        /// Floor `f`, pixels.
+        floor_px: f64,
+    },
+}
+
+impl ErrorScale {
+    /// The transformed error.
+    pub fn apply(&self, norm: f32) -> f32 {
+        match self {
+            ErrorScale::Pixels => norm,
+            ErrorScale::Log { floor_px } => (f64::from(norm) + floor_px).ln() as f32,
+        }
+    }
+}
+
 /// Settings of the objective.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ObjectiveConfig {
-    /// Reward scale β; `None`: `1 / median |Δ‖Ec‖|` with the untrained network, then frozen.
+    /// How candidate errors enter `‖Ec‖`. Default `Log { floor_px: 10 }` (deviation, see
+    /// the crate docs; `Pixels` is the paper's form).
+    pub error_scale: ErrorScale,
+    /// Reward scale β. `None`: §4.1's rule, `1 / median |Δ‖Ec‖|` over the demo's transitions
+    /// with the untrained network, then frozen. Default `Some(3.0)` (deviation: with log
+    /// errors §4.1's rule gives β ≈ 40, which saturates every moving step; §9 sanctions a β
+    /// that leaves the closing regime unsaturated).
     pub beta: Option<f64>,
-    /// Alternatives `p` kept by the select-out. Default 10.
+    /// Alternatives `p` kept by the select-out (RSW, and `‖Ec‖` when [`EcForm::TopP`]).
+    /// Default 10.
     pub top_p: usize,
+    /// Which candidates `‖Ec‖` sums over. Default [`EcForm::All`].
+    pub ec_form: EcForm,
     /// Use the RSW penalty on the reward. Default true.
     pub rsw: bool,
     /// λ of the RSW penalty. Default 0.1.
@@ -56,8 +106,10 @@ pub struct ObjectiveConfig {
 impl Default for ObjectiveConfig {
     fn default() -> Self {
         Self {
-            beta: None,
+            error_scale: ErrorScale::Log { floor_px: 10.0 },
+            beta: Some(3.0),
             top_p: 10,
+            ec_form: EcForm::All,
             rsw: true,
             lambda_rsw: 0.1,
             sigma0: DEFAULT_SIGMA0,
@@ -121,7 +173,11 @@ pub fn frame_stats(net: &KernelNet, frames: &[&KernelFrame], config: &ObjectiveC
     let mut offset = 0;
     for frame in frames {
         patches.extend_from_slice(&frame.patches);
-        described.push(FrameCandidates { indices: &frame.candidates, node_offset: offset, node_count: frame.points.len() });
+        described.push(FrameCandidates {
+            indices: &frame.candidates,
+            node_offset: offset,
+            node_count: frame.points.len(),
+        });
         offset += frame.points.len();
     }
     let embeddings = net.encode_slice(&patches, offset)?;
@@ -148,10 +204,16 @@ fn select_out(
     let values: Vec<f64> = values.into_iter().map(f64::from).collect();
     let top = vgs_geometry::select::top_p_indices(&values, config.top_p);
     let top_u32: Vec<u32> = top.iter().map(|&i| i as u32).collect();
-    let norms: Vec<f32> = top.iter().map(|&i| frame.norms[i]).collect();
+    let norms: Vec<f32> = top.iter().map(|&i| config.error_scale.apply(frame.norms[i])).collect();
     let n = top.len();
     let g_top = g.index_select(&Tensor::from_vec(top_u32, n, device)?, 0)?;
-    let ec = (&g_top * Tensor::from_vec(norms, n, device)?)?.sum_all()?;
+    let ec = match config.ec_form {
+        EcForm::TopP => (&g_top * Tensor::from_vec(norms, n, device)?)?.sum_all()?,
+        EcForm::All => {
+            let all: Vec<f32> = frame.norms.iter().map(|&e| config.error_scale.apply(e)).collect();
+            (&g * Tensor::from_vec(all, frame.norms.len(), device)?)?.sum_all()?
+        }
+    };
     let rsw = g_top.sum_all()?.affine(-1.0, 1.0)?;
     let mut bar = g.unsqueeze(0)?.matmul(latent)?.squeeze(0)?;
     if config.gcr_normalise {
@@ -159,6 +221,11 @@ fn select_out(
         bar = bar.broadcast_div(&norm)?;
     }
     Ok(FrameStats { ec, rsw, latent: bar, scores })
+}
+
+/// `‖Ec_{t'}‖ − ‖Ec_t‖`, the change the reward is a function of (scalar tensor).
+pub fn reward_delta(s0: &FrameStats, s1: &FrameStats) -> Result<Tensor> {
+    Ok((&s1.ec - &s0.ec)?)
 }
 
 /// Monitoring values of one batch.
@@ -193,7 +260,7 @@ pub fn objective(
     let mut log = BatchLog::default();
     for &(a, b) in transitions {
         let (s0, s1) = (&stats[a], &stats[b]);
-        let delta = (&s1.ec - &s0.ec)?;
+        let delta = reward_delta(s0, s1)?;
         let reward = (delta * beta)?.tanh()?.neg()?;
         let mean_rsw = ((&s0.rsw + &s1.rsw)? * 0.5)?;
         let r_star = if config.rsw { (&reward - (&mean_rsw * config.lambda_rsw)?)? } else { reward.clone() };
@@ -219,11 +286,96 @@ pub fn objective(
         *v /= count;
     }
     if let (true, Some((start, end))) = (config.closure, closure) {
-        let ratio = (&stats[end].ec / (&stats[start].ec + 1e-6)?)?;
-        log.closure_ratio = f64::from(ratio.to_scalar::<f32>()?);
-        let term = ((ratio + config.closure_epsilon)?.log()? * (-config.gamma_closure))?;
+        let term = match config.error_scale {
+            // Errors are already logs: the log closure ratio is a difference.
+            ErrorScale::Log { .. } => {
+                let log_ratio = (&stats[end].ec - &stats[start].ec)?;
+                log.closure_ratio = f64::from(log_ratio.to_scalar::<f32>()?).exp();
+                (log_ratio * (-config.gamma_closure))?
+            }
+            ErrorScale::Pixels => {
+                let ratio = (&stats[end].ec / (&stats[start].ec + 1e-6)?)?;
+                log.closure_ratio = f64::from(ratio.to_scalar::<f32>()?);
+                ((ratio + config.closure_epsilon)?.log()? * (-config.gamma_closure))?
+            }
+        };
         total = (total + term)?;
     }
     log.objective = f64::from(total.to_scalar::<f32>()?);
     Ok((total, log))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::adam::Adam;
+    use vgs_geometry::{ErrorVec, KernelKind, Point2};
+    use vgs_model::ModelConfig;
+
+    fn frame(norms: [f32; 3]) -> KernelFrame {
+        let patches: Vec<f32> = (0..3 * 3 * 8 * 8).map(|i| ((i * 37 % 101) as f32 / 50.0) - 1.0).collect();
+        KernelFrame {
+            points: vec![Point2::new(0.0, 0.0), Point2::new(10.0, 0.0), Point2::new(0.0, 10.0)],
+            patches,
+            candidates: vec![0, 1, 0, 2, 1, 2],
+            errors: norms.iter().map(|&n| ErrorVec::scalar(n as f64)).collect(),
+            norms: norms.to_vec(),
+        }
+    }
+
+    fn small_net() -> KernelNet {
+        let config = ModelConfig {
+            patch_size: 8,
+            conv_channels: vec![4],
+            hidden: 8,
+            message: 8,
+            latent: 8,
+            score_hidden: 8,
+            ..ModelConfig::default()
+        };
+        KernelNet::new(KernelKind::P2p, &config, &Device::Cpu).unwrap()
+    }
+
+    /// Maximising J raises the relevance of the candidate whose error decreases.
+    #[test]
+    fn ascent_selects_the_decreasing_candidate() {
+        for (scale, beta) in [(ErrorScale::Pixels, 0.05), (ErrorScale::Log { floor_px: 1.0 }, 1.0)] {
+            let net = small_net();
+            let (before, after) = (frame([100.0, 50.0, 50.0]), frame([10.0, 50.0, 50.0]));
+            let config = ObjectiveConfig { error_scale: scale, top_p: 1, ..ObjectiveConfig::default() };
+            let mut adam = Adam::new(net.vars(), 0.02).unwrap();
+            for _ in 0..40 {
+                let stats = frame_stats(&net, &[&before, &after], &config).unwrap();
+                let (j, _) = objective(&stats, &[(0, 1)], None, beta, &config).unwrap();
+                adam.step(&j.neg().unwrap().backward().unwrap(), 1.0).unwrap();
+            }
+            let g = crate::infer::relevance(&net, &after).unwrap();
+            assert!(g[0] > 0.9, "{scale:?}: {g:?}");
+        }
+    }
+
+    #[test]
+    fn switches_change_the_objective() {
+        let net = small_net();
+        let (a, b) = (frame([100.0, 50.0, 20.0]), frame([10.0, 60.0, 50.0]));
+        let base = ObjectiveConfig { top_p: 1, error_scale: ErrorScale::Pixels, ..ObjectiveConfig::default() };
+        let stats = frame_stats(&net, &[&a, &b], &base).unwrap();
+        let value = |config: &ObjectiveConfig, closure: Option<(usize, usize)>| {
+            let stats = frame_stats(&net, &[&a, &b], config).unwrap();
+            objective(&stats, &[(0, 1)], closure, 0.1, config).unwrap().1
+        };
+        let on = value(&base, None);
+        let no_rsw = value(&ObjectiveConfig { rsw: false, ..base.clone() }, None);
+        let no_gcr = value(&ObjectiveConfig { gcr: false, ..base.clone() }, None);
+        let closure = value(&ObjectiveConfig { closure: true, ..base.clone() }, Some((0, 1)));
+        // RSW lowers r*, so ℓ(r*) is higher without it; GCR only subtracts.
+        assert!(no_rsw.log_likelihood > on.log_likelihood);
+        assert!(no_gcr.objective >= on.objective);
+        assert!(closure.closure_ratio > 0.0 && closure.objective != on.objective);
+        // ‖Ec‖ over all candidates of a near-uniform selection is near the mean error.
+        let ec: f32 = stats[0].ec.to_scalar().unwrap();
+        assert!((ec - 170.0 / 3.0).abs() < 15.0, "{ec}");
+        assert!(objective(&stats, &[], None, 0.1, &base).is_err());
+        assert!(ObjectiveConfig { sigma0: 0.0, ..base }.validate().is_err());
+    }
 }

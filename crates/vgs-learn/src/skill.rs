@@ -260,7 +260,8 @@ mod tests {
 
     #[test]
     fn toml_round_trip_and_errors() {
-        let text = "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 30\n[[kernel]]\nkind = \"l2l\"\nname = \"axis\"\n";
+        let text =
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 30\n[[kernel]]\nkind = \"l2l\"\nname = \"axis\"\n";
         let skill = Skill::from_toml(text, Path::new("x.toml")).unwrap();
         assert_eq!(skill.kernels[0].max_points, 30);
         assert_eq!(skill.kernels[1].name, "axis");

@@ -25,7 +25,7 @@ use crate::data::{Demo, FrontEndConfig, KernelFrame};
 use crate::diagnose::{diagnose, Diagnosis, TruthFn};
 use crate::error::{LearnError, Result};
 use crate::infer::new_skill_model;
-use crate::objective::{frame_stats, objective, BatchLog, ObjectiveConfig};
+use crate::objective::{frame_stats, objective, reward_delta, BatchLog, ObjectiveConfig};
 use crate::skill::Skill;
 
 /// Everything a training run is a function of (besides the demo).
@@ -36,13 +36,17 @@ pub struct TrainConfig {
     pub model: ModelConfig,
     /// The objective.
     pub objective: ObjectiveConfig,
-    /// Iterations per kernel. Default 300.
+    /// Iterations per kernel. Default 400.
     pub iterations: usize,
     /// Transitions per mini-batch. Default 2.
     pub batch: usize,
-    /// Frames between the two frames of a transition. Default 2.
+    /// Frames between the two frames of a transition (the smallest gap). Default 2.
     pub frame_gap: usize,
-    /// Adam learning rate. Default 1e-3.
+    /// Largest gap: transitions `(t, t + g)` for every `g` in `frame_gap..=max_frame_gap`
+    /// (a deviation when larger than `frame_gap`: long-range state changes also carry the
+    /// demo's "error decreases overall" signal to frames without motion). Default 2.
+    pub max_frame_gap: usize,
+    /// Adam learning rate. Default 3e-3.
     pub learning_rate: f64,
     /// Global gradient-norm clip (≤ 0: none). Default 1.0.
     pub clip_norm: f64,
@@ -64,10 +68,11 @@ impl Default for TrainConfig {
         Self {
             model: ModelConfig::default(),
             objective: ObjectiveConfig::default(),
-            iterations: 300,
+            iterations: 400,
             batch: 2,
             frame_gap: 2,
-            learning_rate: 1e-3,
+            max_frame_gap: 2,
+            learning_rate: 3e-3,
             clip_norm: 1.0,
             seed: 0,
             checkpoint_every: 0,
@@ -165,25 +170,43 @@ pub struct TrainOutcome {
     pub stopped: bool,
 }
 
-/// Valid transitions `(t, t + gap)`: both frames have candidates.
-pub fn transitions(frames: &[&KernelFrame], gap: usize) -> Vec<(usize, usize)> {
-    (0..frames.len().saturating_sub(gap))
-        .filter(|&t| !frames[t].is_empty() && !frames[t + gap].is_empty())
-        .map(|t| (t, t + gap))
-        .collect()
+/// Valid transitions `(t, t + g)`, `g` in `gaps`: both frames have candidates.
+pub fn transitions(frames: &[&KernelFrame], gaps: std::ops::RangeInclusive<usize>) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    for gap in gaps {
+        for t in 0..frames.len().saturating_sub(gap) {
+            if !frames[t].is_empty() && !frames[t + gap].is_empty() {
+                out.push((t, t + gap));
+            }
+        }
+    }
+    out
 }
 
 /// β = 1 / median |Δ‖Ec‖| over `pairs` with the network as it is (1 if that is 0).
-pub fn initial_beta(net: &KernelNet, frames: &[&KernelFrame], pairs: &[(usize, usize)], config: &ObjectiveConfig) -> Result<f64> {
-    let mut ec = vec![f64::NAN; frames.len()];
+pub fn initial_beta(
+    net: &KernelNet,
+    frames: &[&KernelFrame],
+    pairs: &[(usize, usize)],
+    config: &ObjectiveConfig,
+) -> Result<f64> {
+    let mut stats = vec![None; frames.len()];
     let used: Vec<usize> = (0..frames.len()).filter(|&t| !frames[t].is_empty()).collect();
     for chunk in used.chunks(8) {
         let subset: Vec<&KernelFrame> = chunk.iter().map(|&t| frames[t]).collect();
         for (&t, s) in chunk.iter().zip(frame_stats(net, &subset, config)?) {
-            ec[t] = f64::from(s.ec.to_scalar::<f32>()?);
+            stats[t] = Some(s);
         }
     }
-    let mut deltas: Vec<f64> = pairs.iter().map(|&(a, b)| (ec[b] - ec[a]).abs()).filter(|d| d.is_finite()).collect();
+    let mut deltas = Vec::with_capacity(pairs.len());
+    for &(a, b) in pairs.iter().take(10_000) {
+        if let (Some(s0), Some(s1)) = (&stats[a], &stats[b]) {
+            let d = f64::from(reward_delta(s0, s1)?.to_scalar::<f32>()?).abs();
+            if d.is_finite() {
+                deltas.push(d);
+            }
+        }
+    }
     deltas.sort_by(f64::total_cmp);
     let median = deltas.get(deltas.len() / 2).copied().unwrap_or(0.0);
     Ok(if median > 1e-9 { 1.0 / median } else { 1.0 })
@@ -257,7 +280,7 @@ pub fn train(
         let kernel_started = Instant::now();
         let net = &model.nets[k];
         let frames = demo.kernel_frames(k);
-        let pairs = transitions(&frames, config.frame_gap);
+        let pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap.max(config.frame_gap));
         if pairs.is_empty() {
             return Err(LearnError::BadDemo(format!(
                 "kernel {}: no two frames {} apart both have candidates",
@@ -361,7 +384,12 @@ pub fn train(
 }
 
 /// The closure term's `(start, end)` frames for an iteration, if the term is on.
-fn closure_frames(config: &TrainConfig, kernel: usize, iteration: usize, non_empty: &[usize]) -> Option<(usize, usize)> {
+fn closure_frames(
+    config: &TrainConfig,
+    kernel: usize,
+    iteration: usize,
+    non_empty: &[usize],
+) -> Option<(usize, usize)> {
     if !config.objective.closure || non_empty.len() < 2 {
         return None;
     }
@@ -388,7 +416,14 @@ fn tail_mean(logs: &[BatchLog]) -> BatchLog {
         out.objective += l.objective;
     }
     let c = tail.len() as f64;
-    for v in [&mut out.log_likelihood, &mut out.reward, &mut out.rsw, &mut out.gcr, &mut out.closure_ratio, &mut out.objective] {
+    for v in [
+        &mut out.log_likelihood,
+        &mut out.reward,
+        &mut out.rsw,
+        &mut out.gcr,
+        &mut out.closure_ratio,
+        &mut out.objective,
+    ] {
         *v /= c;
     }
     out

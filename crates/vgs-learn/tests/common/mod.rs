@@ -32,7 +32,8 @@ pub fn render(task: Task, setting: Setting, seed: u64, frames: u32, width: u32, 
         .kernels
         .iter()
         .map(|k| {
-            let labels = k.roles.iter().map(|name| scene.roles.iter().find(|r| &r.name == name).unwrap().label).collect();
+            let labels =
+                k.roles.iter().map(|name| scene.roles.iter().find(|r| &r.name == name).unwrap().label).collect();
             (k.kind, labels)
         })
         .collect();
@@ -51,10 +52,9 @@ impl Rendered {
                     continue;
                 }
                 let (x, y) = (cx + dx, cy + dy);
-                if x >= 0 && y >= 0 && x < self.width as i64 && y < self.height as i64 {
-                    if map[(y as usize) * self.width as usize + x as usize] == label {
-                        return true;
-                    }
+                let inside = x >= 0 && y >= 0 && x < self.width as i64 && y < self.height as i64;
+                if inside && map[(y as usize) * self.width as usize + x as usize] == label {
+                    return true;
                 }
             }
         }

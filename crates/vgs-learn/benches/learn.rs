@@ -1,0 +1,62 @@
+//! `cargo bench -p vgs-learn`: a training step and inference per 640×480 frame at N = 60 and
+//! N = 200 (p2p, default model), on a rendered Sorting demo.
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+use candle_core::Device;
+use criterion::{criterion_group, criterion_main, Criterion};
+use vgs_learn::adam::Adam;
+use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig, KernelFrame};
+use vgs_learn::infer::{new_skill_model, Inference};
+use vgs_learn::objective::{frame_stats, objective};
+use vgs_learn::skill::Skill;
+use vgs_learn::train::TrainConfig;
+use vgs_sim::{Setting, Task};
+
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+fn skill(n: usize) -> Skill {
+    let mut skill =
+        Skill::builtin("sorting").unwrap_or_else(|| Skill::single("sorting", vgs_geometry::KernelKind::P2p));
+    skill.kernels[0].max_points = n;
+    skill
+}
+
+fn benches(c: &mut Criterion) {
+    let video = common::render(Task::Sorting, Setting::Default, 1, 80, 640, 480);
+    let front = FrontEndConfig::default();
+    let config = TrainConfig::default();
+    for n in [60usize, 200] {
+        let skill = skill(n);
+        // Low FAST threshold so that N keypoints exist.
+        let mut front = front.clone();
+        front.detector.fast_threshold = if n > 60 { 8 } else { 20 };
+        let mut fe = FrontEnd::new(&front, &skill).unwrap();
+        let demo = Demo::from_images(video.images.iter().skip(40).take(8).cloned(), &mut fe, &mut |_| {}).unwrap();
+        let model = new_skill_model(&skill, &front, &config.model, serde_json::Value::Null, &Device::Cpu).unwrap();
+        let frames: Vec<&KernelFrame> = demo.kernel_frames(0);
+        let candidates = frames[0].len();
+        let net = &model.nets[0];
+        let mut adam = Adam::new(net.vars(), 1e-3).unwrap();
+        c.bench_function(&format!("train_step_2_transitions_n{n}_{candidates}_candidates"), |b| {
+            b.iter(|| {
+                let subset = [frames[0], frames[2], frames[4], frames[6]];
+                let stats = frame_stats(net, &subset, &config.objective).unwrap();
+                let (j, _) = objective(&stats, &[(0, 1), (2, 3)], None, 2.0, &config.objective).unwrap();
+                adam.step(&j.neg().unwrap().backward().unwrap(), 1.0).unwrap();
+            })
+        });
+        let mut inference = Inference::new(model).unwrap();
+        c.bench_function(&format!("infer_frame_640x480_n{n}"), |b| {
+            b.iter(|| inference.infer(&video.images[60]).unwrap())
+        });
+    }
+}
+
+criterion_group! {
+    name = learn;
+    config = Criterion::default().sample_size(10).measurement_time(std::time::Duration::from_secs(4));
+    targets = benches
+}
+criterion_main!(learn);

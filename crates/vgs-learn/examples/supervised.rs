@@ -1,0 +1,70 @@
+//! Sanity check: can the network represent and generalise the true association when told it?
+#[path = "../tests/common/mod.rs"]
+mod common;
+use candle_core::{Tensor, D};
+use vgs_learn::adam::Adam;
+use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig, KernelFrame};
+use vgs_learn::infer::{new_skill_model, Inference};
+use vgs_learn::objective::{frame_stats, ObjectiveConfig};
+use vgs_learn::skill::Skill;
+use vgs_sim::{Setting, Task};
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+fn main() {
+    let task = Task::Sorting;
+    let skill = Skill::builtin(task.name()).unwrap();
+    let fc = FrontEndConfig::default();
+    let video = common::render(task, Setting::Default, 1, 150, 640, 480);
+    let mut front = FrontEnd::new(&fc, &skill).unwrap();
+    let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
+    let model =
+        new_skill_model(&skill, &fc, &Default::default(), serde_json::Value::Null, &candle_core::Device::Cpu).unwrap();
+    let net = &model.nets[0];
+    let frames = demo.kernel_frames(0);
+    let masks: Vec<Vec<f32>> = frames
+        .iter()
+        .enumerate()
+        .map(|(t, f)| {
+            (0..f.len()).map(|c| if video.correct(t, 0, &f.candidate_points(c)) { 0.0 } else { -1e9 }).collect()
+        })
+        .collect();
+    let mut adam = Adam::new(net.vars(), 3e-3).unwrap();
+    let cfg = ObjectiveConfig::default();
+    for it in 0..200 {
+        let ts: Vec<usize> =
+            (0..4).map(|j| (it * 37 + j * 41) % frames.len()).filter(|&t| masks[t].contains(&0.0)).collect();
+        if ts.is_empty() {
+            continue;
+        }
+        let subset: Vec<&KernelFrame> = ts.iter().map(|&t| frames[t]).collect();
+        let stats = frame_stats(net, &subset, &cfg).unwrap();
+        let mut loss = Vec::new();
+        for (s, &t) in stats.iter().zip(&ts) {
+            let mask = Tensor::from_slice(&masks[t], masks[t].len(), &candle_core::Device::Cpu).unwrap();
+            let all = s.scores.log_sum_exp(D::Minus1).unwrap();
+            let good = (&s.scores + mask).unwrap().log_sum_exp(D::Minus1).unwrap();
+            loss.push((all - good).unwrap());
+        }
+        let l = Tensor::stack(&loss, 0).unwrap().mean_all().unwrap();
+        let v: f32 = l.to_scalar().unwrap();
+        let g = l.backward().unwrap();
+        adam.step(&g, 1.0).unwrap();
+        if it % 25 == 0 {
+            println!("it {it} loss {v:.3}");
+        }
+    }
+    let mut inference = Inference::new(model).unwrap();
+    for (setting, seeds) in [(Setting::Default, [1u64]), (Setting::Background, [11]), (Setting::RandomTarget, [21])] {
+        for seed in seeds {
+            let v = common::render(task, setting, seed, 150, 640, 480);
+            let mut correct = Vec::new();
+            for (f, image) in v.images.iter().enumerate() {
+                let out = inference.infer(image).unwrap();
+                let pts: Vec<vgs_geometry::Point2<f64>> =
+                    out[0].points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
+                correct.push(out[0].valid && v.correct(f, 0, &pts));
+            }
+            println!("{setting} {seed}: acc {:.1}%", vgs_geometry::metrics::acc(&correct));
+        }
+    }
+}

@@ -1,0 +1,196 @@
+//! Trainer, checkpoints, resume, snapshots, inference and model files on a small rendered demo.
+
+mod common;
+
+use std::sync::OnceLock;
+
+use candle_core::Device;
+use image::RgbImage;
+use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
+use vgs_learn::infer::{infer, Inference};
+use vgs_learn::skill::Skill;
+use vgs_learn::train::{train, TrainConfig, TrainOptions};
+use vgs_model::ModelConfig;
+use vgs_sim::{Setting, Task};
+
+#[global_allocator]
+static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+fn skill() -> Skill {
+    let mut skill = Skill::builtin("sorting").unwrap();
+    skill.kernels[0].max_points = 16;
+    skill
+}
+
+fn demo() -> &'static (common::Rendered, Demo) {
+    static DEMO: OnceLock<(common::Rendered, Demo)> = OnceLock::new();
+    DEMO.get_or_init(|| {
+        let video = common::render(Task::Sorting, Setting::Default, 3, 12, 320, 240);
+        let mut front = FrontEnd::new(&FrontEndConfig::default(), &skill()).unwrap();
+        let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
+        (video, demo)
+    })
+}
+
+fn config() -> TrainConfig {
+    TrainConfig {
+        model: ModelConfig {
+            hidden: 8,
+            message: 8,
+            latent: 8,
+            score_hidden: 8,
+            conv_channels: vec![4, 8],
+            ..ModelConfig::default()
+        },
+        iterations: 6,
+        checkpoint_every: 2,
+        snapshots: vec![3, 6],
+        seed: 5,
+        ..TrainConfig::default()
+    }
+}
+
+fn weights(model: &vgs_model::SkillModel) -> Vec<(String, Vec<f32>)> {
+    let mut out: Vec<(String, Vec<f32>)> =
+        model.named_tensors().into_iter().map(|(n, t)| (n, t.flatten_all().unwrap().to_vec1().unwrap())).collect();
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out
+}
+
+#[test]
+fn resume_gives_the_same_model_as_an_uninterrupted_run() {
+    let (_, demo) = demo();
+    let front = FrontEndConfig::default();
+    let full_dir = tempfile::tempdir().unwrap();
+    let full =
+        train(&skill(), &front, demo, &config(), TrainOptions { dir: Some(full_dir.path()), ..Default::default() })
+            .unwrap();
+    assert!(!full.stopped);
+    assert_eq!(full.kernels[0].iterations, 6);
+    assert!(full_dir.path().join("snapshot-p2p-000003.json").exists());
+    assert!(full_dir.path().join("snapshot-p2p-000006.safetensors").exists());
+
+    // Stop after 3 iterations (the last checkpoint is at 2), then resume.
+    let dir = tempfile::tempdir().unwrap();
+    let mut stop = |p: &vgs_learn::train::Progress<'_>| p.iteration < 3;
+    let first = train(
+        &skill(),
+        &front,
+        demo,
+        &config(),
+        TrainOptions { dir: Some(dir.path()), progress: Some(&mut stop), ..Default::default() },
+    )
+    .unwrap();
+    assert!(first.stopped);
+    let state = vgs_learn::checkpoint::read_state(dir.path()).unwrap();
+    assert_eq!((state.kernel, state.iteration), (0, 2));
+    let mut seen = Vec::new();
+    let mut record = |p: &vgs_learn::train::Progress<'_>| {
+        seen.push(p.iteration);
+        true
+    };
+    let resumed = train(
+        &skill(),
+        &front,
+        demo,
+        &config(),
+        TrainOptions { dir: Some(dir.path()), resume: true, progress: Some(&mut record), ..Default::default() },
+    )
+    .unwrap();
+    assert_eq!(seen, [3, 4, 5, 6]);
+    assert_eq!(weights(&resumed.model), weights(&full.model));
+    // Training changed the weights.
+    let fresh =
+        vgs_learn::infer::new_skill_model(&skill(), &front, &config().model, serde_json::Value::Null, &Device::Cpu)
+            .unwrap();
+    assert_ne!(weights(&fresh), weights(&full.model));
+
+    // A checkpoint of another configuration is refused.
+    let other = TrainConfig { learning_rate: 0.5, ..config() };
+    let err = train(
+        &skill(),
+        &front,
+        demo,
+        &other,
+        TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() },
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("another configuration"), "{err}");
+}
+
+#[test]
+fn progress_reports_diagnostics_and_eta() {
+    let (video, demo) = demo();
+    let truth = |f: usize, k: usize, p: &[vgs_geometry::Point2<f64>]| video.correct(f, k, p);
+    let mut last = None;
+    let mut record = |p: &vgs_learn::train::Progress<'_>| {
+        assert!(p.log.objective.is_finite() && p.eta_s >= 0.0);
+        last = p.diagnosis.cloned();
+        true
+    };
+    let config = TrainConfig { iterations: 2, checkpoint_every: 0, snapshots: vec![], diagnose_stride: 3, ..config() };
+    let out = train(
+        &skill(),
+        &FrontEndConfig::default(),
+        demo,
+        &config,
+        TrainOptions { truth: Some(&truth), progress: Some(&mut record), ..Default::default() },
+    )
+    .unwrap();
+    let d = last.unwrap();
+    assert_eq!(d.frames, 4);
+    assert!((0.0..=100.0).contains(&d.acc));
+    assert!(out.kernels[0].beta > 0.0);
+    assert!(out.model.meta.metrics.is_array());
+}
+
+#[test]
+fn inference_outputs_and_model_files() {
+    let (video, demo) = demo();
+    let config = TrainConfig { iterations: 1, checkpoint_every: 0, snapshots: vec![], ..config() };
+    let out = train(&skill(), &FrontEndConfig::default(), demo, &config, TrainOptions::default()).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    out.model.save(dir.path().join("sorting")).unwrap();
+    let direct = infer(&out.model, &video.images[5]).unwrap();
+    let mut inference = Inference::load(dir.path().join("sorting.json"), &Device::Cpu).unwrap();
+    let loaded = inference.infer(&video.images[5]).unwrap();
+    assert_eq!(direct, loaded);
+    let o = &loaded[0];
+    assert!(o.valid);
+    assert_eq!((o.points.len(), o.error.len(), o.top.len()), (2, 2, 5));
+    assert!(o.top.windows(2).all(|w| w[0].confidence >= w[1].confidence));
+    assert_eq!(o.confidence, o.top[0].confidence);
+    let e = [o.points[0][0] - o.points[1][0], o.points[0][1] - o.points[1][1]];
+    assert!((e[0] - o.error[0]).abs() < 1e-9 && (e[1] - o.error[1]).abs() < 1e-9);
+    // A frame without texture has no keypoint: invalid, not a crash.
+    let blank = inference.infer(&RgbImage::new(320, 240)).unwrap();
+    assert!(!blank[0].valid && blank[0].points.is_empty() && blank[0].top.is_empty());
+    let tiny = inference.infer(&RgbImage::new(1, 1)).unwrap();
+    assert!(!tiny[0].valid);
+}
+
+#[test]
+fn demo_from_a_frame_directory() {
+    let (video, _) = demo();
+    let dir = tempfile::tempdir().unwrap();
+    for (i, image) in video.images.iter().take(4).enumerate() {
+        image.save(dir.path().join(format!("{i:06}.png"))).unwrap();
+    }
+    let mut front = FrontEnd::new(&FrontEndConfig::default(), &skill()).unwrap();
+    let demo = Demo::from_source(dir.path(), &Default::default(), &mut front, &mut |_| {}).unwrap();
+    assert_eq!(demo.len(), 4);
+    let f = &demo.frames[0][0];
+    assert!(f.len() > 10 && f.points.len() <= 16);
+    assert_eq!(f.patches.len(), f.points.len() * 3 * 32 * 32);
+    assert_eq!(f.candidates.len(), 2 * f.len());
+    assert!(Demo::from_source(dir.path().join("missing"), &Default::default(), &mut front, &mut |_| {}).is_err());
+}
+
+#[test]
+fn a_demo_without_candidates_is_an_error() {
+    let blank = vec![RgbImage::new(64, 48); 4];
+    let mut front = FrontEnd::new(&FrontEndConfig::default(), &skill()).unwrap();
+    let demo = Demo::from_images(blank, &mut front, &mut |_| {}).unwrap();
+    let err = train(&skill(), &FrontEndConfig::default(), &demo, &config(), TrainOptions::default()).unwrap_err();
+    assert!(matches!(err, vgs_learn::error::LearnError::BadDemo(_)), "{err}");
+}
