@@ -33,8 +33,30 @@ fn main() {
         t0.elapsed().as_secs_f64(),
         cands as f64 / demo.len() as f64
     );
-    let mut config = TrainConfig { iterations, diagnose_every: 50, ..TrainConfig::default() };
+    let lr: f64 = std::env::var("LR").ok().and_then(|s| s.parse().ok()).unwrap_or(1e-3);
+    let mut config = TrainConfig { iterations, diagnose_every: 50, learning_rate: lr, ..TrainConfig::default() };
     config.objective.closure = closure;
+    if let Some(f) = std::env::var("LOGR").ok().and_then(|s| s.parse().ok()) {
+        config.objective.error_scale = vgs_learn::objective::ErrorScale::Log { floor_px: f };
+    }
+    if let Some(g) = std::env::var("MAXGAP").ok().and_then(|s| s.parse().ok()) {
+        config.max_frame_gap = g;
+    }
+    if std::env::var("NORSW").is_ok() {
+        config.objective.rsw = false;
+    }
+    if let Some(g) = std::env::var("GAMMA").ok().and_then(|s| s.parse().ok()) {
+        config.objective.gamma_closure = g;
+    }
+    if let Some(a) = std::env::var("GCR").ok().and_then(|s| s.parse().ok()) {
+        config.objective.alpha_gcr = a;
+    }
+    if std::env::var("TOPP").is_ok() {
+        config.objective.ec_form = vgs_learn::objective::EcForm::TopP;
+    }
+    if let Some(b) = std::env::var("BETA").ok().and_then(|s| s.parse().ok()) {
+        config.objective.beta = Some(b);
+    }
     let truth = |f: usize, k: usize, p: &[vgs_geometry::Point2<f64>]| demo_video.correct(f, k, p);
     let mut report = |p: &vgs_learn::train::Progress<'_>| {
         if p.iteration % 25 == 0 {
@@ -81,6 +103,7 @@ fn main() {
     let mut inference = Inference::new(outcome.model).unwrap();
     for (setting, seeds) in
         [(Setting::Background, [11u64, 12, 13, 14, 15]), (Setting::RandomTarget, [21, 22, 23, 24, 25])]
+            .map(|(s, v)| (s, if std::env::var("QUICK").is_ok() { v[..2].to_vec() } else { v.to_vec() }))
     {
         for seed in seeds {
             let video = common::render(task, setting, seed, 150, 640, 480);

@@ -52,10 +52,9 @@ impl Rendered {
                     continue;
                 }
                 let (x, y) = (cx + dx, cy + dy);
-                if x >= 0 && y >= 0 && x < self.width as i64 && y < self.height as i64 {
-                    if map[(y as usize) * self.width as usize + x as usize] == label {
-                        return true;
-                    }
+                let inside = x >= 0 && y >= 0 && x < self.width as i64 && y < self.height as i64;
+                if inside && map[(y as usize) * self.width as usize + x as usize] == label {
+                    return true;
                 }
             }
         }
