@@ -82,9 +82,8 @@ pub fn run(args: DemoArgs) -> Result<()> {
         let found = vgs_vision::features(dir.join("frames"), &features, dir.join("features"), |_| {})
             .with_context(|| format!("detecting features in {}", dir.display()))?;
         let per_frame = found.keypoints as f64 / found.frames.max(1) as f64;
-        let coverage =
-            vgs_eval::coverage::scene_coverage(&scene, &CoverageConfig::default())
-                .with_context(|| format!("measuring the front-end on {}", task.name()))?;
+        let coverage = vgs_eval::coverage::scene_coverage(&scene, &CoverageConfig::default())
+            .with_context(|| format!("measuring the front-end on {}", task.name()))?;
         let last = (spec.frames - 1) as f64;
         for (k, kernel) in scene.kernels.iter().enumerate() {
             let start = scene.kernel_error(k, 0.0).map_or(f64::NAN, |e| e.norm());
@@ -138,7 +137,8 @@ fn learn_and_infer(args: &DemoArgs) -> Result<()> {
     let spec = crate::sim::parse_spec("sorting", "human", "background", args.seed + 100, args.frames, &args.size)?;
     let scene = build_scene(&SceneSpec { setting: Setting::Background, ..spec }, &SceneOptions::default())?;
     let bar = crate::progress::bar(scene.spec.frames as u64, "test video");
-    dataset::write_dataset(&scene, &test, true, &|| bar.inc(1)).with_context(|| format!("writing {}", test.display()))?;
+    dataset::write_dataset(&scene, &test, true, &|| bar.inc(1))
+        .with_context(|| format!("writing {}", test.display()))?;
     bar.finish_and_clear();
     let out = test.join("inferred");
     let scores = crate::infer::infer(&crate::infer::InferArgs { model, video: test.clone(), out: out.clone() })?;
