@@ -1,5 +1,5 @@
 //! Prints, per frame, each role's pixels and visibility and each kernel's true error:
-//! `cargo run --release -p vgs-sim --example inspect -- insertion human default 30`.
+//! `cargo run --release -p vgs-sim --example truth_inspect -- insertion human default 30`.
 
 use vgs_sim::{build_scene, truth::frame_truth, SceneOptions, SceneSpec};
 
