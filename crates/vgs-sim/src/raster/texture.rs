@@ -20,6 +20,7 @@ pub type Rgb = [f32; 3];
 pub(crate) struct Level {
     width: usize,
     height: usize,
+    /// Linear texels while the mip chain is built (emptied afterwards).
     texels: Vec<Rgb>,
     /// The texels as 8-bit RGBA in little-endian `u32`s, the form sampled.
     packed: Vec<u32>,
@@ -90,6 +91,10 @@ impl Texture {
                 }
             }
             levels.push(level(w, h, texels));
+        }
+        // The f32 texels only feed the next level's box filter; sampling reads `packed`.
+        for level in &mut levels {
+            level.texels = Vec::new();
         }
         Some(Self { levels })
     }
