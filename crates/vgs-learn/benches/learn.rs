@@ -23,17 +23,32 @@ fn skill(n: usize) -> Skill {
     skill
 }
 
+/// A 640×480 image of random 8×8 colour blocks (seeded): corners everywhere, so the detector
+/// finds N keypoints for any N used here.
+fn blocks() -> image::RgbImage {
+    let mut x: u64 = 0x2545_F491_4F6C_DD1D;
+    let mut colours = Vec::new();
+    for _ in 0..(80 * 60) {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        colours.push([(x & 255) as u8, ((x >> 8) & 255) as u8, ((x >> 16) & 255) as u8]);
+    }
+    image::RgbImage::from_fn(640, 480, |u, v| image::Rgb(colours[((v / 8) * 80 + u / 8) as usize]))
+}
+
 fn benches(c: &mut Criterion) {
+    let textured = blocks();
     let video = common::render(Task::Sorting, Setting::Default, 1, 80, 640, 480);
     let front = FrontEndConfig::default();
     let config = TrainConfig::default();
     for n in [60usize, 200] {
         let skill = skill(n);
-        // Low FAST threshold so that N keypoints exist.
-        let mut front = front.clone();
-        front.detector.fast_threshold = if n > 60 { 8 } else { 20 };
         let mut fe = FrontEnd::new(&front, &skill).unwrap();
-        let demo = Demo::from_images(video.images.iter().skip(40).take(8).cloned(), &mut fe, &mut |_| {}).unwrap();
+        // Training frames: the rendered demo at N = 60, the textured image at N = 200.
+        let images: Vec<image::RgbImage> =
+            if n == 60 { video.images.iter().skip(40).take(8).cloned().collect() } else { vec![textured.clone(); 8] };
+        let demo = Demo::from_images(images, &mut fe, &mut |_| {}).unwrap();
         let model = new_skill_model(&skill, &front, &config.model, serde_json::Value::Null, &Device::Cpu).unwrap();
         let frames: Vec<&KernelFrame> = demo.kernel_frames(0);
         let candidates = frames[0].len();
@@ -48,8 +63,14 @@ fn benches(c: &mut Criterion) {
             })
         });
         let mut inference = Inference::new(model).unwrap();
-        c.bench_function(&format!("infer_frame_640x480_n{n}"), |b| {
-            b.iter(|| inference.infer(&video.images[60]).unwrap())
+        if n == 60 {
+            c.bench_function("infer_rendered_frame_640x480_n60", |b| {
+                b.iter(|| inference.infer(&video.images[60]).unwrap())
+            });
+        }
+        let count = fe.frame(&textured).unwrap()[0].points.len();
+        c.bench_function(&format!("infer_textured_frame_640x480_n{n}_{count}_points"), |b| {
+            b.iter(|| inference.infer(&textured).unwrap())
         });
     }
 }

@@ -1,5 +1,10 @@
-//! Train a skill on one rendered human demo and evaluate on rendered test videos.
+//! The long accuracy run: train a skill on one rendered human demo (150 frames, setting
+//! `default`, seed 1) and evaluate top-1 Acc and conAcc on 5 + 5 rendered human videos with
+//! settings `background` (seeds 11–15) and `random-target` (seeds 21–25).
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
+//! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
+//! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`,
+//! `TOPP` (top-p Ec), `MAXGAP`, `PATCH` (patch side), `ROUNDS` (T).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -20,7 +25,10 @@ fn main() {
     let iterations: usize = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(300);
     let closure = args.get(2).is_some_and(|s| s == "1");
     let skill = Skill::builtin(task.name()).unwrap();
-    let front_config = FrontEndConfig::default();
+    let mut front_config = FrontEndConfig::default();
+    if let Some(size) = std::env::var("PATCH").ok().and_then(|s| s.parse().ok()) {
+        front_config.patch.size = size;
+    }
     let t0 = Instant::now();
     let demo_video = common::render(task, Setting::Default, 1, 150, 640, 480);
     println!("rendered demo in {:.1} s", t0.elapsed().as_secs_f64());
@@ -33,9 +41,18 @@ fn main() {
         t0.elapsed().as_secs_f64(),
         cands as f64 / demo.len() as f64
     );
-    let lr: f64 = std::env::var("LR").ok().and_then(|s| s.parse().ok()).unwrap_or(1e-3);
-    let mut config = TrainConfig { iterations, diagnose_every: 50, learning_rate: lr, ..TrainConfig::default() };
+    let mut config = TrainConfig { iterations, diagnose_every: 50, ..TrainConfig::default() };
+    if let Some(lr) = std::env::var("LR").ok().and_then(|s| s.parse().ok()) {
+        config.learning_rate = lr;
+    }
     config.objective.closure = closure;
+    if let Some(t) = std::env::var("ROUNDS").ok().and_then(|s| s.parse().ok()) {
+        config.model.rounds = t;
+    }
+    if std::env::var("PIXELS").is_ok() {
+        config.objective.error_scale = vgs_learn::objective::ErrorScale::Pixels;
+        config.objective.beta = None;
+    }
     if let Some(f) = std::env::var("LOGR").ok().and_then(|s| s.parse().ok()) {
         config.objective.error_scale = vgs_learn::objective::ErrorScale::Log { floor_px: f };
     }
@@ -101,6 +118,22 @@ fn main() {
         outcome.kernels.iter().map(|k| k.beta).collect::<Vec<_>>()
     );
     let mut inference = Inference::new(outcome.model).unwrap();
+    // Per 10-frame bin of the demo: how many top-1 associations are correct.
+    let bins: Vec<String> = (0..demo.len())
+        .step_by(10)
+        .map(|start| {
+            let hits = (start..(start + 10).min(demo.len()))
+                .filter(|&t| {
+                    let out = inference.infer_prepared(&demo.frames[t]).unwrap();
+                    let pts: Vec<vgs_geometry::Point2<f64>> =
+                        out[0].points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
+                    out[0].valid && demo_video.correct(t, 0, &pts)
+                })
+                .count();
+            hits.to_string()
+        })
+        .collect();
+    println!("demo hits per 10 frames: {}", bins.join(" "));
     for (setting, seeds) in
         [(Setting::Background, [11u64, 12, 13, 14, 15]), (Setting::RandomTarget, [21, 22, 23, 24, 25])]
             .map(|(s, v)| (s, if std::env::var("QUICK").is_ok() { v[..2].to_vec() } else { v.to_vec() }))

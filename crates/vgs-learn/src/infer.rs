@@ -58,10 +58,9 @@ pub fn relevance(net: &KernelNet, frame: &KernelFrame) -> Result<Vec<f64>> {
     if frame.is_empty() {
         return Ok(Vec::new());
     }
-    let embeddings = net.encode_slice(&frame.patches, frame.points.len())?;
     let described = FrameCandidates { indices: &frame.candidates, node_offset: 0, node_count: frame.points.len() };
     let batch = CandidateBatch::new(net.kind().spec().node_count(), &[described], net.device())?;
-    let scores: Vec<f32> = net.score(&embeddings, &batch)?.scores.to_vec1()?;
+    let scores: Vec<f32> = net.score_frame(&frame.patches, frame.points.len(), &batch)?.scores.to_vec1()?;
     let scores: Vec<f64> = scores.into_iter().map(f64::from).collect();
     Ok(vgs_geometry::select::softmax(&scores)?)
 }

@@ -59,10 +59,47 @@
 //!   (their appearance differs), i.e. it is gamed; so is a long frame gap
 //!   ([`train::TrainConfig::max_frame_gap`], default = `frame_gap`).
 //!
-//! ## Measured (2 shared CPU cores, release, mimalloc; see the repository's reply/report)
+//! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
-//! Filled in by the benches (`cargo bench -p vgs-learn`) and the accuracy example
-//! (`cargo run --release -p vgs-learn --example sorting`).
+//! Speed (`cargo bench -p vgs-learn`; p2p, default model `h = 32, T = 2`; machine load 1–2,
+//! so ±30 %):
+//!
+//! | what | time |
+//! |---|---|
+//! | training step, 2 transitions (4 frames, ≈ 670 candidates each) | ≈ 127 ms |
+//! | training step, 4 frames at N = 200 (19,900 candidates each) | ≈ 4.9 s |
+//! | inference, rendered 640×480 Sorting frame (≈ 40 keypoints found, ≈ 700 pairs) | ≈ 9–15 ms (65–108 fps) |
+//! | inference, textured 640×480 frame with N = 60 (1,770 pairs): front end ≈ 6 ms + network ≈ 21 ms | ≈ 21–32 ms (31–48 fps) |
+//! | inference, textured frame with N = 200 (19,900 pairs) | ≈ 160–230 ms |
+//!
+//! So the ≥ 60 fps target holds on the rendered scenes (which give ≈ 40 keypoints) but not
+//! with a full 60 keypoints: the graph network's per-op cost in candle dominates (fused
+//! custom ops are the next step, DESIGN.md §5). Training the Sorting kernel (400 iterations)
+//! takes 39–64 s (`T = 1`: 39 s), inside the 120 s budget.
+//!
+//! Accuracy (`cargo run --release -p vgs-learn --example sorting`; trained on one rendered
+//! human Sorting demo, 150 frames, setting `default`, seed 1; top-1 Acc by the `vgs_sim::truth`
+//! region test; conAcc = lag-2 Pearson of `‖e_t‖`):
+//!
+//! | test videos (human, 150 frames) | Acc per video | mean Acc | conAcc per video |
+//! |---|---|---|---|
+//! | `background`, seeds 11–15 | 40.7, 0.0, 36.7, 0.0, 0.0 % | 15.5 % | 0.84, 0.88, 0.78, −0.03, 0.58 |
+//! | `random-target`, seeds 21–25 | 41.3, 34.7, 0.0, 33.3, 6.7 % | 23.2 % | 0.60, −0.03, 0.82, 0.05, 0.87 |
+//!
+//! **The 95 % / 0.9 target is not met.** On the demo itself the top-1 is correct on 33 % of
+//! the frames — exactly the frames after the block has been placed (90–149); the median rank
+//! of the true association among ≈ 770 candidates goes from ≈ 70 (untrained) to ≈ 15. The
+//! learned scorer recognises the *end configuration* (block corner on the L mark), not the two
+//! parts while they are apart. Ablations (same demo, 2 + 2 test videos): the paper's pixel
+//! errors with §4.1's β, or the top-p `Ec`: 0–5 % (never finds the pair); the closure term
+//! (γ = 1): 0 % (gamed, see above); long frame gaps (2–150): 0–2 %; α_gcr = 10: 0–5 %
+//! (`‖b̄' − b̄‖²` stays ≈ 0, GCR as specified does not bind); RSW off: 0 % (the softmax stays
+//! flat); 16-pixel patches: 0 %; `T = 1`: 0–17 %. A *supervised* sanity check with the same
+//! network (`--example supervised`, cross-entropy on the true candidates of the demo) reaches
+//! 98 % on the demo, 91 % on a `random-target` video but 45 % on a `background` video: the
+//! 32×32 patches of the block corner carry the table texture, so even with labels the encoder
+//! does not transfer to a new table without augmentation. Edge (p2l, 3,420 candidates per
+//! frame at 20 keypoints): 0–6 %, ≈ 1 s per iteration.
 #![deny(missing_docs)]
 
 pub mod adam;

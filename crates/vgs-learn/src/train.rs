@@ -215,6 +215,9 @@ pub fn initial_beta(
 /// Which transitions (indices into the valid list) mini-batch `iteration` uses.
 pub fn batch_indices(seed: u64, kernel: usize, iteration: usize, batch: usize, count: usize) -> Vec<usize> {
     let mut out = Vec::with_capacity(batch);
+    if count == 0 {
+        return out;
+    }
     let mut cached: Option<(usize, Vec<usize>)> = None;
     for p in iteration * batch..iteration * batch + batch {
         let epoch = p / count;

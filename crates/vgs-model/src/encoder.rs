@@ -7,7 +7,7 @@ use candle_core::Tensor;
 
 use crate::config::ModelConfig;
 use crate::error::{ModelError, Result};
-use crate::layers::{Conv3x3, LayerNorm, Linear};
+use crate::layers::{Conv3x3, LayerNorm, Linear, Mode};
 use crate::params::ParamStore;
 
 /// Patch CNN → node embedding.
@@ -42,6 +42,11 @@ impl PatchEncoder {
     /// `[N, 3, S, S]` patches → `[N, h]` node embeddings. `Err(InvalidInput)` for another
     /// shape.
     pub fn forward(&self, patches: &Tensor) -> Result<Tensor> {
+        self.forward_mode(patches, Mode::Train)
+    }
+
+    /// [`PatchEncoder::forward`] in a given [`Mode`].
+    pub fn forward_mode(&self, patches: &Tensor, mode: Mode) -> Result<Tensor> {
         let dims = patches.dims();
         let s = self.patch_size;
         if dims.len() != 4 || dims[1] != 3 || dims[2] != s || dims[3] != s {
@@ -53,6 +58,6 @@ impl PatchEncoder {
             x = conv.forward(&x, index)?;
         }
         let pooled = x.mean((1, 2))?;
-        self.norm.forward(&self.projection.forward(&pooled)?)
+        self.norm.forward_mode(&self.projection.forward(&pooled)?, mode)
     }
 }

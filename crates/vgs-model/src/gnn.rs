@@ -30,7 +30,7 @@ use vgs_geometry::kernel::{KernelSpec, ReadoutCombine};
 
 use crate::config::ModelConfig;
 use crate::error::{ModelError, Result};
-use crate::layers::{leaky_relu, GruCell, LayerNorm, Linear};
+use crate::layers::{leaky_relu, GruCell, LayerNorm, Linear, Mode};
 use crate::params::ParamStore;
 
 /// The candidates of one frame, as handed to [`CandidateBatch::new`].
@@ -226,6 +226,11 @@ impl Gnn {
     /// Scores and latents of every candidate of `batch`, from the stacked node embeddings
     /// `[P, h]` the batch's offsets point into.
     pub fn forward(&self, embeddings: &Tensor, batch: &CandidateBatch) -> Result<GnnOutput> {
+        self.forward_mode(embeddings, batch, Mode::Train)
+    }
+
+    /// [`Gnn::forward`] in a given [`Mode`].
+    pub fn forward_mode(&self, embeddings: &Tensor, batch: &CandidateBatch, mode: Mode) -> Result<GnnOutput> {
         let (k, m, h) = (self.nodes, batch.len(), self.hidden);
         let (rows, width) = embeddings.dims2()?;
         if width != h {
@@ -241,7 +246,7 @@ impl Gnn {
         }
         let mut state = embeddings.index_select(&batch.gather, 0)?;
         for _ in 0..self.rounds {
-            let aggregated = self.messages(&state, m)?;
+            let aggregated = self.messages(&state, m, mode)?;
             state = self.gru.forward(&aggregated, &state)?;
         }
         let sums = self.groups.matmul(&state.reshape((k, m * h))?)?.reshape((self.group_count, m, h))?;
@@ -252,13 +257,13 @@ impl Gnn {
             }
             _ => sums.transpose(0, 1)?.contiguous()?.reshape((m, self.group_count * h))?,
         };
-        let latent = leaky_relu(&self.readout.forward(&self.readout_norm.forward(&pooled)?)?)?;
+        let latent = leaky_relu(&self.readout.forward(&self.readout_norm.forward_mode(&pooled, mode)?)?)?;
         let scores = self.head_out.forward(&self.head_hidden.forward(&latent)?.relu()?)?.squeeze(1)?;
         Ok(GnnOutput { scores, latent })
     }
 
     /// Summed incoming messages per node, `[k·m, msg]`.
-    fn messages(&self, state: &Tensor, m: usize) -> Result<Tensor> {
+    fn messages(&self, state: &Tensor, m: usize, mode: Mode) -> Result<Tensor> {
         let (k, h, e, msg) = (self.nodes, self.hidden, self.edge_count, self.message_size);
         let (Some(receivers), Some(senders)) = (&self.receivers, &self.senders) else {
             return Ok(Tensor::zeros((k * m, msg), DType::F32, state.device())?);
@@ -266,7 +271,7 @@ impl Gnn {
         let nodes = state.reshape((k, m, h))?;
         let pair = Tensor::cat(&[nodes.index_select(receivers, 0)?, nodes.index_select(senders, 0)?], 2)?;
         let pair = pair.reshape((e * m, 2 * h))?;
-        let messages = leaky_relu(&self.message.forward(&self.message_norm.forward(&pair)?)?)?;
+        let messages = leaky_relu(&self.message.forward(&self.message_norm.forward_mode(&pair, mode)?)?)?;
         Ok(self.incidence.matmul(&messages.reshape((e, m * msg))?)?.reshape((k * m, msg))?)
     }
 }

@@ -7,6 +7,16 @@ use candle_core::{Tensor, D};
 use crate::error::Result;
 use crate::params::{Init, ParamStore};
 
+/// Whether a forward pass must be differentiable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Mode {
+    /// Every op back-propagates (training).
+    #[default]
+    Train,
+    /// No gradient is needed: fused kernels where candle has them (inference).
+    Inference,
+}
+
 /// Slope of the leaky ReLU used by messages and readout (ALGORITHM.md §3.4).
 pub const LEAKY_SLOPE: f64 = 0.2;
 
@@ -53,7 +63,17 @@ impl LayerNorm {
         Ok(Self { weight, bias })
     }
 
-    /// Normalises every row of `x` (any rank; the last dimension is normalised).
+    /// Normalises every row of `x` (any rank; the last dimension is normalised). In
+    /// [`Mode::Inference`] candle's fused kernel is used (it has no backward pass; same values
+    /// to rounding).
+    pub fn forward_mode(&self, x: &Tensor, mode: Mode) -> Result<Tensor> {
+        match mode {
+            Mode::Inference => Ok(candle_nn::ops::layer_norm(&x.contiguous()?, &self.weight, &self.bias, 1e-5)?),
+            Mode::Train => self.forward(x),
+        }
+    }
+
+    /// Normalises every row of `x` with elementary, differentiable ops.
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
         let mean = x.mean_keepdim(D::Minus1)?;
         let centred = x.broadcast_sub(&mean)?;
@@ -158,8 +178,8 @@ impl GruCell {
         let gi = self.input.forward(x)?;
         let gh = self.hidden.forward(h)?;
         let n = self.size;
-        let reset = candle_nn::ops::sigmoid(&(gi.narrow(1, 0, n)? + gh.narrow(1, 0, n)?)?)?;
-        let update = candle_nn::ops::sigmoid(&(gi.narrow(1, n, n)? + gh.narrow(1, n, n)?)?)?;
+        let gates = candle_nn::ops::sigmoid(&(gi.narrow(1, 0, 2 * n)? + gh.narrow(1, 0, 2 * n)?)?)?;
+        let (reset, update) = (gates.narrow(1, 0, n)?, gates.narrow(1, n, n)?);
         let new = (gi.narrow(1, 2 * n, n)? + (reset * gh.narrow(1, 2 * n, n)?)?)?.tanh()?;
         // (1 − z)⊙n + z⊙h = n + z⊙(h − n)
         Ok((&new + update.mul(&(h - &new)?)?)?)

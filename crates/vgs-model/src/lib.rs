@@ -10,12 +10,16 @@
 //! |---|---|
 //! | [`config`] | [`ModelConfig`]: sizes with documented defaults |
 //! | [`params`] | [`params::ParamStore`]: named [`candle_core::Var`]s initialised from a seeded `ChaCha8Rng` |
-//! | [`layers`] | `Linear`, `LayerNorm`, im2col `Conv3x3`, PyTorch-convention `GruCell`, leaky ReLU |
+//! | [`layers`] | `Linear`, `LayerNorm`, im2col `Conv3x3`, PyTorch-convention `GruCell`, leaky ReLU, [`layers::Mode`] (train / inference) |
 //! | [`encoder`] | [`encoder::PatchEncoder`]: `[N, 3, S, S]` → `[N, h]` |
 //! | [`gnn`] | [`CandidateBatch`] (candidates of several frames, node-major gather) and [`Gnn`] (messages, GRU, readout, score) |
 //! | [`net`] | [`KernelNet`] = encoder + graph network of one kernel kind |
 //! | [`file`] | [`SkillModel`], [`ModelMeta`]: model files, atomic save, checked load |
 //! | [`error`] | [`ModelError`] |
+//!
+//! Training uses the differentiable forward passes ([`KernelNet::encode`], [`KernelNet::score`]);
+//! inference uses [`KernelNet::score_frame`] ([`layers::Mode::Inference`]: candle's fused layer
+//! norm, same values to 1e-4, no backward pass).
 //!
 //! The code is device-generic (every constructor takes a [`Device`]); the `cuda` feature
 //! enables candle's CUDA backend (off by default). Binaries should install `mimalloc` as the
@@ -57,7 +61,7 @@
 //!
 //! With the defaults a p2p network has 17,905 parameters.
 //!
-//! ## Sizes: the trade-off measured (2 shared cores, `RAYON_NUM_THREADS=1`, p2p, N = 60, 1,770 candidates)
+//! ## Sizes: the trade-off measured (2 cores shared with other builds, `RAYON_NUM_THREADS=1`, p2p, N = 60, 1,770 candidates; ±30 %)
 //!
 //! | config | encode 60 patches | graph network forward | forward + backward, one frame |
 //! |---|---|---|---|
@@ -67,8 +71,12 @@
 //!
 //! The paper's `h = 512, T = 5` would be ≈ 100× the default's cost per step. Backward passes
 //! dominate (candle's per-op overhead, many small ops per GRU round); the default keeps a
-//! training step of four frames near a quarter second. candle's `conv2d` was replaced by an
-//! im2col gather + matrix product (its backward is a naive transposed convolution).
+//! training step of four frames near 130 ms (`vgs-learn`'s bench). candle's `conv2d` was
+//! replaced by an im2col gather + matrix product (its backward is a naive transposed
+//! convolution). On Sorting, `T = 1` trained as well as `T = 2` on the demo (both select the
+//! true pair only after placement; see `vgs-learn`), so `T = 1` is the cheaper choice when
+//! inference speed matters. One thread is faster than two for these small ops on a busy
+//! machine (`RAYON_NUM_THREADS=1`: 21 ms vs 23 ms for the network at N = 60).
 #![deny(missing_docs)]
 
 pub mod config;

@@ -10,6 +10,7 @@ use crate::config::ModelConfig;
 use crate::encoder::PatchEncoder;
 use crate::error::{ModelError, Result};
 use crate::gnn::{CandidateBatch, Gnn, GnnOutput};
+use crate::layers::Mode;
 use crate::params::ParamStore;
 
 /// The learned kernel of one [`KernelKind`].
@@ -72,6 +73,21 @@ impl KernelNet {
             )));
         }
         self.encode(&Tensor::from_slice(data, (count, 3, s, s), self.device())?)
+    }
+
+    /// Node embeddings and scores of one frame for inference ([`Mode::Inference`]: fused
+    /// kernels, not differentiable): `data` is `[count][3][S][S]`.
+    pub fn score_frame(&self, data: &[f32], count: usize, batch: &CandidateBatch) -> Result<GnnOutput> {
+        let s = self.config.patch_size;
+        if data.len() != count * 3 * s * s {
+            return Err(ModelError::InvalidInput(format!(
+                "{} patch values for {count} patches of {s}×{s}×3",
+                data.len()
+            )));
+        }
+        let patches = Tensor::from_slice(data, (count, 3, s, s), self.device())?;
+        let embeddings = self.encoder.forward_mode(&patches, Mode::Inference)?;
+        self.gnn.forward_mode(&embeddings, batch, Mode::Inference)
     }
 
     /// Scores and latents of a batch of candidates over stacked embeddings.

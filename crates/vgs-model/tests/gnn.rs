@@ -169,3 +169,18 @@ fn initialisation_is_seeded() {
 fn documented_parameter_count() {
     assert_eq!(net(KernelKind::P2p, 0).parameter_count(), 17_905);
 }
+
+#[test]
+fn inference_mode_matches_training_mode() {
+    let model = net(KernelKind::P2l, 3);
+    let values: Vec<f32> = (0..5 * 3 * 32 * 32).map(|i| ((i * 31 % 89) as f32 / 44.0) - 1.0).collect();
+    let cand = [0u32, 1, 2, 3, 0, 4, 4, 2, 1];
+    let frame = FrameCandidates { indices: &cand, node_offset: 0, node_count: 5 };
+    let batch = CandidateBatch::new(3, &[frame], &Device::Cpu).unwrap();
+    let train: Vec<f32> =
+        model.score(&model.encode_slice(&values, 5).unwrap(), &batch).unwrap().scores.to_vec1().unwrap();
+    let fast: Vec<f32> = model.score_frame(&values, 5, &batch).unwrap().scores.to_vec1().unwrap();
+    for (a, b) in train.iter().zip(&fast) {
+        assert!((a - b).abs() < 1e-4, "{a} vs {b}");
+    }
+}
