@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`,
-//! `TOPP` (top-p Ec), `MAXGAP`, `PATCH` (patch side), `ROUNDS` (T).
+//! `TOPP` (top-p Ec), `MAXGAP`, `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -58,6 +58,13 @@ fn main() {
     }
     if let Some(g) = std::env::var("MAXGAP").ok().and_then(|s| s.parse().ok()) {
         config.max_frame_gap = g;
+    }
+    if let Some(seed) = std::env::var("SEED").ok().and_then(|s| s.parse().ok()) {
+        config.seed = seed;
+        config.model.seed = seed;
+    }
+    if let Some(l) = std::env::var("LAMBDA").ok().and_then(|s| s.parse().ok()) {
+        config.objective.lambda_rsw = l;
     }
     if std::env::var("NORSW").is_ok() {
         config.objective.rsw = false;

@@ -11,7 +11,7 @@
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure switches |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
-//! | [`train`] | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
+//! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
 //! | [`checkpoint`] | atomic checkpoint files; resume continues exactly |
 //! | [`diagnose`] | ground-truth diagnostics: Acc proxy and the rank of the true association (§9) |
 //! | [`infer`](mod@infer) | [`Inference`] / [`infer()`]: per kernel valid flag, top-1 points, error, confidence, top-5 |
@@ -99,7 +99,13 @@
 //! 98 % on the demo, 91 % on a `random-target` video but 45 % on a `background` video: the
 //! 32×32 patches of the block corner carry the table texture, so even with labels the encoder
 //! does not transfer to a new table without augmentation. Edge (p2l, 3,420 candidates per
-//! frame at 20 keypoints): 0–6 %, ≈ 1 s per iteration.
+//! frame at 20 keypoints): 0–6 %, ≈ 1 s per iteration. Insertion (p2p 24 keypoints ≈ 280
+//! pairs + l2l from 30 LSD segments, 200 iterations, 16 s): p2p 0 %, l2l 0–6 %; on 29 of 30
+//! evaluated demo frames no l2l candidate is correct at all (the detected segments rarely lie
+//! in the pen/cap axis regions), so l2l needs a better line front end first. Rim (p2c) was
+//! not run. Another training seed (`SEED=1`) gives the same picture: 23 % on the demo (the
+//! placed frames), 2–36 % on four test videos; there the true pair ranked 7th at iteration
+//! 100 before the selection collapsed onto the placed configuration.
 #![deny(missing_docs)]
 
 pub mod adam;

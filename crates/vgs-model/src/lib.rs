@@ -14,7 +14,7 @@
 //! | [`encoder`] | [`encoder::PatchEncoder`]: `[N, 3, S, S]` → `[N, h]` |
 //! | [`gnn`] | [`CandidateBatch`] (candidates of several frames, node-major gather) and [`Gnn`] (messages, GRU, readout, score) |
 //! | [`net`] | [`KernelNet`] = encoder + graph network of one kernel kind |
-//! | [`file`] | [`SkillModel`], [`ModelMeta`]: model files, atomic save, checked load |
+//! | [`file`](mod@file) | [`SkillModel`], [`ModelMeta`]: model files, atomic save, checked load |
 //! | [`error`] | [`ModelError`] |
 //!
 //! Training uses the differentiable forward passes ([`KernelNet::encode`], [`KernelNet::score`]);
