@@ -1,6 +1,6 @@
 //! Diagnostic: per 10th demo frame, the number of candidates, how many are correct by the
 //! region test, the smallest correct error and the mean error; saves three frames to /tmp.
-//! `cargo run --release -p vgs-learn --example inspect -- [task] [setting]`
+//! `cargo run --release -p vgs-learn --example demo_truth -- [task] [setting]`
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
