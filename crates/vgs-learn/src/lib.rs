@@ -93,7 +93,8 @@
 //! parts while they are apart. Ablations (same demo, 2 + 2 test videos): the paper's pixel
 //! errors with §4.1's β, or the top-p `Ec`: 0–5 % (never finds the pair); the closure term
 //! (γ = 1): 0 % (gamed, see above); long frame gaps (2–150): 0–2 %; α_gcr = 10: 0–5 %
-//! (`‖b̄' − b̄‖²` stays ≈ 0, GCR as specified does not bind); RSW off: 0 % (the softmax stays
+//! (`‖b̄' − b̄‖²` stays ≈ 0, GCR as specified does not bind; a centred `b̄`,
+//! [`objective::ObjectiveConfig::gcr_center`], with α_gcr = 1: 0 %); RSW off: 0 % (the softmax stays
 //! flat); 16-pixel patches: 0 %; `T = 1`: 0–17 %. A *supervised* sanity check with the same
 //! network (`--example supervised`, cross-entropy on the true candidates of the demo) reaches
 //! 98 % on the demo, 91 % on a `random-target` video but 45 % on a `background` video: the

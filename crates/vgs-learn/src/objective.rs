@@ -93,6 +93,10 @@ pub struct ObjectiveConfig {
     pub alpha_gcr: f64,
     /// L2-normalise `b̄` before GCR. Default true.
     pub gcr_normalise: bool,
+    /// Subtract the frame's mean latent from `b̄` before normalising, so that GCR compares
+    /// what sets the *selected* association apart rather than the latent common to all
+    /// candidates (measured: without it `‖b̄' − b̄‖² ≈ 0` and GCR does not bind). Default false.
+    pub gcr_center: bool,
     /// Add the §9 closure term (deviation, see module docs). Default false.
     pub closure: bool,
     /// γ of the closure term. Default 0.5.
@@ -116,6 +120,7 @@ impl Default for ObjectiveConfig {
             gcr: true,
             alpha_gcr: 0.1,
             gcr_normalise: true,
+            gcr_center: false,
             closure: false,
             gamma_closure: 0.5,
             closure_epsilon: 0.05,
@@ -216,6 +221,9 @@ fn select_out(
     };
     let rsw = g_top.sum_all()?.affine(-1.0, 1.0)?;
     let mut bar = g.unsqueeze(0)?.matmul(latent)?.squeeze(0)?;
+    if config.gcr_center {
+        bar = (bar - latent.mean(0)?)?;
+    }
     if config.gcr_normalise {
         let norm = (bar.sqr()?.sum_all()? + 1e-12)?.sqrt()?;
         bar = bar.broadcast_div(&norm)?;
