@@ -144,6 +144,20 @@ fn main() {
         })
         .collect();
     println!("demo hits per 10 frames: {}", bins.join(" "));
+    let top1: Vec<String> = (0..demo.len())
+        .step_by(10)
+        .map(|t| {
+            let out = inference.infer_prepared(&demo.frames[t]).unwrap();
+            let e = out[0].error.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let f = &demo.frames[t][0];
+            let truth = (0..f.len())
+                .filter(|&c| demo_video.correct(t, 0, &f.candidate_points(c)))
+                .map(|c| f.norms[c])
+                .fold(f32::INFINITY, f32::min);
+            format!("{e:.0}/{truth:.0}")
+        })
+        .collect();
+    println!("demo top-1 ‖E‖ / best true ‖E‖ every 10 frames: {}", top1.join(" "));
     for (setting, seeds) in
         [(Setting::Background, [11u64, 12, 13, 14, 15]), (Setting::RandomTarget, [21, 22, 23, 24, 25])]
             .map(|(s, v)| (s, if std::env::var("QUICK").is_ok() { v[..2].to_vec() } else { v.to_vec() }))

@@ -90,7 +90,11 @@
 //! the frames — exactly the frames after the block has been placed (90–149); the median rank
 //! of the true association among ≈ 770 candidates goes from ≈ 70 (untrained) to ≈ 15. The
 //! learned scorer recognises the *end configuration* (block corner on the L mark), not the two
-//! parts while they are apart. Ablations (same demo, 2 + 2 test videos): the paper's pixel
+//! parts while they are apart. The §9 log (top-1 `‖E‖` / best true `‖E‖`, every 10th demo
+//! frame): `242/219 242/219 243/220 28/210 28/181 28/135 28/87 28/51 28/34 28/9 9/9 28/19 9/9
+//! 9/9 9/9` — before the carry a far pair of about the true length, during the carry a
+//! *rigid* 28 px pair (reward 0; once the softmax is peaky the closing pair gets no gradient),
+//! after placement the true pair (9 px). Ablations (same demo, 2 + 2 test videos): the paper's pixel
 //! errors with §4.1's β, or the top-p `Ec`: 0–5 % (never finds the pair); the closure term
 //! (γ = 1): 0 % (gamed, see above); long frame gaps (2–150): 0–2 %; α_gcr = 10: 0–5 %
 //! (`‖b̄' − b̄‖²` stays ≈ 0, GCR as specified does not bind; a centred `b̄`,
