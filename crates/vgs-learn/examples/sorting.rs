@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`,
-//! `TOPP` (top-p Ec), `MAXGAP`, `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR).
+//! `TOPP` (top-p Ec), `MAXGAP`, `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -58,6 +58,9 @@ fn main() {
     }
     if let Some(g) = std::env::var("MAXGAP").ok().and_then(|s| s.parse().ok()) {
         config.max_frame_gap = g;
+    }
+    if let Some(t) = std::env::var("TAU").ok().and_then(|s| s.parse().ok()) {
+        config.objective.ec_temperature = t;
     }
     if std::env::var("CENTER").is_ok() {
         config.objective.gcr_center = true;

@@ -94,7 +94,10 @@
 //! frame): `242/219 242/219 243/220 28/210 28/181 28/135 28/87 28/51 28/34 28/9 9/9 28/19 9/9
 //! 9/9 9/9` — before the carry a far pair of about the true length, during the carry a
 //! *rigid* 28 px pair (reward 0; once the softmax is peaky the closing pair gets no gradient),
-//! after placement the true pair (9 px). Ablations (same demo, 2 + 2 test videos): the paper's pixel
+//! after placement the true pair (9 px). With τ = 4 inside `‖Ec‖`
+//! ([`objective::ObjectiveConfig::ec_temperature`]) the carry selection becomes a rigid 13 px
+//! pair and the four test videos give 42, 28, 41, 29 % (default τ = 1: 41, 0, 41, 35 %):
+//! within noise, so τ stays 1. Ablations (same demo, 2 + 2 test videos): the paper's pixel
 //! errors with §4.1's β, or the top-p `Ec`: 0–5 % (never finds the pair); the closure term
 //! (γ = 1): 0 % (gamed, see above); long frame gaps (2–150): 0–2 %; α_gcr = 10: 0–5 %
 //! (`‖b̄' − b̄‖²` stays ≈ 0, GCR as specified does not bind; a centred `b̄`,

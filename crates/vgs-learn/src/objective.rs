@@ -81,6 +81,10 @@ pub struct ObjectiveConfig {
     pub top_p: usize,
     /// Which candidates `‖Ec‖` sums over. Default [`EcForm::All`].
     pub ec_form: EcForm,
+    /// Temperature τ of the relevances inside `‖Ec‖` and `b̄` (`softmax(b/τ)`; RSW and
+    /// inference keep τ = 1). τ > 1 keeps gradient on alternatives once the selection is
+    /// peaky (an exploration deviation). Default 1.
+    pub ec_temperature: f64,
     /// Use the RSW penalty on the reward. Default true.
     pub rsw: bool,
     /// λ of the RSW penalty. Default 0.1.
@@ -114,6 +118,7 @@ impl Default for ObjectiveConfig {
             beta: Some(3.0),
             top_p: 10,
             ec_form: EcForm::All,
+            ec_temperature: 1.0,
             rsw: true,
             lambda_rsw: 0.1,
             sigma0: DEFAULT_SIGMA0,
@@ -141,6 +146,7 @@ impl ObjectiveConfig {
             && finite_nonneg(self.gamma_closure)
             && finite_pos(self.closure_epsilon)
             && self.closure_window >= 1
+            && finite_pos(self.ec_temperature)
             && self.beta.is_none_or(finite_pos);
         if ok {
             Ok(())
@@ -205,6 +211,11 @@ fn select_out(
     device: &Device,
 ) -> Result<FrameStats> {
     let g = candle_nn::ops::log_softmax(&scores, D::Minus1)?.exp()?;
+    let g_ec = if config.ec_temperature == 1.0 {
+        g.clone()
+    } else {
+        candle_nn::ops::log_softmax(&(&scores / config.ec_temperature)?, D::Minus1)?.exp()?
+    };
     let values: Vec<f32> = scores.to_vec1()?;
     let values: Vec<f64> = values.into_iter().map(f64::from).collect();
     let top = vgs_geometry::select::top_p_indices(&values, config.top_p);
@@ -216,11 +227,11 @@ fn select_out(
         EcForm::TopP => (&g_top * Tensor::from_vec(norms, n, device)?)?.sum_all()?,
         EcForm::All => {
             let all: Vec<f32> = frame.norms.iter().map(|&e| config.error_scale.apply(e)).collect();
-            (&g * Tensor::from_vec(all, frame.norms.len(), device)?)?.sum_all()?
+            (&g_ec * Tensor::from_vec(all, frame.norms.len(), device)?)?.sum_all()?
         }
     };
     let rsw = g_top.sum_all()?.affine(-1.0, 1.0)?;
-    let mut bar = g.unsqueeze(0)?.matmul(latent)?.squeeze(0)?;
+    let mut bar = g_ec.unsqueeze(0)?.matmul(latent)?.squeeze(0)?;
     if config.gcr_center {
         bar = (bar - latent.mean(0)?)?;
     }
