@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`,
-//! `TOPP` (top-p Ec), `MAXGAP`, `PATCH` (patch side), `ROUNDS` (T).
+//! `TOPP` (top-p Ec), `MAXGAP`, `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -58,6 +58,19 @@ fn main() {
     }
     if let Some(g) = std::env::var("MAXGAP").ok().and_then(|s| s.parse().ok()) {
         config.max_frame_gap = g;
+    }
+    if let Some(t) = std::env::var("TAU").ok().and_then(|s| s.parse().ok()) {
+        config.objective.ec_temperature = t;
+    }
+    if std::env::var("CENTER").is_ok() {
+        config.objective.gcr_center = true;
+    }
+    if let Some(seed) = std::env::var("SEED").ok().and_then(|s| s.parse().ok()) {
+        config.seed = seed;
+        config.model.seed = seed;
+    }
+    if let Some(l) = std::env::var("LAMBDA").ok().and_then(|s| s.parse().ok()) {
+        config.objective.lambda_rsw = l;
     }
     if std::env::var("NORSW").is_ok() {
         config.objective.rsw = false;
@@ -134,6 +147,20 @@ fn main() {
         })
         .collect();
     println!("demo hits per 10 frames: {}", bins.join(" "));
+    let top1: Vec<String> = (0..demo.len())
+        .step_by(10)
+        .map(|t| {
+            let out = inference.infer_prepared(&demo.frames[t]).unwrap();
+            let e = out[0].error.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let f = &demo.frames[t][0];
+            let truth = (0..f.len())
+                .filter(|&c| demo_video.correct(t, 0, &f.candidate_points(c)))
+                .map(|c| f.norms[c])
+                .fold(f32::INFINITY, f32::min);
+            format!("{e:.0}/{truth:.0}")
+        })
+        .collect();
+    println!("demo top-1 ‖E‖ / best true ‖E‖ every 10 frames: {}", top1.join(" "));
     for (setting, seeds) in
         [(Setting::Background, [11u64, 12, 13, 14, 15]), (Setting::RandomTarget, [21, 22, 23, 24, 25])]
             .map(|(s, v)| (s, if std::env::var("QUICK").is_ok() { v[..2].to_vec() } else { v.to_vec() }))

@@ -11,7 +11,7 @@
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure switches |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
-//! | [`train`] | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
+//! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
 //! | [`checkpoint`] | atomic checkpoint files; resume continues exactly |
 //! | [`diagnose`] | ground-truth diagnostics: Acc proxy and the rank of the true association (§9) |
 //! | [`infer`](mod@infer) | [`Inference`] / [`infer()`]: per kernel valid flag, top-1 points, error, confidence, top-5 |
@@ -90,16 +90,30 @@
 //! the frames — exactly the frames after the block has been placed (90–149); the median rank
 //! of the true association among ≈ 770 candidates goes from ≈ 70 (untrained) to ≈ 15. The
 //! learned scorer recognises the *end configuration* (block corner on the L mark), not the two
-//! parts while they are apart. Ablations (same demo, 2 + 2 test videos): the paper's pixel
+//! parts while they are apart. The §9 log (top-1 `‖E‖` / best true `‖E‖`, every 10th demo
+//! frame): `242/219 242/219 243/220 28/210 28/181 28/135 28/87 28/51 28/34 28/9 9/9 28/19 9/9
+//! 9/9 9/9` — before the carry a far pair of about the true length, during the carry a
+//! *rigid* 28 px pair (reward 0; once the softmax is peaky the closing pair gets no gradient),
+//! after placement the true pair (9 px). With τ = 4 inside `‖Ec‖`
+//! ([`objective::ObjectiveConfig::ec_temperature`]) the carry selection becomes a rigid 13 px
+//! pair and the four test videos give 42, 28, 41, 29 % (default τ = 1: 41, 0, 41, 35 %):
+//! within noise, so τ stays 1. Ablations (same demo, 2 + 2 test videos): the paper's pixel
 //! errors with §4.1's β, or the top-p `Ec`: 0–5 % (never finds the pair); the closure term
 //! (γ = 1): 0 % (gamed, see above); long frame gaps (2–150): 0–2 %; α_gcr = 10: 0–5 %
-//! (`‖b̄' − b̄‖²` stays ≈ 0, GCR as specified does not bind); RSW off: 0 % (the softmax stays
+//! (`‖b̄' − b̄‖²` stays ≈ 0, GCR as specified does not bind; a centred `b̄`,
+//! [`objective::ObjectiveConfig::gcr_center`], with α_gcr = 1: 0 %); RSW off: 0 % (the softmax stays
 //! flat); 16-pixel patches: 0 %; `T = 1`: 0–17 %. A *supervised* sanity check with the same
 //! network (`--example supervised`, cross-entropy on the true candidates of the demo) reaches
 //! 98 % on the demo, 91 % on a `random-target` video but 45 % on a `background` video: the
 //! 32×32 patches of the block corner carry the table texture, so even with labels the encoder
 //! does not transfer to a new table without augmentation. Edge (p2l, 3,420 candidates per
-//! frame at 20 keypoints): 0–6 %, ≈ 1 s per iteration.
+//! frame at 20 keypoints): 0–6 %, ≈ 1 s per iteration. Insertion (p2p 24 keypoints ≈ 280
+//! pairs + l2l from 30 LSD segments, 200 iterations, 16 s): p2p 0 %, l2l 0–6 %; on 29 of 30
+//! evaluated demo frames no l2l candidate is correct at all (the detected segments rarely lie
+//! in the pen/cap axis regions), so l2l needs a better line front end first. Rim (p2c) was
+//! not run. Another training seed (`SEED=1`) gives the same picture: 23 % on the demo (the
+//! placed frames), 2–36 % on four test videos; there the true pair ranked 7th at iteration
+//! 100 before the selection collapsed onto the placed configuration.
 #![deny(missing_docs)]
 
 pub mod adam;

@@ -81,6 +81,10 @@ pub struct ObjectiveConfig {
     pub top_p: usize,
     /// Which candidates `‖Ec‖` sums over. Default [`EcForm::All`].
     pub ec_form: EcForm,
+    /// Temperature τ of the relevances inside `‖Ec‖` and `b̄` (`softmax(b/τ)`; RSW and
+    /// inference keep τ = 1). τ > 1 keeps gradient on alternatives once the selection is
+    /// peaky (an exploration deviation). Default 1.
+    pub ec_temperature: f64,
     /// Use the RSW penalty on the reward. Default true.
     pub rsw: bool,
     /// λ of the RSW penalty. Default 0.1.
@@ -93,6 +97,10 @@ pub struct ObjectiveConfig {
     pub alpha_gcr: f64,
     /// L2-normalise `b̄` before GCR. Default true.
     pub gcr_normalise: bool,
+    /// Subtract the frame's mean latent from `b̄` before normalising, so that GCR compares
+    /// what sets the *selected* association apart rather than the latent common to all
+    /// candidates (measured: without it `‖b̄' − b̄‖² ≈ 0` and GCR does not bind). Default false.
+    pub gcr_center: bool,
     /// Add the §9 closure term (deviation, see module docs). Default false.
     pub closure: bool,
     /// γ of the closure term. Default 0.5.
@@ -110,12 +118,14 @@ impl Default for ObjectiveConfig {
             beta: Some(3.0),
             top_p: 10,
             ec_form: EcForm::All,
+            ec_temperature: 1.0,
             rsw: true,
             lambda_rsw: 0.1,
             sigma0: DEFAULT_SIGMA0,
             gcr: true,
             alpha_gcr: 0.1,
             gcr_normalise: true,
+            gcr_center: false,
             closure: false,
             gamma_closure: 0.5,
             closure_epsilon: 0.05,
@@ -136,6 +146,7 @@ impl ObjectiveConfig {
             && finite_nonneg(self.gamma_closure)
             && finite_pos(self.closure_epsilon)
             && self.closure_window >= 1
+            && finite_pos(self.ec_temperature)
             && self.beta.is_none_or(finite_pos);
         if ok {
             Ok(())
@@ -200,6 +211,11 @@ fn select_out(
     device: &Device,
 ) -> Result<FrameStats> {
     let g = candle_nn::ops::log_softmax(&scores, D::Minus1)?.exp()?;
+    let g_ec = if config.ec_temperature == 1.0 {
+        g.clone()
+    } else {
+        candle_nn::ops::log_softmax(&(&scores / config.ec_temperature)?, D::Minus1)?.exp()?
+    };
     let values: Vec<f32> = scores.to_vec1()?;
     let values: Vec<f64> = values.into_iter().map(f64::from).collect();
     let top = vgs_geometry::select::top_p_indices(&values, config.top_p);
@@ -211,11 +227,14 @@ fn select_out(
         EcForm::TopP => (&g_top * Tensor::from_vec(norms, n, device)?)?.sum_all()?,
         EcForm::All => {
             let all: Vec<f32> = frame.norms.iter().map(|&e| config.error_scale.apply(e)).collect();
-            (&g * Tensor::from_vec(all, frame.norms.len(), device)?)?.sum_all()?
+            (&g_ec * Tensor::from_vec(all, frame.norms.len(), device)?)?.sum_all()?
         }
     };
     let rsw = g_top.sum_all()?.affine(-1.0, 1.0)?;
-    let mut bar = g.unsqueeze(0)?.matmul(latent)?.squeeze(0)?;
+    let mut bar = g_ec.unsqueeze(0)?.matmul(latent)?.squeeze(0)?;
+    if config.gcr_center {
+        bar = (bar - latent.mean(0)?)?;
+    }
     if config.gcr_normalise {
         let norm = (bar.sqr()?.sum_all()? + 1e-12)?.sqrt()?;
         bar = bar.broadcast_div(&norm)?;
