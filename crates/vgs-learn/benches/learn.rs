@@ -58,7 +58,7 @@ fn benches(c: &mut Criterion) {
             b.iter(|| {
                 let subset = [frames[0], frames[2], frames[4], frames[6]];
                 let stats = frame_stats(net, &subset, &config.objective).unwrap();
-                let (j, _) = objective(&stats, &[(0, 1), (2, 3)], None, 2.0, &config.objective).unwrap();
+                let (j, _) = objective(&stats, &[(0, 1), (2, 3)], None, None, 2.0, &config.objective).unwrap();
                 adam.step(&j.neg().unwrap().backward().unwrap(), 1.0).unwrap();
             })
         });

@@ -31,6 +31,9 @@ fn main() {
     }
     let t0 = Instant::now();
     let demo_video = common::render(task, Setting::Default, 1, 150, 640, 480);
+    for t in [40usize, 80, 120] {
+        let _ = demo_video.images[t].save(format!("/tmp/demo{t}.png"));
+    }
     println!("rendered demo in {:.1} s", t0.elapsed().as_secs_f64());
     let t0 = Instant::now();
     let mut front = FrontEnd::new(&front_config, &skill).unwrap();
@@ -71,6 +74,15 @@ fn main() {
     }
     if let Some(l) = std::env::var("LAMBDA").ok().and_then(|s| s.parse().ok()) {
         config.objective.lambda_rsw = l;
+    }
+    if std::env::var("STILL").is_ok() {
+        config.skip_still = false;
+    }
+    if std::env::var("INDEPENDENT").is_ok() {
+        config.objective.reward_form = vgs_learn::objective::RewardForm::Independent;
+    }
+    if std::env::var("NOAUG").is_ok() {
+        config.augment.enabled = false;
     }
     if std::env::var("NORSW").is_ok() {
         config.objective.rsw = false;
@@ -157,7 +169,8 @@ fn main() {
                 .filter(|&c| demo_video.correct(t, 0, &f.candidate_points(c)))
                 .map(|c| f.norms[c])
                 .fold(f32::INFINITY, f32::min);
-            format!("{e:.0}/{truth:.0}")
+            let p = &out[0].points;
+            format!("{e:.0}/{truth:.0}@({:.0},{:.0})-({:.0},{:.0})", p[0][0], p[0][1], p[1][0], p[1][1])
         })
         .collect();
     println!("demo top-1 ‖E‖ / best true ‖E‖ every 10 frames: {}", top1.join(" "));

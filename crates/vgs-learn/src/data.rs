@@ -11,7 +11,7 @@
 
 use std::path::Path;
 
-use image::RgbImage;
+use image::{GrayImage, RgbImage};
 use serde::{Deserialize, Serialize};
 use vgs_geometry::candidates::{enumerate_point_candidates, enumerate_segment_pairs, segment_endpoints};
 use vgs_geometry::{kernel_error, ErrorVec, KernelKind, Point2};
@@ -192,6 +192,9 @@ pub struct Demo {
     pub frames: Vec<Vec<KernelFrame>>,
     /// Index of each frame in its source.
     pub source_indices: Vec<usize>,
+    /// The grey (BT.601 luma) frames, kept for the trainer's tracked error changes
+    /// ([`crate::motion`]): 0.3 MB per 640×480 frame.
+    pub grays: Vec<GrayImage>,
 }
 
 impl Demo {
@@ -203,6 +206,7 @@ impl Demo {
         let mut demo = Demo::default();
         for (i, image) in images.into_iter().enumerate() {
             demo.frames.push(front.frame(&image)?);
+            demo.grays.push(vgs_vision::gray::to_gray(&image));
             demo.source_indices.push(i);
             progress(i + 1);
         }
@@ -220,6 +224,7 @@ impl Demo {
         for frame in vgs_vision::open(path, options)? {
             let frame = frame?;
             demo.frames.push(front.frame(&frame.image)?);
+            demo.grays.push(vgs_vision::gray::to_gray(&frame.image));
             demo.source_indices.push(frame.index);
             progress(demo.frames.len());
         }

@@ -9,7 +9,9 @@
 //! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p + l2l, folding, screw, edge = p2l, rim = p2c) and the TOML format |
 //! | [`data`] | [`FrontEnd`] and [`Demo`]: per frame and kernel the node points, patches, valid candidates and their errors `E_j`, computed once |
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
+//! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure switches |
+//! | [`augment`] | photometric augmentation of training patches (one random colour transform per frame) |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
 //! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
 //! | [`checkpoint`] | atomic checkpoint files; resume continues exactly |
@@ -117,12 +119,14 @@
 #![deny(missing_docs)]
 
 pub mod adam;
+pub mod augment;
 pub mod checkpoint;
 pub mod data;
 pub mod diagnose;
 pub mod error;
 pub mod infer;
 pub mod inmaxent;
+pub mod motion;
 pub mod objective;
 pub mod skill;
 pub mod train;

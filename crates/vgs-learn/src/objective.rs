@@ -37,6 +37,20 @@ pub enum EcForm {
     All,
 }
 
+/// What the reward's `Δ‖Ec‖` of a transition `(t, t')` compares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RewardForm {
+    /// `‖Ec_{t'}‖ − ‖Ec_t‖` with each frame's own selection (the paper's form). Summed over a
+    /// demo it telescopes to first-minus-last, which the network games (see
+    /// [`crate::motion`]).
+    Independent,
+    /// `½(Σ_j g_{t,j} Δ_j + Σ_j g_{t',j} Δ'_j)`: each candidate's own change `φ(E(t')) −
+    /// φ(E(t))`, its points followed by KLT into the other frame ([`crate::motion`]); a
+    /// candidate not followed has change 0. A deviation (§9), the default.
+    Tracked,
+}
+
 /// How each candidate's error enters `‖Ec‖` (ALGORITHM.md §9: normalised errors).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", tag = "form")]
@@ -68,6 +82,8 @@ impl ErrorScale {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ObjectiveConfig {
+    /// What `Δ‖Ec‖` compares. Default [`RewardForm::Tracked`] (deviation, see the crate docs).
+    pub reward_form: RewardForm,
     /// How candidate errors enter `‖Ec‖`. Default `Log { floor_px: 10 }` (deviation, see
     /// the crate docs; `Pixels` is the paper's form).
     pub error_scale: ErrorScale,
@@ -114,6 +130,7 @@ pub struct ObjectiveConfig {
 impl Default for ObjectiveConfig {
     fn default() -> Self {
         Self {
+            reward_form: RewardForm::Tracked,
             error_scale: ErrorScale::Log { floor_px: 10.0 },
             beta: Some(3.0),
             top_p: 10,
@@ -169,11 +186,34 @@ pub struct FrameStats {
     pub latent: Tensor,
     /// Scores `b` of the frame's candidates.
     pub scores: Tensor,
+    /// The relevances used inside `‖Ec‖` (`softmax(b/τ)`).
+    pub g_ec: Tensor,
+}
+
+/// Photometric augmentation of a batch's frames ([`crate::augment`]): one seed per frame.
+#[derive(Debug, Clone)]
+pub struct FrameAugment<'a> {
+    /// The front end's patch settings (for the normalisation).
+    pub patch: &'a vgs_vision::PatchConfig,
+    /// The transform's ranges.
+    pub config: &'a crate::augment::AugmentConfig,
+    /// One seed per frame of the batch.
+    pub seeds: Vec<u64>,
 }
 
 /// Runs the network on `frames` (one encoder call, one graph-network call) and returns each
 /// frame's statistics. Every frame must have at least one candidate.
 pub fn frame_stats(net: &KernelNet, frames: &[&KernelFrame], config: &ObjectiveConfig) -> Result<Vec<FrameStats>> {
+    frame_stats_with(net, frames, config, None)
+}
+
+/// [`frame_stats`] with the patches of each frame augmented first.
+pub fn frame_stats_with(
+    net: &KernelNet,
+    frames: &[&KernelFrame],
+    config: &ObjectiveConfig,
+    augment: Option<&FrameAugment<'_>>,
+) -> Result<Vec<FrameStats>> {
     let device = net.device().clone();
     let k = net.kind().spec().node_count();
     if frames.iter().any(|f| f.is_empty()) {
@@ -182,8 +222,13 @@ pub fn frame_stats(net: &KernelNet, frames: &[&KernelFrame], config: &ObjectiveC
     let mut patches = Vec::with_capacity(frames.iter().map(|f| f.patches.len()).sum());
     let mut described = Vec::with_capacity(frames.len());
     let mut offset = 0;
-    for frame in frames {
+    for (i, frame) in frames.iter().enumerate() {
+        let start = patches.len();
         patches.extend_from_slice(&frame.patches);
+        if let Some(a) = augment {
+            let seed = a.seeds.get(i).copied().unwrap_or(i as u64);
+            crate::augment::augment_patches(&mut patches[start..], a.patch, a.config, seed);
+        }
         described.push(FrameCandidates {
             indices: &frame.candidates,
             node_offset: offset,
@@ -239,12 +284,58 @@ fn select_out(
         let norm = (bar.sqr()?.sum_all()? + 1e-12)?.sqrt()?;
         bar = bar.broadcast_div(&norm)?;
     }
-    Ok(FrameStats { ec, rsw, latent: bar, scores })
+    Ok(FrameStats { ec, rsw, latent: bar, scores, g_ec })
 }
 
-/// `‖Ec_{t'}‖ − ‖Ec_t‖`, the change the reward is a function of (scalar tensor).
-pub fn reward_delta(s0: &FrameStats, s1: &FrameStats) -> Result<Tensor> {
-    Ok((&s1.ec - &s0.ec)?)
+/// The per-candidate changes `φ(E(t')) − φ(E(t))` of one transition for
+/// [`RewardForm::Tracked`]: `forward` over the first frame's candidates, `backward` over the
+/// second's (0 where a candidate was not followed).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TransitionChanges {
+    /// Per candidate of the first frame.
+    pub forward: Vec<f32>,
+    /// Per candidate of the second frame.
+    pub backward: Vec<f32>,
+}
+
+impl TransitionChanges {
+    /// The changes from tracked norms (pixels) and the frames' own norms, on `scale`.
+    pub fn new(
+        first: &KernelFrame,
+        second: &KernelFrame,
+        tracked: &crate::motion::TrackedNorms,
+        scale: ErrorScale,
+    ) -> Self {
+        let change = |now: f32, then: f32| {
+            let d = scale.apply(now) - scale.apply(then);
+            if d.is_finite() {
+                d
+            } else {
+                0.0
+            }
+        };
+        let forward = first.norms.iter().zip(&tracked.forward).map(|(&at_t, &at_next)| change(at_next, at_t)).collect();
+        let backward =
+            second.norms.iter().zip(&tracked.backward).map(|(&at_next, &at_t)| change(at_next, at_t)).collect();
+        Self { forward, backward }
+    }
+}
+
+/// `Δ‖Ec‖`, the change the reward is a function of (scalar tensor): `‖Ec_{t'}‖ − ‖Ec_t‖`
+/// without `changes` ([`RewardForm::Independent`]), the relevance-weighted tracked change with
+/// them ([`RewardForm::Tracked`]).
+pub fn reward_delta(s0: &FrameStats, s1: &FrameStats, changes: Option<&TransitionChanges>) -> Result<Tensor> {
+    match changes {
+        None => Ok((&s1.ec - &s0.ec)?),
+        Some(c) => {
+            let device = s0.g_ec.device();
+            let forward = Tensor::from_slice(&c.forward, c.forward.len(), device)?;
+            let backward = Tensor::from_slice(&c.backward, c.backward.len(), device)?;
+            let ahead = (&s0.g_ec * forward)?.sum_all()?;
+            let behind = (&s1.g_ec * backward)?.sum_all()?;
+            Ok(((ahead + behind)? * 0.5)?)
+        }
+    }
 }
 
 /// Monitoring values of one batch.
@@ -264,12 +355,14 @@ pub struct BatchLog {
     pub objective: f64,
 }
 
-/// `J` for `transitions` (pairs of indices into `stats`) and, when the closure term is on,
-/// the `(start, end)` frames `closure` (indices into `stats`). Returns the tensor to maximise
-/// and its monitoring values.
+/// `J` for `transitions` (pairs of indices into `stats`; with `changes`, one per transition,
+/// the reward is [`RewardForm::Tracked`]'s) and, when the closure term is on, the
+/// `(start, end)` frames `closure` (indices into `stats`). Returns the tensor to maximise and
+/// its monitoring values.
 pub fn objective(
     stats: &[FrameStats],
     transitions: &[(usize, usize)],
+    changes: Option<&[TransitionChanges]>,
     closure: Option<(usize, usize)>,
     beta: f64,
     config: &ObjectiveConfig,
@@ -277,9 +370,12 @@ pub fn objective(
     let likelihood = InMaxEnt { sigma0: config.sigma0 };
     let mut terms = Vec::with_capacity(transitions.len());
     let mut log = BatchLog::default();
-    for &(a, b) in transitions {
+    if changes.is_some_and(|c| c.len() != transitions.len()) {
+        return Err(LearnError::InvalidConfig("objective: one set of changes per transition".into()));
+    }
+    for (i, &(a, b)) in transitions.iter().enumerate() {
         let (s0, s1) = (&stats[a], &stats[b]);
-        let delta = reward_delta(s0, s1)?;
+        let delta = reward_delta(s0, s1, changes.map(|c| &c[i]))?;
         let reward = (delta * beta)?.tanh()?.neg()?;
         let mean_rsw = ((&s0.rsw + &s1.rsw)? * 0.5)?;
         let r_star = if config.rsw { (&reward - (&mean_rsw * config.lambda_rsw)?)? } else { reward.clone() };
@@ -365,7 +461,7 @@ mod tests {
             let mut adam = Adam::new(net.vars(), 0.02).unwrap();
             for _ in 0..40 {
                 let stats = frame_stats(&net, &[&before, &after], &config).unwrap();
-                let (j, _) = objective(&stats, &[(0, 1)], None, beta, &config).unwrap();
+                let (j, _) = objective(&stats, &[(0, 1)], None, None, beta, &config).unwrap();
                 adam.step(&j.neg().unwrap().backward().unwrap(), 1.0).unwrap();
             }
             let g = crate::infer::relevance(&net, &after).unwrap();
@@ -381,7 +477,7 @@ mod tests {
         let stats = frame_stats(&net, &[&a, &b], &base).unwrap();
         let value = |config: &ObjectiveConfig, closure: Option<(usize, usize)>| {
             let stats = frame_stats(&net, &[&a, &b], config).unwrap();
-            objective(&stats, &[(0, 1)], closure, 0.1, config).unwrap().1
+            objective(&stats, &[(0, 1)], None, closure, 0.1, config).unwrap().1
         };
         let on = value(&base, None);
         let no_rsw = value(&ObjectiveConfig { rsw: false, ..base.clone() }, None);
@@ -394,7 +490,7 @@ mod tests {
         // ‖Ec‖ over all candidates of a near-uniform selection is near the mean error.
         let ec: f32 = stats[0].ec.to_scalar().unwrap();
         assert!((ec - 170.0 / 3.0).abs() < 15.0, "{ec}");
-        assert!(objective(&stats, &[], None, 0.1, &base).is_err());
+        assert!(objective(&stats, &[], None, None, 0.1, &base).is_err());
         assert!(ObjectiveConfig { sigma0: 0.0, ..base }.validate().is_err());
     }
 }

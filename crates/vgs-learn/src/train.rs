@@ -20,12 +20,13 @@ use serde::{Deserialize, Serialize};
 use vgs_model::{KernelNet, ModelConfig, SkillModel};
 
 use crate::adam::Adam;
+use crate::augment::AugmentConfig;
 use crate::checkpoint::{model_tensors, read_checkpoint, write_checkpoint, CheckpointState, CHECKPOINT_VERSION};
 use crate::data::{Demo, FrontEndConfig, KernelFrame};
 use crate::diagnose::{diagnose, Diagnosis, TruthFn};
 use crate::error::{LearnError, Result};
 use crate::infer::new_skill_model;
-use crate::objective::{frame_stats, objective, reward_delta, BatchLog, ObjectiveConfig};
+use crate::objective::{frame_stats, frame_stats_with, objective, reward_delta, FrameAugment, BatchLog, ObjectiveConfig, RewardForm, TransitionChanges};
 use crate::skill::Skill;
 
 /// Everything a training run is a function of (besides the demo).
@@ -36,6 +37,8 @@ pub struct TrainConfig {
     pub model: ModelConfig,
     /// The objective.
     pub objective: ObjectiveConfig,
+    /// Photometric augmentation of the training patches ([`crate::augment`]).
+    pub augment: AugmentConfig,
     /// Iterations per kernel. Default 400.
     pub iterations: usize,
     /// Transitions per mini-batch. Default 2.
@@ -46,6 +49,11 @@ pub struct TrainConfig {
     /// (a deviation when larger than `frame_gap`: long-range state changes also carry the
     /// demo's "error decreases overall" signal to frames without motion). Default 2.
     pub max_frame_gap: usize,
+    /// With [`RewardForm::Tracked`], drop transitions in which nothing moves: those whose mean
+    /// `|Δφ|` over the followed candidates is below 10 % of the demo's 90th-percentile
+    /// transition (a still frame says nothing about which association is being closed, and
+    /// its only gradient, RSW's, sharpens whatever is selected). Default true.
+    pub skip_still: bool,
     /// Adam learning rate. Default 3e-3.
     pub learning_rate: f64,
     /// Global gradient-norm clip (≤ 0: none). Default 1.0.
@@ -68,10 +76,12 @@ impl Default for TrainConfig {
         Self {
             model: ModelConfig::default(),
             objective: ObjectiveConfig::default(),
+            augment: AugmentConfig::default(),
             iterations: 400,
             batch: 2,
             frame_gap: 2,
             max_frame_gap: 2,
+            skip_still: true,
             learning_rate: 3e-3,
             clip_norm: 1.0,
             seed: 0,
@@ -88,6 +98,7 @@ impl TrainConfig {
     pub fn validate(&self) -> Result<()> {
         self.model.validate()?;
         self.objective.validate()?;
+        self.augment.validate()?;
         if self.batch == 0 || self.frame_gap == 0 || !(self.learning_rate.is_finite() && self.learning_rate > 0.0) {
             return Err(LearnError::InvalidConfig("batch ≥ 1, frame_gap ≥ 1 and learning_rate > 0".into()));
         }
@@ -183,11 +194,13 @@ pub fn transitions(frames: &[&KernelFrame], gaps: std::ops::RangeInclusive<usize
     out
 }
 
-/// β = 1 / median |Δ‖Ec‖| over `pairs` with the network as it is (1 if that is 0).
+/// β = 1 / median |Δ‖Ec‖| over `pairs` (with their tracked `changes`, if any) with the
+/// network as it is (1 if that is 0).
 pub fn initial_beta(
     net: &KernelNet,
     frames: &[&KernelFrame],
     pairs: &[(usize, usize)],
+    changes: Option<&[TransitionChanges]>,
     config: &ObjectiveConfig,
 ) -> Result<f64> {
     let mut stats = vec![None; frames.len()];
@@ -199,9 +212,9 @@ pub fn initial_beta(
         }
     }
     let mut deltas = Vec::with_capacity(pairs.len());
-    for &(a, b) in pairs.iter().take(10_000) {
+    for (i, &(a, b)) in pairs.iter().enumerate().take(10_000) {
         if let (Some(s0), Some(s1)) = (&stats[a], &stats[b]) {
-            let d = f64::from(reward_delta(s0, s1)?.to_scalar::<f32>()?).abs();
+            let d = f64::from(reward_delta(s0, s1, changes.and_then(|c| c.get(i)))?.to_scalar::<f32>()?).abs();
             if d.is_finite() {
                 deltas.push(d);
             }
@@ -283,7 +296,16 @@ pub fn train(
         let kernel_started = Instant::now();
         let net = &model.nets[k];
         let frames = demo.kernel_frames(k);
-        let pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap.max(config.frame_gap));
+        let mut pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap.max(config.frame_gap));
+        let mut changes = match config.objective.reward_form {
+            RewardForm::Independent => None,
+            RewardForm::Tracked => Some(tracked_changes(demo, k, &frames, &pairs, skill, &config.objective)?),
+        };
+        if let (Some(all), true) = (&mut changes, config.skip_still) {
+            let keep = moving_transitions(all);
+            pairs = keep.iter().map(|&i| pairs[i]).collect();
+            *all = keep.iter().map(|&i| all[i].clone()).collect();
+        }
         if pairs.is_empty() {
             return Err(LearnError::BadDemo(format!(
                 "kernel {}: no two frames {} apart both have candidates",
@@ -292,7 +314,7 @@ pub fn train(
         }
         let beta = match (state.betas[k], config.objective.beta) {
             (Some(b), _) | (None, Some(b)) => b,
-            (None, None) => initial_beta(net, &frames, &pairs, &config.objective)?,
+            (None, None) => initial_beta(net, &frames, &pairs, changes.as_deref(), &config.objective)?,
         };
         state.betas[k] = Some(beta);
         let mut adam = Adam::new(net.vars(), config.learning_rate)?;
@@ -314,11 +336,19 @@ pub fn train(
             wanted.dedup();
             let subset: Vec<&KernelFrame> = wanted.iter().map(|&t| frames[t]).collect();
             let position = |t: usize| wanted.binary_search(&t).unwrap_or(0);
-            let stats = frame_stats(net, &subset, &config.objective)?;
+            let augment = FrameAugment {
+                patch: &front.patch,
+                config: &config.augment,
+                seeds: wanted.iter().map(|&t| mix(config.seed, k as u64, (it * frames.len() + t) as u64, 3)).collect(),
+            };
+            let stats = frame_stats_with(net, &subset, &config.objective, Some(&augment))?;
             let batch_pairs: Vec<(usize, usize)> =
                 chosen.iter().map(|&i| (position(pairs[i].0), position(pairs[i].1))).collect();
             let closure_pos = closure.map(|(a, b)| (position(a), position(b)));
-            let (j, log) = objective(&stats, &batch_pairs, closure_pos, beta, &config.objective)?;
+            let batch_changes: Option<Vec<TransitionChanges>> =
+                changes.as_ref().map(|all| chosen.iter().map(|&i| all[i].clone()).collect());
+            let (j, log) =
+                objective(&stats, &batch_pairs, batch_changes.as_deref(), closure_pos, beta, &config.objective)?;
             let grads = j.neg()?.backward()?;
             adam.step(&grads, config.clip_norm)?;
             logs.push(log);
@@ -384,6 +414,46 @@ pub fn train(
     let mut model = model;
     model.meta.metrics = serde_json::to_value(&reports).unwrap_or(serde_json::Value::Null);
     Ok(TrainOutcome { model, kernels: reports, stopped })
+}
+
+/// Per transition of kernel `k`, the tracked per-candidate changes ([`crate::motion`]).
+fn tracked_changes(
+    demo: &Demo,
+    k: usize,
+    frames: &[&KernelFrame],
+    pairs: &[(usize, usize)],
+    skill: &Skill,
+    config: &ObjectiveConfig,
+) -> Result<Vec<TransitionChanges>> {
+    if demo.grays.len() != frames.len() {
+        return Err(LearnError::BadDemo(format!(
+            "the tracked reward needs the demo's grey frames ({} of {} kept)",
+            demo.grays.len(),
+            frames.len()
+        )));
+    }
+    let kind = skill.kernels[k].kind;
+    let norms = crate::motion::tracked_norms(kind, frames, &demo.grays, pairs, &vgs_vision::KltConfig::default());
+    Ok(pairs
+        .iter()
+        .zip(&norms)
+        .map(|(&(a, b), tracked)| TransitionChanges::new(frames[a], frames[b], tracked, config.error_scale))
+        .collect())
+}
+
+/// Indices of the transitions with motion (see [`TrainConfig::skip_still`]).
+pub fn moving_transitions(changes: &[TransitionChanges]) -> Vec<usize> {
+    let motion: Vec<f32> = changes
+        .iter()
+        .map(|c| {
+            let moved: Vec<f32> = c.forward.iter().chain(&c.backward).map(|d| d.abs()).collect();
+            moved.iter().sum::<f32>() / moved.len().max(1) as f32
+        })
+        .collect();
+    let mut sorted = motion.clone();
+    sorted.sort_by(f32::total_cmp);
+    let p90 = sorted.get(sorted.len() * 9 / 10).copied().unwrap_or(0.0);
+    (0..motion.len()).filter(|&i| motion[i] >= 0.1 * p90 && motion[i] > 0.0).collect()
 }
 
 /// The closure term's `(start, end)` frames for an iteration, if the term is on.

@@ -1,0 +1,183 @@
+//! Photometric augmentation of a frame's patches during training.
+//!
+//! **Why (measured).** One demo shows one table, one light. A supervised check with the true
+//! candidates as labels (`--example supervised`) reached 98 % on the demo and 91 % on a
+//! `random-target` video but 45 % on a `background` video: the 32×32 patches around the block
+//! corner are three-quarters table, and the encoder keys on its colour. Each training frame
+//! therefore gets one random colour transform, applied to all its patches alike (so the
+//! relations between the parts of one frame stay), drawn from `(seed, kernel, iteration, frame)`:
+//!
+//! * a hue rotation about the grey axis by `θ ~ U(−hue, hue)` (luma-preserving up to the
+//!   rotation's rounding), and a saturation scale `s ~ U(1 − sat, 1 + sat)` on the chroma;
+//! * a brightness gain `~ U(1 − gain, 1 + gain)` and an offset `~ U(−offset, offset)`;
+//! * per-pixel Gaussian noise of standard deviation `noise` (on the [0, 1] scale).
+//!
+//! The transform works on the [0, 1] values: patches are un-normalised with the front end's
+//! mean/std, transformed, clamped to [0, 1] and normalised again. Inference never augments.
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use vgs_vision::PatchConfig;
+
+use crate::error::{LearnError, Result};
+
+/// Ranges of the random colour transform (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AugmentConfig {
+    /// Apply it. Default true.
+    pub enabled: bool,
+    /// Largest hue rotation, radians. Default π (any hue).
+    pub hue: f32,
+    /// Saturation scale range half-width. Default 0.4.
+    pub saturation: f32,
+    /// Brightness gain range half-width. Default 0.3.
+    pub gain: f32,
+    /// Brightness offset range half-width ([0, 1] scale). Default 0.05.
+    pub offset: f32,
+    /// Pixel noise standard deviation ([0, 1] scale). Default 0.02.
+    pub noise: f32,
+}
+
+impl Default for AugmentConfig {
+    fn default() -> Self {
+        Self { enabled: true, hue: std::f32::consts::PI, saturation: 0.4, gain: 0.3, offset: 0.05, noise: 0.02 }
+    }
+}
+
+impl AugmentConfig {
+    /// Checks ranges.
+    pub fn validate(&self) -> Result<()> {
+        let fields = [self.hue, self.saturation, self.gain, self.offset, self.noise];
+        if fields.iter().all(|v| v.is_finite() && *v >= 0.0) && self.saturation <= 1.0 && self.gain < 1.0 {
+            Ok(())
+        } else {
+            Err(LearnError::InvalidConfig("augment: all ranges finite and ≥ 0, saturation ≤ 1, gain < 1".into()))
+        }
+    }
+}
+
+/// One frame's colour transform: `v' = gain·(M v) + offset + noise`, `M` the hue/saturation
+/// matrix.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ColourTransform {
+    /// Row-major 3×3 colour matrix.
+    pub matrix: [[f32; 3]; 3],
+    /// Brightness gain.
+    pub gain: f32,
+    /// Brightness offset.
+    pub offset: f32,
+}
+
+impl ColourTransform {
+    /// A transform drawn from `config`'s ranges.
+    pub fn draw(config: &AugmentConfig, rng: &mut impl Rng) -> Self {
+        let symmetric = |rng: &mut dyn rand::RngCore, half: f32| if half > 0.0 { rng.random_range(-half..=half) } else { 0.0 };
+        let theta = symmetric(rng, config.hue);
+        let saturation = 1.0 + symmetric(rng, config.saturation);
+        let gain = 1.0 + symmetric(rng, config.gain);
+        let offset = symmetric(rng, config.offset);
+        Self { matrix: hue_saturation_matrix(theta, saturation), gain, offset }
+    }
+}
+
+/// Rotation by `theta` about the grey axis `(1, 1, 1)/√3` with the chroma (the part orthogonal
+/// to the axis) scaled by `saturation`.
+pub fn hue_saturation_matrix(theta: f32, saturation: f32) -> [[f32; 3]; 3] {
+    let (c, s) = (theta.cos(), theta.sin());
+    let third = 1.0 / 3.0;
+    let root = (1.0f32 / 3.0).sqrt();
+    // Rodrigues: R = cI + s[k]× + (1 − c)kkᵀ, k = (1,1,1)/√3; P = kkᵀ (all 1/3).
+    let mut m = [[0.0f32; 3]; 3];
+    for (i, row) in m.iter_mut().enumerate() {
+        for (j, value) in row.iter_mut().enumerate() {
+            let identity = if i == j { 1.0 } else { 0.0 };
+            // [k]× for k = (r, r, r): off-diagonal ±r.
+            let cross = match (i, j) {
+                (0, 1) | (1, 2) | (2, 0) => -root,
+                (1, 0) | (2, 1) | (0, 2) => root,
+                _ => 0.0,
+            };
+            let rotation = c * identity + s * cross + (1.0 - c) * third;
+            // Chroma scaling: P + saturation·(R − P) where R − P is the rotated chroma part.
+            *value = third + saturation * (rotation - third);
+        }
+    }
+    m
+}
+
+/// Applies one random transform per frame to `patches` (`[count][3][S][S]`, normalised with
+/// `patch`), drawn from `seed`.
+pub fn augment_patches(patches: &mut [f32], patch: &PatchConfig, config: &AugmentConfig, seed: u64) {
+    if !config.enabled {
+        return;
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let transform = ColourTransform::draw(config, &mut rng);
+    let plane = patch.size * patch.size;
+    for one in patches.chunks_exact_mut(3 * plane) {
+        for p in 0..plane {
+            let raw: [f32; 3] = std::array::from_fn(|c| one[c * plane + p] * patch.std[c] + patch.mean[c]);
+            for c in 0..3 {
+                let row = transform.matrix[c];
+                let mixed = row[0] * raw[0] + row[1] * raw[1] + row[2] * raw[2];
+                let jitter = if config.noise > 0.0 { config.noise * standard_normal(&mut rng) } else { 0.0 };
+                let value = (transform.gain * mixed + transform.offset + jitter).clamp(0.0, 1.0);
+                one[c * plane + p] = (value - patch.mean[c]) / patch.std[c];
+            }
+        }
+    }
+}
+
+/// One standard normal sample (Box–Muller; two uniforms per sample is cheap next to a patch).
+fn standard_normal(rng: &mut impl Rng) -> f32 {
+    let u1: f32 = rng.random_range(f32::EPSILON..1.0);
+    let u2: f32 = rng.random();
+    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f32::consts::PI * u2).cos()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn apply(m: &[[f32; 3]; 3], v: [f32; 3]) -> [f32; 3] {
+        std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
+    }
+
+    #[test]
+    fn hue_rotation_keeps_grey_and_cycles_primaries() {
+        let m = hue_saturation_matrix(2.0 * std::f32::consts::PI / 3.0, 1.0);
+        let grey = apply(&m, [0.4, 0.4, 0.4]);
+        assert!(grey.iter().all(|g| (g - 0.4).abs() < 1e-6), "{grey:?}");
+        // 120° about the grey axis maps red onto green or blue.
+        let red = apply(&m, [1.0, 0.0, 0.0]);
+        let max = red.iter().cloned().fold(f32::MIN, f32::max);
+        assert!((max - 1.0).abs() < 1e-5 && red[0].abs() < 1e-5, "{red:?}");
+        // Saturation 0 turns every colour into its grey mean.
+        let flat = apply(&hue_saturation_matrix(0.7, 0.0), [0.9, 0.3, 0.0]);
+        assert!(flat.iter().all(|g| (g - 0.4).abs() < 1e-6), "{flat:?}");
+    }
+
+    #[test]
+    fn augmentation_is_seeded_and_changes_colour_not_grey_structure() {
+        let patch = PatchConfig { size: 2, ..PatchConfig::default() };
+        let raw = [0.8f32, 0.2, 0.1, 0.5, 0.3, 0.3, 0.6, 0.5, 0.1, 0.1, 0.7, 0.4];
+        let normalise = |v: &[f32]| -> Vec<f32> {
+            v.iter().enumerate().map(|(i, &x)| (x - patch.mean[i / 4]) / patch.std[i / 4]).collect()
+        };
+        let original = normalise(&raw);
+        let config = AugmentConfig { noise: 0.0, ..AugmentConfig::default() };
+        let (mut a, mut b, mut c) = (original.clone(), original.clone(), original.clone());
+        augment_patches(&mut a, &patch, &config, 7);
+        augment_patches(&mut b, &patch, &config, 7);
+        augment_patches(&mut c, &patch, &config, 8);
+        assert_eq!(a, b);
+        assert_ne!(a, c);
+        assert_ne!(a, original);
+        let mut off = original.clone();
+        augment_patches(&mut off, &patch, &AugmentConfig { enabled: false, ..config }, 7);
+        assert_eq!(off, original);
+        assert!(AugmentConfig { gain: 1.5, ..config }.validate().is_err());
+    }
+}

@@ -1,0 +1,216 @@
+//! Tracked error changes: how each candidate's own error changes across a transition.
+//!
+//! **Why (a deviation, ALGORITHM.md §9, measured on rendered Sorting).** The paper's reward
+//! compares `‖Ec‖` of two frames whose selections are made independently. Summed over a demo,
+//! `Σ_t −(‖Ec_{t+1}‖ − ‖Ec_t‖)` telescopes to `‖Ec_first‖ − ‖Ec_last‖` whenever the reward is
+//! in its linear range, so the network is paid for choosing a *large*-error association on the
+//! first frames and a *small*-error one on the last — whatever it selects in between. Trained
+//! that way the scorer learned the end configuration (the block sitting on the mark) and picked
+//! a rigid 28 px pair during the carry (crate docs). Here the change is measured *through the
+//! same association*: the points of every candidate of frame `t` are followed into frame
+//! `t + g` by pyramidal Lucas–Kanade (`vgs_vision::klt`), and the candidate's error at the
+//! followed points is compared with its error at `t`. Switching associations between frames then
+//! earns nothing; only selecting associations that shrink does. Tracking is used for training
+//! only — inference detects every frame independently, as the paper does.
+//!
+//! Both directions are used, so both frames of a transition get gradient: forward (`t`'s
+//! candidates followed into `t + g`: `φ(E(t+g)) − φ(E(t))`) and backward (`t + g`'s candidates
+//! followed back into `t`: `φ(E(t+g)) − φ(E(t))` again, i.e. the same sign convention). A point
+//! counts as followed when the forward–backward check returns it within
+//! [`FB_TOLERANCE_PX`] of where it started; a candidate with any point not followed gets no
+//! change (`NaN` here, 0 in the reward: it neither helps nor hurts).
+
+use image::GrayImage;
+use vgs_geometry::{kernel_error, KernelKind, Point2};
+use vgs_vision::klt::{track_points, Pyramid};
+use vgs_vision::KltConfig;
+
+use crate::data::KernelFrame;
+
+/// Largest forward–backward distance (pixels) for a point to count as followed.
+pub const FB_TOLERANCE_PX: f32 = 1.0;
+
+/// Per candidate of frame `t` its error norm (pixels) at the followed points in frame `t + g`
+/// (`forward`), and per candidate of frame `t + g` its norm at the points followed back into
+/// `t` (`backward`). `NaN` marks a candidate with a point that was not followed.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TrackedNorms {
+    /// Per candidate of the first frame: `‖E‖` at the second frame.
+    pub forward: Vec<f32>,
+    /// Per candidate of the second frame: `‖E‖` at the first frame.
+    pub backward: Vec<f32>,
+}
+
+/// Where each point of `points` is in `to` (`None`: not followed), with the forward–backward
+/// check. `detected` are the points detected in `to`: a point that KLT loses still counts as
+/// followed when a detected point lies within [`DETECTION_MATCH_PX`] of KLT's estimate or of the
+/// point's own position (a static point whose window a passing object disturbs — exactly the
+/// target corner while the block closes onto it); it is then placed at that detection.
+pub fn follow(
+    points: &[Point2<f64>],
+    detected: &[Point2<f64>],
+    from: &Pyramid,
+    to: &Pyramid,
+    config: &KltConfig,
+) -> Vec<Option<Point2<f64>>> {
+    let start: Vec<(f32, f32)> = points.iter().map(|p| (p.x as f32, p.y as f32)).collect();
+    let there = track_points(from, to, &start, config);
+    let moved: Vec<(f32, f32)> = there.iter().map(|t| (t.x, t.y)).collect();
+    let back = track_points(to, from, &moved, config);
+    start
+        .iter()
+        .zip(there.iter().zip(&back))
+        .map(|(&(x, y), (ahead, behind))| {
+            let round_trip = (behind.x - x).hypot(behind.y - y);
+            let estimate = Point2::new(f64::from(ahead.x), f64::from(ahead.y));
+            if ahead.is_tracked() && behind.is_tracked() && round_trip <= FB_TOLERANCE_PX {
+                return Some(estimate);
+            }
+            let own = Point2::new(f64::from(x), f64::from(y));
+            [estimate, own].into_iter().find_map(|guess| nearest_within(detected, &guess, DETECTION_MATCH_PX))
+        })
+        .collect()
+}
+
+/// How close (pixels) a detection must be to confirm a point KLT lost.
+pub const DETECTION_MATCH_PX: f64 = 1.5;
+
+fn nearest_within(points: &[Point2<f64>], target: &Point2<f64>, radius: f64) -> Option<Point2<f64>> {
+    points
+        .iter()
+        .map(|p| (nalgebra::distance(p, target), p))
+        .filter(|(d, _)| *d <= radius)
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, p)| *p)
+}
+
+/// `‖E‖` of every candidate of `frame` at the moved points (`NaN` where a point is missing or
+/// the error is undefined there).
+pub fn moved_norms(kind: KernelKind, frame: &KernelFrame, moved: &[Option<Point2<f64>>]) -> Vec<f32> {
+    let k = kind.spec().node_count();
+    let mut scratch = Vec::with_capacity(k);
+    frame
+        .candidates
+        .chunks_exact(k)
+        .map(|candidate| {
+            scratch.clear();
+            for &i in candidate {
+                match moved.get(i as usize).copied().flatten() {
+                    Some(p) => scratch.push(p),
+                    None => return f32::NAN,
+                }
+            }
+            kernel_error(kind, &scratch).map(|e| e.norm() as f32).unwrap_or(f32::NAN)
+        })
+        .collect()
+}
+
+/// The tracked norms of every transition `(a, b)` of one kernel (`frames[t]`, `grays[t]` the
+/// grey frames). Pyramids are built once per frame used, transitions in order of `a`.
+pub fn tracked_norms(
+    kind: KernelKind,
+    frames: &[&KernelFrame],
+    grays: &[GrayImage],
+    transitions: &[(usize, usize)],
+    config: &KltConfig,
+) -> Vec<TrackedNorms> {
+    let mut pyramids: Vec<Option<Pyramid>> = vec![None; grays.len()];
+    let mut out = Vec::with_capacity(transitions.len());
+    // Visit transitions by first frame so only a window of pyramids is alive at a time.
+    let mut order: Vec<usize> = (0..transitions.len()).collect();
+    order.sort_by_key(|&i| transitions[i]);
+    let mut results: Vec<Option<TrackedNorms>> = vec![None; transitions.len()];
+    for &i in &order {
+        let (a, b) = transitions[i];
+        let (Some(ga), Some(gb)) = (grays.get(a), grays.get(b)) else {
+            results[i] = Some(TrackedNorms {
+                forward: vec![f32::NAN; frames[a].len()],
+                backward: vec![f32::NAN; frames[b].len()],
+            });
+            continue;
+        };
+        // Drop pyramids no later transition needs (all later ones start at ≥ a).
+        for p in pyramids.iter_mut().take(a) {
+            *p = None;
+        }
+        for (t, g) in [(a, ga), (b, gb)] {
+            if pyramids[t].is_none() {
+                pyramids[t] = Some(Pyramid::new(g, config.levels));
+            }
+        }
+        let (Some(pa), Some(pb)) = (&pyramids[a], &pyramids[b]) else { continue };
+        let forward = moved_norms(kind, frames[a], &follow(&frames[a].points, &frames[b].points, pa, pb, config));
+        let backward = moved_norms(kind, frames[b], &follow(&frames[b].points, &frames[a].points, pb, pa, config));
+        results[i] = Some(TrackedNorms { forward, backward });
+    }
+    for (i, r) in results.into_iter().enumerate() {
+        let (a, b) = transitions[i];
+        out.push(r.unwrap_or_else(|| TrackedNorms {
+            forward: vec![f32::NAN; frames[a].len()],
+            backward: vec![f32::NAN; frames[b].len()],
+        }));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use image::Luma;
+
+    /// A bright square on a dark background at `(x0, y0)`.
+    fn square(x0: u32, y0: u32) -> GrayImage {
+        GrayImage::from_fn(120, 100, |x, y| {
+            let inside = (x0..x0 + 20).contains(&x) && (y0..y0 + 20).contains(&y);
+            Luma([if inside { 220 } else { 30 }])
+        })
+    }
+
+    fn frame(points: Vec<Point2<f64>>) -> KernelFrame {
+        let n = points.len() as u32;
+        let mut candidates = Vec::new();
+        for i in 0..n {
+            for j in i + 1..n {
+                candidates.extend([i, j]);
+            }
+        }
+        let count = candidates.len() / 2;
+        KernelFrame { points, candidates, norms: vec![0.0; count], errors: vec![], patches: vec![] }
+    }
+
+    /// A corner that moves 4 px right is followed there; the pair of that corner with a fixed
+    /// corner of a static square grows by 4 px, a pair on the moving square stays rigid.
+    #[test]
+    fn followed_pairs_change_by_the_motion() {
+        let (g0, g1) = (square(30, 40), square(34, 40));
+        let fixed = GrayImage::from_fn(120, 100, |x, y| {
+            let moving = g0.get_pixel(x, y)[0];
+            let still = (80..100).contains(&x) && (10..30).contains(&y);
+            Luma([if still { 220 } else { moving }])
+        });
+        let fixed1 = GrayImage::from_fn(120, 100, |x, y| {
+            let moving = g1.get_pixel(x, y)[0];
+            let still = (80..100).contains(&x) && (10..30).contains(&y);
+            Luma([if still { 220 } else { moving }])
+        });
+        // Corners: moving square's top-left (30,40) and bottom-right (50,60); still square's (80,10).
+        let f = frame(vec![Point2::new(30.0, 40.0), Point2::new(50.0, 60.0), Point2::new(80.0, 10.0)]);
+        let config = KltConfig::default();
+        let norms = tracked_norms(KernelKind::P2p, &[&f, &f], &[fixed, fixed1], &[(0, 1)], &config);
+        let forward = &norms[0].forward;
+        // (0,1) rigid on the moving square: 20√2.
+        assert!((forward[0] - 800f32.sqrt()).abs() < 0.5, "{forward:?}");
+        // (0,2): from (30,40)-(80,10) to (34,40)-(80,10).
+        let expect = (46f32 * 46.0 + 30.0 * 30.0).sqrt();
+        assert!((forward[1] - expect).abs() < 0.5, "{forward:?} vs {expect}");
+        // A point on a flat area cannot be followed.
+        let flat = frame(vec![Point2::new(10.0, 90.0), Point2::new(30.0, 40.0)]);
+        let (p0, p1) = (Pyramid::new(&square(30, 40), 3), Pyramid::new(&square(34, 40), 3));
+        let moved = follow(&flat.points, &[], &p0, &p1, &config);
+        assert!(moved[0].is_none());
+        // … unless a detection in the next frame confirms it in place.
+        let confirmed = follow(&flat.points, &[Point2::new(10.5, 90.0)], &p0, &p1, &config);
+        assert_eq!(confirmed[0], Some(Point2::new(10.5, 90.0)));
+        assert!(moved_norms(KernelKind::P2p, &flat, &moved)[0].is_nan());
+    }
+}
