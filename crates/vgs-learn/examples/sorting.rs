@@ -14,7 +14,7 @@ use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
 use vgs_learn::infer::Inference;
 use vgs_learn::skill::Skill;
 use vgs_learn::train::{train, TrainConfig, TrainOptions};
-use vgs_sim::{Setting, Task};
+use vgs_sim::{Demonstrator, Setting, Task};
 
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
@@ -142,7 +142,7 @@ fn main() {
         t0.elapsed().as_secs_f64(),
         outcome.kernels.iter().map(|k| k.beta).collect::<Vec<_>>()
     );
-    let mut inference = Inference::new(outcome.model).unwrap();
+    let inference = Inference::new(outcome.model).unwrap();
     // Per 10-frame bin of the demo: how many top-1 associations are correct.
     let bins: Vec<String> = (0..demo.len())
         .step_by(10)
@@ -174,30 +174,58 @@ fn main() {
         })
         .collect();
     println!("demo top-1 ‖E‖ / best true ‖E‖ every 10 frames: {}", top1.join(" "));
-    for (setting, seeds) in
-        [(Setting::Background, [11u64, 12, 13, 14, 15]), (Setting::RandomTarget, [21, 22, 23, 24, 25])]
-            .map(|(s, v)| (s, if std::env::var("QUICK").is_ok() { v[..2].to_vec() } else { v.to_vec() }))
-    {
+    let quick = std::env::var("QUICK").is_ok();
+    let mut runs: Vec<(Demonstrator, Setting, Vec<u64>)> = vec![
+        (Demonstrator::Human, Setting::Background, vec![11, 12, 13, 14, 15]),
+        (Demonstrator::Human, Setting::RandomTarget, vec![21, 22, 23, 24, 25]),
+    ];
+    if std::env::var("ROBOT").is_ok() {
+        for (setting, seed) in [(Setting::RandomTarget, 31u64), (Setting::Camera, 41), (Setting::Occlusion, 51)] {
+            runs.push((Demonstrator::Robot, setting, vec![seed, seed + 1]));
+        }
+    }
+    let mut summary: Vec<(String, f64, f64, f64)> = Vec::new();
+    for (who, setting, seeds) in runs {
+        let seeds = if quick { seeds[..2].to_vec() } else { seeds };
+        let (mut accs, mut cons, mut rsws) = (Vec::new(), Vec::new(), Vec::new());
         for seed in seeds {
-            let video = common::render(task, setting, seed, 150, 640, 480);
+            let video = common::render_by(task, who, setting, seed, 150, 640, 480);
+            let mut test_front = FrontEnd::new(&front_config, &skill).unwrap();
             for k in 0..skill.kernels.len() {
                 let mut correct = Vec::new();
                 let mut norms = Vec::new();
+                let mut residual = Vec::new();
                 for (f, image) in video.images.iter().enumerate() {
-                    let out = inference.infer(image).unwrap();
+                    let prepared = test_front.frame(image).unwrap();
+                    let out = inference.infer_prepared(&prepared).unwrap();
                     let o = &out[k];
                     let pts: Vec<vgs_geometry::Point2<f64>> =
                         o.points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
                     correct.push(o.valid && video.correct(f, k, &pts));
                     norms.push(o.error.iter().map(|e| e * e).sum::<f64>().sqrt());
+                    if !prepared[k].is_empty() {
+                        let mut g = vgs_learn::infer::relevance(&inference.model().nets[k], &prepared[k]).unwrap();
+                        g.sort_by(|a, b| b.total_cmp(a));
+                        residual.push(1.0 - g.iter().take(10).sum::<f64>());
+                    }
                 }
+                let acc = vgs_geometry::metrics::acc(&correct);
+                let con = vgs_geometry::metrics::con_acc(&norms, 2);
+                let rsw = residual.iter().sum::<f64>() / residual.len().max(1) as f64;
                 println!(
-                    "{setting} seed {seed} kernel {}: acc {:.1}% conAcc {:.3}",
+                    "{who:?} {setting} seed {seed} kernel {}: acc {acc:.1}% conAcc {con:.3} residual mass outside top-10 {:.2}%",
                     skill.kernels[k].name,
-                    vgs_geometry::metrics::acc(&correct),
-                    vgs_geometry::metrics::con_acc(&norms, 2)
+                    100.0 * rsw
                 );
+                accs.push(acc);
+                cons.push(con);
+                rsws.push(rsw);
             }
         }
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+        summary.push((format!("{who:?} {setting}"), mean(&accs), mean(&cons), mean(&rsws)));
+    }
+    for (name, acc, con, rsw) in summary {
+        println!("SUMMARY {name}: mean acc {acc:.1}% mean conAcc {con:.3} mean residual {:.2}%", 100.0 * rsw);
     }
 }

@@ -73,7 +73,8 @@ pub struct ColourTransform {
 impl ColourTransform {
     /// A transform drawn from `config`'s ranges.
     pub fn draw(config: &AugmentConfig, rng: &mut impl Rng) -> Self {
-        let symmetric = |rng: &mut dyn rand::RngCore, half: f32| if half > 0.0 { rng.random_range(-half..=half) } else { 0.0 };
+        let symmetric =
+            |rng: &mut dyn rand::RngCore, half: f32| if half > 0.0 { rng.random_range(-half..=half) } else { 0.0 };
         let theta = symmetric(rng, config.hue);
         let saturation = 1.0 + symmetric(rng, config.saturation);
         let gain = 1.0 + symmetric(rng, config.gain);

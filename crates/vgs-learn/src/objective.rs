@@ -88,9 +88,11 @@ pub struct ObjectiveConfig {
     /// the crate docs; `Pixels` is the paper's form).
     pub error_scale: ErrorScale,
     /// Reward scale β. `None`: §4.1's rule, `1 / median |Δ‖Ec‖|` over the demo's transitions
-    /// with the untrained network, then frozen. Default `Some(3.0)` (deviation: with log
-    /// errors §4.1's rule gives β ≈ 40, which saturates every moving step; §9 sanctions a β
-    /// that leaves the closing regime unsaturated).
+    /// with the untrained network, then frozen. Default `Some(10.0)` (deviation: with the
+    /// tracked reward most transitions of a demo barely move, so §4.1's median rule gives a β
+    /// that saturates every moving step; β = 10 maps the closing association's typical tracked
+    /// step, `Δφ ≈ −0.1`, to `r ≈ 0.76` — the value §4.1's rule aims for. Measured: β = 3 lets
+    /// the RSW penalty collapse the selection onto a static pair).
     pub beta: Option<f64>,
     /// Alternatives `p` kept by the select-out (RSW, and `‖Ec‖` when [`EcForm::TopP`]).
     /// Default 10.
@@ -99,7 +101,8 @@ pub struct ObjectiveConfig {
     pub ec_form: EcForm,
     /// Temperature τ of the relevances inside `‖Ec‖` and `b̄` (`softmax(b/τ)`; RSW and
     /// inference keep τ = 1). τ > 1 keeps gradient on alternatives once the selection is
-    /// peaky (an exploration deviation). Default 1.
+    /// peaky (an exploration deviation). Default 4 (measured with the tracked reward: τ = 1
+    /// collapses onto the first peaky pair).
     pub ec_temperature: f64,
     /// Use the RSW penalty on the reward. Default true.
     pub rsw: bool,
@@ -132,10 +135,10 @@ impl Default for ObjectiveConfig {
         Self {
             reward_form: RewardForm::Tracked,
             error_scale: ErrorScale::Log { floor_px: 10.0 },
-            beta: Some(3.0),
+            beta: Some(10.0),
             top_p: 10,
             ec_form: EcForm::All,
-            ec_temperature: 1.0,
+            ec_temperature: 4.0,
             rsw: true,
             lambda_rsw: 0.1,
             sigma0: DEFAULT_SIGMA0,
@@ -467,6 +470,42 @@ mod tests {
             let g = crate::infer::relevance(&net, &after).unwrap();
             assert!(g[0] > 0.9, "{scale:?}: {g:?}");
         }
+    }
+
+    /// With tracked changes, the candidate whose *own* error shrinks wins even though the two
+    /// frames' errors are the same (the independent form sees no change at all there).
+    #[test]
+    fn tracked_ascent_selects_the_candidate_that_shrinks() {
+        let net = small_net();
+        let (a, b) = (frame([50.0, 50.0, 50.0]), frame([50.0, 50.0, 50.0]));
+        let config = ObjectiveConfig { top_p: 1, ..ObjectiveConfig::default() };
+        let changes = vec![TransitionChanges { forward: vec![0.0, -0.3, 0.1], backward: vec![0.0, -0.3, 0.1] }];
+        let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
+        let independent: f32 = reward_delta(&stats[0], &stats[1], None).unwrap().to_scalar().unwrap();
+        assert!(independent.abs() < 1e-6);
+        let mut adam = Adam::new(net.vars(), 0.02).unwrap();
+        for _ in 0..40 {
+            let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
+            let (j, _) = objective(&stats, &[(0, 1)], Some(&changes), None, 1.0, &config).unwrap();
+            adam.step(&j.neg().unwrap().backward().unwrap(), 1.0).unwrap();
+        }
+        let g = crate::infer::relevance(&net, &a).unwrap();
+        assert!(g[1] > 0.9, "{g:?}");
+        // One set of changes per transition.
+        let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
+        assert!(objective(&stats, &[(0, 1), (1, 0)], Some(&changes), None, 1.0, &config).is_err());
+    }
+
+    #[test]
+    fn tracked_changes_use_the_error_scale_and_zero_the_unfollowed() {
+        let (a, b) = (frame([10.0, 20.0, 30.0]), frame([5.0, 20.0, 40.0]));
+        let tracked =
+            crate::motion::TrackedNorms { forward: vec![5.0, f32::NAN, 30.0], backward: vec![10.0, 20.0, f32::NAN] };
+        let c = TransitionChanges::new(&a, &b, &tracked, ErrorScale::Pixels);
+        assert_eq!(c.forward, vec![-5.0, 0.0, 0.0]);
+        assert_eq!(c.backward, vec![-5.0, 0.0, 0.0]);
+        let log = TransitionChanges::new(&a, &b, &tracked, ErrorScale::Log { floor_px: 10.0 });
+        assert!((log.forward[0] - (15f32 / 20.0).ln()).abs() < 1e-6);
     }
 
     #[test]

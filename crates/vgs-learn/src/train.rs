@@ -26,7 +26,10 @@ use crate::data::{Demo, FrontEndConfig, KernelFrame};
 use crate::diagnose::{diagnose, Diagnosis, TruthFn};
 use crate::error::{LearnError, Result};
 use crate::infer::new_skill_model;
-use crate::objective::{frame_stats, frame_stats_with, objective, reward_delta, FrameAugment, BatchLog, ObjectiveConfig, RewardForm, TransitionChanges};
+use crate::objective::{
+    frame_stats, frame_stats_with, objective, reward_delta, BatchLog, FrameAugment, ObjectiveConfig, RewardForm,
+    TransitionChanges,
+};
 use crate::skill::Skill;
 
 /// Everything a training run is a function of (besides the demo).
@@ -54,7 +57,7 @@ pub struct TrainConfig {
     /// transition (a still frame says nothing about which association is being closed, and
     /// its only gradient, RSW's, sharpens whatever is selected). Default true.
     pub skip_still: bool,
-    /// Adam learning rate. Default 3e-3.
+    /// Adam learning rate. Default 1e-3 (3e-3 measured unstable with the tracked reward).
     pub learning_rate: f64,
     /// Global gradient-norm clip (≤ 0: none). Default 1.0.
     pub clip_norm: f64,
@@ -82,7 +85,7 @@ impl Default for TrainConfig {
             frame_gap: 2,
             max_frame_gap: 2,
             skip_still: true,
-            learning_rate: 3e-3,
+            learning_rate: 1e-3,
             clip_norm: 1.0,
             seed: 0,
             checkpoint_every: 0,
@@ -500,4 +503,19 @@ fn tail_mean(logs: &[BatchLog]) -> BatchLog {
         *v /= c;
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn still_transitions_are_dropped() {
+        let moving = TransitionChanges { forward: vec![-0.2, 0.1], backward: vec![-0.1, 0.0] };
+        let still = TransitionChanges { forward: vec![0.001, 0.0], backward: vec![0.0, 0.0] };
+        let none = TransitionChanges { forward: vec![0.0, 0.0], backward: vec![0.0, 0.0] };
+        let changes = vec![moving.clone(), still, moving.clone(), none, moving];
+        assert_eq!(moving_transitions(&changes), vec![0, 2, 4]);
+        assert!(moving_transitions(&[]).is_empty());
+    }
 }

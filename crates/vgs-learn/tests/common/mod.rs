@@ -19,7 +19,19 @@ pub struct Rendered {
 }
 
 pub fn render(task: Task, setting: Setting, seed: u64, frames: u32, width: u32, height: u32) -> Rendered {
-    let spec = SceneSpec { frames, width, height, ..SceneSpec::new(task, Demonstrator::Human, setting, seed) };
+    render_by(task, Demonstrator::Human, setting, seed, frames, width, height)
+}
+
+pub fn render_by(
+    task: Task,
+    demonstrator: Demonstrator,
+    setting: Setting,
+    seed: u64,
+    frames: u32,
+    width: u32,
+    height: u32,
+) -> Rendered {
+    let spec = SceneSpec { frames, width, height, ..SceneSpec::new(task, demonstrator, setting, seed) };
     let scene = build_scene(&spec, &SceneOptions::default()).unwrap();
     let mut images = Vec::new();
     let mut labels = Vec::new();
