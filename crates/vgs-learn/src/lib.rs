@@ -42,24 +42,34 @@
 //!
 //! `J = mean[(1 − w)·r* − α_gcr‖b̄' − b̄‖²]`, `r* = −tanh(β·Δ‖Ec‖) − λ·RSW̄`, `w` from the
 //! closed-form InMaxEnt slope at `r*` (the surrogate `stopgrad(1 − w)·r*`), σ0 = 0.55,
-//! λ = 0.1, p = 10, α_gcr = 0.1, Adam, clip 1.0, 2 transitions per batch, gap 2. Deviations,
-//! each a switch in [`objective::ObjectiveConfig`] / [`train::TrainConfig`], all measured on
-//! rendered Sorting (numbers below):
+//! λ = 0.1, p = 10, α_gcr = 0.1, Adam (lr 1e-3), clip 1.0, 2 transitions per batch, gap 2.
+//! Deviations, each a switch in [`objective::ObjectiveConfig`] / [`train::TrainConfig`] /
+//! [`augment::AugmentConfig`], all measured on rendered Sorting (numbers below):
+//! * **Tracked reward** ([`objective::RewardForm::Tracked`], [`motion`]): `Δ‖Ec‖` of a
+//!   transition is `½(Σ_j g_{t,j}Δ_j + Σ_j g_{t',j}Δ'_j)`, each candidate's *own* error change
+//!   with its points followed into the other frame by pyramidal KLT (forward–backward checked,
+//!   a lost point confirmed by a detection within 1.5 px). The paper's form compares two
+//!   independently selected associations; summed over a demo it telescopes to
+//!   `‖Ec_first‖ − ‖Ec_last‖`, and the trained network did exactly that: a far pair on the
+//!   first frames, a rigid pair during the carry, the true pair only once the block was placed.
+//!   Tracking is for training only; inference detects every frame independently.
+//! * **Still transitions skipped** ([`train::TrainConfig::skip_still`]): a transition whose mean
+//!   `|Δ_j|` is below 10 % of the demo's 90th percentile carries no association signal; its only
+//!   gradient (RSW's) sharpened whatever was selected and collapsed training onto static pairs.
+//! * **Photometric augmentation** ([`augment`]): one random hue rotation / saturation / gain /
+//!   noise per training frame, for a new table (supervised check without it: 45 % on a
+//!   `background` video).
 //! * `‖Ec‖ = Σ_j g_j φ(‖E_j‖)` over **all** candidates ([`objective::EcForm::All`], §3.5's
-//!   "equivalent in the limit" form) rather than over the top-p: with the top-p form the
-//!   gradient reaches only ten random candidates per frame and the network never finds the
-//!   closing pair (RSW stayed at 0.98 after 150 iterations).
+//!   "equivalent in the limit" form) with `g = softmax(b/τ)`, τ = 4: with the top-p form, or
+//!   τ = 1, the gradient reaches only the current top few candidates and the selection collapses.
 //! * `φ(E) = log(10 px + E)` ([`objective::ErrorScale::Log`], a §9 normalised error): the
-//!   reward then measures each association's *relative* error change; summed over the demo it
-//!   is the log closure ratio, so the pair that closes to 0 beats pairs that merely shrink. In
-//!   pixels (the paper's form) every block-to-target pair earns the same saturated reward and
-//!   training settles on near-miss pairs (rank of the true pair ≈ 150–450 of ≈ 770).
-//! * β fixed at 3 instead of §4.1's median rule (`beta: None` keeps the rule): with log errors
-//!   the rule gives β ≈ 42, saturating every moving step.
-//! * the §9 closure term exists ([`objective::ObjectiveConfig::closure`], off): measured, it
-//!   lets the network pick a far pair on the first frames and a close pair on the last ones
-//!   (their appearance differs), i.e. it is gamed; so is a long frame gap
-//!   ([`train::TrainConfig::max_frame_gap`], default = `frame_gap`).
+//!   reward measures each association's *relative* change, so the pair that closes to 0 earns
+//!   more than pairs that merely shrink (in pixels every block-to-target pair earns the same).
+//! * β fixed at 10 instead of §4.1's median rule (`beta: None` keeps the rule): most tracked
+//!   transitions barely move, so the median rule saturates every moving step; β = 10 maps the
+//!   closing pair's typical step (`Δφ ≈ −0.1`) to `r ≈ 0.76`, what §4.1's rule aims for.
+//! * the §9 closure term exists ([`objective::ObjectiveConfig::closure`], off): with the
+//!   independent reward it was gamed (far pair first, close pair last).
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!

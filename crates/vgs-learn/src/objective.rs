@@ -128,6 +128,12 @@ pub struct ObjectiveConfig {
     pub closure_epsilon: f64,
     /// Frames at each end of the demo the closure term draws from. Default 5.
     pub closure_window: usize,
+    /// Use only the end frame in the closure term: `−γ·‖Ec_end‖` (log errors) or
+    /// `−γ·log(ε + ‖Ec_end‖)` (pixels). The start frame is still, so nothing but this term
+    /// constrains its selection and the ratio form is gamed there; the end form asks that the
+    /// association the tracked reward finds shrinking is also *small* where the demo ends.
+    /// Default true.
+    pub closure_end_only: bool,
 }
 
 impl Default for ObjectiveConfig {
@@ -150,6 +156,7 @@ impl Default for ObjectiveConfig {
             gamma_closure: 0.5,
             closure_epsilon: 0.05,
             closure_window: 5,
+            closure_end_only: true,
         }
     }
 }
@@ -352,7 +359,8 @@ pub struct BatchLog {
     pub rsw: f64,
     /// Mean GCR penalty `‖b̄' − b̄‖²` (before α).
     pub gcr: f64,
-    /// Closure ratio `‖Ec_end‖ / ‖Ec_start‖` (0 when the term is off).
+    /// Closure ratio `‖Ec_end‖ / ‖Ec_start‖`, or the end value with
+    /// [`ObjectiveConfig::closure_end_only`] (0 when the term is off).
     pub closure_ratio: f64,
     /// The objective `J` that is maximised.
     pub objective: f64,
@@ -405,6 +413,14 @@ pub fn objective(
     }
     if let (true, Some((start, end))) = (config.closure, closure) {
         let term = match config.error_scale {
+            _ if config.closure_end_only => {
+                let end_value = match config.error_scale {
+                    ErrorScale::Log { .. } => stats[end].ec.clone(),
+                    ErrorScale::Pixels => (&stats[end].ec + config.closure_epsilon)?.log()?,
+                };
+                log.closure_ratio = f64::from(end_value.to_scalar::<f32>()?);
+                (end_value * (-config.gamma_closure))?
+            }
             // Errors are already logs: the log closure ratio is a difference.
             ErrorScale::Log { .. } => {
                 let log_ratio = (&stats[end].ec - &stats[start].ec)?;
