@@ -75,6 +75,9 @@ fn main() {
     if let Some(l) = std::env::var("LAMBDA").ok().and_then(|s| s.parse().ok()) {
         config.objective.lambda_rsw = l;
     }
+    if let Some(b) = std::env::var("BATCH").ok().and_then(|s| s.parse().ok()) {
+        config.batch = b;
+    }
     if std::env::var("STILL").is_ok() {
         config.skip_still = false;
     }
@@ -174,6 +177,49 @@ fn main() {
         })
         .collect();
     println!("demo top-1 ‖E‖ / best true ‖E‖ every 10 frames: {}", top1.join(" "));
+    // Oracle check: the tracked reward Σ tanh(−βΔ) over the moving transitions for (a) the true
+    // associations (mean change of the followed correct candidates), (b) the trained top-1.
+    {
+        let frames = demo.kernel_frames(0);
+        let pairs: Vec<(usize, usize)> = (0..frames.len() - 2).map(|t| (t, t + 2)).collect();
+        let tracked = vgs_learn::motion::tracked_norms(
+            skill.kernels[0].kind,
+            &frames,
+            &demo.grays,
+            &pairs,
+            &vgs_vision::KltConfig::default(),
+        );
+        let changes: Vec<vgs_learn::objective::TransitionChanges> = pairs
+            .iter()
+            .zip(&tracked)
+            .map(|(&(a, b), t)| vgs_learn::objective::TransitionChanges::new(frames[a], frames[b], t, config.objective.error_scale))
+            .collect();
+        let moving = vgs_learn::train::moving_transitions(&changes);
+        let beta = config.objective.beta.unwrap_or(10.0) as f32;
+        let (mut r_true, mut r_top, mut n_true) = (0.0f32, 0.0f32, 0);
+        for &i in &moving {
+            let (a, _) = pairs[i];
+            let f = frames[a];
+            let correct: Vec<usize> = (0..f.len())
+                .filter(|&c| tracked[i].forward[c].is_finite() && demo_video.correct(a, 0, &f.candidate_points(c)))
+                .collect();
+            if !correct.is_empty() {
+                let d = correct.iter().map(|&c| changes[i].forward[c]).sum::<f32>() / correct.len() as f32;
+                r_true += (-beta * d).tanh();
+                n_true += 1;
+            }
+            let g = vgs_learn::infer::relevance(&inference.model().nets[0], f).unwrap();
+            let top = (0..g.len()).max_by(|&x, &y| g[x].total_cmp(&g[y])).unwrap_or(0);
+            r_top += (-beta * changes[i].forward[top]).tanh();
+        }
+        println!(
+            "oracle: {} moving transitions; Σ r (hard selection): true associations {r_true:.2} (followed on {n_true}), trained top-1 {r_top:.2}",
+            moving.len()
+        );
+    }
+    if std::env::var("NOTEST").is_ok() {
+        return;
+    }
     let quick = std::env::var("QUICK").is_ok();
     let mut runs: Vec<(Demonstrator, Setting, Vec<u64>)> = vec![
         (Demonstrator::Human, Setting::Background, vec![11, 12, 13, 14, 15]),

@@ -89,43 +89,46 @@
 //! custom ops are the next step, DESIGN.md §5). Training the Sorting kernel (400 iterations)
 //! takes 39–64 s (`T = 1`: 39 s), inside the 120 s budget.
 //!
-//! Accuracy (`cargo run --release -p vgs-learn --example sorting`; trained on one rendered
-//! human Sorting demo, 150 frames, setting `default`, seed 1; top-1 Acc by the `vgs_sim::truth`
-//! region test; conAcc = lag-2 Pearson of `‖e_t‖`):
+//! Accuracy (`cargo run --release -p vgs-learn --example sorting`, `QUICK=1` for 2 + 2 test
+//! videos, `ROBOT=1` adds robot videos; trained on one rendered human Sorting demo, 150 frames,
+//! setting `default`, seed 1, 400 iterations; top-1 Acc by the `vgs_sim::truth` region test —
+//! the block's landing corner onto the L mark's inner corner, 2 cm spheres; conAcc = lag-2
+//! Pearson of `‖e_t‖`; residual = mean mass outside the top-10 on the test frames):
 //!
-//! | test videos (human, 150 frames) | Acc per video | mean Acc | conAcc per video |
+//! | objective (test: `background` 11–12, `random-target` 21–22) | Acc | conAcc | residual |
 //! |---|---|---|---|
-//! | `background`, seeds 11–15 | 40.7, 0.0, 36.7, 0.0, 0.0 % | 15.5 % | 0.84, 0.88, 0.78, −0.03, 0.58 |
-//! | `random-target`, seeds 21–25 | 41.3, 34.7, 0.0, 33.3, 6.7 % | 23.2 % | 0.60, −0.03, 0.82, 0.05, 0.87 |
+//! | independent reward, frozen convolutions (session 1; 5 + 5 videos) | 15.5 / 23.2 % | −0.03…0.88 | — |
+//! | tracked reward, frozen convolutions (`background` 11–14; the run stopped there) | 7.3, 0, 6.0, 0 % | 0.99, 0.41, 0.97, 0.53 | 1.1, 15, 0.9, 53 % |
+//! | tracked reward, trained convolutions (the default) | 0 % on all four | 0.98, 0.99, 0.98, 0.18 | 0.03–0.13 % |
+//! | the default with RSW off (`NORSW=1`) | 0 % on all four | 0.99, 0.95, 0.82, 1.00 | 3.0, 4.2, 0.01, 2.7 % |
+//! | the default with GCR off (`GCR=0`) | 0 % on all four | 0.99, 0.94, 0.88, 0.99 | 13, 16, 10, 10 % |
 //!
-//! **The 95 % / 0.9 target is not met.** On the demo itself the top-1 is correct on 33 % of
-//! the frames — exactly the frames after the block has been placed (90–149); the median rank
-//! of the true association among ≈ 770 candidates goes from ≈ 70 (untrained) to ≈ 15. The
-//! learned scorer recognises the *end configuration* (block corner on the L mark), not the two
-//! parts while they are apart. The §9 log (top-1 `‖E‖` / best true `‖E‖`, every 10th demo
-//! frame): `242/219 242/219 243/220 28/210 28/181 28/135 28/87 28/51 28/34 28/9 9/9 28/19 9/9
-//! 9/9 9/9` — before the carry a far pair of about the true length, during the carry a
-//! *rigid* 28 px pair (reward 0; once the softmax is peaky the closing pair gets no gradient),
-//! after placement the true pair (9 px). With τ = 4 inside `‖Ec‖`
-//! ([`objective::ObjectiveConfig::ec_temperature`]) the carry selection becomes a rigid 13 px
-//! pair and the four test videos give 42, 28, 41, 29 % (default τ = 1: 41, 0, 41, 35 %):
-//! within noise, so τ stays 1. Ablations (same demo, 2 + 2 test videos): the paper's pixel
-//! errors with §4.1's β, or the top-p `Ec`: 0–5 % (never finds the pair); the closure term
-//! (γ = 1): 0 % (gamed, see above); long frame gaps (2–150): 0–2 %; α_gcr = 10: 0–5 %
-//! (`‖b̄' − b̄‖²` stays ≈ 0, GCR as specified does not bind; a centred `b̄`,
-//! [`objective::ObjectiveConfig::gcr_center`], with α_gcr = 1: 0 %); RSW off: 0 % (the softmax stays
-//! flat); 16-pixel patches: 0 %; `T = 1`: 0–17 %. A *supervised* sanity check with the same
-//! network (`--example supervised`, cross-entropy on the true candidates of the demo) reaches
-//! 98 % on the demo, 91 % on a `random-target` video but 45 % on a `background` video: the
-//! 32×32 patches of the block corner carry the table texture, so even with labels the encoder
-//! does not transfer to a new table without augmentation. Edge (p2l, 3,420 candidates per
-//! frame at 20 keypoints): 0–6 %, ≈ 1 s per iteration. Insertion (p2p 24 keypoints ≈ 280
-//! pairs + l2l from 30 LSD segments, 200 iterations, 16 s): p2p 0 %, l2l 0–6 %; on 29 of 30
-//! evaluated demo frames no l2l candidate is correct at all (the detected segments rarely lie
-//! in the pen/cap axis regions), so l2l needs a better line front end first. Rim (p2c) was
-//! not run. Another training seed (`SEED=1`) gives the same picture: 23 % on the demo (the
-//! placed frames), 2–36 % on four test videos; there the true pair ranked 7th at iteration
-//! 100 before the selection collapsed onto the placed configuration.
+//! The regularisers (issue 4's two figures): with RSW the mean residual mass outside the
+//! top-10 on the test frames is 0.07 %, without it 2.5 % (35× larger; the paper reports
+//! ≈ 75 % vs < 0.1 %: our softmax sharpens from the reward alone once the convolutions learn).
+//! With GCR off conAcc does **not** drop here (mean 0.95 vs 0.78 with it; the default's mean
+//! is pulled down by one video, 0.18), so the issue's second figure is not reproduced; GCR
+//! does sharpen the selection (residual 12 % without it).
+//!
+//! **No accuracy target is met** (Sorting ≥ 95 %). What the tracked reward changed: the
+//! selected association now *is* a closing block-to-tray association on every frame of the
+//! demo and the test videos (error 258 → 43 px along the demo; conAcc ≈ 0.98 on three of four
+//! test videos; the paper's < 0.1 % residual mass), where the independent reward picked a far
+//! pair, then a rigid pair, then the placed pair. What it did not fix: the *exact* points.
+//! With frozen convolutions the selection was the L corner with a printed dot on the block's
+//! face that ends 20 px from it (a near-miss); with trained convolutions another tray corner
+//! with a block point. Per transition the true pair is in the top 4 % of shrinking
+//! candidates (`--example tracked_truth`), but only the last ≈ 10 frames of the approach
+//! separate it from its near-misses, and there KLT often loses the block corner (it slides over
+//! the mark). Levers not yet tried: more keypoints on the parts, a return (multi-step) reward
+//! with a tracker that survives the final approach, a per-frame softmax over fewer, longer-lived
+//! candidates. The end-only closure term (`closure`, `closure_end_only`) was tried once
+//! (γ = 0.5): the true pair's rank fell from ≈ 40 to ≈ 250.
+//!
+//! A bug found this session: the encoder's convolutions multiplied by a copy of their weights
+//! taken at construction, so training (and loading) never changed them; every number of
+//! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test
+//! `encoder_uses_the_current_conv_weights`).
 #![deny(missing_docs)]
 
 pub mod adam;
