@@ -93,8 +93,10 @@ impl LayerNorm {
 /// convolution).
 #[derive(Debug, Clone)]
 pub struct Conv3x3 {
-    /// `[9·in, out]`, rows ordered `(ky, kx, c)`.
-    weight_cols: Tensor,
+    /// `[out, in, 3, 3]`, sharing storage with the variable. The `[9·in, out]` matrix is
+    /// rearranged from it on every forward pass: a rearranged *copy* kept here would not see
+    /// later changes of the variable (training steps, loaded weights).
+    weight: Tensor,
     bias: Tensor,
     input: usize,
     output: usize,
@@ -106,9 +108,7 @@ impl Conv3x3 {
         let bound = 1.0 / ((9 * input) as f32).sqrt();
         let weight = store.add(&format!("{name}.weight"), &[output, input, 3, 3], Init::Uniform(bound))?;
         let bias = store.add(&format!("{name}.bias"), &[output], Init::Uniform(bound))?;
-        // [out, in, ky, kx] → [ky, kx, in, out] → [9·in, out]
-        let weight_cols = weight.permute((2, 3, 1, 0))?.reshape((9 * input, output))?;
-        Ok(Self { weight_cols, bias, input, output })
+        Ok(Self { weight, bias, input, output })
     }
 
     /// Output side for an input side (`⌈side / 2⌉`).
@@ -144,7 +144,9 @@ impl Conv3x3 {
         let padded = x.pad_with_zeros(1, 1, 1)?.pad_with_zeros(2, 1, 1)?;
         let flat = padded.reshape((b, (side + 2) * (side + 2) * c))?;
         let columns = flat.index_select(index, 1)?.reshape((b * out * out, 9 * c))?;
-        let y = columns.matmul(&self.weight_cols)?.broadcast_add(&self.bias)?.relu()?;
+        // [out, in, ky, kx] → [ky, kx, in, out] → [9·in, out], rows ordered (ky, kx, c)
+        let weight_cols = self.weight.permute((2, 3, 1, 0))?.reshape((9 * self.input, self.output))?;
+        let y = columns.matmul(&weight_cols)?.broadcast_add(&self.bias)?.relu()?;
         Ok(y.reshape((b, out, out, self.output))?)
     }
 }

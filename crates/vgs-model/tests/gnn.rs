@@ -184,3 +184,18 @@ fn inference_mode_matches_training_mode() {
         assert!((a - b).abs() < 1e-4, "{a} vs {b}");
     }
 }
+
+/// Regression: the convolutions once multiplied by a rearranged copy of their kernel taken at
+/// construction, so training steps and loaded weights never reached the encoder's forward pass.
+#[test]
+fn encoder_uses_the_current_conv_weights() {
+    let model = net(KernelKind::P2p, 0);
+    let patches: Vec<f32> = (0..2 * 3 * 32 * 32).map(|i| ((i % 97) as f32 / 97.0) - 0.5).collect();
+    let before: Vec<f32> = model.encode_slice(&patches, 2).unwrap().flatten_all().unwrap().to_vec1().unwrap();
+    for i in 0..3 {
+        let var = &model.vars()[&format!("encoder.conv{i}.weight")];
+        var.set(&(var.as_tensor() * -1.5).unwrap()).unwrap();
+    }
+    let after: Vec<f32> = model.encode_slice(&patches, 2).unwrap().flatten_all().unwrap().to_vec1().unwrap();
+    assert!(before.iter().zip(&after).any(|(a, b)| (a - b).abs() > 1e-3), "conv weights changed, embeddings did not");
+}
