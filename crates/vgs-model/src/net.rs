@@ -9,6 +9,7 @@ use vgs_geometry::KernelKind;
 use crate::config::ModelConfig;
 use crate::encoder::PatchEncoder;
 use crate::error::{ModelError, Result};
+use crate::fused::FusedNet;
 use crate::gnn::{CandidateBatch, Gnn, GnnOutput};
 use crate::layers::Mode;
 use crate::params::ParamStore;
@@ -88,6 +89,12 @@ impl KernelNet {
         let patches = Tensor::from_slice(data, (count, 3, s, s), self.device())?;
         let embeddings = self.encoder.forward_mode(&patches, Mode::Inference)?;
         self.gnn.forward_mode(&embeddings, batch, Mode::Inference)
+    }
+
+    /// A [`FusedNet`] snapshot of the current weights: the fast CPU inference path (rebuild it
+    /// after the weights change).
+    pub fn fused(&self) -> Result<FusedNet> {
+        FusedNet::new(self)
     }
 
     /// Scores and latents of a batch of candidates over stacked embeddings.
