@@ -4,6 +4,10 @@
 //! [`Inference`] keeps the detectors and the networks; [`Inference::infer`] runs the front end
 //! and every kernel on one image. A kernel whose frame has no usable candidate returns
 //! `valid = false` with empty points and error (the caller holds its last error, gap G18).
+//!
+//! Networks on the CPU run on the fused plain-Rust path ([`vgs_model::FusedNet`], a weight
+//! snapshot taken when the [`Inference`] is built, ≈ 4× faster than candle at N = 60); others
+//! run on candle ([`Backend`]).
 
 use std::path::Path;
 
@@ -11,7 +15,9 @@ use candle_core::Device;
 use image::RgbImage;
 use serde::{Deserialize, Serialize};
 use vgs_geometry::KernelKind;
-use vgs_model::{CandidateBatch, FrameCandidates, KernelEntry, KernelNet, ModelConfig, ModelMeta, SkillModel};
+use vgs_model::{
+    CandidateBatch, FrameCandidates, FusedNet, KernelEntry, KernelNet, ModelConfig, ModelMeta, SkillModel,
+};
 
 use crate::data::{FrontEnd, FrontEndConfig, KernelFrame};
 use crate::error::{LearnError, Result};
@@ -65,9 +71,23 @@ pub fn relevance(net: &KernelNet, frame: &KernelFrame) -> Result<Vec<f64>> {
     Ok(vgs_geometry::select::softmax(&scores)?)
 }
 
+/// [`relevance`] on the fused path.
+pub fn fused_relevance(net: &FusedNet, frame: &KernelFrame) -> Result<Vec<f64>> {
+    if frame.is_empty() {
+        return Ok(Vec::new());
+    }
+    let scores = net.score_frame(&frame.patches, frame.points.len(), &frame.candidates)?.scores;
+    let scores: Vec<f64> = scores.into_iter().map(f64::from).collect();
+    Ok(vgs_geometry::select::softmax(&scores)?)
+}
+
 /// The answer of one kernel for a prepared frame.
 pub fn kernel_output(net: &KernelNet, settings: &KernelSettings, frame: &KernelFrame) -> Result<KernelOutput> {
-    let g = relevance(net, frame)?;
+    Ok(ranked_output(relevance(net, frame)?, settings, frame))
+}
+
+/// Top-1 and top-[`TOP_K`] of a frame from its relevances `g`.
+fn ranked_output(g: Vec<f64>, settings: &KernelSettings, frame: &KernelFrame) -> KernelOutput {
     let top: Vec<Ranked> = vgs_geometry::select::top_p_indices(&g, TOP_K)
         .into_iter()
         .map(|c| Ranked {
@@ -78,7 +98,7 @@ pub fn kernel_output(net: &KernelNet, settings: &KernelSettings, frame: &KernelF
         })
         .collect();
     let best = top.first();
-    Ok(KernelOutput {
+    KernelOutput {
         name: settings.name.clone(),
         kind: settings.kind.name().to_string(),
         valid: best.is_some(),
@@ -86,7 +106,7 @@ pub fn kernel_output(net: &KernelNet, settings: &KernelSettings, frame: &KernelF
         error: best.map(|b| b.error.clone()).unwrap_or_default(),
         confidence: best.map_or(0.0, |b| b.confidence),
         top,
-    })
+    }
 }
 
 /// A fresh model for `skill`: one network per kernel, kernel `i` initialised from
@@ -150,18 +170,46 @@ pub fn skill_of(meta: &ModelMeta) -> Result<(Skill, FrontEndConfig)> {
     Ok((skill, front))
 }
 
+/// Which code runs a kernel's network in [`Inference`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Backend {
+    /// The fused plain-Rust CPU path ([`FusedNet`]): networks on the CPU.
+    Fused,
+    /// candle ([`KernelNet::score_frame`]): networks on another device, or when asked for.
+    Candle,
+}
+
+/// Fused snapshots of the networks that live on the CPU (`None`: candle runs it).
+fn fused_nets(model: &SkillModel) -> Result<Vec<Option<FusedNet>>> {
+    model.nets.iter().map(|net| Ok(if net.device().is_cpu() { Some(net.fused()?) } else { None })).collect()
+}
+
 /// A trained skill ready to run on frames.
 #[derive(Debug)]
 pub struct Inference {
     model: SkillModel,
     front: FrontEnd,
+    fused: Vec<Option<FusedNet>>,
 }
 
 impl Inference {
-    /// Detectors and networks for `model`.
+    /// Detectors and networks for `model`; CPU networks get a fused weight snapshot.
     pub fn new(model: SkillModel) -> Result<Self> {
         let (skill, front) = skill_of(&model.meta)?;
-        Ok(Self { front: FrontEnd::new(&front, &skill)?, model })
+        Ok(Self { front: FrontEnd::new(&front, &skill)?, fused: fused_nets(&model)?, model })
+    }
+
+    /// The backend of each kernel, in skill order.
+    pub fn backends(&self) -> Vec<Backend> {
+        self.fused.iter().map(|f| if f.is_some() { Backend::Fused } else { Backend::Candle }).collect()
+    }
+
+    /// Runs every kernel on candle (`false`) or back on the fused path where the network is on
+    /// the CPU (`true`, the default; takes a fresh weight snapshot). Call it with `true` after
+    /// changing the weights through [`Inference::model`].
+    pub fn set_fused(&mut self, fused: bool) -> Result<()> {
+        self.fused = if fused { fused_nets(&self.model)? } else { vec![None; self.model.nets.len()] };
+        Ok(())
     }
 
     /// Loads `NAME.json` + `NAME.safetensors` onto `device`.
@@ -187,7 +235,7 @@ impl Inference {
 
     /// Every kernel's answer for frames already through the front end (`frames[kernel]`).
     pub fn infer_prepared(&self, frames: &[KernelFrame]) -> Result<Vec<KernelOutput>> {
-        outputs(&self.model, self.front.skill(), frames)
+        outputs(&self.model, &self.fused, self.front.skill(), frames)
     }
 }
 
@@ -196,11 +244,19 @@ impl Inference {
 pub fn infer(model: &SkillModel, image: &RgbImage) -> Result<Vec<KernelOutput>> {
     let (skill, front) = skill_of(&model.meta)?;
     let frames = FrontEnd::new(&front, &skill)?.frame(image)?;
-    outputs(model, &skill, &frames)
+    outputs(model, &fused_nets(model)?, &skill, &frames)
 }
 
-fn outputs(model: &SkillModel, skill: &Skill, frames: &[KernelFrame]) -> Result<Vec<KernelOutput>> {
-    if frames.len() != skill.kernels.len() || model.nets.len() != skill.kernels.len() {
+fn outputs(
+    model: &SkillModel,
+    fused: &[Option<FusedNet>],
+    skill: &Skill,
+    frames: &[KernelFrame],
+) -> Result<Vec<KernelOutput>> {
+    if frames.len() != skill.kernels.len()
+        || model.nets.len() != skill.kernels.len()
+        || fused.len() != skill.kernels.len()
+    {
         return Err(LearnError::InvalidConfig(format!(
             "{} kernel frames and {} networks for a skill of {} kernels",
             frames.len(),
@@ -211,8 +267,11 @@ fn outputs(model: &SkillModel, skill: &Skill, frames: &[KernelFrame]) -> Result<
     skill
         .kernels
         .iter()
-        .zip(&model.nets)
+        .zip(model.nets.iter().zip(fused))
         .zip(frames)
-        .map(|((settings, net), frame)| kernel_output(net, settings, frame))
+        .map(|((settings, (net, fused)), frame)| match fused {
+            Some(fused) => Ok(ranked_output(fused_relevance(fused, frame)?, settings, frame)),
+            None => kernel_output(net, settings, frame),
+        })
         .collect()
 }

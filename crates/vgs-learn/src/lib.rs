@@ -14,7 +14,7 @@
 //! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
 //! | [`checkpoint`] | atomic checkpoint files; resume continues exactly |
 //! | [`diagnose`] | ground-truth diagnostics: Acc proxy and the rank of the true association (§9) |
-//! | [`infer`](mod@infer) | [`Inference`] / [`infer()`]: per kernel valid flag, top-1 points, error, confidence, top-5 |
+//! | [`infer`](mod@infer) | [`Inference`] / [`infer()`]: per kernel valid flag, top-1 points, error, confidence, top-5; CPU networks on the fused path ([`Backend`]) |
 //! | [`error`] | [`LearnError`] |
 //!
 //! ## Public API in one screen
@@ -129,6 +129,6 @@ pub mod train;
 
 pub use data::{Demo, FrontEnd, FrontEndConfig, KernelFrame};
 pub use error::{LearnError, Result};
-pub use infer::{infer, Inference, KernelOutput, Ranked};
+pub use infer::{infer, Backend, Inference, KernelOutput, Ranked};
 pub use skill::{KernelSettings, PointSource, Skill};
 pub use train::{train, Progress, TrainConfig, TrainOptions, TrainOutcome};
