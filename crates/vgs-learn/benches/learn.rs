@@ -1,5 +1,6 @@
 //! `cargo bench -p vgs-learn`: a training step and inference per 640×480 frame at N = 60 and
-//! N = 200 (p2p, default model), on a rendered Sorting demo.
+//! N = 200 (p2p, default model), on a rendered Sorting demo; inference on the fused path (the
+//! default) and on candle (`_candle`), and the parts of a frame: front end, network alone.
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -11,6 +12,7 @@ use vgs_learn::infer::{new_skill_model, Inference};
 use vgs_learn::objective::{frame_stats, objective};
 use vgs_learn::skill::Skill;
 use vgs_learn::train::TrainConfig;
+use vgs_model::{CandidateBatch, FrameCandidates};
 use vgs_sim::{Setting, Task};
 
 #[global_allocator]
@@ -62,16 +64,32 @@ fn benches(c: &mut Criterion) {
                 adam.step(&j.neg().unwrap().backward().unwrap(), 1.0).unwrap();
             })
         });
+        let fused = net.fused().unwrap();
+        let prepared = fe.frame(&textured).unwrap().remove(0);
+        let (count, pairs) = (prepared.points.len(), prepared.len());
+        c.bench_function(&format!("front_end_640x480_n{n}_{count}_points"), |b| {
+            b.iter(|| fe.frame(&textured).unwrap())
+        });
+        c.bench_function(&format!("network_fused_n{n}_{pairs}_candidates"), |b| {
+            b.iter(|| fused.score_frame(&prepared.patches, count, &prepared.candidates).unwrap())
+        });
+        let described = FrameCandidates { indices: &prepared.candidates, node_offset: 0, node_count: count };
+        let batch = CandidateBatch::new(2, &[described], &Device::Cpu).unwrap();
+        c.bench_function(&format!("network_candle_n{n}_{pairs}_candidates"), |b| {
+            b.iter(|| net.score_frame(&prepared.patches, count, &batch).unwrap().scores.to_vec1::<f32>().unwrap())
+        });
         let mut inference = Inference::new(model).unwrap();
-        if n == 60 {
-            c.bench_function("infer_rendered_frame_640x480_n60", |b| {
-                b.iter(|| inference.infer(&video.images[60]).unwrap())
+        for (suffix, on) in [("", true), ("_candle", false)] {
+            inference.set_fused(on).unwrap();
+            if n == 60 {
+                c.bench_function(&format!("infer_rendered_frame_640x480_n60{suffix}"), |b| {
+                    b.iter(|| inference.infer(&video.images[60]).unwrap())
+                });
+            }
+            c.bench_function(&format!("infer_textured_frame_640x480_n{n}_{count}_points{suffix}"), |b| {
+                b.iter(|| inference.infer(&textured).unwrap())
             });
         }
-        let count = fe.frame(&textured).unwrap()[0].points.len();
-        c.bench_function(&format!("infer_textured_frame_640x480_n{n}_{count}_points"), |b| {
-            b.iter(|| inference.infer(&textured).unwrap())
-        });
     }
 }
 

@@ -61,21 +61,28 @@
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
-//! Speed (`cargo bench -p vgs-learn`; p2p, default model `h = 32, T = 2`; machine load 1–2,
-//! so ±30 %):
+//! Speed (`cargo bench -p vgs-learn`; p2p, default model `h = 32, T = 2`; training rows at
+//! machine load 1–2, inference rows at load ≈ 4.5 (median of three runs' medians, BENCHMARKS.md);
+//! ±30 %):
 //!
 //! | what | time |
 //! |---|---|
 //! | training step, 2 transitions (4 frames, ≈ 670 candidates each) | ≈ 127 ms |
 //! | training step, 4 frames at N = 200 (19,900 candidates each) | ≈ 4.9 s |
-//! | inference, rendered 640×480 Sorting frame (≈ 40 keypoints found, ≈ 700 pairs) | ≈ 9–15 ms (65–108 fps) |
-//! | inference, textured 640×480 frame with N = 60 (1,770 pairs): front end ≈ 6 ms + network ≈ 21 ms | ≈ 21–32 ms (31–48 fps) |
-//! | inference, textured frame with N = 200 (19,900 pairs) | ≈ 160–230 ms |
+//! | inference, rendered 640×480 Sorting frame (≈ 40 keypoints found, ≈ 700 pairs) | 3.6 ms (candle: 10.7 ms) |
+//! | inference, textured 640×480 frame with N = 60 (1,770 pairs): front end 3.9 ms + network 3.8 ms | **7.8 ms (128 fps)** (candle: 22.9 ms, 44 fps) |
+//! | inference, textured frame with N = 200 (19,900 pairs) | 32 ms (candle: 191 ms) |
 //!
-//! So the ≥ 60 fps target holds on the rendered scenes (which give ≈ 40 keypoints) but not
-//! with a full 60 keypoints: the graph network's per-op cost in candle dominates (fused
-//! custom ops are the next step, DESIGN.md §5). Training the Sorting kernel (400 iterations)
-//! takes 39–64 s (`T = 1`: 39 s), inside the 120 s budget.
+//! [`Inference`] runs CPU networks on `vgs_model::FusedNet` (a plain-Rust forward pass over a
+//! snapshot of the weights, same scores as candle to ≈ 1e-6), so the ≥ 60 fps target at N = 60
+//! holds with a 2× margin even on the loaded machine; the network is ≈ 4.5× faster than candle's
+//! (per-op allocation and dispatch dominated there, DESIGN.md §5). Training still runs on
+//! candle. Training the Sorting kernel (400 iterations) takes 39–64 s (`T = 1`: 39 s), inside
+//! the 120 s budget.
+//!
+//! **The training and accuracy figures in this section predate a vgs-model fix**: until then the
+//! encoder's convolutions multiplied by a copy of their *initial* kernels, so they never trained
+//! (their variables did, unseen). They need re-measuring with trainable convolutions.
 //!
 //! Accuracy (`cargo run --release -p vgs-learn --example sorting`; trained on one rendered
 //! human Sorting demo, 150 frames, setting `default`, seed 1; top-1 Acc by the `vgs_sim::truth`

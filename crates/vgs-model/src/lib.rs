@@ -14,12 +14,15 @@
 //! | [`encoder`] | [`encoder::PatchEncoder`]: `[N, 3, S, S]` → `[N, h]` |
 //! | [`gnn`] | [`CandidateBatch`] (candidates of several frames, node-major gather) and [`Gnn`] (messages, GRU, readout, score) |
 //! | [`net`] | [`KernelNet`] = encoder + graph network of one kernel kind |
+//! | [`fused`] | [`FusedNet`]: a snapshot of a [`KernelNet`]'s weights with a plain-Rust CPU forward pass for inference (≈ 4.5× candle at N = 60) |
 //! | [`file`](mod@file) | [`SkillModel`], [`ModelMeta`]: model files, atomic save, checked load |
 //! | [`error`] | [`ModelError`] |
 //!
-//! Training uses the differentiable forward passes ([`KernelNet::encode`], [`KernelNet::score`]);
-//! inference uses [`KernelNet::score_frame`] ([`layers::Mode::Inference`]: candle's fused layer
-//! norm, same values to 1e-4, no backward pass).
+//! Training uses the differentiable forward passes ([`KernelNet::encode`], [`KernelNet::score`]).
+//! Inference on the CPU uses [`FusedNet`] ([`KernelNet::fused`]: the weights read once into
+//! plain vectors, the whole network without candle; equal to candle to ≈ 1e-6, tested to 1e-4
+//! for every kernel kind); elsewhere [`KernelNet::score_frame`] ([`layers::Mode::Inference`]:
+//! candle with its fused layer norm, no backward pass).
 //!
 //! The code is device-generic (every constructor takes a [`Device`]); the `cuda` feature
 //! enables candle's CUDA backend (off by default). Binaries should install `mimalloc` as the
@@ -76,7 +79,25 @@
 //! convolution). On Sorting, `T = 1` trained as well as `T = 2` on the demo (both select the
 //! true pair only after placement; see `vgs-learn`), so `T = 1` is the cheaper choice when
 //! inference speed matters. One thread is faster than two for these small ops on a busy
-//! machine (`RAYON_NUM_THREADS=1`: 21 ms vs 23 ms for the network at N = 60).
+//! machine (`RAYON_NUM_THREADS=1`: 21 ms vs 23 ms for the network at N = 60). The columns above
+//! are candle's; inference no longer runs there on the CPU:
+//!
+//! ## Inference: candle vs [`FusedNet`] (default sizes, one core, load ≈ 4.5; BENCHMARKS.md)
+//!
+//! | kernel, frame | candle: encoder + graph network | fused: encoder + graph network |
+//! |---|---|---|
+//! | p2p, N = 60, 1,770 pairs (criterion median of 3 runs) | 17.1 ms | **3.8 ms** |
+//! | p2p, N = 60 (`timing` example, 3 runs) | 4.6–4.9 + 8.6–9.4 ms | 1.0–1.1 + 2.1 ms |
+//! | p2p, N = 200, 19,900 pairs (criterion) | 150 ms | **29 ms** |
+//! | p2l, 20 keypoints, 3,420 triples (`timing`) | 1.9 + 34.8 ms | 0.4 + 6.0 ms |
+//! | l2l, 30 segments, 435 pairs (`timing`) | 4.9 + 5.6 ms | 1.1 + 1.1 ms |
+//! | p2c, 10 keypoints, 1,260 sextuples (`timing`) | 1.0 + 24.2 ms | 0.2 + 4.1 ms |
+//!
+//! The arithmetic is small (≈ 55–75 M multiply-adds at N = 60, p2p); candle's cost was per-op
+//! allocation, copies and scalar transcendentals (see [`fused`] for the profile and the
+//! tricks). Until the fused path, the encoder's convolutions also had a bug: they multiplied by
+//! a copy of their initial kernels taken at construction, so training and loaded weights never
+//! reached them (fixed; `tests/gnn.rs::encoder_uses_the_current_conv_weights`).
 #![deny(missing_docs)]
 
 pub mod config;

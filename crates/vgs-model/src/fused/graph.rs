@@ -34,7 +34,8 @@ use crate::config::ModelConfig;
 use crate::error::{ModelError, Result};
 
 /// Candidates per block: the per-block buffers of a p2p block (≈ 260 KB) stay in the L2
-/// cache; measured 128 vs 64 and 256 (see the crate docs).
+/// cache. Measured at N = 60 (p2p, load ≈ 4): blocks of 64, 128, 256 and 512 candidates were
+/// indistinguishable within the machine's noise (2.2–2.9 ms for the graph network).
 pub(crate) const BLOCK: usize = 128;
 
 /// The graph network's weights, rearranged for the fused forward pass.

@@ -1,17 +1,21 @@
 //! [`FusedNet`]: a plain-Rust CPU forward pass of a [`KernelNet`] for inference.
 //!
-//! Why it exists: on this project's CPU the candle graph of one frame (N = 60 keypoints, 1,770
-//! p2p candidates, default sizes) costs ≈ 14–21 ms, of which the arithmetic is a small part
-//! (≈ 60 M multiply-adds, under 1 ms at the matrix-product speed measured in [`ops`]); the
+//! Why it exists: on this project's CPU candle runs one frame's network (N = 60 keypoints,
+//! 1,770 p2p candidates, default sizes) in ≈ 13–21 ms, of which the arithmetic is a small part
+//! (≈ 55–75 M multiply-adds, about 1 ms at the matrix-product speed measured in `ops`); the
 //! rest is candle's per-op cost on small tensors — a fresh, zeroed output buffer per op
-//! (`perf`: 18 % of the frame in the kernel's page clearing, 16 % in `memcpy`/`memset`),
-//! elementwise passes that each sweep a whole tensor, `index_select` / `cat` copies, and
-//! scalar `expm1f`/`tanhf`. The fused path reads the weights **once** into plain vectors
-//! ([`FusedNet::new`]), then runs the whole network with reused buffers: the encoder as im2col
-//! + one matrix product per layer, the graph network on blocks of candidates whose buffers
-//! stay in the L2 cache, elementwise work fused into single passes with a vectorisable `exp`,
-//! and the message layer norm split into per-state precomputation (module `graph`: exact
-//! algebra, so round 0 of message passing needs per-node work only).
+//! (`perf` on the `vgs-learn` timing example: 18 % of all samples in the kernel's page
+//! clearing, 16 % in `memcpy`/`memset`), elementwise passes that each sweep a whole tensor,
+//! `index_select` / `cat` copies, and scalar `expm1f`/`expf`/`tanhf` (12 %).
+//!
+//! The fused path reads the weights **once** into plain vectors ([`FusedNet::new`]), then runs
+//! the whole network with reused buffers: the encoder as an im2col copy and one matrix product
+//! per layer, the graph network on blocks of candidates whose buffers stay in the L2 cache,
+//! elementwise work fused into single passes with a vectorisable `exp` (AVX2 variants picked at
+//! run time), and the message layer norm split into per-state precomputation (module `graph`:
+//! exact algebra, so round 0 of message passing needs per-node work only). Measured: the
+//! network of one N = 60 frame in 3.8 ms instead of 17.1 ms (criterion medians, load ≈ 4.5; the
+//! crate docs have the table).
 //!
 //! It is for inference only (no gradients) and computes the same function as
 //! [`KernelNet::score_frame`] (tests: equal to 1e-4 on scores and latents for every kernel
