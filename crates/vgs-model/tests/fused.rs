@@ -138,6 +138,8 @@ fn fused_bad_inputs_are_errors_not_panics() {
     assert!(fused.score_frame(&patches, 4, &[0, 1]).is_err(), "ragged candidates");
     assert!(fused.score_frame(&patches, 4, &[0, 1, 4]).is_err(), "index out of range");
     assert!(fused.score(&[0.0; 10], 1, &[0, 0, 0]).is_err(), "embeddings of the wrong width");
+    assert!(fused.score_frame(&patches, usize::MAX, &[0, 1, 2]).is_err(), "absurd count");
+    assert!(fused.score(&[0.0; 32], usize::MAX, &[0, 0, 0]).is_err(), "absurd count");
     let empty = fused.score_frame(&patches, 4, &[]).unwrap();
     assert!(empty.scores.is_empty() && empty.latent.is_empty());
     assert_eq!(empty.latent_of(0), None);

@@ -92,7 +92,7 @@ impl FusedNet {
     /// `Err(InvalidInput)` when `patches` has another length.
     pub fn encode(&self, patches: &[f32], count: usize) -> Result<Vec<f32>> {
         let s = self.config.patch_size;
-        if patches.len() != count * 3 * s * s {
+        if count.checked_mul(3 * s * s) != Some(patches.len()) {
             return Err(ModelError::InvalidInput(format!(
                 "{} patch values for {count} patches of {s}×{s}×3",
                 patches.len()
@@ -112,7 +112,7 @@ impl FusedNet {
                 candidates.len()
             )));
         }
-        if embeddings.len() != count * h {
+        if count.checked_mul(h) != Some(embeddings.len()) {
             return Err(ModelError::InvalidInput(format!(
                 "{} embedding values for {count} nodes of width {h}",
                 embeddings.len()
