@@ -192,7 +192,9 @@ fn main() {
         let changes: Vec<vgs_learn::objective::TransitionChanges> = pairs
             .iter()
             .zip(&tracked)
-            .map(|(&(a, b), t)| vgs_learn::objective::TransitionChanges::new(frames[a], frames[b], t, config.objective.error_scale))
+            .map(|(&(a, b), t)| {
+                vgs_learn::objective::TransitionChanges::new(frames[a], frames[b], t, config.objective.error_scale)
+            })
             .collect();
         let moving = vgs_learn::train::moving_transitions(&changes);
         let beta = config.objective.beta.unwrap_or(10.0) as f32;

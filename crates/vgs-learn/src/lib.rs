@@ -89,12 +89,10 @@
 //! snapshot of the weights, same scores as candle to ≈ 1e-6), so the ≥ 60 fps target at N = 60
 //! holds with a 2× margin even on the loaded machine; the network is ≈ 4.5× faster than candle's
 //! (per-op allocation and dispatch dominated there, DESIGN.md §5). Training still runs on
-//! candle. Training the Sorting kernel (400 iterations) takes 39–64 s (`T = 1`: 39 s), inside
-//! the 120 s budget.
-//!
-//! **The training and accuracy figures in this section predate a vgs-model fix**: until then the
-//! encoder's convolutions multiplied by a copy of their *initial* kernels, so they never trained
-//! (their variables did, unseen). They need re-measuring with trainable convolutions.
+//! candle. Training the Sorting kernel (400 iterations, tracked reward, trainable convolutions,
+//! including the 4 s KLT precompute) took 117 s at load ≈ 3 with another build running —
+//! inside the 120 s budget only just (BENCHMARKS.md); the training-step rows above predate the
+//! convolution fix (the helper measured 166–212 ms per step after it, at load ≈ 4.5).
 //!
 //! Accuracy (`cargo run --release -p vgs-learn --example sorting`, `QUICK=1` for 2 + 2 test
 //! videos, `ROBOT=1` adds robot videos; trained on one rendered human Sorting demo, 150 frames,
@@ -131,6 +129,17 @@
 //! with a tracker that survives the final approach, a per-frame softmax over fewer, longer-lived
 //! candidates. The end-only closure term (`closure`, `closure_end_only`) was tried once
 //! (γ = 0.5): the true pair's rank fell from ≈ 40 to ≈ 250.
+//!
+//! **Objective or optimiser?** The example's oracle line sums the tracked reward
+//! `tanh(−βΔ)` over the demo's 108 moving transitions for a hard selection: the true
+//! associations (mean change of the correct, followed candidates) earn 32.3 at the default
+//! β = 10 / floor 10; the trained top-1 earns 24.4, and with τ = 8 it earns 32.4 while being
+//! wrong on every demo frame — so at β = 10 the objective has near-miss optima worth as much as
+//! the truth (every shrinking step saturates). At β = 3 / floor 3 the truth earns 13.6 and the
+//! trained top-1 8.1–8.7 (τ = 4 or 8): there the objective prefers the truth and the optimiser
+//! does not find it. Next levers follow from that: a less saturated reward *and* a better
+//! optimiser (restarts chosen by `J`, slower sharpening of the softmax), or more signal in the
+//! final approach (better tracking of the block corner as it slides over the mark).
 //!
 //! A bug found this session: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

@@ -494,7 +494,7 @@ mod tests {
     fn tracked_ascent_selects_the_candidate_that_shrinks() {
         let net = small_net();
         let (a, b) = (frame([50.0, 50.0, 50.0]), frame([50.0, 50.0, 50.0]));
-        let config = ObjectiveConfig { top_p: 1, ..ObjectiveConfig::default() };
+        let config = ObjectiveConfig { top_p: 1, ec_temperature: 1.0, ..ObjectiveConfig::default() };
         let changes = vec![TransitionChanges { forward: vec![0.0, -0.3, 0.1], backward: vec![0.0, -0.3, 0.1] }];
         let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
         let independent: f32 = reward_delta(&stats[0], &stats[1], None).unwrap().to_scalar().unwrap();
