@@ -105,6 +105,7 @@
 //! | independent reward, frozen convolutions (session 1; 5 + 5 videos) | 15.5 / 23.2 % | −0.03…0.88 | — |
 //! | tracked reward, frozen convolutions (`background` 11–14; the run stopped there) | 7.3, 0, 6.0, 0 % | 0.99, 0.41, 0.97, 0.53 | 1.1, 15, 0.9, 53 % |
 //! | tracked reward, trained convolutions (the default) | 0 % on all four | 0.98, 0.99, 0.98, 0.18 | 0.03–0.13 % |
+//! | the default, robot videos (`ROBOT=1`: random-target 31–32, camera 41–42, occlusion 51–52) | 0 % on all six | means 0.67, 0.61, 0.69 | 0.00, 0.00, 8.3 % |
 //! | the default with RSW off (`NORSW=1`) | 0 % on all four | 0.99, 0.95, 0.82, 1.00 | 3.0, 4.2, 0.01, 2.7 % |
 //! | the default with GCR off (`GCR=0`) | 0 % on all four | 0.99, 0.94, 0.88, 0.99 | 13, 16, 10, 10 % |
 //!
