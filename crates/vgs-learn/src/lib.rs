@@ -137,8 +137,9 @@
 //! β = 10 / floor 10; the trained top-1 earns 24.4, and with τ = 8 it earns 32.4 while being
 //! wrong on every demo frame — so at β = 10 the objective has near-miss optima worth as much as
 //! the truth (every shrinking step saturates). At β = 3 / floor 3 the truth earns 13.6 and the
-//! trained top-1 8.1–8.7 (τ = 4 or 8): there the objective prefers the truth and the optimiser
-//! does not find it. Next levers follow from that: a less saturated reward *and* a better
+//! trained top-1 8.1–8.7 (τ = 4 or 8), but another training seed reaches 12.4 while still wrong
+//! on every demo frame, and with RSW off (λ = 0) the selection stays on static pairs (−0.2):
+//! even there near-miss associations come within ≈ 9 % of the truth. Next levers follow from that: a less saturated reward *and* a better
 //! optimiser (restarts chosen by `J`, slower sharpening of the softmax), or more signal in the
 //! final approach (better tracking of the block corner as it slides over the mark).
 //!
