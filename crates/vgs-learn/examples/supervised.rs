@@ -1,11 +1,12 @@
 //! Sanity check: can the network represent and generalise the true association when told it?
+//! `cargo run --release -p vgs-learn --example supervised` (`NOAUG=1`: no augmentation).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use candle_core::{Tensor, D};
 use vgs_learn::adam::Adam;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig, KernelFrame};
 use vgs_learn::infer::{new_skill_model, Inference};
-use vgs_learn::objective::{frame_stats, ObjectiveConfig};
+use vgs_learn::objective::{frame_stats_with, FrameAugment, ObjectiveConfig};
 use vgs_learn::skill::Skill;
 use vgs_sim::{Setting, Task};
 #[global_allocator]
@@ -37,7 +38,20 @@ fn main() {
             continue;
         }
         let subset: Vec<&KernelFrame> = ts.iter().map(|&t| frames[t]).collect();
-        let stats = frame_stats(net, &subset, &cfg).unwrap();
+        // `NOAUG=1`: without the photometric augmentation of vgs_learn::augment.
+        let mut augment_config = vgs_learn::augment::AugmentConfig::default();
+        augment_config.enabled = std::env::var("NOAUG").is_err();
+        if std::env::var("MILD").is_ok() {
+            augment_config.hue = 0.35;
+            augment_config.saturation = 0.2;
+            augment_config.gain = 0.2;
+        }
+        let augment = FrameAugment {
+            patch: &fc.patch,
+            config: &augment_config,
+            seeds: ts.iter().map(|&t| (it * 1000 + t) as u64).collect(),
+        };
+        let stats = frame_stats_with(net, &subset, &cfg, Some(&augment)).unwrap();
         let mut loss = Vec::new();
         for (s, &t) in stats.iter().zip(&ts) {
             let mask = Tensor::from_slice(&masks[t], masks[t].len(), &candle_core::Device::Cpu).unwrap();

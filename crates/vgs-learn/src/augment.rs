@@ -1,11 +1,21 @@
-//! Photometric augmentation of a frame's patches during training.
+//! Photometric augmentation of a frame's patches during training (off by default).
 //!
-//! **Why (measured).** One demo shows one table, one light. A supervised check with the true
-//! candidates as labels (`--example supervised`) reached 98 % on the demo and 91 % on a
-//! `random-target` video but 45 % on a `background` video: the 32×32 patches around the block
-//! corner are three-quarters table, and the encoder keys on its colour. Each training frame
-//! therefore gets one random colour transform, applied to all its patches alike (so the
-//! relations between the parts of one frame stay), drawn from `(seed, kernel, iteration, frame)`:
+//! **Why it exists, and why it is off (measured).** One demo shows one table and one light.
+//! With the encoder's convolutions frozen (a bug until session 2), a supervised check with the
+//! true candidates as labels (`--example supervised`) reached 98 % on the demo but only 45 % on
+//! a `background` video, which suggested augmenting. Once the convolutions train, the same
+//! check gives, on the demo / a `background` video / a `random-target` video:
+//!
+//! | augmentation | demo | background 11 | random-target 21 |
+//! |---|---|---|---|
+//! | none (the default) | 98.0 % | 82.7 % | 94.7 % |
+//! | mild (hue ±0.35 rad, saturation ±0.2, gain ±0.2) | 86.0 % | 43.3 % | 62.7 % |
+//! | the ranges below (hue ±π) | 97.3 % | 28.0 % | 10.0 % |
+//!
+//! So augmenting colour makes one demo generalise *worse*: the colours of the parts are the
+//! cue that carries over to a new table. When it is enabled, each training frame gets one
+//! random colour transform, applied to all its patches alike (so the relations between the
+//! parts of one frame stay), drawn from `(seed, kernel, iteration, frame)`:
 //!
 //! * a hue rotation about the grey axis by `θ ~ U(−hue, hue)` (luma-preserving up to the
 //!   rotation's rounding), and a saturation scale `s ~ U(1 − sat, 1 + sat)` on the chroma;
@@ -26,7 +36,7 @@ use crate::error::{LearnError, Result};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct AugmentConfig {
-    /// Apply it. Default true.
+    /// Apply it. Default false (see the module docs for the measurement).
     pub enabled: bool,
     /// Largest hue rotation, radians. Default π (any hue).
     pub hue: f32,
@@ -42,7 +52,7 @@ pub struct AugmentConfig {
 
 impl Default for AugmentConfig {
     fn default() -> Self {
-        Self { enabled: true, hue: std::f32::consts::PI, saturation: 0.4, gain: 0.3, offset: 0.05, noise: 0.02 }
+        Self { enabled: false, hue: std::f32::consts::PI, saturation: 0.4, gain: 0.3, offset: 0.05, noise: 0.02 }
     }
 }
 
@@ -168,7 +178,7 @@ mod tests {
             v.iter().enumerate().map(|(i, &x)| (x - patch.mean[i / 4]) / patch.std[i / 4]).collect()
         };
         let original = normalise(&raw);
-        let config = AugmentConfig { noise: 0.0, ..AugmentConfig::default() };
+        let config = AugmentConfig { enabled: true, noise: 0.0, ..AugmentConfig::default() };
         let (mut a, mut b, mut c) = (original.clone(), original.clone(), original.clone());
         augment_patches(&mut a, &patch, &config, 7);
         augment_patches(&mut b, &patch, &config, 7);

@@ -11,7 +11,7 @@
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure switches |
-//! | [`augment`] | photometric augmentation of training patches (one random colour transform per frame) |
+//! | [`augment`] | photometric augmentation of training patches (one random colour transform per frame; off by default, measured) |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
 //! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
 //! | [`checkpoint`] | atomic checkpoint files; resume continues exactly |
@@ -56,9 +56,8 @@
 //! * **Still transitions skipped** ([`train::TrainConfig::skip_still`]): a transition whose mean
 //!   `|Δ_j|` is below 10 % of the demo's 90th percentile carries no association signal; its only
 //!   gradient (RSW's) sharpened whatever was selected and collapsed training onto static pairs.
-//! * **Photometric augmentation** ([`augment`]): one random hue rotation / saturation / gain /
-//!   noise per training frame, for a new table (supervised check without it: 45 % on a
-//!   `background` video).
+//! * Photometric augmentation exists ([`augment`]) but is **off**: measured with the supervised
+//!   check, it makes one demo generalise worse (background 83 % → 28–43 %).
 //! * `‖Ec‖ = Σ_j g_j φ(‖E_j‖)` over **all** candidates ([`objective::EcForm::All`], §3.5's
 //!   "equivalent in the limit" form) with `g = softmax(b/τ)`, τ = 4: with the top-p form, or
 //!   τ = 1, the gradient reaches only the current top few candidates and the selection collapses.
@@ -104,22 +103,30 @@
 //! |---|---|---|---|
 //! | independent reward, frozen convolutions (session 1; 5 + 5 videos) | 15.5 / 23.2 % | −0.03…0.88 | — |
 //! | tracked reward, frozen convolutions (`background` 11–14; the run stopped there) | 7.3, 0, 6.0, 0 % | 0.99, 0.41, 0.97, 0.53 | 1.1, 15, 0.9, 53 % |
-//! | tracked reward, trained convolutions (the default) | 0 % on all four | 0.98, 0.99, 0.98, 0.18 | 0.03–0.13 % |
-//! | the default, robot videos (`ROBOT=1`: random-target 31–32, camera 41–42, occlusion 51–52) | 0 % on all six | means 0.67, 0.61, 0.69 | 0.00, 0.00, 8.3 % |
-//! | the default with RSW off (`NORSW=1`) | 0 % on all four | 0.99, 0.95, 0.82, 1.00 | 3.0, 4.2, 0.01, 2.7 % |
-//! | the default with GCR off (`GCR=0`) | 0 % on all four | 0.99, 0.94, 0.88, 0.99 | 13, 16, 10, 10 % |
+//! | tracked reward, trained convolutions, augmentation on (the default until the supervised check below) | 0 % on all four | 0.98, 0.99, 0.98, 0.18 | 0.03–0.13 % |
+//! | — same, robot videos (`ROBOT=1`: random-target 31–32, camera 41–42, occlusion 51–52) | 0 % on all six | means 0.67, 0.61, 0.69 | 0.00, 0.00, 8.3 % |
+//! | — same, RSW off (`NORSW=1`) | 0 % on all four | 0.99, 0.95, 0.82, 1.00 | 3.0, 4.2, 0.01, 2.7 % |
+//! | — same, GCR off (`GCR=0`) | 0 % on all four | 0.99, 0.94, 0.88, 0.99 | 13, 16, 10, 10 % |
+//! | **the default** (tracked reward, trained convolutions, no augmentation) | 0 % on all four | 0.79, 0.66, 0.65, 0.98 | 3.1, 5.7, 4.2, 0.0 % |
+//! | Edge (p2l, 20 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.07, 0.13, 0.29, −0.03 | 50–100 % |
+//! | Rim (p2c, 10 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.68, 0.92, 0.25, 0.19 | 2–5 % |
 //!
-//! The regularisers (issue 4's two figures): with RSW the mean residual mass outside the
-//! top-10 on the test frames is 0.07 %, without it 2.5 % (35× larger; the paper reports
-//! ≈ 75 % vs < 0.1 %: our softmax sharpens from the reward alone once the convolutions learn).
+//! Edge and Rim are bound by the front end at the learner's keypoint counts: a correct p2l
+//! candidate was followed on 14 of 105 moving Edge transitions, and no correct p2c candidate
+//! exists on any diagnosed Rim frame (10 keypoints; the front-end bar was measured uncapped).
+//!
+//! The regularisers (issue 4's two figures, measured with augmentation on): with RSW the mean
+//! residual mass outside the top-10 on the test frames is 0.07 %, without it 2.5 % (35×
+//! larger; the paper reports ≈ 75 % vs < 0.1 %: our softmax sharpens from the reward alone
+//! once the convolutions learn).
 //! With GCR off conAcc does **not** drop here (mean 0.95 vs 0.78 with it; the default's mean
 //! is pulled down by one video, 0.18), so the issue's second figure is not reproduced; GCR
 //! does sharpen the selection (residual 12 % without it).
 //!
 //! **No accuracy target is met** (Sorting ≥ 95 %). What the tracked reward changed: the
 //! selected association now *is* a closing block-to-tray association on every frame of the
-//! demo and the test videos (error 258 → 43 px along the demo; conAcc ≈ 0.98 on three of four
-//! test videos; the paper's < 0.1 % residual mass), where the independent reward picked a far
+//! demo and the test videos (with augmentation: error 258 → 43 px along the demo; conAcc ≈ 0.98
+//! on three of four test videos; the paper's < 0.1 % residual mass), where the independent reward picked a far
 //! pair, then a rigid pair, then the placed pair. What it did not fix: the *exact* points.
 //! With frozen convolutions the selection was the L corner with a printed dot on the block's
 //! face that ends 20 px from it (a near-miss); with trained convolutions another tray corner
@@ -134,14 +141,16 @@
 //! **Objective or optimiser?** The example's oracle line sums the tracked reward
 //! `tanh(−βΔ)` over the demo's 108 moving transitions for a hard selection: the true
 //! associations (mean change of the correct, followed candidates) earn 32.3 at the default
-//! β = 10 / floor 10; the trained top-1 earns 24.4, and with τ = 8 it earns 32.4 while being
-//! wrong on every demo frame — so at β = 10 the objective has near-miss optima worth as much as
-//! the truth (every shrinking step saturates). At β = 3 / floor 3 the truth earns 13.6 and the
+//! β = 10 / floor 10; the trained top-1 earns 24.4 (augmentation on), 32.4 with τ = 8 and 42.2
+//! without augmentation (the default), each wrong on every demo frame — so at β = 10 the
+//! objective has near-miss optima worth as much as, or more than, the truth (every shrinking
+//! step saturates). At β = 3 / floor 3 the truth earns 13.6 and the
 //! trained top-1 8.1–8.7 (τ = 4 or 8), but another training seed reaches 12.4 while still wrong
 //! on every demo frame, and with RSW off (λ = 0) the selection stays on static pairs (−0.2):
-//! even there near-miss associations come within ≈ 9 % of the truth. Next levers follow from that: a less saturated reward *and* a better
-//! optimiser (restarts chosen by `J`, slower sharpening of the softmax), or more signal in the
-//! final approach (better tracking of the block corner as it slides over the mark).
+//! even there near-miss associations come within ≈ 9 % of the truth. Next levers follow from
+//! that: a less saturated reward *and* a better optimiser (restarts chosen by `J`, slower
+//! sharpening of the softmax), or more signal in the final approach (better tracking of the
+//! block corner as it slides over the mark).
 //!
 //! A bug found this session: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
