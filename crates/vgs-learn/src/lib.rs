@@ -89,8 +89,8 @@
 //! holds with a 2× margin even on the loaded machine; the network is ≈ 4.5× faster than candle's
 //! (per-op allocation and dispatch dominated there, DESIGN.md §5). Training still runs on
 //! candle. Training the Sorting kernel (400 iterations, tracked reward, trainable convolutions,
-//! including the 4 s KLT precompute) took 117 s at load ≈ 3 with another build running —
-//! inside the 120 s budget only just (BENCHMARKS.md); the training-step rows above predate the
+//! including the 4 s KLT precompute) takes 107 s through `vgs learn` on a quiet machine (117 s
+//! at load ≈ 3 with another build running) — inside the 120 s budget (BENCHMARKS.md); the training-step rows above predate the
 //! convolution fix (the helper measured 166–212 ms per step after it, at load ≈ 4.5).
 //!
 //! Accuracy (`cargo run --release -p vgs-learn --example sorting`, `QUICK=1` for 2 + 2 test
