@@ -25,18 +25,9 @@ fn skill(n: usize) -> Skill {
     skill
 }
 
-/// A 640×480 image of random 8×8 colour blocks (seeded): corners everywhere, so the detector
-/// finds N keypoints for any N used here.
+/// A 640×480 image of random 8×8 colour blocks (seeded): corners everywhere.
 fn blocks() -> image::RgbImage {
-    let mut x: u64 = 0x2545_F491_4F6C_DD1D;
-    let mut colours = Vec::new();
-    for _ in 0..(80 * 60) {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        colours.push([(x & 255) as u8, ((x >> 8) & 255) as u8, ((x >> 16) & 255) as u8]);
-    }
-    image::RgbImage::from_fn(640, 480, |u, v| image::Rgb(colours[((v / 8) * 80 + u / 8) as usize]))
+    common::colour_blocks(640, 480)
 }
 
 fn benches(c: &mut Criterion) {

@@ -3,6 +3,9 @@
 //! interleaved so that machine load affects all alike. Medians over the repetitions.
 //!
 //! `cargo run --release -p vgs-learn --example timing -- [N] [KIND] [REPS]` (defaults 60, p2p, 30).
+#[path = "../tests/common/mod.rs"]
+mod common;
+
 use std::time::Instant;
 
 use vgs_geometry::KernelKind;
@@ -24,16 +27,7 @@ fn main() {
     let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(60);
     let kind: KernelKind = args.next().and_then(|s| s.parse().ok()).unwrap_or(KernelKind::P2p);
     let reps: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(30);
-    let mut x: u64 = 0x2545_F491_4F6C_DD1D;
-    let colours: Vec<[u8; 3]> = (0..80 * 60)
-        .map(|_| {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            [(x & 255) as u8, (x >> 8) as u8, (x >> 16) as u8]
-        })
-        .collect();
-    let image = image::RgbImage::from_fn(640, 480, |u, v| image::Rgb(colours[((v / 8) * 80 + u / 8) as usize]));
+    let image = common::colour_blocks(640, 480);
     let mut skill = Skill::single("timing", kind);
     skill.kernels[0].max_points = n;
     let fc = FrontEndConfig::default();

@@ -1,5 +1,7 @@
 //! Which code runs each kernel in `Inference`, and that both give the same answers.
 
+mod common;
+
 use candle_core::Device;
 use vgs_geometry::KernelKind;
 use vgs_learn::data::FrontEndConfig;
@@ -11,16 +13,7 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 /// A 320×240 image of seeded random 8×8 colour blocks: corners and edges everywhere.
 fn blocks() -> image::RgbImage {
-    let mut x: u64 = 0x2545_F491_4F6C_DD1D;
-    let colours: Vec<[u8; 3]> = (0..40 * 30)
-        .map(|_| {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            [(x & 255) as u8, (x >> 8) as u8, (x >> 16) as u8]
-        })
-        .collect();
-    image::RgbImage::from_fn(320, 240, |u, v| image::Rgb(colours[((v / 8) * 40 + u / 8) as usize]))
+    common::colour_blocks(320, 240)
 }
 
 /// One kernel of every kind (2-, 3-, 4- and 6-node networks), few points each.

@@ -100,3 +100,19 @@ impl Rendered {
         })
     }
 }
+
+/// A `width`×`height` image of seeded random 8×8 colour blocks (xorshift): corners and edges
+/// everywhere, so the detector finds N keypoints for any N the tests and benches use.
+pub fn colour_blocks(width: u32, height: u32) -> RgbImage {
+    let (columns, rows) = (width.div_ceil(8), height.div_ceil(8));
+    let mut x: u64 = 0x2545_F491_4F6C_DD1D;
+    let colours: Vec<[u8; 3]> = (0..columns * rows)
+        .map(|_| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            [(x & 255) as u8, (x >> 8) as u8, (x >> 16) as u8]
+        })
+        .collect();
+    RgbImage::from_fn(width, height, |u, v| image::Rgb(colours[((v / 8) * columns + u / 8) as usize]))
+}
