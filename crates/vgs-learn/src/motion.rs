@@ -114,25 +114,24 @@ pub fn tracked_norms(
     transitions: &[(usize, usize)],
     config: &KltConfig,
 ) -> Vec<TrackedNorms> {
+    let lost = |a: usize, b: usize| TrackedNorms {
+        forward: vec![f32::NAN; frames[a].len()],
+        backward: vec![f32::NAN; frames[b].len()],
+    };
     let mut pyramids: Vec<Option<Pyramid>> = vec![None; grays.len()];
-    let mut out = Vec::with_capacity(transitions.len());
+    let mut dropped = 0;
+    let mut out: Vec<Option<TrackedNorms>> = vec![None; transitions.len()];
     // Visit transitions by first frame so only a window of pyramids is alive at a time.
     let mut order: Vec<usize> = (0..transitions.len()).collect();
     order.sort_by_key(|&i| transitions[i]);
-    let mut results: Vec<Option<TrackedNorms>> = vec![None; transitions.len()];
     for &i in &order {
         let (a, b) = transitions[i];
-        let (Some(ga), Some(gb)) = (grays.get(a), grays.get(b)) else {
-            results[i] = Some(TrackedNorms {
-                forward: vec![f32::NAN; frames[a].len()],
-                backward: vec![f32::NAN; frames[b].len()],
-            });
-            continue;
-        };
+        let (Some(ga), Some(gb)) = (grays.get(a), grays.get(b)) else { continue };
         // Drop pyramids no later transition needs (all later ones start at ≥ a).
-        for p in pyramids.iter_mut().take(a) {
+        for p in &mut pyramids[dropped..a.max(dropped)] {
             *p = None;
         }
+        dropped = dropped.max(a);
         for (t, g) in [(a, ga), (b, gb)] {
             if pyramids[t].is_none() {
                 pyramids[t] = Some(Pyramid::new(g, config.levels));
@@ -141,16 +140,9 @@ pub fn tracked_norms(
         let (Some(pa), Some(pb)) = (&pyramids[a], &pyramids[b]) else { continue };
         let forward = moved_norms(kind, frames[a], &follow(&frames[a].points, &frames[b].points, pa, pb, config));
         let backward = moved_norms(kind, frames[b], &follow(&frames[b].points, &frames[a].points, pb, pa, config));
-        results[i] = Some(TrackedNorms { forward, backward });
+        out[i] = Some(TrackedNorms { forward, backward });
     }
-    for (i, r) in results.into_iter().enumerate() {
-        let (a, b) = transitions[i];
-        out.push(r.unwrap_or_else(|| TrackedNorms {
-            forward: vec![f32::NAN; frames[a].len()],
-            backward: vec![f32::NAN; frames[b].len()],
-        }));
-    }
-    out
+    out.into_iter().zip(transitions).map(|(r, &(a, b))| r.unwrap_or_else(|| lost(a, b))).collect()
 }
 
 #[cfg(test)]
