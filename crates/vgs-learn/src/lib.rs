@@ -135,8 +135,10 @@
 //! separate it from its near-misses, and there KLT often loses the block corner (it slides over
 //! the mark). Levers not yet tried: more keypoints on the parts, a return (multi-step) reward
 //! with a tracker that survives the final approach, a per-frame softmax over fewer, longer-lived
-//! candidates. The end-only closure term (`closure`, `closure_end_only`) was tried once
-//! (γ = 0.5): the true pair's rank fell from ≈ 40 to ≈ 250.
+//! candidates. The end-only closure term (`closure`, `closure_end_only`): with γ = 0.5 (frozen
+//! convolutions) the true pair's rank fell from ≈ 40 to ≈ 250; with γ = 0.1 at β = 3 / floor
+//! 3 (trained convolutions) the top-1 is correct on the placed frames only and static during
+//! the carry (oracle Σ r 1.35 against the truth's 13.6) — the end configuration again.
 //!
 //! **Objective or optimiser?** The example's oracle line sums the tracked reward
 //! `tanh(−βΔ)` over the demo's 108 moving transitions for a hard selection: the true
