@@ -39,13 +39,12 @@ fn main() {
         }
         let subset: Vec<&KernelFrame> = ts.iter().map(|&t| frames[t]).collect();
         // `NOAUG=1`: without the photometric augmentation of vgs_learn::augment.
-        let mut augment_config = vgs_learn::augment::AugmentConfig::default();
-        augment_config.enabled = std::env::var("NOAUG").is_err();
-        if std::env::var("MILD").is_ok() {
-            augment_config.hue = 0.35;
-            augment_config.saturation = 0.2;
-            augment_config.gain = 0.2;
-        }
+        let full = vgs_learn::augment::AugmentConfig { enabled: std::env::var("NOAUG").is_err(), ..Default::default() };
+        let augment_config = if std::env::var("MILD").is_ok() {
+            vgs_learn::augment::AugmentConfig { hue: 0.35, saturation: 0.2, gain: 0.2, ..full }
+        } else {
+            full
+        };
         let augment = FrameAugment {
             patch: &fc.patch,
             config: &augment_config,

@@ -373,7 +373,7 @@ pub struct BatchLog {
 pub fn objective(
     stats: &[FrameStats],
     transitions: &[(usize, usize)],
-    changes: Option<&[TransitionChanges]>,
+    changes: Option<&[&TransitionChanges]>,
     closure: Option<(usize, usize)>,
     beta: f64,
     config: &ObjectiveConfig,
@@ -386,7 +386,7 @@ pub fn objective(
     }
     for (i, &(a, b)) in transitions.iter().enumerate() {
         let (s0, s1) = (&stats[a], &stats[b]);
-        let delta = reward_delta(s0, s1, changes.map(|c| &c[i]))?;
+        let delta = reward_delta(s0, s1, changes.map(|c| c[i]))?;
         let reward = (delta * beta)?.tanh()?.neg()?;
         let mean_rsw = ((&s0.rsw + &s1.rsw)? * 0.5)?;
         let r_star = if config.rsw { (&reward - (&mean_rsw * config.lambda_rsw)?)? } else { reward.clone() };
@@ -412,25 +412,26 @@ pub fn objective(
         *v /= count;
     }
     if let (true, Some((start, end))) = (config.closure, closure) {
-        let term = match config.error_scale {
-            _ if config.closure_end_only => {
-                let end_value = match config.error_scale {
-                    ErrorScale::Log { .. } => stats[end].ec.clone(),
-                    ErrorScale::Pixels => (&stats[end].ec + config.closure_epsilon)?.log()?,
-                };
-                log.closure_ratio = f64::from(end_value.to_scalar::<f32>()?);
-                (end_value * (-config.gamma_closure))?
-            }
-            // Errors are already logs: the log closure ratio is a difference.
-            ErrorScale::Log { .. } => {
-                let log_ratio = (&stats[end].ec - &stats[start].ec)?;
-                log.closure_ratio = f64::from(log_ratio.to_scalar::<f32>()?).exp();
-                (log_ratio * (-config.gamma_closure))?
-            }
-            ErrorScale::Pixels => {
-                let ratio = (&stats[end].ec / (&stats[start].ec + 1e-6)?)?;
-                log.closure_ratio = f64::from(ratio.to_scalar::<f32>()?);
-                ((ratio + config.closure_epsilon)?.log()? * (-config.gamma_closure))?
+        let term = if config.closure_end_only {
+            let end_value = match config.error_scale {
+                ErrorScale::Log { .. } => stats[end].ec.clone(),
+                ErrorScale::Pixels => (&stats[end].ec + config.closure_epsilon)?.log()?,
+            };
+            log.closure_ratio = f64::from(end_value.to_scalar::<f32>()?);
+            (end_value * (-config.gamma_closure))?
+        } else {
+            match config.error_scale {
+                // Errors are already logs: the log closure ratio is a difference.
+                ErrorScale::Log { .. } => {
+                    let log_ratio = (&stats[end].ec - &stats[start].ec)?;
+                    log.closure_ratio = f64::from(log_ratio.to_scalar::<f32>()?).exp();
+                    (log_ratio * (-config.gamma_closure))?
+                }
+                ErrorScale::Pixels => {
+                    let ratio = (&stats[end].ec / (&stats[start].ec + 1e-6)?)?;
+                    log.closure_ratio = f64::from(ratio.to_scalar::<f32>()?);
+                    ((ratio + config.closure_epsilon)?.log()? * (-config.gamma_closure))?
+                }
             }
         };
         total = (total + term)?;
@@ -495,21 +496,21 @@ mod tests {
         let net = small_net();
         let (a, b) = (frame([50.0, 50.0, 50.0]), frame([50.0, 50.0, 50.0]));
         let config = ObjectiveConfig { top_p: 1, ec_temperature: 1.0, ..ObjectiveConfig::default() };
-        let changes = vec![TransitionChanges { forward: vec![0.0, -0.3, 0.1], backward: vec![0.0, -0.3, 0.1] }];
+        let changes = TransitionChanges { forward: vec![0.0, -0.3, 0.1], backward: vec![0.0, -0.3, 0.1] };
         let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
         let independent: f32 = reward_delta(&stats[0], &stats[1], None).unwrap().to_scalar().unwrap();
         assert!(independent.abs() < 1e-6);
         let mut adam = Adam::new(net.vars(), 0.02).unwrap();
         for _ in 0..40 {
             let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
-            let (j, _) = objective(&stats, &[(0, 1)], Some(&changes), None, 1.0, &config).unwrap();
+            let (j, _) = objective(&stats, &[(0, 1)], Some(&[&changes]), None, 1.0, &config).unwrap();
             adam.step(&j.neg().unwrap().backward().unwrap(), 1.0).unwrap();
         }
         let g = crate::infer::relevance(&net, &a).unwrap();
         assert!(g[1] > 0.9, "{g:?}");
         // One set of changes per transition.
         let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
-        assert!(objective(&stats, &[(0, 1), (1, 0)], Some(&changes), None, 1.0, &config).is_err());
+        assert!(objective(&stats, &[(0, 1), (1, 0)], Some(&[&changes]), None, 1.0, &config).is_err());
     }
 
     #[test]

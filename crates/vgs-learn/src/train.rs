@@ -302,7 +302,9 @@ pub fn train(
         let mut pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap.max(config.frame_gap));
         let mut changes = match config.objective.reward_form {
             RewardForm::Independent => None,
-            RewardForm::Tracked => Some(tracked_changes(demo, k, &frames, &pairs, skill, &config.objective)?),
+            RewardForm::Tracked => {
+                Some(tracked_changes(demo, skill.kernels[k].kind, &frames, &pairs, &config.objective)?)
+            }
         };
         if let (Some(all), true) = (&mut changes, config.skip_still) {
             let keep = moving_transitions(all);
@@ -339,17 +341,17 @@ pub fn train(
             wanted.dedup();
             let subset: Vec<&KernelFrame> = wanted.iter().map(|&t| frames[t]).collect();
             let position = |t: usize| wanted.binary_search(&t).unwrap_or(0);
-            let augment = FrameAugment {
+            let augment = config.augment.enabled.then(|| FrameAugment {
                 patch: &front.patch,
                 config: &config.augment,
                 seeds: wanted.iter().map(|&t| mix(config.seed, k as u64, (it * frames.len() + t) as u64, 3)).collect(),
-            };
-            let stats = frame_stats_with(net, &subset, &config.objective, Some(&augment))?;
+            });
+            let stats = frame_stats_with(net, &subset, &config.objective, augment.as_ref())?;
             let batch_pairs: Vec<(usize, usize)> =
                 chosen.iter().map(|&i| (position(pairs[i].0), position(pairs[i].1))).collect();
             let closure_pos = closure.map(|(a, b)| (position(a), position(b)));
-            let batch_changes: Option<Vec<TransitionChanges>> =
-                changes.as_ref().map(|all| chosen.iter().map(|&i| all[i].clone()).collect());
+            let batch_changes: Option<Vec<&TransitionChanges>> =
+                changes.as_ref().map(|all| chosen.iter().map(|&i| &all[i]).collect());
             let (j, log) =
                 objective(&stats, &batch_pairs, batch_changes.as_deref(), closure_pos, beta, &config.objective)?;
             let grads = j.neg()?.backward()?;
@@ -419,13 +421,12 @@ pub fn train(
     Ok(TrainOutcome { model, kernels: reports, stopped })
 }
 
-/// Per transition of kernel `k`, the tracked per-candidate changes ([`crate::motion`]).
+/// Per transition of a `kind` kernel, the tracked per-candidate changes ([`crate::motion`]).
 fn tracked_changes(
     demo: &Demo,
-    k: usize,
+    kind: vgs_geometry::KernelKind,
     frames: &[&KernelFrame],
     pairs: &[(usize, usize)],
-    skill: &Skill,
     config: &ObjectiveConfig,
 ) -> Result<Vec<TransitionChanges>> {
     if demo.grays.len() != frames.len() {
@@ -435,7 +436,6 @@ fn tracked_changes(
             frames.len()
         )));
     }
-    let kind = skill.kernels[k].kind;
     let norms = crate::motion::tracked_norms(kind, frames, &demo.grays, pairs, &vgs_vision::KltConfig::default());
     Ok(pairs
         .iter()
@@ -449,8 +449,8 @@ pub fn moving_transitions(changes: &[TransitionChanges]) -> Vec<usize> {
     let motion: Vec<f32> = changes
         .iter()
         .map(|c| {
-            let moved: Vec<f32> = c.forward.iter().chain(&c.backward).map(|d| d.abs()).collect();
-            moved.iter().sum::<f32>() / moved.len().max(1) as f32
+            let count = c.forward.len() + c.backward.len();
+            c.forward.iter().chain(&c.backward).map(|d| d.abs()).sum::<f32>() / count.max(1) as f32
         })
         .collect();
     let mut sorted = motion.clone();
