@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`,
-//! `TOPP` (top-p Ec), `MAXGAP`, `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec).
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -87,6 +87,13 @@ fn main() {
     if std::env::var("NOAUG").is_ok() {
         config.augment.enabled = false;
     }
+    if std::env::var("AUG").is_ok() {
+        config.augment.enabled = true;
+    }
+    if let Some(a) = std::env::var("CONS").ok().and_then(|s| s.parse().ok()) {
+        config.objective.consistency = true;
+        config.objective.alpha_consistency = a;
+    }
     if std::env::var("NORSW").is_ok() {
         config.objective.rsw = false;
     }
@@ -115,7 +122,7 @@ fn main() {
                 })
                 .unwrap_or_default();
             println!(
-                "[{}] it {} J {:.3} ℓ {:.3} r {:.3} rsw {:.3} gcr {:.3} clos {:.3} | {} | {:.0}s eta {:.0}s",
+                "[{}] it {} J {:.3} ℓ {:.3} r {:.3} rsw {:.3} gcr {:.3} cons {:.3} clos {:.3} | {} | {:.0}s eta {:.0}s",
                 p.kernel_name,
                 p.iteration,
                 p.log.objective,
@@ -123,6 +130,7 @@ fn main() {
                 p.log.reward,
                 p.log.rsw,
                 p.log.gcr,
+                p.log.consistency,
                 p.log.closure_ratio,
                 d,
                 p.elapsed_s,

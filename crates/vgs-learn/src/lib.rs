@@ -67,6 +67,9 @@
 //! * β fixed at 10 instead of §4.1's median rule (`beta: None` keeps the rule): most tracked
 //!   transitions barely move, so the median rule saturates every moving step; β = 10 maps the
 //!   closing pair's typical step (`Δφ ≈ −0.1`) to `r ≈ 0.76`, what §4.1's rule aims for.
+//! * the tracked-consistency term exists ([`objective::ObjectiveConfig::consistency`], off):
+//!   `+α_c Σ g_{t,j} g_{t',k}` over candidates linked by KLT, counted only for associations
+//!   that move. Measured below: it does not change the outcome.
 //! * the §9 closure term exists ([`objective::ObjectiveConfig::closure`], off): with the
 //!   independent reward it was gamed (far pair first, close pair last).
 //!
@@ -108,8 +111,18 @@
 //! | — same, RSW off (`NORSW=1`) | 0 % on all four | 0.99, 0.95, 0.82, 1.00 | 3.0, 4.2, 0.01, 2.7 % |
 //! | — same, GCR off (`GCR=0`) | 0 % on all four | 0.99, 0.94, 0.88, 0.99 | 13, 16, 10, 10 % |
 //! | **the default** (tracked reward, trained convolutions, no augmentation) | 0 % on all four | 0.79, 0.66, 0.65, 0.98 | 3.1, 5.7, 4.2, 0.0 % |
+//! | Insertion p2p, the default (`-- insertion`; 5 + 5 videos: `background` 11–15 / `random-target` 21–25) | 0, 0, 0, 0, 0 / 61.3, 42.7, 0, 61.3, 13.3 % (demo 70 %) | 0.17–0.97 / 0.60–0.97 | 0.0–1.6 % |
+//! | Insertion l2l, the default (same videos) | 0 % on all ten | 0.11–0.54 | 0.06–97 % |
+//! | Insertion p2p, augmentation on (`AUG=1`) | 0, 0, 14.7, 0, 0 / 60.0, 20.0, 4.7, 62.7, 60.7 % | 0.04–0.99 | 0–72 % |
+//! | Insertion l2l, augmentation on | 0 % on background / 0.7, 46.7, 0, 10.0, 0 % | 0.16–0.49 | 0.01–97 % |
 //! | Edge (p2l, 20 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.07, 0.13, 0.29, −0.03 | 50–100 % |
 //! | Rim (p2c, 10 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.68, 0.92, 0.25, 0.19 | 2–5 % |
+//!
+//! Insertion p2p is the one kernel whose demo selection is the truth (pen tip onto the cap
+//! opening on every one of the first 100 demo frames; after that the tip is inside the cap).
+//! It carries over to a new target pose: 35.7 % mean over `random-target`, 61 % on two of the five
+//! videos. It does not carry over to the `background` setting (0 %), where the table turns blue
+//! under a blue cap. Augmentation does not fix that.
 //!
 //! Edge and Rim are bound by the front end at the learner's keypoint counts: a correct p2l
 //! candidate was followed on 14 of 105 moving Edge transitions, and no correct p2c candidate
@@ -140,21 +153,64 @@
 //! 3 (trained convolutions) the top-1 is correct on the placed frames only and static during
 //! the carry (oracle Σ r 1.35 against the truth's 13.6) — the end configuration again.
 //!
-//! **Objective or optimiser?** The example's oracle line sums the tracked reward
-//! `tanh(−βΔ)` over the demo's 108 moving transitions for a hard selection: the true
-//! associations (mean change of the correct, followed candidates) earn 32.3 at the default
-//! β = 10 / floor 10; the trained top-1 earns 24.4 (augmentation on), 32.4 with τ = 8 and 42.2
-//! without augmentation (the default), each wrong on every demo frame — so at β = 10 the
-//! objective has near-miss optima worth as much as, or more than, the truth (every shrinking
-//! step saturates). At β = 3 / floor 3 the truth earns 13.6 and the
-//! trained top-1 8.1–8.7 (τ = 4 or 8), but another training seed reaches 12.4 while still wrong
-//! on every demo frame, and with RSW off (λ = 0) the selection stays on static pairs (−0.2):
-//! even there near-miss associations come within ≈ 9 % of the truth. Next levers follow from
-//! that: a less saturated reward *and* a better optimiser (restarts chosen by `J`, slower
-//! sharpening of the softmax), or more signal in the final approach (better tracking of the
-//! block corner as it slides over the mark).
+//! **Objective or optimiser? The objective** (sessions 2–3). The sorting example's oracle line
+//! sums the tracked reward `tanh(−βΔ)` over the demo's 107–108 moving transitions for a hard
+//! selection, the true associations (mean change of the correct, followed candidates) against
+//! the trained top-1. Under every error scale tried, some trained selection that is wrong on
+//! (almost) every demo frame earns more than the truth:
 //!
-//! A bug found this session: the encoder's convolutions multiplied by a copy of their weights
+//! | scale, β (no augmentation unless noted) | truth | trained top-1 (wrong) |
+//! |---|---|---|
+//! | log, floor 10 px, β 10 (the default) | 32.3 | 42.2 (24.4 with augmentation, 32.4 with τ = 8) |
+//! | log, floor 3 px, β 3 | 13.6 | 21.3 (seed 1), 13.2 (seed 2) |
+//! | pixels, β 0.1, end-only closure γ 0.1 | 34.1 | 40.7 (seed 2) |
+//! | pixels, β 0.3, end-only closure γ 0.1 | 56.4 | 67.4 |
+//!
+//! So a better optimiser alone would not help. Why: `--example credit` gives every candidate of
+//! every moving frame its own tracked reward. The best correct candidate's rank among the
+//! frame's ≈ 1,100 has quartiles 29 / 72 / 193 (β 3, floor 3, gap 2). Floors of 30–100 px or
+//! β of 10–30 barely move it (30–32 / 73–83 / 206–250). Gaps up to 8 make it worse
+//! (89 / 229 / 408), because KLT loses the block corner more often. The best-credited
+//! candidates (`DUMP=1`) are pairs of two points on the moving arm and hand, and T-junctions
+//! where the arm crosses the table's far edge: their separation changes at every step as the arm
+//! turns. Fitting the network straight to these credits (cross-entropy) gives demo Acc 2 %,
+//! test 3.3 / 0.7 %. Suppose only associations that mix moving and still points count
+//! (`MIXED=1`, a prior that the demonstrator carries one part to a still target). Then the
+//! median rank improves from 72 to 43–53, and block-to-tray near-misses still outrank the truth.
+//!
+//! The closest configuration so far uses pixel errors with an unsaturated β = 0.1 and the
+//! end-only closure γ = 0.1 (`PIXELS=1 BETA=0.1 GAMMA=0.1`, third argument `1`). With seed 1:
+//! - the target point is the L's inner corner on every demo frame, and the demo Acc is 40 %;
+//! - test Acc is 40.7 / 4.0 / 48.0 / 29.3 %, the first non-zero test accuracy
+//!   (conAcc 0.98 / 0.86 / 0.98 / 0.88).
+//!
+//! Seeds 2–4 reach demo Acc 0, 0 and 23 % (the placed frames only), with oracle sums of 40.7,
+//! 41.7 and 42.1 against the truth's 34.1. γ 0.05 or 0.3, β 0.03 or 0.3 and lr 2e-3 are all
+//! worse (demo Acc 0–23 %, correct on the placed frames only). It is not the default: one seed
+//! of four is luck.
+//!
+//! **Selection consistency** (`--example consistent_path`). A Viterbi search finds the best hard
+//! selection over the demo, with each candidate linked to the next frame by KLT and a penalty α
+//! per switch of association. At the default β 10 / floor 10 the best path is 15 % correct
+//! (α = 2). With a *linear* reward (β 1–3 at floor 10) and a large α, the best followed
+//! association earns less than the truth, counted without its switch penalties:
+//! - β 3: 11.3 (one switch) against 14.1;
+//! - β 1: 2.7 (no switch) against 4.4.
+//!
+//! But the truth is linked on only 128 of 148 steps: KLT loses the block corner. With switches
+//! cheap, hopping selections win again. The tracked-consistency term
+//! ([`objective::ObjectiveConfig::consistency`], off) is the trainable form of that penalty: it
+//! pays `α_c Σ g_{t,j} g_{t',k}` over linked candidates.
+//! - Counting every link, the selection collapsed onto two tray corners (a static pair is always
+//!   linked): β 10 with α_c 0.5, and β 3 / floor 10 with α_c 0.1.
+//! - Counting only links of associations that move at least the transition's mean, it picks a
+//!   tray corner with a block point: demo Acc 0 % at β 10 / α_c 0.3 and at β 3 / floor 10 /
+//!   α_c 0.1. The oracle sums are 39.2 against 32.3 and 13.4 against 12.1.
+//!
+//! Next levers: a tracker that keeps the block corner through the final approach, so that
+//! identity-consistent selection can pay off, together with the linear log reward.
+//!
+//! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
 //! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test
 //! `encoder_uses_the_current_conv_weights`).

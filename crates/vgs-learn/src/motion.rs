@@ -39,7 +39,15 @@ pub struct TrackedNorms {
     pub forward: Vec<f32>,
     /// Per candidate of the second frame: `‖E‖` at the first frame.
     pub backward: Vec<f32>,
+    /// `(j, k)`: candidate `j` of the first frame *is* candidate `k` of the second — every
+    /// point of `j`, followed, lies within [`LINK_RADIUS_PX`] of a point of `k` (same point
+    /// set; role order is not compared). Used by the tracked-consistency term.
+    pub links: Vec<(u32, u32)>,
 }
+
+/// How close (pixels) a followed point must be to a detection of the other frame for
+/// [`TrackedNorms::links`].
+pub const LINK_RADIUS_PX: f64 = 2.0;
 
 /// Where each point of `points` is in `to` (`None`: not followed), with the forward–backward
 /// check. `detected` are the points detected in `to`: a point that KLT loses still counts as
@@ -117,6 +125,7 @@ pub fn tracked_norms(
     let lost = |a: usize, b: usize| TrackedNorms {
         forward: vec![f32::NAN; frames[a].len()],
         backward: vec![f32::NAN; frames[b].len()],
+        links: vec![],
     };
     let mut pyramids: Vec<Option<Pyramid>> = vec![None; grays.len()];
     let mut dropped = 0;
@@ -138,11 +147,54 @@ pub fn tracked_norms(
             }
         }
         let (Some(pa), Some(pb)) = (&pyramids[a], &pyramids[b]) else { continue };
-        let forward = moved_norms(kind, frames[a], &follow(&frames[a].points, &frames[b].points, pa, pb, config));
+        let ahead = follow(&frames[a].points, &frames[b].points, pa, pb, config);
+        let forward = moved_norms(kind, frames[a], &ahead);
         let backward = moved_norms(kind, frames[b], &follow(&frames[b].points, &frames[a].points, pb, pa, config));
-        out[i] = Some(TrackedNorms { forward, backward });
+        let links = candidate_links(kind, frames[a], frames[b], &ahead);
+        out[i] = Some(TrackedNorms { forward, backward, links });
     }
     out.into_iter().zip(transitions).map(|(r, &(a, b))| r.unwrap_or_else(|| lost(a, b))).collect()
+}
+
+/// The candidates of `first` that reappear in `second` (see [`TrackedNorms::links`]), from
+/// `first`'s points followed into `second` (`moved`).
+pub fn candidate_links(
+    kind: KernelKind,
+    first: &KernelFrame,
+    second: &KernelFrame,
+    moved: &[Option<Point2<f64>>],
+) -> Vec<(u32, u32)> {
+    let k = kind.spec().node_count();
+    let key = |indices: &[u32]| {
+        let mut sorted = indices.to_vec();
+        sorted.sort_unstable();
+        sorted
+    };
+    let by_points: std::collections::HashMap<Vec<u32>, u32> =
+        second.candidates.chunks_exact(k).enumerate().map(|(c, idx)| (key(idx), c as u32)).collect();
+    let matched: Vec<Option<u32>> = moved
+        .iter()
+        .map(|m| {
+            let p = (*m)?;
+            second
+                .points
+                .iter()
+                .enumerate()
+                .map(|(i, q)| (nalgebra::distance(&p, q), i as u32))
+                .filter(|(d, _)| *d <= LINK_RADIUS_PX)
+                .min_by(|x, y| x.0.total_cmp(&y.0))
+                .map(|(_, i)| i)
+        })
+        .collect();
+    first
+        .candidates
+        .chunks_exact(k)
+        .enumerate()
+        .filter_map(|(c, idx)| {
+            let there: Option<Vec<u32>> = idx.iter().map(|&i| matched.get(i as usize).copied().flatten()).collect();
+            by_points.get(&key(&there?)).map(|&other| (c as u32, other))
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -204,5 +256,25 @@ mod tests {
         let confirmed = follow(&flat.points, &[Point2::new(10.5, 90.0)], &p0, &p1, &config);
         assert_eq!(confirmed[0], Some(Point2::new(10.5, 90.0)));
         assert!(moved_norms(KernelKind::P2p, &flat, &moved)[0].is_nan());
+    }
+
+    /// A candidate links to the candidate of the other frame made of the detections its
+    /// followed points land on (within the link radius), whatever their order there; a
+    /// candidate with a point that lands on no detection has no link.
+    #[test]
+    fn candidates_link_to_the_same_points_in_the_next_frame() {
+        let first = frame(vec![Point2::new(10.0, 10.0), Point2::new(50.0, 10.0), Point2::new(90.0, 10.0)]);
+        // The same three points, listed in another order, 3 px lower.
+        let second = frame(vec![Point2::new(90.0, 13.0), Point2::new(10.0, 13.0), Point2::new(50.0, 13.0)]);
+        let moved = vec![
+            Some(Point2::new(10.5, 13.0)),
+            Some(Point2::new(50.0, 12.0)),
+            Some(Point2::new(90.0, 20.0)), // 7 px from any detection
+        ];
+        let links = candidate_links(KernelKind::P2p, &first, &second, &moved);
+        // first (0,1) = x 10, 50 → second points 1, 2 = its candidate 2 (candidates 0: x 90, 10; 1: 90, 50).
+        assert_eq!(links, vec![(0, 2)]);
+        let all = vec![Some(Point2::new(10.0, 13.0)), Some(Point2::new(50.0, 13.0)), Some(Point2::new(91.0, 13.0))];
+        assert_eq!(candidate_links(KernelKind::P2p, &first, &second, &all), vec![(0, 2), (1, 0), (2, 1)]);
     }
 }

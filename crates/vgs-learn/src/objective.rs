@@ -1,7 +1,7 @@
 //! The VGS-IL objective (ALGORITHM.md §4.5), per mini-batch of transitions `(t, t + gap)`:
 //!
 //! ```text
-//! J = mean_{(t,t')} [ (1 − w)·r*  −  α_gcr·‖b̄_{t'} − b̄_t‖² ]  (+ γ·closure)
+//! J = mean_{(t,t')} [ (1 − w)·r*  −  α_gcr·‖b̄_{t'} − b̄_t‖²  (+ α_c·consistency) ]  (+ γ·closure)
 //! r* = −tanh(β·(‖Ec_{t'}‖ − ‖Ec_t‖)) − λ·½(RSW_t + RSW_{t'})
 //! ‖Ec_t‖ = Σ_{j ∈ top-p} g_j‖E_j‖,   RSW_t = 1 − Σ_{j ∈ top-p} g_j,   b̄_t = Σ_j g_j z_j / ‖·‖
 //! ```
@@ -14,7 +14,14 @@
 //! default): each batch also takes one frame from the first and one from the last
 //! `closure_window` frames of the demo and adds `−γ·log(ε + ‖Ec_end‖/‖Ec_start‖)` (with
 //! [`ErrorScale::Log`], whose `‖Ec‖` is already a log, `−γ·(‖Ec_end‖ − ‖Ec_start‖)`), which
-//! rewards associations that *close* rather than merely shrink.
+//! rewards associations that *close* rather than merely shrink. With the end-only form (the
+//! closure default) the start frame is not drawn into the batch at all.
+//!
+//! The **tracked-consistency** term ([`ObjectiveConfig::consistency`], off, a deviation) adds
+//! `α_c·Σ_{(j,k)} g_{t,j} g_{t',k}` per transition: the probability that both frames select
+//! the same association, candidate `j` of `t` being candidate `k` of `t'` by KLT
+//! ([`TransitionChanges::links`], [`tracked_consistency`]). Only associations that move count
+//! (see the crate docs for why and for what it measured).
 
 use candle_core::{Device, Tensor, D};
 use serde::{Deserialize, Serialize};
@@ -120,6 +127,14 @@ pub struct ObjectiveConfig {
     /// what sets the *selected* association apart rather than the latent common to all
     /// candidates (measured: without it `‖b̄' − b̄‖² ≈ 0` and GCR does not bind). Default false.
     pub gcr_center: bool,
+    /// Add the tracked-consistency term `α_c · Σ_{(j,k) linked} g_{t,j} g_{t',k}`: the
+    /// probability that both frames of a transition select the *same* association, followed
+    /// by KLT ([`TransitionChanges::links`]). A deviation (GCR's intent — "a more consistent
+    /// selection across frames" — with identity from tracking instead of the latent); needs
+    /// [`RewardForm::Tracked`]. Default false.
+    pub consistency: bool,
+    /// α_c of the tracked-consistency term. Default 0.5.
+    pub alpha_consistency: f64,
     /// Add the §9 closure term (deviation, see module docs). Default false.
     pub closure: bool,
     /// γ of the closure term. Default 0.5.
@@ -152,6 +167,8 @@ impl Default for ObjectiveConfig {
             alpha_gcr: 0.1,
             gcr_normalise: true,
             gcr_center: false,
+            consistency: false,
+            alpha_consistency: 0.5,
             closure: false,
             gamma_closure: 0.5,
             closure_epsilon: 0.05,
@@ -170,6 +187,7 @@ impl ObjectiveConfig {
             && finite_pos(self.sigma0)
             && finite_nonneg(self.lambda_rsw)
             && finite_nonneg(self.alpha_gcr)
+            && finite_nonneg(self.alpha_consistency)
             && finite_nonneg(self.gamma_closure)
             && finite_pos(self.closure_epsilon)
             && self.closure_window >= 1
@@ -306,6 +324,10 @@ pub struct TransitionChanges {
     pub forward: Vec<f32>,
     /// Per candidate of the second frame.
     pub backward: Vec<f32>,
+    /// Candidate `j` of the first frame is candidate `k` of the second
+    /// ([`crate::motion::TrackedNorms::links`]), kept only where `|forward[j]|` is at least
+    /// the transition's mean `|forward|` (an association that moves).
+    pub links: Vec<(u32, u32)>,
 }
 
 impl TransitionChanges {
@@ -324,10 +346,21 @@ impl TransitionChanges {
                 0.0
             }
         };
-        let forward = first.norms.iter().zip(&tracked.forward).map(|(&at_t, &at_next)| change(at_next, at_t)).collect();
+        let forward: Vec<f32> =
+            first.norms.iter().zip(&tracked.forward).map(|(&at_t, &at_next)| change(at_next, at_t)).collect();
         let backward =
             second.norms.iter().zip(&tracked.backward).map(|(&at_next, &at_t)| change(at_next, at_t)).collect();
-        Self { forward, backward }
+        // Consistency counts only for associations that move: a static pair is followed
+        // perfectly and would otherwise win the term for free (measured: the selection then
+        // collapses onto two tray corners). "Moving" = a change at least the transition's mean.
+        let mean_change = forward.iter().map(|d| d.abs()).sum::<f32>() / forward.len().max(1) as f32;
+        let links = tracked
+            .links
+            .iter()
+            .copied()
+            .filter(|&(j, _)| forward.get(j as usize).is_some_and(|d| d.abs() >= mean_change && *d != 0.0))
+            .collect();
+        Self { forward, backward, links }
     }
 }
 
@@ -348,6 +381,21 @@ pub fn reward_delta(s0: &FrameStats, s1: &FrameStats, changes: Option<&Transitio
     }
 }
 
+/// `Σ_{(j,k) ∈ links} g_{t,j}·g_{t',k}` (scalar tensor), `g = softmax(b)` of each frame: the
+/// probability that the two frames select the same, tracked association.
+pub fn tracked_consistency(s0: &FrameStats, s1: &FrameStats, links: &[(u32, u32)]) -> Result<Tensor> {
+    let device = s0.scores.device();
+    if links.is_empty() {
+        return Ok(Tensor::zeros((), candle_core::DType::F32, device)?);
+    }
+    let (first, second): (Vec<u32>, Vec<u32>) = links.iter().copied().unzip();
+    let g0 = candle_nn::ops::softmax(&s0.scores, D::Minus1)?;
+    let g1 = candle_nn::ops::softmax(&s1.scores, D::Minus1)?;
+    let a = g0.index_select(&Tensor::from_vec(first, links.len(), device)?, 0)?;
+    let b = g1.index_select(&Tensor::from_vec(second, links.len(), device)?, 0)?;
+    Ok((a * b)?.sum_all()?)
+}
+
 /// Monitoring values of one batch.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct BatchLog {
@@ -359,6 +407,8 @@ pub struct BatchLog {
     pub rsw: f64,
     /// Mean GCR penalty `‖b̄' − b̄‖²` (before α).
     pub gcr: f64,
+    /// Mean tracked consistency `Σ_{(j,k)} g_{t,j} g_{t',k}` (0 when the term is off).
+    pub consistency: f64,
     /// Closure ratio `‖Ec_end‖ / ‖Ec_start‖`, or the end value with
     /// [`ObjectiveConfig::closure_end_only`] (0 when the term is off).
     pub closure_ratio: f64,
@@ -401,6 +451,11 @@ pub fn objective(
         log.reward += f64::from(reward.to_scalar::<f32>()?);
         log.rsw += f64::from(mean_rsw.to_scalar::<f32>()?);
         log.gcr += f64::from(gcr.to_scalar::<f32>()?);
+        if let (true, Some(c)) = (config.consistency, changes.map(|c| c[i])) {
+            let same = tracked_consistency(s0, s1, &c.links)?;
+            log.consistency += f64::from(same.to_scalar::<f32>()?);
+            term = (term + (same * config.alpha_consistency)?)?;
+        }
         terms.push(term);
     }
     if terms.is_empty() {
@@ -408,7 +463,7 @@ pub fn objective(
     }
     let count = terms.len() as f64;
     let mut total = (Tensor::stack(&terms, 0)?.sum_all()? / count)?;
-    for v in [&mut log.log_likelihood, &mut log.reward, &mut log.rsw, &mut log.gcr] {
+    for v in [&mut log.log_likelihood, &mut log.reward, &mut log.rsw, &mut log.gcr, &mut log.consistency] {
         *v /= count;
     }
     if let (true, Some((start, end))) = (config.closure, closure) {
@@ -496,7 +551,8 @@ mod tests {
         let net = small_net();
         let (a, b) = (frame([50.0, 50.0, 50.0]), frame([50.0, 50.0, 50.0]));
         let config = ObjectiveConfig { top_p: 1, ec_temperature: 1.0, ..ObjectiveConfig::default() };
-        let changes = TransitionChanges { forward: vec![0.0, -0.3, 0.1], backward: vec![0.0, -0.3, 0.1] };
+        let changes =
+            TransitionChanges { forward: vec![0.0, -0.3, 0.1], backward: vec![0.0, -0.3, 0.1], links: vec![] };
         let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
         let independent: f32 = reward_delta(&stats[0], &stats[1], None).unwrap().to_scalar().unwrap();
         assert!(independent.abs() < 1e-6);
@@ -516,8 +572,11 @@ mod tests {
     #[test]
     fn tracked_changes_use_the_error_scale_and_zero_the_unfollowed() {
         let (a, b) = (frame([10.0, 20.0, 30.0]), frame([5.0, 20.0, 40.0]));
-        let tracked =
-            crate::motion::TrackedNorms { forward: vec![5.0, f32::NAN, 30.0], backward: vec![10.0, 20.0, f32::NAN] };
+        let tracked = crate::motion::TrackedNorms {
+            forward: vec![5.0, f32::NAN, 30.0],
+            backward: vec![10.0, 20.0, f32::NAN],
+            links: vec![],
+        };
         let c = TransitionChanges::new(&a, &b, &tracked, ErrorScale::Pixels);
         assert_eq!(c.forward, vec![-5.0, 0.0, 0.0]);
         assert_eq!(c.backward, vec![-5.0, 0.0, 0.0]);
@@ -548,5 +607,30 @@ mod tests {
         assert!((ec - 170.0 / 3.0).abs() < 15.0, "{ec}");
         assert!(objective(&stats, &[], None, None, 0.1, &base).is_err());
         assert!(ObjectiveConfig { sigma0: 0.0, ..base }.validate().is_err());
+    }
+
+    /// The consistency term is `α_c · Σ g_{t,j} g_{t',k}` over the links, and adds exactly
+    /// that to `J`; without links it is 0.
+    #[test]
+    fn tracked_consistency_is_the_linked_joint_relevance() {
+        let net = small_net();
+        let (a, b) = (frame([50.0, 40.0, 30.0]), frame([45.0, 40.0, 35.0]));
+        let base = ObjectiveConfig { top_p: 1, ..ObjectiveConfig::default() };
+        let stats = frame_stats(&net, &[&a, &b], &base).unwrap();
+        let g0 = crate::infer::relevance(&net, &a).unwrap();
+        let g1 = crate::infer::relevance(&net, &b).unwrap();
+        let links = vec![(0, 0), (2, 1)];
+        let same: f32 = tracked_consistency(&stats[0], &stats[1], &links).unwrap().to_scalar().unwrap();
+        let expect = g0[0] * g1[0] + g0[2] * g1[1];
+        assert!((f64::from(same) - expect).abs() < 1e-5, "{same} vs {expect}");
+        let none: f32 = tracked_consistency(&stats[0], &stats[1], &[]).unwrap().to_scalar().unwrap();
+        assert_eq!(none, 0.0);
+        let changes = TransitionChanges { forward: vec![0.0; 3], backward: vec![0.0; 3], links };
+        let value =
+            |config: &ObjectiveConfig| objective(&stats, &[(0, 1)], Some(&[&changes]), None, 10.0, config).unwrap().1;
+        let off = value(&base);
+        let on = value(&ObjectiveConfig { consistency: true, alpha_consistency: 2.0, ..base.clone() });
+        assert!((on.consistency - expect).abs() < 1e-5);
+        assert!((on.objective - off.objective - 2.0 * expect).abs() < 1e-4, "{} {}", on.objective, off.objective);
     }
 }

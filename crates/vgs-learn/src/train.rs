@@ -335,7 +335,11 @@ pub fn train(
             let closure = closure_frames(config, k, it, &non_empty);
             let mut wanted: Vec<usize> = chosen.iter().flat_map(|&i| [pairs[i].0, pairs[i].1]).collect();
             if let Some((a, b)) = closure {
-                wanted.extend([a, b]);
+                // The end-only closure term never reads its start frame: don't run the net on it.
+                if !config.objective.closure_end_only {
+                    wanted.push(a);
+                }
+                wanted.push(b);
             }
             wanted.sort_unstable();
             wanted.dedup();
@@ -488,6 +492,7 @@ fn tail_mean(logs: &[BatchLog]) -> BatchLog {
         out.reward += l.reward;
         out.rsw += l.rsw;
         out.gcr += l.gcr;
+        out.consistency += l.consistency;
         out.closure_ratio += l.closure_ratio;
         out.objective += l.objective;
     }
@@ -497,6 +502,7 @@ fn tail_mean(logs: &[BatchLog]) -> BatchLog {
         &mut out.reward,
         &mut out.rsw,
         &mut out.gcr,
+        &mut out.consistency,
         &mut out.closure_ratio,
         &mut out.objective,
     ] {
@@ -511,9 +517,9 @@ mod tests {
 
     #[test]
     fn still_transitions_are_dropped() {
-        let moving = TransitionChanges { forward: vec![-0.2, 0.1], backward: vec![-0.1, 0.0] };
-        let still = TransitionChanges { forward: vec![0.001, 0.0], backward: vec![0.0, 0.0] };
-        let none = TransitionChanges { forward: vec![0.0, 0.0], backward: vec![0.0, 0.0] };
+        let moving = TransitionChanges { forward: vec![-0.2, 0.1], backward: vec![-0.1, 0.0], links: vec![] };
+        let still = TransitionChanges { forward: vec![0.001, 0.0], backward: vec![0.0, 0.0], links: vec![] };
+        let none = TransitionChanges { forward: vec![0.0, 0.0], backward: vec![0.0, 0.0], links: vec![] };
         let changes = vec![moving.clone(), still, moving.clone(), none, moving];
         assert_eq!(moving_transitions(&changes), vec![0, 2, 4]);
         assert!(moving_transitions(&[]).is_empty());
