@@ -1,5 +1,6 @@
 //! Sanity check: can the network represent and generalise the true association when told it?
-//! `cargo run --release -p vgs-learn --example supervised` (`NOAUG=1`: no augmentation).
+//! `cargo run --release -p vgs-learn --example supervised -- [task]` (`NOAUG=1`: no
+//! augmentation; kernel 0 of the task's skill).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use candle_core::{Tensor, D};
@@ -12,7 +13,7 @@ use vgs_sim::{Setting, Task};
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 fn main() {
-    let task = Task::Sorting;
+    let task: Task = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(Task::Sorting);
     let skill = Skill::builtin(task.name()).unwrap();
     let fc = FrontEndConfig::default();
     let video = common::render(task, Setting::Default, 1, 150, 640, 480);
@@ -71,13 +72,24 @@ fn main() {
         for seed in seeds {
             let v = common::render(task, setting, seed, 150, 640, 480);
             let mut correct = Vec::new();
+            let mut covered = 0;
+            let mut test_front = FrontEnd::new(&fc, &skill).unwrap();
             for (f, image) in v.images.iter().enumerate() {
+                let prepared = test_front.frame(image).unwrap();
+                let k0 = &prepared[0];
+                if (0..k0.len()).any(|c| v.correct(f, 0, &k0.candidate_points(c))) {
+                    covered += 1;
+                }
                 let out = inference.infer(image).unwrap();
                 let pts: Vec<vgs_geometry::Point2<f64>> =
                     out[0].points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
                 correct.push(out[0].valid && v.correct(f, 0, &pts));
             }
-            println!("{setting} {seed}: acc {:.1}%", vgs_geometry::metrics::acc(&correct));
+            println!(
+                "{setting} {seed}: acc {:.1}% (frames with a correct candidate: {covered} of {})",
+                vgs_geometry::metrics::acc(&correct),
+                v.images.len()
+            );
         }
     }
 }

@@ -118,11 +118,20 @@
 //! | Edge (p2l, 20 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.07, 0.13, 0.29, −0.03 | 50–100 % |
 //! | Rim (p2c, 10 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.68, 0.92, 0.25, 0.19 | 2–5 % |
 //!
-//! Insertion p2p is the one kernel whose demo selection is the truth (pen tip onto the cap
-//! opening on every one of the first 100 demo frames; after that the tip is inside the cap).
-//! It carries over to a new target pose: 35.7 % mean over `random-target`, 61 % on two of the five
-//! videos. It does not carry over to the `background` setting (0 %), where the table turns blue
-//! under a blue cap. Augmentation does not fix that.
+//! Insertion p2p is the one kernel whose demo selection is the truth: the pen tip onto the cap
+//! opening on every one of the first 100 demo frames (after that the tip is inside the cap).
+//! Here the objective is right: the truth earns 37.8 and the trained top-1 38.3 (seed 1) and
+//! 36.3 (seed 2). What falls short is generalisation.
+//! - Seed 1: demo 70 %; `random-target` 35.7 % mean (61 % on two of the five videos);
+//!   `background` 0 %.
+//! - Seed 2 (`SEED=2 QUICK=1`): demo 90 %; `random-target` 68.7 / 15.3 %; `background`
+//!   0 / 22 %.
+//!
+//! With labels (`--example supervised -- insertion`), and a correct candidate on every test
+//! frame, the network reaches 100 % on the demo and on `random-target` 21, so target poses are
+//! learnable. `background` 11 is not learnable the same way: 25 % without augmentation, 40 %
+//! with the hue ±π augmentation, 8 % with the mild one. There the table turns blue under a blue
+//! cap, and that is a limit of the patch encoder, not of the objective.
 //!
 //! Edge and Rim are bound by the front end at the learner's keypoint counts: a correct p2l
 //! candidate was followed on 14 of 105 moving Edge transitions, and no correct p2c candidate
