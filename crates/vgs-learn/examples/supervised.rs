@@ -1,6 +1,6 @@
 //! Sanity check: can the network represent and generalise the true association when told it?
 //! `cargo run --release -p vgs-learn --example supervised -- [task]` (`NOAUG=1`: no
-//! augmentation; kernel 0 of the task's skill).
+//! augmentation; `LCN=1`: every patch standardised per channel; kernel 0 of the task's skill).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use candle_core::{Tensor, D};
@@ -18,7 +18,18 @@ fn main() {
     let fc = FrontEndConfig::default();
     let video = common::render(task, Setting::Default, 1, 150, 640, 480);
     let mut front = FrontEnd::new(&fc, &skill).unwrap();
-    let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
+    let mut demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
+    // LCN=1: standardise every patch per channel (its own mean and standard deviation), in
+    // training and at test time, to see whether local contrast carries over to a new table.
+    let lcn = std::env::var("LCN").is_ok();
+    let side = fc.patch.size * fc.patch.size;
+    if lcn {
+        for f in demo.frames.iter_mut() {
+            for k in f.iter_mut() {
+                standardise(&mut k.patches, side);
+            }
+        }
+    }
     let model =
         new_skill_model(&skill, &fc, &Default::default(), serde_json::Value::Null, &candle_core::Device::Cpu).unwrap();
     let net = &model.nets[0];
@@ -67,7 +78,7 @@ fn main() {
             println!("it {it} loss {v:.3}");
         }
     }
-    let mut inference = Inference::new(model).unwrap();
+    let inference = Inference::new(model).unwrap();
     for (setting, seeds) in [(Setting::Default, [1u64]), (Setting::Background, [11]), (Setting::RandomTarget, [21])] {
         for seed in seeds {
             let v = common::render(task, setting, seed, 150, 640, 480);
@@ -75,12 +86,17 @@ fn main() {
             let mut covered = 0;
             let mut test_front = FrontEnd::new(&fc, &skill).unwrap();
             for (f, image) in v.images.iter().enumerate() {
-                let prepared = test_front.frame(image).unwrap();
+                let mut prepared = test_front.frame(image).unwrap();
+                if lcn {
+                    for k in prepared.iter_mut() {
+                        standardise(&mut k.patches, side);
+                    }
+                }
                 let k0 = &prepared[0];
                 if (0..k0.len()).any(|c| v.correct(f, 0, &k0.candidate_points(c))) {
                     covered += 1;
                 }
-                let out = inference.infer(image).unwrap();
+                let out = inference.infer_prepared(&prepared).unwrap();
                 let pts: Vec<vgs_geometry::Point2<f64>> =
                     out[0].points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
                 correct.push(out[0].valid && v.correct(f, 0, &pts));
@@ -91,5 +107,15 @@ fn main() {
                 v.images.len()
             );
         }
+    }
+}
+
+/// Each `side`-long channel plane: zero mean, unit standard deviation (plus a floor).
+fn standardise(patches: &mut [f32], side: usize) {
+    for plane in patches.chunks_exact_mut(side) {
+        let mean = plane.iter().sum::<f32>() / side as f32;
+        let var = plane.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / side as f32;
+        let scale = 1.0 / (var.sqrt() + 0.1);
+        plane.iter_mut().for_each(|v| *v = (*v - mean) * scale);
     }
 }

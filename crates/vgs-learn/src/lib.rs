@@ -130,8 +130,10 @@
 //! With labels (`--example supervised -- insertion`), and a correct candidate on every test
 //! frame, the network reaches 100 % on the demo and on `random-target` 21, so target poses are
 //! learnable. `background` 11 is not learnable the same way: 25 % without augmentation, 40 %
-//! with the hue ±π augmentation, 8 % with the mild one. There the table turns blue under a blue
-//! cap, and that is a limit of the patch encoder, not of the objective.
+//! with the hue ±π augmentation, 8 % with the mild one. Standardising each patch per channel
+//! (`LCN=1`, training and test) gives 30.7 % (30.0 % with augmentation); on Sorting the same
+//! change gives 100 / 86.7 / 99.3 %, against 98 / 82.7 / 94.7 % without it. There the table
+//! turns blue under a blue cap, and that is a limit of the patch encoder, not of the objective.
 //!
 //! Edge and Rim are bound by the front end at the learner's keypoint counts: a correct p2l
 //! candidate was followed on 14 of 105 moving Edge transitions, and no correct p2c candidate
