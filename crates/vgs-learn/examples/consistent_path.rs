@@ -8,11 +8,11 @@
 //! association, so the correct-only path pays for every tracking loss of the truth; `SHOW=1`
 //! prints the path every 10 frames.
 //! `cargo run --release -p vgs-learn --example consistent_path` (knobs `BETA` 0.1, `LOGR` −1
-//! (< 0: pixels), `ALPHA` 0.5, `GAP` 2, `MATCH` 2 px (linking), `FB` 1 px and `DET` 1.5 px
-//! (the forward–backward and detection tolerances of `vgs_learn::motion::follow`)).
+//! (< 0: pixels), `ALPHA` 0.5, `GAP` 2, `FB` 1 px and `DET` 1.5 px (the forward–backward and
+//! detection tolerances of `vgs_learn::motion::follow`)); links are
+//! `vgs_learn::motion::candidate_links`.
 #[path = "../tests/common/mod.rs"]
 mod common;
-use std::collections::HashMap;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
 use vgs_learn::objective::{ErrorScale, TransitionChanges};
 use vgs_learn::skill::Skill;
@@ -32,7 +32,6 @@ fn main() {
     let frames = demo.kernel_frames(0);
     let (beta, floor, alpha): (f32, f64, f32) = (env("BETA", 0.1), env("LOGR", -1.0), env("ALPHA", 0.5));
     let gap: usize = env("GAP", 2);
-    let radius: f64 = env("MATCH", 2.0);
     let scale = if floor < 0.0 { ErrorScale::Pixels } else { ErrorScale::Log { floor_px: floor } };
     let klt = vgs_vision::KltConfig::default();
     let pyr: Vec<Pyramid> = demo.grays.iter().map(|g| Pyramid::new(g, klt.levels)).collect();
@@ -43,26 +42,6 @@ fn main() {
     for t in 0..n - gap {
         let (a, b) = (frames[t], frames[t + gap]);
         let moved = follow_with(&a.points, &b.points, &pyr[t], &pyr[t + gap], &klt, env("FB", 1.0), env("DET", 1.5));
-        let matched: Vec<Option<u32>> = moved
-            .iter()
-            .map(|m| {
-                m.and_then(|p| {
-                    b.points
-                        .iter()
-                        .enumerate()
-                        .map(|(i, q)| (nalgebra::distance(&p, q), i))
-                        .filter(|(d, _)| *d <= radius)
-                        .min_by(|x, y| x.0.total_cmp(&y.0))
-                        .map(|(_, i)| i as u32)
-                })
-            })
-            .collect();
-        let index: HashMap<(u32, u32), usize> = (0..b.len())
-            .map(|c| {
-                let p = b.candidate(c).unwrap();
-                ((p[0].min(p[1]), p[0].max(p[1])), c)
-            })
-            .collect();
         if std::env::var("WHY").is_ok() {
             // Why correct candidates of t are not linked: per point, lost by KLT or the distance
             // to the nearest detection of t + gap.
@@ -92,10 +71,9 @@ fn main() {
         let ch = TransitionChanges::new(a, b, &tracked, scale);
         for c in 0..a.len() {
             reward[t][c] = -(beta * ch.forward[c]).tanh();
-            let p = a.candidate(c).unwrap();
-            if let (Some(x), Some(y)) = (matched[p[0] as usize], matched[p[1] as usize]) {
-                link[t][c] = index.get(&(x.min(y), x.max(y))).copied();
-            }
+        }
+        for (j, k) in vgs_learn::motion::candidate_links(skill.kernels[0].kind, a, b, &moved) {
+            link[t][j as usize] = Some(k as usize);
         }
     }
     let correct: Vec<Vec<bool>> = (0..n)

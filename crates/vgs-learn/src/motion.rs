@@ -84,12 +84,18 @@ pub fn follow(
 pub const DETECTION_MATCH_PX: f64 = 1.5;
 
 fn nearest_within(points: &[Point2<f64>], target: &Point2<f64>, radius: f64) -> Option<Point2<f64>> {
+    nearest_index_within(points, target, radius).map(|i| points[i])
+}
+
+/// Index of the point of `points` nearest to `target`, if it is within `radius`.
+fn nearest_index_within(points: &[Point2<f64>], target: &Point2<f64>, radius: f64) -> Option<usize> {
     points
         .iter()
-        .map(|p| (nalgebra::distance(p, target), p))
+        .enumerate()
+        .map(|(i, p)| (nalgebra::distance(p, target), i))
         .filter(|(d, _)| *d <= radius)
         .min_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, p)| *p)
+        .map(|(_, i)| i)
 }
 
 /// `‖E‖` of every candidate of `frame` at the moved points (`NaN` where a point is missing or
@@ -174,17 +180,7 @@ pub fn candidate_links(
         second.candidates.chunks_exact(k).enumerate().map(|(c, idx)| (key(idx), c as u32)).collect();
     let matched: Vec<Option<u32>> = moved
         .iter()
-        .map(|m| {
-            let p = (*m)?;
-            second
-                .points
-                .iter()
-                .enumerate()
-                .map(|(i, q)| (nalgebra::distance(&p, q), i as u32))
-                .filter(|(d, _)| *d <= LINK_RADIUS_PX)
-                .min_by(|x, y| x.0.total_cmp(&y.0))
-                .map(|(_, i)| i)
-        })
+        .map(|m| m.and_then(|p| nearest_index_within(&second.points, &p, LINK_RADIUS_PX)).map(|i| i as u32))
         .collect();
     first
         .candidates
