@@ -69,8 +69,8 @@ fn main() {
         let tracked =
             vgs_learn::motion::TrackedNorms { forward: norms, backward: vec![f32::NAN; b.len()], links: vec![] };
         let ch = TransitionChanges::new(a, b, &tracked, scale);
-        for c in 0..a.len() {
-            reward[t][c] = -(beta * ch.forward[c]).tanh();
+        for (r, d) in reward[t].iter_mut().zip(&ch.forward) {
+            *r = -(beta * d).tanh();
         }
         for (j, k) in vgs_learn::motion::candidate_links(skill.kernels[0].kind, a, b, &moved) {
             link[t][j as usize] = Some(k as usize);
