@@ -78,7 +78,8 @@ pub fn run(args: LearnArgs) -> Result<()> {
     outcome.model.save(&args.out).with_context(|| format!("writing the model {}", args.out.display()))?;
     for k in &outcome.kernels {
         let acc = k.diagnosis.as_ref().map_or(String::new(), |d| format!(", Acc on the demo {:.1} %", d.acc));
-        println!("{}: {} iterations in {:.1} s, β {:.3}{acc}", k.name, k.iterations, k.seconds, k.beta);
+        let best = k.best_iteration.map_or(String::new(), |i| format!(", weights of iteration {i} (best running J)"));
+        println!("{}: {} iterations in {:.1} s, β {:.3}{best}{acc}", k.name, k.iterations, k.seconds, k.beta);
     }
     println!("wrote {}.safetensors and {}.json", args.out.display(), args.out.display());
     Ok(())

@@ -1,6 +1,7 @@
 //! Training checkpoints in a directory, written atomically:
 //! `ckpt-K-IIIIII.safetensors` (every kernel's weights as `model.KERNEL.TENSOR`, the current
-//! kernel's Adam moments as `adam.m.TENSOR` / `adam.v.TENSOR`), then `checkpoint.json`
+//! kernel's Adam moments as `adam.m.TENSOR` / `adam.v.TENSOR`, its best weights so far as
+//! `best.TENSOR`), then `checkpoint.json`
 //! ([`CheckpointState`]: which kernel, how many of its iterations are done, the frozen β of
 //! every kernel, Adam's step count, the weights file and the run's configuration). The JSON is
 //! renamed into place last, so it always names a complete weights file; the previous weights
@@ -15,6 +16,7 @@ use serde::{Deserialize, Serialize};
 use vgs_model::SkillModel;
 
 use crate::adam::Adam;
+use crate::best::BestState;
 use crate::error::{LearnError, Result};
 
 /// Version of the checkpoint format.
@@ -40,16 +42,27 @@ pub struct CheckpointState {
     pub weights: String,
     /// The training configuration of the run (must match on resume).
     pub config: serde_json::Value,
+    /// The current kernel's best-weights tracker ([`crate::best`]); its weights are the
+    /// `best.TENSOR` entries of the weights file.
+    #[serde(default)]
+    pub best: BestState,
 }
 
 /// Writes a checkpoint (see the module docs).
-pub fn write_checkpoint(dir: &Path, model: &SkillModel, adam: Option<&Adam>, state: &CheckpointState) -> Result<()> {
+pub fn write_checkpoint(
+    dir: &Path,
+    model: &SkillModel,
+    adam: Option<&Adam>,
+    extra: HashMap<String, Tensor>,
+    state: &CheckpointState,
+) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|source| LearnError::Io { path: dir.to_path_buf(), source })?;
     let mut tensors: HashMap<String, Tensor> =
         model.named_tensors().into_iter().map(|(name, t)| (format!("model.{name}"), t)).collect();
     if let Some(adam) = adam {
         tensors.extend(adam.state());
     }
+    tensors.extend(extra);
     let weights = dir.join(&state.weights);
     let tmp = with_suffix(&weights, ".tmp");
     candle_core::safetensors::save(&tensors, &tmp)

@@ -13,6 +13,7 @@
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure switches |
 //! | [`augment`] | photometric augmentation of training patches (one random colour transform per frame; off by default, measured) |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
+//! | [`best`] | the best weights of a run by the running mean of `J` (handed back at the end) |
 //! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
 //! | [`checkpoint`] | atomic checkpoint files; resume continues exactly |
 //! | [`diagnose`] | ground-truth diagnostics: Acc proxy and the rank of the true association (§9) |
@@ -67,6 +68,11 @@
 //! * β fixed at 10 instead of §4.1's median rule (`beta: None` keeps the rule): most tracked
 //!   transitions barely move, so the median rule saturates every moving step; β = 10 maps the
 //!   closing pair's typical step (`Δφ ≈ −0.1`) to `r ≈ 0.76`, what §4.1's rule aims for.
+//! * **best weights by `J`** ([`train::TrainConfig::keep_best`], on; [`best`]): the trainer
+//!   hands back the weights with the highest 50-iteration running mean of the batch objective,
+//!   not the last ones. This is model selection by the training objective, without labels. On
+//!   Insertion the truth is the optimum, yet Adam drifted away from it: on seed 3, demo Acc 80 %
+//!   at iteration 200 became 0 % at 400. Measured below.
 //! * the tracked-consistency term exists ([`objective::ObjectiveConfig::consistency`], off):
 //!   `+α_c Σ g_{t,j} g_{t',k}` over candidates linked by KLT, counted only for associations
 //!   that move. Measured below: it does not change the outcome.
@@ -229,6 +235,7 @@
 
 pub mod adam;
 pub mod augment;
+pub mod best;
 pub mod checkpoint;
 pub mod data;
 pub mod diagnose;

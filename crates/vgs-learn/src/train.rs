@@ -1,7 +1,9 @@
 //! The trainer (ALGORITHM.md §4.5): per kernel of the skill, on the same demo, Adam on the
 //! objective of [`crate::objective`] over shuffled mini-batches of transitions, with
 //! gradient-norm clipping, atomic periodic checkpoints ([`crate::checkpoint`]) that `resume`
-//! continues exactly, snapshots at chosen iterations, and a progress callback.
+//! continues exactly, snapshots at chosen iterations, and a progress callback. At the end of
+//! each kernel the weights with the best running mean of the batch objective are handed back
+//! ([`TrainConfig::keep_best`], [`crate::best`]).
 //!
 //! Determinism: weights start from `model.seed + kernel`; mini-batch `i` of kernel `k` is
 //! positions `i·B … i·B + B − 1` of a sequence of epoch permutations of the valid transitions,
@@ -9,6 +11,7 @@
 //! `(seed, k, i)`. A run resumed from a checkpoint therefore computes exactly what the
 //! uninterrupted run computes (same thread count: candle's CPU reductions are not reordered).
 
+use std::collections::HashMap;
 use std::path::Path;
 use std::time::Instant;
 
@@ -21,6 +24,7 @@ use vgs_model::{KernelNet, ModelConfig, SkillModel};
 
 use crate::adam::Adam;
 use crate::augment::AugmentConfig;
+use crate::best::{BestState, BestWeights};
 use crate::checkpoint::{model_tensors, read_checkpoint, write_checkpoint, CheckpointState, CHECKPOINT_VERSION};
 use crate::data::{Demo, FrontEndConfig, KernelFrame};
 use crate::diagnose::{diagnose, Diagnosis, TruthFn};
@@ -61,6 +65,11 @@ pub struct TrainConfig {
     pub learning_rate: f64,
     /// Global gradient-norm clip (≤ 0: none). Default 1.0.
     pub clip_norm: f64,
+    /// Hand back, at the end of each kernel, the weights with the highest running mean of the
+    /// batch objective ([`crate::best`]; model selection by `J`, no labels). Default true.
+    pub keep_best: bool,
+    /// Window of that running mean, iterations (capped at `iterations / 8`). Default 50.
+    pub best_window: usize,
     /// Seed of the mini-batch order.
     pub seed: u64,
     /// Write a checkpoint every this many iterations (0: never; needs a directory).
@@ -87,6 +96,8 @@ impl Default for TrainConfig {
             skip_still: true,
             learning_rate: 1e-3,
             clip_norm: 1.0,
+            keep_best: true,
+            best_window: 50,
             seed: 0,
             checkpoint_every: 0,
             snapshots: Vec::new(),
@@ -165,6 +176,10 @@ pub struct KernelReport {
     pub transitions: usize,
     /// Iterations done.
     pub iterations: usize,
+    /// The iteration whose weights were handed back ([`TrainConfig::keep_best`]); `None`
+    /// when the last weights were kept.
+    #[serde(default)]
+    pub best_iteration: Option<usize>,
     /// Mean monitoring values over the last 10 % of iterations (of this session).
     pub final_log: BatchLog,
     /// Last ground-truth diagnosis, if truth was supplied.
@@ -275,6 +290,7 @@ pub fn train(
         adam_step: 0,
         weights: String::new(),
         config: config_json,
+        best: BestState::default(),
     };
     let mut restored = None;
     if let (true, Some(dir)) = (options.resume, options.dir) {
@@ -324,8 +340,10 @@ pub fn train(
         state.betas[k] = Some(beta);
         let mut adam = Adam::new(net.vars(), config.learning_rate)?;
         let first = if k == state.kernel { state.iteration } else { 0 };
+        let mut best = BestWeights::new(config.best_window, config.iterations);
         if let (Some(tensors), true) = (restored.take(), first > 0) {
             adam.restore(&tensors, state.adam_step)?;
+            best = BestWeights::from_checkpoint(config.best_window, config.iterations, &state.best, &tensors);
         }
         let non_empty: Vec<usize> = (0..frames.len()).filter(|&t| !frames[t].is_empty()).collect();
         let mut logs: Vec<BatchLog> = Vec::new();
@@ -362,13 +380,18 @@ pub fn train(
             adam.step(&grads, config.clip_norm)?;
             logs.push(log);
             let done = it + 1;
+            if config.keep_best {
+                best.observe(done, log.objective, net)?;
+            }
             if let Some(dir) = options.dir {
                 if config.checkpoint_every > 0 && done % config.checkpoint_every == 0 {
                     state.kernel = k;
                     state.iteration = done;
                     state.adam_step = adam.step_count();
                     state.weights = format!("ckpt-{k}-{done:06}.safetensors");
-                    write_checkpoint(dir, &model, Some(&adam), &state)?;
+                    let (best_state, best_tensors) = best.to_checkpoint();
+                    state.best = best_state;
+                    write_checkpoint(dir, &model, Some(&adam), best_tensors, &state)?;
                 }
                 if config.snapshots.contains(&done) {
                     model.save(dir.join(format!("snapshot-{}-{done:06}", skill.kernels[k].name)))?;
@@ -400,8 +423,15 @@ pub fn train(
                 }
             }
         }
+        if config.keep_best && !stopped {
+            best.restore(net)?;
+            if let Some(truth) = options.truth {
+                diagnosis = Some(diagnose(net, k, &frames, truth, config.diagnose_stride)?);
+            }
+        }
         reports.push(KernelReport {
             name: skill.kernels[k].name.clone(),
+            best_iteration: (config.keep_best && !stopped).then(|| best.best_iteration()).filter(|&i| i > 0),
             beta,
             transitions: pairs.len(),
             iterations: first + logs.len(),
@@ -417,7 +447,8 @@ pub fn train(
             state.iteration = 0;
             state.adam_step = 0;
             state.weights = format!("ckpt-{}-{:06}.safetensors", k + 1, 0);
-            write_checkpoint(dir, &model, None, &state)?;
+            state.best = BestState::default();
+            write_checkpoint(dir, &model, None, HashMap::new(), &state)?;
         }
     }
     let mut model = model;

@@ -84,6 +84,9 @@ fn resume_gives_the_same_model_as_an_uninterrupted_run() {
     assert!(first.stopped);
     let state = vgs_learn::checkpoint::read_state(dir.path()).unwrap();
     assert_eq!((state.kernel, state.iteration), (0, 2));
+    // The best-weights tracker (window 1 on a 6-iteration run) travels in the checkpoint.
+    assert_eq!(state.best.recent.len(), 1);
+    assert!((1..=2).contains(&state.best.best_iteration));
     let mut seen = Vec::new();
     let mut record = |p: &vgs_learn::train::Progress<'_>| {
         seen.push(p.iteration);
@@ -99,6 +102,8 @@ fn resume_gives_the_same_model_as_an_uninterrupted_run() {
     .unwrap();
     assert_eq!(seen, [3, 4, 5, 6]);
     assert_eq!(weights(&resumed.model), weights(&full.model));
+    assert_eq!(resumed.kernels[0].best_iteration, full.kernels[0].best_iteration);
+    assert!(full.kernels[0].best_iteration.is_some());
     // Training changed the weights.
     let fresh =
         vgs_learn::infer::new_skill_model(&skill(), &front, &config().model, serde_json::Value::Null, &Device::Cpu)
