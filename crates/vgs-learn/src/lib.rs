@@ -116,11 +116,13 @@
 //! | — same, robot videos (`ROBOT=1`: random-target 31–32, camera 41–42, occlusion 51–52) | 0 % on all six | means 0.67, 0.61, 0.69 | 0.00, 0.00, 8.3 % |
 //! | — same, RSW off (`NORSW=1`) | 0 % on all four | 0.99, 0.95, 0.82, 1.00 | 3.0, 4.2, 0.01, 2.7 % |
 //! | — same, GCR off (`GCR=0`) | 0 % on all four | 0.99, 0.94, 0.88, 0.99 | 13, 16, 10, 10 % |
-//! | **the default** (tracked reward, trained convolutions, no augmentation) | 0 % on all four | 0.79, 0.66, 0.65, 0.98 | 3.1, 5.7, 4.2, 0.0 % |
-//! | Insertion p2p, the default (`-- insertion`; 5 + 5 videos: `background` 11–15 / `random-target` 21–25) | 0, 0, 0, 0, 0 / 61.3, 42.7, 0, 61.3, 13.3 % (demo 70 %) | 0.17–0.97 / 0.60–0.97 | 0.0–1.6 % |
-//! | Insertion l2l, the default (same videos) | 0 % on all ten | 0.11–0.54 | 0.06–97 % |
-//! | Insertion p2p, augmentation on (`AUG=1`) | 0, 0, 14.7, 0, 0 / 60.0, 20.0, 4.7, 62.7, 60.7 % | 0.04–0.99 | 0–72 % |
-//! | Insertion l2l, augmentation on | 0 % on background / 0.7, 46.7, 0, 10.0, 0 % | 0.16–0.49 | 0.01–97 % |
+//! | the default of session 2 (tracked reward, trained convolutions, no augmentation, last weights) | 0 % on all four | 0.79, 0.66, 0.65, 0.98 | 3.1, 5.7, 4.2, 0.0 % |
+//! | **the default** (the same with the best weights by `J`, here those of iteration 398) | 0 % on all four | 0.85, 0.65, 0.66, 0.99 | 2.9, 4.3, 3.6, 0.0 % |
+//! | Insertion p2p, best weights by `J` (`QUICK=1`), seeds 1 / 2 / 3 | background 0, 0 / 0, 24.7 / 0, 0 %; random-target 61.3, 43.3 / 72.0, 16.7 / 60.0, 58.0 % | 0.35–0.97 | 0–66 % |
+//! | Insertion p2p, last weights (`-- insertion`; 5 + 5 videos: `background` 11–15 / `random-target` 21–25) | 0, 0, 0, 0, 0 / 61.3, 42.7, 0, 61.3, 13.3 % (demo 70 %) | 0.17–0.97 / 0.60–0.97 | 0.0–1.6 % |
+//! | Insertion l2l, last weights (same videos) | 0 % on all ten | 0.11–0.54 | 0.06–97 % |
+//! | Insertion p2p, last weights, augmentation on (`AUG=1`) | 0, 0, 14.7, 0, 0 / 60.0, 20.0, 4.7, 62.7, 60.7 % | 0.04–0.99 | 0–72 % |
+//! | Insertion l2l, last weights, augmentation on | 0 % on background / 0.7, 46.7, 0, 10.0, 0 % | 0.16–0.49 | 0.01–97 % |
 //! | Edge (p2l, 20 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.07, 0.13, 0.29, −0.03 | 50–100 % |
 //! | Rim (p2c, 10 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.68, 0.92, 0.25, 0.19 | 2–5 % |
 //!
@@ -128,10 +130,18 @@
 //! opening on every one of the first 100 demo frames (after that the tip is inside the cap).
 //! Here the objective is right: the truth earns 37.8 and the trained top-1 38.3 (seed 1) and
 //! 36.3 (seed 2). What falls short is generalisation.
+//! Measured with the last weights (before [`best`]):
 //! - Seed 1: demo 70 %; `random-target` 35.7 % mean (61 % on two of the five videos);
 //!   `background` 0 %.
 //! - Seed 2 (`SEED=2 QUICK=1`): demo 90 %; `random-target` 68.7 / 15.3 %; `background`
 //!   0 / 22 %.
+//! - Seed 3: demo 80 % at iteration 200, then a drift to 0 % by iteration 400; `random-target`
+//!   0.7 / 0 %.
+//!
+//! With the best weights by `J` (the default now), seeds 1 and 2 are unchanged within a few
+//! points. Seed 3 keeps its selection: demo 84 % over the first 100 frames, `random-target`
+//! 60.0 / 58.0 %. Over the three seeds, `random-target` 21–22 averages 52 % and `background`
+//! 11–12 averages 4 %.
 //!
 //! With labels (`--example supervised -- insertion`), and a correct candidate on every test
 //! frame, the network reaches 100 % on the demo and on `random-target` 21, so target poses are
