@@ -141,7 +141,9 @@
 //! With the best weights by `J` (the default now), seeds 1 and 2 are unchanged within a few
 //! points. Seed 3 keeps its selection: demo 84 % over the first 100 frames, `random-target`
 //! 60.0 / 58.0 %. Over the three seeds, `random-target` 21–22 averages 52 % and `background`
-//! 11–12 averages 4 %.
+//! 11–12 averages 4 %. On the full 5 + 5 protocol, seed 1 with the best weights scores
+//! `random-target` 61.3, 43.3, 0, 61.3 and 13.3 % (mean 35.8 %) and `background` 0 % on all
+//! five.
 //!
 //! With labels (`--example supervised -- insertion`), and a correct candidate on every test
 //! frame, the network reaches 100 % on the demo and on `random-target` 21, so target poses are
