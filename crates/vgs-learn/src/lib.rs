@@ -123,6 +123,8 @@
 //! | Insertion l2l, last weights (same videos) | 0 % on all ten | 0.11–0.54 | 0.06–97 % |
 //! | Insertion p2p, last weights, augmentation on (`AUG=1`) | 0, 0, 14.7, 0, 0 / 60.0, 20.0, 4.7, 62.7, 60.7 % | 0.04–0.99 | 0–72 % |
 //! | Insertion l2l, last weights, augmentation on | 0 % on background / 0.7, 46.7, 0, 10.0, 0 % | 0.16–0.49 | 0.01–97 % |
+//! | Edge (p2l, 20 keypoints), the default (400 iterations, best weights; `QUICK=1`) | 0 % on all four (demo 0 %) | 0.99, 0.43, 0.94, 0.72 | 0.0–1.0 % |
+//! | Rim (p2c, 10 keypoints), the default (same) | 0 % on all four (demo 0 %; no correct candidate on the diagnosed demo frames) | 0.88, 0.93, 0.28, 0.71 | 0.0–0.1 % |
 //! | Edge (p2l, 20 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.07, 0.13, 0.29, −0.03 | 50–100 % |
 //! | Rim (p2c, 10 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.68, 0.92, 0.25, 0.19 | 2–5 % |
 //!
