@@ -131,21 +131,7 @@ impl BestWeights {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use vgs_geometry::KernelKind;
-    use vgs_model::{Device, ModelConfig};
-
-    fn net() -> KernelNet {
-        let config = ModelConfig {
-            patch_size: 8,
-            conv_channels: vec![4],
-            hidden: 8,
-            message: 8,
-            latent: 8,
-            score_hidden: 8,
-            ..Default::default()
-        };
-        KernelNet::new(KernelKind::P2p, &config, &Device::Cpu).unwrap()
-    }
+    use crate::objective::tests::small_net;
 
     fn first_weight(net: &KernelNet) -> Vec<f32> {
         let (_, var) = net.vars().iter().next().unwrap();
@@ -156,7 +142,7 @@ mod tests {
     /// checkpoint round trip, and is put back by `restore`.
     #[test]
     fn the_best_running_mean_is_kept_and_restored() {
-        let net = net();
+        let net = small_net();
         let mut best = BestWeights::new(50, 16); // window = 16 / 8 = 2
         assert_eq!(best.window(), 2);
         let (_, var) = net.vars().iter().next().unwrap();

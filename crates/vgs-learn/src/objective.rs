@@ -496,7 +496,7 @@ pub fn objective(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::adam::Adam;
     use vgs_geometry::{ErrorVec, KernelKind, Point2};
@@ -513,7 +513,8 @@ mod tests {
         }
     }
 
-    fn small_net() -> KernelNet {
+    /// A tiny p2p net for unit tests (8×8 patches, width 8); also used by `crate::best`.
+    pub(crate) fn small_net() -> KernelNet {
         let config = ModelConfig {
             patch_size: 8,
             conv_channels: vec![4],
