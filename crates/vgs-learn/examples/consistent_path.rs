@@ -32,7 +32,7 @@ fn main() {
     let frames = demo.kernel_frames(0);
     let (beta, floor, alpha): (f32, f64, f32) = (env("BETA", 0.1), env("LOGR", -1.0), env("ALPHA", 0.5));
     let gap: usize = env("GAP", 2);
-    let scale = if floor < 0.0 { ErrorScale::Pixels } else { ErrorScale::Log { floor_px: floor } };
+    let scale = if floor < 0.0 { ErrorScale::Pixels } else { ErrorScale::Log { floor_px: floor, closed_px: 0.0 } };
     let klt = vgs_vision::KltConfig::default();
     let pyr: Vec<Pyramid> = demo.grays.iter().map(|g| Pyramid::new(g, klt.levels)).collect();
     let n = frames.len();

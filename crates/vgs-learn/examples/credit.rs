@@ -41,7 +41,7 @@ fn main() {
     let eta: f32 = env("ETA", 0.1);
     let maxgap: usize = env("MAXGAP", 2);
     let iters: usize = env("ITERS", 200);
-    let scale = ErrorScale::Log { floor_px: floor };
+    let scale = ErrorScale::Log { floor_px: floor, closed_px: 0.0 };
     let n = frames.len();
     let mut sum: Vec<Vec<f32>> = frames.iter().map(|f| vec![0.0; f.len()]).collect();
     let mut cnt: Vec<f32> = vec![0.0; n];

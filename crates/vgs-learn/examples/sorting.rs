@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`,
-//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec).
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -57,10 +57,25 @@ fn main() {
         config.objective.beta = None;
     }
     if let Some(f) = std::env::var("LOGR").ok().and_then(|s| s.parse().ok()) {
-        config.objective.error_scale = vgs_learn::objective::ErrorScale::Log { floor_px: f };
+        config.objective.error_scale = vgs_learn::objective::ErrorScale::Log { floor_px: f, closed_px: 0.0 };
     }
     if let Some(g) = std::env::var("MAXGAP").ok().and_then(|s| s.parse().ok()) {
         config.max_frame_gap = g;
+    }
+    // ROT=deg: per-patch rotation augmentation.
+    if let Some(r) = std::env::var("ROT").ok().and_then(|s| s.parse().ok()) {
+        config.augment.rotation_deg = r;
+    }
+    // HORIZON=H: the chained reward over transitions of H frames (CLOSED px closure tolerance).
+    if let Some(h) = std::env::var("HORIZON").ok().and_then(|s| s.parse().ok()) {
+        config.objective.reward_form = vgs_learn::objective::RewardForm::Chained;
+        config.frame_gap = h;
+        config.max_frame_gap = h;
+    }
+    if let Some(c) = std::env::var("CLOSED").ok().and_then(|s| s.parse::<f64>().ok()) {
+        if let vgs_learn::objective::ErrorScale::Log { closed_px, .. } = &mut config.objective.error_scale {
+            *closed_px = c;
+        }
     }
     if let Some(t) = std::env::var("TAU").ok().and_then(|s| s.parse().ok()) {
         config.objective.ec_temperature = t;

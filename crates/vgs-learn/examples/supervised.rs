@@ -1,9 +1,11 @@
 //! Sanity check: can the network represent and generalise the true association when told it?
 //! `cargo run --release -p vgs-learn --example supervised -- [task]` (`NOAUG=1`: no
-//! augmentation; `LCN=1`: every patch standardised per channel; kernel 0 of the task's skill).
+//! augmentation; `LCN=1`: every patch standardised per channel; `GRAY=1`: luminance only; `PATCH=S`: patch side; `ROT=deg`: per-patch rotation in ±deg; `SEED`: weights; kernel 0 of the task's skill).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use candle_core::{Tensor, D};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use vgs_learn::adam::Adam;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig, KernelFrame};
 use vgs_learn::infer::{new_skill_model, Inference};
@@ -15,7 +17,11 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 fn main() {
     let task: Task = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(Task::Sorting);
     let skill = Skill::builtin(task.name()).unwrap();
-    let fc = FrontEndConfig::default();
+    let mut fc = FrontEndConfig::default();
+    // PATCH=S: patches of S × S pixels instead of the default.
+    if let Some(size) = std::env::var("PATCH").ok().and_then(|s| s.parse().ok()) {
+        fc.patch.size = size;
+    }
     let video = common::render(task, Setting::Default, 1, 150, 640, 480);
     let mut front = FrontEnd::new(&fc, &skill).unwrap();
     let mut demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
@@ -23,15 +29,32 @@ fn main() {
     // training and at test time, to see whether local contrast carries over to a new table.
     let lcn = std::env::var("LCN").is_ok();
     let side = fc.patch.size * fc.patch.size;
-    if lcn {
-        for f in demo.frames.iter_mut() {
-            for k in f.iter_mut() {
+    // GRAY=1: every patch turned to luminance (in all three channels), to see whether shape
+    // without colour carries over to a new table.
+    let gray = std::env::var("GRAY").is_ok();
+    // GRAD=1: luminance gradients (x, y, magnitude) divided by the patch's mean magnitude:
+    // invariant to colour, brightness and contrast.
+    let grad = std::env::var("GRAD").is_ok();
+    for f in demo.frames.iter_mut() {
+        for k in f.iter_mut() {
+            if gray {
+                luminance(&mut k.patches, side);
+            }
+            if grad {
+                gradients(&mut k.patches, fc.patch.size);
+            }
+            if lcn {
                 standardise(&mut k.patches, side);
             }
         }
     }
+    // SEED=n: the weights' seed.
+    let mut model_config = vgs_model::ModelConfig::default();
+    if let Some(seed) = std::env::var("SEED").ok().and_then(|s| s.parse().ok()) {
+        model_config.seed = seed;
+    }
     let model =
-        new_skill_model(&skill, &fc, &Default::default(), serde_json::Value::Null, &candle_core::Device::Cpu).unwrap();
+        new_skill_model(&skill, &fc, &model_config, serde_json::Value::Null, &candle_core::Device::Cpu).unwrap();
     let net = &model.nets[0];
     let frames = demo.kernel_frames(0);
     let masks: Vec<Vec<f32>> = frames
@@ -42,6 +65,7 @@ fn main() {
         })
         .collect();
     let mut adam = Adam::new(net.vars(), 3e-3).unwrap();
+    let rot: f32 = std::env::var("ROT").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
     let cfg = ObjectiveConfig::default();
     for it in 0..200 {
         let ts: Vec<usize> =
@@ -49,7 +73,25 @@ fn main() {
         if ts.is_empty() {
             continue;
         }
-        let subset: Vec<&KernelFrame> = ts.iter().map(|&t| frames[t]).collect();
+        // ROT=deg: every training patch turned about its centre by its own angle in ±deg.
+        let rotated: Vec<KernelFrame> = ts
+            .iter()
+            .map(|&t| {
+                let mut f = frames[t].clone();
+                if rot > 0.0 {
+                    let mut rng = ChaCha8Rng::seed_from_u64((it * 1000 + t) as u64);
+                    for patch in f.patches.chunks_exact_mut(3 * side) {
+                        vgs_learn::augment::rotate_patch(
+                            patch,
+                            fc.patch.size,
+                            rng.random_range(-rot..rot).to_radians(),
+                        );
+                    }
+                }
+                f
+            })
+            .collect();
+        let subset: Vec<&KernelFrame> = rotated.iter().collect();
         // `NOAUG=1`: without the photometric augmentation of vgs_learn::augment.
         let full = vgs_learn::augment::AugmentConfig { enabled: std::env::var("NOAUG").is_err(), ..Default::default() };
         let augment_config = if std::env::var("MILD").is_ok() {
@@ -79,7 +121,9 @@ fn main() {
         }
     }
     let inference = Inference::new(model).unwrap();
-    for (setting, seeds) in [(Setting::Default, [1u64]), (Setting::Background, [11]), (Setting::RandomTarget, [21])] {
+    for (setting, seeds) in
+        [(Setting::Default, vec![1u64]), (Setting::Background, vec![11, 12]), (Setting::RandomTarget, vec![21, 22])]
+    {
         for seed in seeds {
             let v = common::render(task, setting, seed, 150, 640, 480);
             let mut correct = Vec::new();
@@ -87,8 +131,14 @@ fn main() {
             let mut test_front = FrontEnd::new(&fc, &skill).unwrap();
             for (f, image) in v.images.iter().enumerate() {
                 let mut prepared = test_front.frame(image).unwrap();
-                if lcn {
-                    for k in prepared.iter_mut() {
+                for k in prepared.iter_mut() {
+                    if gray {
+                        luminance(&mut k.patches, side);
+                    }
+                    if grad {
+                        gradients(&mut k.patches, fc.patch.size);
+                    }
+                    if lcn {
                         standardise(&mut k.patches, side);
                     }
                 }
@@ -117,5 +167,43 @@ fn standardise(patches: &mut [f32], side: usize) {
         let var = plane.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / side as f32;
         let scale = 1.0 / (var.sqrt() + 0.1);
         plane.iter_mut().for_each(|v| *v = (*v - mean) * scale);
+    }
+}
+
+/// Each patch's three channel planes replaced by its luminance (Rec. 601 weights).
+fn luminance(patches: &mut [f32], side: usize) {
+    for patch in patches.chunks_exact_mut(3 * side) {
+        for i in 0..side {
+            let y = 0.299 * patch[i] + 0.587 * patch[side + i] + 0.114 * patch[2 * side + i];
+            patch[i] = y;
+            patch[side + i] = y;
+            patch[2 * side + i] = y;
+        }
+    }
+}
+
+/// Each patch replaced by its luminance gradient `(gx, gy, |g|)`, divided by the patch's mean
+/// gradient magnitude (plus a floor).
+fn gradients(patches: &mut [f32], size: usize) {
+    let side = size * size;
+    for patch in patches.chunks_exact_mut(3 * side) {
+        let y: Vec<f32> =
+            (0..side).map(|i| 0.299 * patch[i] + 0.587 * patch[side + i] + 0.114 * patch[2 * side + i]).collect();
+        let at = |r: usize, c: usize| y[r.min(size - 1) * size + c.min(size - 1)];
+        let mut g = vec![(0.0f32, 0.0f32); side];
+        for r in 0..size {
+            for c in 0..size {
+                let gx = at(r, c + 1) - at(r, c.saturating_sub(1));
+                let gy = at(r + 1, c) - at(r.saturating_sub(1), c);
+                g[r * size + c] = (gx, gy);
+            }
+        }
+        let mean = g.iter().map(|(x, y)| x.hypot(*y)).sum::<f32>() / side as f32;
+        let scale = 1.0 / (mean + 0.05);
+        for (i, (gx, gy)) in g.into_iter().enumerate() {
+            patch[i] = gx * scale;
+            patch[side + i] = gy * scale;
+            patch[2 * side + i] = gx.hypot(gy) * scale;
+        }
     }
 }

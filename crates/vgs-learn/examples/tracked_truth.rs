@@ -2,7 +2,8 @@
 //! demo, how many correct candidates (region test) exist, how many were followed by KLT, their
 //! mean change `Δφ` next to the mean over all followed candidates, and the demo total of `Δφ`
 //! of the best-shrinking correct candidate.
-//! `cargo run --release -p vgs-learn --example tracked_truth -- [task] [gap]`
+//! `cargo run --release -p vgs-learn --example tracked_truth -- [task] [gap]` (`CHAINED=1`: the
+//! chained tracks of `vgs_learn::chain`, for long gaps).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
@@ -29,12 +30,17 @@ fn main() {
     if let Some(r) = std::env::var("RES").ok().and_then(|s| s.parse().ok()) {
         klt.max_residual = r;
     }
-    let tracked = tracked_norms(skill.kernels[0].kind, &frames, &demo.grays, &pairs, &klt);
+    // CHAINED=1: the chained tracks of `vgs_learn::chain` instead of direct KLT.
+    let tracked = if std::env::var("CHAINED").is_ok() {
+        vgs_learn::chain::chained_norms(skill.kernels[0].kind, &frames, &demo.grays, &pairs, &klt)
+    } else {
+        tracked_norms(skill.kernels[0].kind, &frames, &demo.grays, &pairs, &klt)
+    };
     println!("tracked {} transitions in {:.1} s", pairs.len(), t0.elapsed().as_secs_f64());
     let scale = match std::env::var("FLOOR").ok().and_then(|s| s.parse().ok()) {
         Some(f) if f < 0.0 => ErrorScale::Pixels,
-        Some(f) => ErrorScale::Log { floor_px: f },
-        None => ErrorScale::Log { floor_px: 10.0 },
+        Some(f) => ErrorScale::Log { floor_px: f, closed_px: 0.0 },
+        None => ErrorScale::Log { floor_px: 10.0, closed_px: 0.0 },
     };
     let mut ranks = Vec::new();
     let (mut sum_true, mut sum_all) = (0.0, 0.0);

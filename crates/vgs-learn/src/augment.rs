@@ -1,4 +1,5 @@
-//! Photometric augmentation of a frame's patches during training (off by default).
+//! Augmentation of a frame's patches during training: photometric (off by default) and a
+//! per-patch rotation ([`AugmentConfig::rotation_deg`]; see "Rotation" below).
 //!
 //! **Why it exists, and why it is off (measured).** One demo shows one table and one light.
 //! With the encoder's convolutions frozen (a bug until session 2), a supervised check with the
@@ -24,6 +25,17 @@
 //!
 //! The transform works on the [0, 1] values: patches are un-normalised with the front end's
 //! mean/std, transformed, clamped to [0, 1] and normalised again. Inference never augments.
+//!
+//! **Rotation.** Each patch of a training frame is turned about its centre by its own angle
+//! `~ U(−r, r)` (bilinear, samples outside the patch clamped to its border), so the scorer
+//! must recognise a part however it is turned: `random-target` turns the target by up to ±35°,
+//! and one demo shows it at one angle. Measured with the supervised check on Insertion p2p
+//! (labels, no colour augmentation; demo / background 11, 12 / random-target 21, 22):
+//!
+//! | rotation | demo | background 11 | background 12 | random-target 21 | random-target 22 |
+//! |---|---|---|---|---|---|
+//! | none | 100 % | 25.3 % | 0.7 % | 100 % | 29.3 % |
+//! | ±35° | 100 % | 37.3 % | 46.0 % | 100 % | 55.3 % |
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -36,8 +48,11 @@ use crate::error::{LearnError, Result};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct AugmentConfig {
-    /// Apply it. Default false (see the module docs for the measurement).
+    /// Apply the colour transform. Default false (see the module docs for the measurement).
     pub enabled: bool,
+    /// Largest per-patch rotation, degrees (0 = none), applied whether or not `enabled` is.
+    /// Default 0.
+    pub rotation_deg: f32,
     /// Largest hue rotation, radians. Default π (any hue).
     pub hue: f32,
     /// Saturation scale range half-width. Default 0.4.
@@ -52,18 +67,28 @@ pub struct AugmentConfig {
 
 impl Default for AugmentConfig {
     fn default() -> Self {
-        Self { enabled: false, hue: std::f32::consts::PI, saturation: 0.4, gain: 0.3, offset: 0.05, noise: 0.02 }
+        Self {
+            enabled: false,
+            rotation_deg: 0.0,
+            hue: std::f32::consts::PI,
+            saturation: 0.4,
+            gain: 0.3,
+            offset: 0.05,
+            noise: 0.02,
+        }
     }
 }
 
 impl AugmentConfig {
     /// Checks ranges.
     pub fn validate(&self) -> Result<()> {
-        let fields = [self.hue, self.saturation, self.gain, self.offset, self.noise];
+        let fields = [self.hue, self.saturation, self.gain, self.offset, self.noise, self.rotation_deg];
         if fields.iter().all(|v| v.is_finite() && *v >= 0.0) && self.saturation <= 1.0 && self.gain < 1.0 {
             Ok(())
         } else {
-            Err(LearnError::InvalidConfig("augment: all ranges finite and ≥ 0, saturation ≤ 1, gain < 1".into()))
+            Err(LearnError::InvalidConfig(
+                "augment: all ranges (rotation included) finite and ≥ 0, saturation ≤ 1, gain < 1".into(),
+            ))
         }
     }
 }
@@ -121,12 +146,19 @@ pub fn hue_saturation_matrix(theta: f32, saturation: f32) -> [[f32; 3]; 3] {
 /// Applies one random transform per frame to `patches` (`[count][3][S][S]`, normalised with
 /// `patch`), drawn from `seed`.
 pub fn augment_patches(patches: &mut [f32], patch: &PatchConfig, config: &AugmentConfig, seed: u64) {
+    let plane = patch.size * patch.size;
+    if config.rotation_deg > 0.0 {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5bd1_e995);
+        let half = config.rotation_deg.to_radians();
+        for one in patches.chunks_exact_mut(3 * plane) {
+            rotate_patch(one, patch.size, rng.random_range(-half..=half));
+        }
+    }
     if !config.enabled {
         return;
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let transform = ColourTransform::draw(config, &mut rng);
-    let plane = patch.size * patch.size;
     for one in patches.chunks_exact_mut(3 * plane) {
         for p in 0..plane {
             let raw: [f32; 3] = std::array::from_fn(|c| one[c * plane + p] * patch.std[c] + patch.mean[c]);
@@ -136,6 +168,35 @@ pub fn augment_patches(patches: &mut [f32], patch: &PatchConfig, config: &Augmen
                 let jitter = if config.noise > 0.0 { config.noise * standard_normal(&mut rng) } else { 0.0 };
                 let value = (transform.gain * mixed + transform.offset + jitter).clamp(0.0, 1.0);
                 one[c * plane + p] = (value - patch.mean[c]) / patch.std[c];
+            }
+        }
+    }
+}
+
+/// One `size`-square, 3-channel patch (`[3][S][S]`) turned by `angle` radians about its
+/// centre: bilinear, samples outside the patch clamped to its border.
+pub fn rotate_patch(patch: &mut [f32], size: usize, angle: f32) {
+    let plane = size * size;
+    if size == 0 || patch.len() < 3 * plane {
+        return;
+    }
+    let source = patch[..3 * plane].to_vec();
+    let (sin, cos) = angle.sin_cos();
+    let centre = (size as f32 - 1.0) / 2.0;
+    let last = size as f32 - 1.0;
+    for row in 0..size {
+        for col in 0..size {
+            let (dx, dy) = (col as f32 - centre, row as f32 - centre);
+            let x = (cos * dx + sin * dy + centre).clamp(0.0, last);
+            let y = (-sin * dx + cos * dy + centre).clamp(0.0, last);
+            let (x0, y0) = (x.floor() as usize, y.floor() as usize);
+            let (x1, y1) = ((x0 + 1).min(size - 1), (y0 + 1).min(size - 1));
+            let (fx, fy) = (x - x0 as f32, y - y0 as f32);
+            for c in 0..3 {
+                let at = |yy: usize, xx: usize| source[c * plane + yy * size + xx];
+                let top = at(y0, x0) * (1.0 - fx) + at(y0, x1) * fx;
+                let bottom = at(y1, x0) * (1.0 - fx) + at(y1, x1) * fx;
+                patch[c * plane + row * size + col] = top * (1.0 - fy) + bottom * fy;
             }
         }
     }
@@ -190,5 +251,34 @@ mod tests {
         augment_patches(&mut off, &patch, &AugmentConfig { enabled: false, ..config }, 7);
         assert_eq!(off, original);
         assert!(AugmentConfig { gain: 1.5, ..config }.validate().is_err());
+        assert!(AugmentConfig { rotation_deg: -1.0, ..config }.validate().is_err());
+    }
+
+    /// A quarter turn moves the top row onto a side column; 0 leaves the patch as it is; the
+    /// rotation is seeded per frame and works without the colour transform.
+    #[test]
+    fn patches_rotate_about_their_centre() {
+        let size = 3;
+        // Channel 0: a bright top row; channels 1, 2: zero.
+        let mut patch = vec![0.0f32; 27];
+        patch[..3].copy_from_slice(&[1.0, 1.0, 1.0]);
+        let original = patch.clone();
+        rotate_patch(&mut patch, size, 0.0);
+        assert_eq!(patch, original);
+        rotate_patch(&mut patch, size, std::f32::consts::FRAC_PI_2);
+        let column: Vec<f32> = (0..3).map(|r| patch[r * 3]).collect();
+        let other: Vec<f32> = (0..3).map(|r| patch[r * 3 + 2]).collect();
+        let lit = |v: &[f32]| v.iter().all(|x| (x - 1.0).abs() < 1e-5);
+        assert!(lit(&column) ^ lit(&other), "a side column is lit: {patch:?}");
+        assert!(patch[9..].iter().all(|&x| x == 0.0));
+        let config = AugmentConfig { rotation_deg: 90.0, ..AugmentConfig::default() };
+        let p = PatchConfig { size, ..PatchConfig::default() };
+        let (mut a, mut b, mut c) = (original.clone(), original.clone(), original.clone());
+        augment_patches(&mut a, &p, &config, 3);
+        augment_patches(&mut b, &p, &config, 3);
+        augment_patches(&mut c, &p, &config, 4);
+        assert_eq!(a, b);
+        assert_ne!(a, original);
+        assert_ne!(a, c);
     }
 }

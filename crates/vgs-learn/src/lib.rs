@@ -10,6 +10,7 @@
 //! | [`data`] | [`FrontEnd`] and [`Demo`]: per frame and kernel the node points, patches, valid candidates and their errors `E_j`, computed once |
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
+//! | [`chain`] | chained point tracks for long transitions (shared tracks, covered points end; `RewardForm::Chained`) |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure switches |
 //! | [`augment`] | photometric augmentation of training patches (one random colour transform per frame; off by default, measured) |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
@@ -238,8 +239,43 @@
 //!   tray corner with a block point: demo Acc 0 % at β 10 / α_c 0.3 and at β 3 / floor 10 /
 //!   α_c 0.1. The oracle sums are 39.2 against 32.3 and 13.4 against 12.1.
 //!
-//! Next levers: a tracker that keeps the block corner through the final approach, so that
-//! identity-consistent selection can pay off, together with the linear log reward.
+//! **A return over a horizon** (session 4, [`chain`], [`objective::RewardForm::Chained`], off).
+//! `--example horizon` gives every candidate of every demo frame the credit `φ(E_t) − φ(E_s)`,
+//! its points followed frame by frame up to `H` frames on (`s` the last frame they all reach,
+//! `φ = ln(e + f)`). The rank of the best correct candidate per frame (quartiles, Sorting,
+//! ≈ 1,140 candidates):
+//!
+//! | horizon, scale | rank quartiles |
+//! |---|---|
+//! | 1 frame, floor 3 | 27 / 83 / 214 |
+//! | 15 frames | 10 / 44 / 95 |
+//! | 40 frames | 7 / 26 / 50 |
+//! | 80 frames | 6 / 6 / 16 |
+//! | to the end (150) | 5 / 6 / 15 |
+//! | 80, covered points end, closed below 12 px, floor 1 | 2 / 4 / 34 |
+//! | Insertion p2p, 40, covered points end, closed 12 px, floor 1 | **1 / 1 / 20** |
+//!
+//! The candidates above the truth on Sorting (`DUMP=1`) are other corner pairs the demonstrator
+//! closes too: a block corner onto a corner of the dark slot (the block fills the slot), and tray
+//! points KLT dragged onto the arriving block (which the cover rule removes). Their image error
+//! at the goal is 1–7 px, the truth's ≈ 9–10 px (the detected corners of block and mark never
+//! coincide). Requiring the candidate's points to survive the whole horizon makes it worse
+//! (42 at H 40): KLT loses the block corner on the final approach.
+//!
+//! Trained (`HORIZON=H LOGR=1 CLOSED=12 BETA=1`, 300 iterations, QUICK, seed 1):
+//! - Insertion p2p, H 40: demo 87 % (97 % at iteration 150; every frame of the first 100),
+//!   random-target 66.0 / 34.0 %, background 0 / 0 % — the same as the one-step default
+//!   (demo 70–90 %, random-target mean 52 %). l2l 0 / 0 / 0 / 60 %.
+//! - Sorting, H 80: demo 0 %. The top-1 is the slot's far corner with a block point during the
+//!   carry (oracle Σ r 9.85 against the truth's 4.64): the signal now prefers an association
+//!   that really does close, but not the one the scene's truth names.
+//!
+//! The chained precompute costs 8.7–9.2 s at H 40 and 9.1–11.6 s at H 80 on the Sorting demo,
+//! against 2.7–3.6 s for the one-step tracks (BENCHMARKS.md).
+//!
+//! Next levers: on Sorting, a prior that separates the truth from the other corner pairs the
+//! demonstrator closes (its points stay visible at the goal; the slot's corners are covered),
+//! with a tracker that keeps the block corner through the final approach.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
@@ -250,6 +286,7 @@
 pub mod adam;
 pub mod augment;
 pub mod best;
+pub mod chain;
 pub mod checkpoint;
 pub mod data;
 pub mod diagnose;

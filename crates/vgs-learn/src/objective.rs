@@ -56,6 +56,12 @@ pub enum RewardForm {
     /// φ(E(t))`, its points followed by KLT into the other frame ([`crate::motion`]); a
     /// candidate not followed has change 0. A deviation (§9), the default.
     Tracked,
+    /// As [`RewardForm::Tracked`], but each point is followed frame by frame through the whole
+    /// transition ([`crate::chain`]: shared tracks, covered points end), and a candidate's
+    /// change is taken at the last frame its points all reach. Meant for long transitions
+    /// (`TrainConfig::frame_gap` tens of frames): a return over a horizon instead of a step
+    /// (deviation, §9; off by default).
+    Chained,
 }
 
 /// How each candidate's error enters `‖Ec‖` (ALGORITHM.md §9: normalised errors).
@@ -72,6 +78,12 @@ pub enum ErrorScale {
     Log {
         /// Floor `f`, pixels.
         floor_px: f64,
+        /// Closure tolerance `c` (pixels, default 0): errors below it count as closed,
+        /// `log(f + max(‖E_j‖, c))` ([`crate::chain`]: detected corners of parts in contact stay
+        /// apart by several pixels, and a pair that merges onto one detection must not out-score
+        /// them).
+        #[serde(default)]
+        closed_px: f64,
     },
 }
 
@@ -80,7 +92,12 @@ impl ErrorScale {
     pub fn apply(&self, norm: f32) -> f32 {
         match self {
             ErrorScale::Pixels => norm,
-            ErrorScale::Log { floor_px } => (f64::from(norm) + floor_px).ln() as f32,
+            ErrorScale::Log { floor_px, closed_px } => {
+                // Not `f64::max`: it would turn a NaN (an unfollowed candidate) into the tolerance.
+                let e = f64::from(norm);
+                let e = if e < *closed_px { *closed_px } else { e };
+                (e + floor_px).ln() as f32
+            }
         }
     }
 }
@@ -155,7 +172,7 @@ impl Default for ObjectiveConfig {
     fn default() -> Self {
         Self {
             reward_form: RewardForm::Tracked,
-            error_scale: ErrorScale::Log { floor_px: 10.0 },
+            error_scale: ErrorScale::Log { floor_px: 10.0, closed_px: 0.0 },
             beta: Some(10.0),
             top_p: 10,
             ec_form: EcForm::All,
@@ -530,7 +547,7 @@ pub(crate) mod tests {
     /// Maximising J raises the relevance of the candidate whose error decreases.
     #[test]
     fn ascent_selects_the_decreasing_candidate() {
-        for (scale, beta) in [(ErrorScale::Pixels, 0.05), (ErrorScale::Log { floor_px: 1.0 }, 1.0)] {
+        for (scale, beta) in [(ErrorScale::Pixels, 0.05), (ErrorScale::Log { floor_px: 1.0, closed_px: 0.0 }, 1.0)] {
             let net = small_net();
             let (before, after) = (frame([100.0, 50.0, 50.0]), frame([10.0, 50.0, 50.0]));
             let config = ObjectiveConfig { error_scale: scale, top_p: 1, ..ObjectiveConfig::default() };
@@ -581,8 +598,23 @@ pub(crate) mod tests {
         let c = TransitionChanges::new(&a, &b, &tracked, ErrorScale::Pixels);
         assert_eq!(c.forward, vec![-5.0, 0.0, 0.0]);
         assert_eq!(c.backward, vec![-5.0, 0.0, 0.0]);
-        let log = TransitionChanges::new(&a, &b, &tracked, ErrorScale::Log { floor_px: 10.0 });
+        let log = TransitionChanges::new(&a, &b, &tracked, ErrorScale::Log { floor_px: 10.0, closed_px: 0.0 });
         assert!((log.forward[0] - (15f32 / 20.0).ln()).abs() < 1e-6);
+        // With a closure tolerance of 12 px, 10 → 5 px is no change (both closed); without, it is.
+        let closed = TransitionChanges::new(&a, &b, &tracked, ErrorScale::Log { floor_px: 1.0, closed_px: 12.0 });
+        let open = TransitionChanges::new(&a, &b, &tracked, ErrorScale::Log { floor_px: 1.0, closed_px: 0.0 });
+        assert_eq!((closed.forward[0], closed.backward[0]), (0.0, 0.0));
+        // An unfollowed candidate has no change on every scale.
+        assert_eq!((closed.forward[1], closed.backward[2]), (0.0, 0.0));
+        assert_eq!((open.forward[1], open.backward[2]), (0.0, 0.0));
+        assert!(ErrorScale::Log { floor_px: 1.0, closed_px: 12.0 }.apply(f32::NAN).is_nan());
+        assert!((open.forward[0] - (6f32 / 11.0).ln()).abs() < 1e-6);
+        let scale = ErrorScale::Log { floor_px: 1.0, closed_px: 12.0 };
+        assert!((scale.apply(3.0) - 13f32.ln()).abs() < 1e-6);
+        assert!((scale.apply(20.0) - 21f32.ln()).abs() < 1e-6);
+        // Older model files name no tolerance: it defaults to 0.
+        let old: ErrorScale = serde_json::from_str(r#"{"form": "log", "floor_px": 10.0}"#).unwrap();
+        assert_eq!(old, ErrorScale::Log { floor_px: 10.0, closed_px: 0.0 });
     }
 
     #[test]

@@ -318,8 +318,8 @@ pub fn train(
         let mut pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap.max(config.frame_gap));
         let mut changes = match config.objective.reward_form {
             RewardForm::Independent => None,
-            RewardForm::Tracked => {
-                Some(tracked_changes(demo, skill.kernels[k].kind, &frames, &pairs, &config.objective)?)
+            form @ (RewardForm::Tracked | RewardForm::Chained) => {
+                Some(tracked_changes(demo, skill.kernels[k].kind, &frames, &pairs, &config.objective, form)?)
             }
         };
         if let (Some(all), true) = (&mut changes, config.skip_still) {
@@ -363,7 +363,7 @@ pub fn train(
             wanted.dedup();
             let subset: Vec<&KernelFrame> = wanted.iter().map(|&t| frames[t]).collect();
             let position = |t: usize| wanted.binary_search(&t).unwrap_or(0);
-            let augment = config.augment.enabled.then(|| FrameAugment {
+            let augment = (config.augment.enabled || config.augment.rotation_deg > 0.0).then(|| FrameAugment {
                 patch: &front.patch,
                 config: &config.augment,
                 seeds: wanted.iter().map(|&t| mix(config.seed, k as u64, (it * frames.len() + t) as u64, 3)).collect(),
@@ -456,13 +456,15 @@ pub fn train(
     Ok(TrainOutcome { model, kernels: reports, stopped })
 }
 
-/// Per transition of a `kind` kernel, the tracked per-candidate changes ([`crate::motion`]).
+/// Per transition of a `kind` kernel, the tracked per-candidate changes ([`crate::motion`],
+/// or [`crate::chain`] for [`RewardForm::Chained`]).
 fn tracked_changes(
     demo: &Demo,
     kind: vgs_geometry::KernelKind,
     frames: &[&KernelFrame],
     pairs: &[(usize, usize)],
     config: &ObjectiveConfig,
+    form: RewardForm,
 ) -> Result<Vec<TransitionChanges>> {
     if demo.grays.len() != frames.len() {
         return Err(LearnError::BadDemo(format!(
@@ -471,7 +473,11 @@ fn tracked_changes(
             frames.len()
         )));
     }
-    let norms = crate::motion::tracked_norms(kind, frames, &demo.grays, pairs, &vgs_vision::KltConfig::default());
+    let klt = vgs_vision::KltConfig::default();
+    let norms = match form {
+        RewardForm::Chained => crate::chain::chained_norms(kind, frames, &demo.grays, pairs, &klt),
+        _ => crate::motion::tracked_norms(kind, frames, &demo.grays, pairs, &klt),
+    };
     Ok(pairs
         .iter()
         .zip(&norms)

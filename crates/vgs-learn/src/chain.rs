@@ -1,0 +1,397 @@
+//! Chained point tracks: each candidate's own error over a *long* transition, its points
+//! followed frame by frame (the trainer's [`crate::objective::RewardForm::Chained`]).
+//!
+//! **Why (measured on rendered Sorting and Insertion, `--example horizon`).** A one-step tracked
+//! change ranks the true pair 72–83rd of ≈ 1,100 candidates per frame: over two frames,
+//! associations on the turning arm shrink as fast as the truth. Over a long horizon only
+//! associations the demonstrator actually *closes* keep shrinking. Following every point to
+//! the end of the demo (credit `φ(E_t) − φ(E_s)`, `s` the last frame its points survive) puts
+//! the truth at rank 5 / 6 / 15 (quartiles, Sorting), but its top-ranked rivals were *covered*
+//! points: a tray point the block slides over is dragged along by KLT onto the block's corner
+//! and "closes" to 0 px. Two rules fix what a tracker must not do:
+//! * **Covered points end their track.** A track whose point was still on its first step is a
+//!   piece of the static scene; once its 11 × 11 window no longer matches the first frame's
+//!   (normalised cross-correlation below [`COVERED_NCC`]) something has moved over it, and the
+//!   track ends there instead of following the intruder. Moving points are not checked: the
+//!   background behind a carried part changes by design.
+//! * Errors below a closure tolerance count as closed ([`crate::objective::ErrorScale::Log`]'s
+//!   `closed_px`): detected corners of two parts in contact stay ≈ 10 px apart, and a pair that
+//!   merges onto one detection must not out-score them.
+//!
+//! With both (horizon 80, closed 12 px, floor 1 px) the truth ranks 2 / 4 / 34 on Sorting and
+//! 1 / 1 / 20 on Insertion p2p (horizon 40).
+//!
+//! **Tracks are shared.** Following every frame's detections separately over `H` frames costs
+//! `n·H` KLT steps. Instead one forward and one backward pass each keep a set of live tracks:
+//! every frame, the live tracks are followed one step ([`crate::motion::follow`]: the
+//! forward–backward check and the detection rescue), and each detection either joins the live
+//! track within [`JOIN_RADIUS_PX`] or starts a new one. A candidate's points at a later frame
+//! are its tracks' positions there, shifted by the detection's offset from its track.
+
+use image::GrayImage;
+use vgs_geometry::{kernel_error, KernelKind, Point2};
+use vgs_vision::klt::Pyramid;
+use vgs_vision::KltConfig;
+
+use crate::data::KernelFrame;
+use crate::motion::{follow, TrackedNorms};
+
+/// Smallest normalised cross-correlation, against its first frame's window, for a point that
+/// was still to count as the same (uncovered) point.
+pub const COVERED_NCC: f64 = 0.8;
+
+/// A point that moves less than this (pixels) on its first step is still (checked for cover).
+pub const STILL_PX: f64 = 0.5;
+
+/// A detection within this distance (pixels) of a live track joins it.
+pub const JOIN_RADIUS_PX: f64 = 1.5;
+
+/// Half side of the window compared by the cover check (11 × 11).
+const WINDOW_HALF: i64 = 5;
+
+/// One point followed through consecutive frames of one pass.
+#[derive(Debug, Clone)]
+struct Track {
+    /// The pass's frame index of `positions[0]`.
+    first: usize,
+    positions: Vec<Point2<f64>>,
+    /// The first frame's window (only for still points, filled after the first step).
+    template: Option<Vec<f64>>,
+    alive: bool,
+    /// The last pass frame a detection joined it (it is followed at most `horizon` further).
+    last_member: usize,
+}
+
+/// One pass of shared tracks (frame order of the pass).
+#[derive(Debug, Clone, Default)]
+pub struct Tracks {
+    tracks: Vec<Track>,
+    /// Per frame of the pass, per detected point: `(track, offset of the detection from it)`.
+    members: Vec<Vec<(usize, [f64; 2])>>,
+}
+
+impl Tracks {
+    /// Follows the detections of `frames` in the order given by `order` (indices into
+    /// `frames`, consecutive in time), sharing tracks between frames. A track is followed at
+    /// most `horizon` frames past the last detection that joined it (nothing reads it later).
+    pub fn build(
+        frames: &[&KernelFrame],
+        grays: &[GrayImage],
+        pyramids: &[Pyramid],
+        order: &[usize],
+        horizon: usize,
+        config: &KltConfig,
+    ) -> Tracks {
+        let mut out = Tracks::default();
+        for (step, &t) in order.iter().enumerate() {
+            for track in out.tracks.iter_mut().filter(|tr| tr.alive && tr.last_member + horizon < step) {
+                track.alive = false;
+            }
+            if step > 0 {
+                out.advance(order[step - 1], t, frames[t], grays, pyramids, config);
+            }
+            let members = frames[t]
+                .points
+                .iter()
+                .map(|p| {
+                    let joined = out
+                        .tracks
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, tr)| tr.alive && tr.first + tr.positions.len() == step + 1)
+                        .map(|(i, tr)| (nalgebra::distance(&tr.positions[tr.positions.len() - 1], p), i))
+                        .filter(|(d, _)| *d <= JOIN_RADIUS_PX)
+                        .min_by(|a, b| a.0.total_cmp(&b.0));
+                    match joined {
+                        Some((_, i)) => {
+                            out.tracks[i].last_member = step;
+                            let at = out.tracks[i].positions[out.tracks[i].positions.len() - 1];
+                            (i, [p.x - at.x, p.y - at.y])
+                        }
+                        None => {
+                            out.tracks.push(Track {
+                                first: step,
+                                positions: vec![*p],
+                                template: None,
+                                alive: true,
+                                last_member: step,
+                            });
+                            (out.tracks.len() - 1, [0.0, 0.0])
+                        }
+                    }
+                })
+                .collect();
+            out.members.push(members);
+        }
+        out
+    }
+
+    /// Follows every live track from frame `from` into frame `to` (a step of the pass).
+    fn advance(
+        &mut self,
+        from: usize,
+        to: usize,
+        frame: &KernelFrame,
+        grays: &[GrayImage],
+        pyramids: &[Pyramid],
+        config: &KltConfig,
+    ) {
+        let live: Vec<usize> = (0..self.tracks.len()).filter(|&i| self.tracks[i].alive).collect();
+        let points: Vec<Point2<f64>> =
+            live.iter().map(|&i| self.tracks[i].positions[self.tracks[i].positions.len() - 1]).collect();
+        let moved = follow(&points, &frame.points, &pyramids[from], &pyramids[to], config);
+        for (&i, m) in live.iter().zip(moved) {
+            let track = &mut self.tracks[i];
+            let Some(p) = m else {
+                track.alive = false;
+                continue;
+            };
+            if track.positions.len() == 1 && nalgebra::distance(&p, &track.positions[0]) < STILL_PX {
+                track.template = Some(window(&grays[from], &track.positions[0]));
+            }
+            if let Some(template) = &track.template {
+                if ncc(template, &window(&grays[to], &p)) < COVERED_NCC {
+                    track.alive = false;
+                    continue;
+                }
+            }
+            track.positions.push(p);
+        }
+    }
+
+    /// Where detected point `point` of pass frame `step` is at pass frame `later`, if its track
+    /// reaches it; else the last frame its track reaches and the position there.
+    fn reach(&self, step: usize, point: usize, later: usize) -> Option<(usize, Point2<f64>)> {
+        let &(track, offset) = self.members.get(step)?.get(point)?;
+        let track = &self.tracks[track];
+        let last = (track.first + track.positions.len() - 1).min(later);
+        let at = track.positions[last - track.first];
+        Some((last, Point2::new(at.x + offset[0], at.y + offset[1])))
+    }
+
+    /// Per candidate of pass frame `step` (`frame`), `‖E‖` at the last pass frame up to
+    /// `later` that all its points reach (`NaN` when that is `step` itself).
+    fn norms(&self, kind: KernelKind, frame: &KernelFrame, step: usize, later: usize) -> Vec<f32> {
+        let k = kind.spec().node_count();
+        frame
+            .candidates
+            .chunks_exact(k)
+            .map(|candidate| {
+                let Some(reach) = candidate
+                    .iter()
+                    .map(|&i| self.reach(step, i as usize, later).map(|r| r.0))
+                    .collect::<Option<Vec<_>>>()
+                else {
+                    return f32::NAN;
+                };
+                let last = reach.into_iter().min().unwrap_or(step);
+                if last <= step {
+                    return f32::NAN;
+                }
+                let points: Option<Vec<Point2<f64>>> =
+                    candidate.iter().map(|&i| self.reach(step, i as usize, last).map(|r| r.1)).collect();
+                points.and_then(|p| kernel_error(kind, &p).ok()).map(|e| e.norm() as f32).unwrap_or(f32::NAN)
+            })
+            .collect()
+    }
+}
+
+/// The chained norms of every transition `(a, b)`, `a < b`: `forward` per candidate of `a`
+/// at the last frame up to `b` its points all reach, `backward` per candidate of `b` going
+/// back towards `a`. No links (the consistency term uses [`crate::motion::tracked_norms`]).
+pub fn chained_norms(
+    kind: KernelKind,
+    frames: &[&KernelFrame],
+    grays: &[GrayImage],
+    transitions: &[(usize, usize)],
+    config: &KltConfig,
+) -> Vec<TrackedNorms> {
+    let n = frames.len().min(grays.len());
+    let pyramids: Vec<Pyramid> = grays[..n].iter().map(|g| Pyramid::new(g, config.levels)).collect();
+    let ahead: Vec<usize> = (0..n).collect();
+    let behind: Vec<usize> = (0..n).rev().collect();
+    let horizon = transitions.iter().map(|&(a, b)| b.saturating_sub(a)).max().unwrap_or(0);
+    let forward = Tracks::build(frames, grays, &pyramids, &ahead, horizon, config);
+    let backward = Tracks::build(frames, grays, &pyramids, &behind, horizon, config);
+    transitions
+        .iter()
+        .map(|&(a, b)| {
+            if a >= n || b >= n || a >= b {
+                return TrackedNorms {
+                    forward: vec![f32::NAN; frames.get(a).map_or(0, |f| f.len())],
+                    backward: vec![f32::NAN; frames.get(b).map_or(0, |f| f.len())],
+                    links: vec![],
+                };
+            }
+            TrackedNorms {
+                forward: forward.norms(kind, frames[a], a, b),
+                backward: backward.norms(kind, frames[b], n - 1 - b, n - 1 - a),
+                links: vec![],
+            }
+        })
+        .collect()
+}
+
+/// The 11 × 11 grey window around `p` (borders clamped).
+fn window(gray: &GrayImage, p: &Point2<f64>) -> Vec<f64> {
+    let (cx, cy) = (p.x.round() as i64, p.y.round() as i64);
+    let (w, h) = (i64::from(gray.width()), i64::from(gray.height()));
+    let mut v = Vec::with_capacity(((2 * WINDOW_HALF + 1) * (2 * WINDOW_HALF + 1)) as usize);
+    for dy in -WINDOW_HALF..=WINDOW_HALF {
+        for dx in -WINDOW_HALF..=WINDOW_HALF {
+            let x = (cx + dx).clamp(0, w - 1) as u32;
+            let y = (cy + dy).clamp(0, h - 1) as u32;
+            v.push(f64::from(gray.get_pixel(x, y)[0]));
+        }
+    }
+    v
+}
+
+/// Normalised cross-correlation of two equal-length windows (1 for two flat windows).
+fn ncc(a: &[f64], b: &[f64]) -> f64 {
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+    let (ma, mb) = (mean(a), mean(b));
+    let (mut num, mut da, mut db) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        num += (x - ma) * (y - mb);
+        da += (x - ma) * (x - ma);
+        db += (y - mb) * (y - mb);
+    }
+    if da < 1e-9 && db < 1e-9 {
+        return 1.0;
+    }
+    num / ((da * db).sqrt() + 1e-9)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use image::Luma;
+
+    /// Frame `t` (160 × 130): a 20 × 20 bright square moving 6 px a frame (rows 20–40, from
+    /// x 10); a static grey patch (x 60–66, y 100–106) with a static bar just above it that
+    /// brightens by 20 a frame from frame 2 on (rows 95–98); a far static grey patch
+    /// (x 120–126, y 60–66); dark ground.
+    fn scene(t: u32) -> GrayImage {
+        let x0 = 10 + 6 * t;
+        GrayImage::from_fn(160, 130, |x, y| {
+            let square = (x0..x0 + 20).contains(&x) && (20..40).contains(&y);
+            let bar = t >= 4 && (50..80).contains(&x) && (92..98).contains(&y);
+            let patch =
+                (60..66).contains(&x) && (100..106).contains(&y) || (120..126).contains(&x) && (60..66).contains(&y);
+            Luma([if square || bar {
+                220
+            } else if patch {
+                120
+            } else {
+                30
+            }])
+        })
+    }
+
+    fn frame(points: Vec<Point2<f64>>) -> KernelFrame {
+        let n = points.len() as u32;
+        let candidates: Vec<u32> = (0..n).flat_map(|i| (i + 1..n).flat_map(move |j| [i, j])).collect();
+        let count = candidates.len() / 2;
+        KernelFrame { points, candidates, norms: vec![0.0; count], errors: vec![], patches: vec![] }
+    }
+
+    /// The moving corner is followed along the whole chain and the far static corner stays;
+    /// the static corner whose window changes ends its track at the last frame it matched.
+    #[test]
+    fn chains_follow_movers_and_end_covered_points() {
+        let grays: Vec<GrayImage> = (0..8).map(scene).collect();
+        let first = frame(vec![Point2::new(10.0, 20.0), Point2::new(120.0, 60.0), Point2::new(60.0, 100.0)]);
+        let empty = frame(vec![]);
+        let frames: Vec<&KernelFrame> = std::iter::once(&first).chain(std::iter::repeat_n(&empty, 7)).collect();
+        let norms = chained_norms(KernelKind::P2p, &frames, &grays, &[(0, 4), (0, 7)], &KltConfig::default());
+        // Candidate 0 = (moving corner, far corner): at frame 4 the corner is at (34, 20) …
+        let expect = (86f32 * 86.0 + 40.0 * 40.0).sqrt();
+        assert!((norms[0].forward[0] - expect).abs() < 0.7, "{:?} vs {expect}", norms[0].forward);
+        // … and at frame 7 at (52, 20).
+        let expect = (68f32 * 68.0 + 40.0 * 40.0).sqrt();
+        assert!((norms[1].forward[0] - expect).abs() < 0.7, "{:?} vs {expect}", norms[1].forward);
+        // The covered track ends at the last frame its window still matched the first, in place.
+        let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
+        let order: Vec<usize> = (0..8).collect();
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &order, 7, &KltConfig::default());
+        let (last, at) = tracks.reach(0, 2, 7).unwrap();
+        assert!((2..7).contains(&last), "the covered track reached frame {last}");
+        assert!(nalgebra::distance(&at, &Point2::new(60.0, 100.0)) < 0.5, "covered point moved to {at:?}");
+        // Candidate 1 = (moving corner, covered corner) is measured there.
+        let corner = 10.0 + 6.0 * last as f32;
+        let expect = ((60.0 - corner).powi(2) + 80f32 * 80.0).sqrt();
+        assert!((norms[1].forward[1] - expect).abs() < 0.7, "{:?} vs {expect}", norms[1].forward);
+        assert_eq!(tracks.reach(0, 1, 7).map(|r| r.0), Some(7));
+        // Frame 7 has no detections, so the backward pass has no candidates to follow.
+        assert!(norms[1].backward.is_empty());
+    }
+
+    /// A detection within the join radius of a live track shares it (with its offset); a
+    /// farther one starts its own.
+    #[test]
+    fn detections_join_live_tracks() {
+        let grays: Vec<GrayImage> = (0..3).map(scene).collect();
+        let a = frame(vec![Point2::new(10.0, 20.0), Point2::new(120.0, 60.0)]);
+        let b = frame(vec![Point2::new(16.5, 20.0), Point2::new(120.0, 64.0)]);
+        let c = frame(vec![]);
+        let frames = [&a, &b, &c];
+        let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 2, &KltConfig::default());
+        assert_eq!(tracks.members[1][0].0, tracks.members[0][0].0, "joined the moving corner's track");
+        assert!((tracks.members[1][0].1[0] - 0.5).abs() < 0.3);
+        assert_ne!(tracks.members[1][1].0, tracks.members[0][1].0, "4 px away: a new track");
+        // With a horizon of 0 no track is followed past its own frame: nothing to join.
+        let unfollowed = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 0, &KltConfig::default());
+        assert_ne!(unfollowed.members[1][0].0, unfollowed.members[0][0].0);
+        assert_eq!(unfollowed.reach(0, 0, 2).map(|r| r.0), Some(0));
+        // The joined detection is followed on with its offset: frame 2's corner is at 22.
+        let (last, at) = tracks.reach(1, 0, 2).unwrap();
+        assert_eq!(last, 2);
+        assert!((at.x - 22.5).abs() < 0.5, "{at:?}");
+    }
+
+    /// The cover rule itself: a still track whose window no longer matches its first frame's
+    /// template ends, even though KLT follows it; with its own template it goes on.
+    #[test]
+    fn a_still_track_whose_window_changed_ends() {
+        let grays: Vec<GrayImage> = (0..2).map(scene).collect();
+        let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
+        let far = Point2::new(120.0, 60.0);
+        let next = frame(vec![]);
+        for (template, alive) in [(window(&grays[0], &far), true), (window(&grays[0], &Point2::new(30.0, 40.0)), false)]
+        {
+            let mut tracks = Tracks {
+                tracks: vec![Track {
+                    first: 0,
+                    positions: vec![far, far],
+                    template: Some(template),
+                    alive: true,
+                    last_member: 0,
+                }],
+                members: vec![],
+            };
+            tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default());
+            assert_eq!(tracks.tracks[0].alive, alive);
+            assert_eq!(tracks.tracks[0].positions.len(), if alive { 3 } else { 2 });
+        }
+        // A point still on its first step gets its template then.
+        let mut tracks = Tracks {
+            tracks: vec![Track { first: 0, positions: vec![far], template: None, alive: true, last_member: 0 }],
+            members: vec![],
+        };
+        tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default());
+        assert_eq!(tracks.tracks[0].template.as_deref(), Some(window(&grays[0], &far).as_slice()));
+    }
+
+    #[test]
+    fn ncc_is_one_for_equal_windows_and_low_for_different_ones() {
+        let a: Vec<f64> = (0..121).map(|i| f64::from(i % 11)).collect();
+        let flat = vec![50.0; 121];
+        assert!((ncc(&a, &a) - 1.0).abs() < 1e-9);
+        assert!(ncc(&a, &flat).abs() < 1e-6);
+        assert!((ncc(&flat, &flat) - 1.0).abs() < 1e-9);
+        let reversed: Vec<f64> = a.iter().map(|v| 10.0 - v).collect();
+        assert!((ncc(&a, &reversed) + 1.0).abs() < 1e-9);
+    }
+}
