@@ -30,6 +30,10 @@ pub struct LearnArgs {
     /// Continue from the checkpoint in MODEL.ckpt/ if there is one.
     #[arg(long)]
     pub(crate) resume: bool,
+    /// The training signal: `chained` (each candidate's own error over 40-frame chained
+    /// tracks, the default) or `tracked` (the one-step tracked reward, the default before).
+    #[arg(long, default_value = "chained", value_parser = ["chained", "tracked"])]
+    pub(crate) reward: String,
 }
 
 pub fn run(args: LearnArgs) -> Result<()> {
@@ -43,8 +47,8 @@ pub fn run(args: LearnArgs) -> Result<()> {
         .with_context(|| format!("reading the demo {}", frames.display()))?;
     bar.finish_and_clear();
 
-    let mut config =
-        TrainConfig { seed: args.seed, checkpoint_every: 50, diagnose_every: 25, ..TrainConfig::default() };
+    let base = if args.reward == "tracked" { TrainConfig::one_step_tracked() } else { TrainConfig::default() };
+    let mut config = TrainConfig { seed: args.seed, checkpoint_every: 50, diagnose_every: 25, ..base };
     config.model.seed = args.seed;
     if let Some(n) = args.iterations {
         config.iterations = n;

@@ -32,10 +32,29 @@
 //! and one demo shows it at one angle. Measured with the supervised check on Insertion p2p
 //! (labels, no colour augmentation; demo / background 11, 12 / random-target 21, 22):
 //!
-//! | rotation | demo | background 11 | background 12 | random-target 21 | random-target 22 |
+//! | rotation (weights seed) | demo | background 11 | background 12 | random-target 21 | random-target 22 |
 //! |---|---|---|---|---|---|
-//! | none | 100 % | 25.3 % | 0.7 % | 100 % | 29.3 % |
-//! | ±35° | 100 % | 37.3 % | 46.0 % | 100 % | 55.3 % |
+//! | none (1) | 100 % | 25.3 % | 0.7 % | 100 % | 29.3 % |
+//! | ±35° (1) | 100 % | 37.3 % | 46.0 % | 100 % | 55.3 % |
+//! | none (2) | 100 % | 37.3 % | 0 % | 52.7 % | 0 % |
+//! | ±35° (2) | 100 % | 35.3 % | 0 % | 88.7 % | 48.0 % |
+//! | ±180° (1) | 100 % | 37.3 % | 0 % | 48.7 % | 0 % |
+//! | ±35° and hue ±π (1) | 99.3 % | 30.7 % | 0 % | 81.3 % | 18.0 % |
+//!
+//! Learned (the default objective, `--example sorting -- insertion`, QUICK, p2p top-1 Acc on
+//! random-target 21 / 22; background 11 / 12 stay at 0–11 % either way):
+//!
+//! | weights seed, iterations | no rotation | ±35° |
+//! |---|---|---|
+//! | 1, 300 | 60.0 / 36.0 % (demo 80 %) | **98.7 / 73.3 %** (demo 99 %) |
+//! | 2, 300 | 72.0 / 16.7 % (session 3, probably 400 iterations) | 75.3 / 46.7 % (demo 93 %) |
+//! | 3, 300 | — | 1.3 / 1.3 % (demo 0 %: still converging) |
+//! | 3, 400 | 60.0 / 58.0 % (demo 56 %) | 46.0 / 2.7 % (demo **100 %**) |
+//!
+//! Mean over the three seeds (the 400-iteration run for seed 3): 50.5 % without rotation, 57.1 %
+//! with. Seed 3 selects the true pair on every demo frame and still generalises worse: one demo
+//! constrains the encoder too little either way. The rotation stays **off** by default until a
+//! change generalises on every seed.
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -262,16 +262,18 @@
 //! coincide). Requiring the candidate's points to survive the whole horizon makes it worse
 //! (42 at H 40): KLT loses the block corner on the final approach.
 //!
-//! Trained (`HORIZON=H LOGR=1 CLOSED=12 BETA=1`, 300 iterations, QUICK, seed 1):
-//! - Insertion p2p, H 40: demo 87 % (97 % at iteration 150; every frame of the first 100),
-//!   random-target 66.0 / 34.0 %, background 0 / 0 % — the same as the one-step default
-//!   (demo 70–90 %, random-target mean 52 %). l2l 0 / 0 / 0 / 60 %.
-//! - Sorting, H 80: demo 0 %. The top-1 is the slot's far corner with a block point during the
-//!   carry (oracle Σ r 9.85 against the truth's 4.64): the signal now prefers an association
-//!   that really does close, but not the one the scene's truth names.
+//! Trained (`HORIZON=H LOGR=1 CLOSED=12 BETA=1`, QUICK; p2p top-1 Acc on random-target
+//! 21 / 22, background 11 / 12):
+//! - Insertion, H 40, seed 1, 300 iterations: demo 83 % (every frame of the first 100),
+//!   random-target **85.3 / 63.3 %** against 60.0 / 36.0 % for the one-step default with the same
+//!   seed and iterations; background 0 / 0 % (default 0 / 0 %). l2l random-target 1.3 / 79.3 %.
+//! - Sorting, H 80, seed 1, 300 iterations: demo 0 %, test 0 % (conAcc 0.31–1.00). The oracle
+//!   now puts the truth level with the trained top-1 (Σ r 4.63 against 4.50; the one-step
+//!   default: 32.3 against 42.2): the signal no longer prefers a wrong association, but the
+//!   optimiser does not find the true one (its rank on the demo is 137 at the end).
 //!
-//! The chained precompute costs 8.7–9.2 s at H 40 and 9.1–11.6 s at H 80 on the Sorting demo,
-//! against 2.7–3.6 s for the one-step tracks (BENCHMARKS.md).
+//! The chained precompute takes 8.3 s at H 40 and 8.9 s at H 80 on the Sorting demo (medians),
+//! against 2.4 s for the one-step tracks (BENCHMARKS.md).
 //!
 //! Next levers: on Sorting, a prior that separates the truth from the other corner pairs the
 //! demonstrator closes (its points stay visible at the goal; the slot's corners are covered),

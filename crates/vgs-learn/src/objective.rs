@@ -54,13 +54,13 @@ pub enum RewardForm {
     Independent,
     /// `½(Σ_j g_{t,j} Δ_j + Σ_j g_{t',j} Δ'_j)`: each candidate's own change `φ(E(t')) −
     /// φ(E(t))`, its points followed by KLT into the other frame ([`crate::motion`]); a
-    /// candidate not followed has change 0. A deviation (§9), the default.
+    /// candidate not followed has change 0. A deviation (§9); the default until session 4.
     Tracked,
     /// As [`RewardForm::Tracked`], but each point is followed frame by frame through the whole
     /// transition ([`crate::chain`]: shared tracks, covered points end), and a candidate's
     /// change is taken at the last frame its points all reach. Meant for long transitions
     /// (`TrainConfig::frame_gap` tens of frames): a return over a horizon instead of a step
-    /// (deviation, §9; off by default).
+    /// (deviation, §9; the default since session 4).
     Chained,
 }
 
@@ -106,17 +106,20 @@ impl ErrorScale {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ObjectiveConfig {
-    /// What `Δ‖Ec‖` compares. Default [`RewardForm::Tracked`] (deviation, see the crate docs).
+    /// What `Δ‖Ec‖` compares. Default [`RewardForm::Chained`] over the trainer's 40-frame
+    /// transitions (deviation, see the crate docs and [`crate::chain`]; [`RewardForm::Tracked`]
+    /// was the default until session 4).
     pub reward_form: RewardForm,
-    /// How candidate errors enter `‖Ec‖`. Default `Log { floor_px: 10 }` (deviation, see
-    /// the crate docs; `Pixels` is the paper's form).
+    /// How candidate errors enter `‖Ec‖`. Default `Log { floor_px: 1, closed_px: 12 }`
+    /// (deviation, see the crate docs and [`crate::chain`]; `Pixels` is the paper's form; the
+    /// one-step tracked reward used `Log { floor_px: 10, closed_px: 0 }`).
     pub error_scale: ErrorScale,
     /// Reward scale β. `None`: §4.1's rule, `1 / median |Δ‖Ec‖|` over the demo's transitions
-    /// with the untrained network, then frozen. Default `Some(10.0)` (deviation: with the
-    /// tracked reward most transitions of a demo barely move, so §4.1's median rule gives a β
-    /// that saturates every moving step; β = 10 maps the closing association's typical tracked
-    /// step, `Δφ ≈ −0.1`, to `r ≈ 0.76` — the value §4.1's rule aims for. Measured: β = 3 lets
-    /// the RSW penalty collapse the selection onto a static pair).
+    /// with the untrained network, then frozen. Default `Some(1.0)`: over a 40-frame chained
+    /// transition the closing association's change is `Δφ ≈ −1` to `−3`, so β = 1 keeps the
+    /// reward out of saturation and a larger closure earns more. (The one-step tracked reward
+    /// used β = 10: its typical step `Δφ ≈ −0.1` then maps to `r ≈ 0.76`, the value §4.1's rule
+    /// aims for; β = 3 let the RSW penalty collapse the selection onto a static pair there.)
     pub beta: Option<f64>,
     /// Alternatives `p` kept by the select-out (RSW, and `‖Ec‖` when [`EcForm::TopP`]).
     /// Default 10.
@@ -171,9 +174,9 @@ pub struct ObjectiveConfig {
 impl Default for ObjectiveConfig {
     fn default() -> Self {
         Self {
-            reward_form: RewardForm::Tracked,
-            error_scale: ErrorScale::Log { floor_px: 10.0, closed_px: 0.0 },
-            beta: Some(10.0),
+            reward_form: RewardForm::Chained,
+            error_scale: ErrorScale::Log { floor_px: 1.0, closed_px: 12.0 },
+            beta: Some(1.0),
             top_p: 10,
             ec_form: EcForm::All,
             ec_temperature: 4.0,

@@ -50,11 +50,15 @@ pub struct TrainConfig {
     pub iterations: usize,
     /// Transitions per mini-batch. Default 2.
     pub batch: usize,
-    /// Frames between the two frames of a transition (the smallest gap). Default 2.
+    /// Frames between the two frames of a transition (the smallest gap). Default 40, the
+    /// chained reward's horizon ([`crate::chain`]; 2 with the one-step tracked reward). With
+    /// [`RewardForm::Chained`] a demo with fewer than `frame_gap + 1` frames uses its whole
+    /// length as the one gap.
     pub frame_gap: usize,
     /// Largest gap: transitions `(t, t + g)` for every `g` in `frame_gap..=max_frame_gap`
     /// (a deviation when larger than `frame_gap`: long-range state changes also carry the
-    /// demo's "error decreases overall" signal to frames without motion). Default 2.
+    /// demo's "error decreases overall" signal to frames without motion). Default 40 (only
+    /// the horizon).
     pub max_frame_gap: usize,
     /// With [`RewardForm::Tracked`], drop transitions in which nothing moves: those whose mean
     /// `|Δφ|` over the followed candidates is below 10 % of the demo's 90th-percentile
@@ -91,8 +95,8 @@ impl Default for TrainConfig {
             augment: AugmentConfig::default(),
             iterations: 400,
             batch: 2,
-            frame_gap: 2,
-            max_frame_gap: 2,
+            frame_gap: 40,
+            max_frame_gap: 40,
             skip_still: true,
             learning_rate: 1e-3,
             clip_norm: 1.0,
@@ -108,6 +112,17 @@ impl Default for TrainConfig {
 }
 
 impl TrainConfig {
+    /// The defaults before session 4: the one-step tracked reward ([`RewardForm::Tracked`],
+    /// transitions of 2 frames, `Log { floor_px: 10, closed_px: 0 }`, β = 10), everything else
+    /// as [`TrainConfig::default`]. Kept for comparison (`vgs learn --reward tracked`).
+    pub fn one_step_tracked() -> Self {
+        let mut config = TrainConfig { frame_gap: 2, max_frame_gap: 2, ..TrainConfig::default() };
+        config.objective.reward_form = RewardForm::Tracked;
+        config.objective.error_scale = crate::objective::ErrorScale::Log { floor_px: 10.0, closed_px: 0.0 };
+        config.objective.beta = Some(10.0);
+        config
+    }
+
     /// Checks ranges.
     pub fn validate(&self) -> Result<()> {
         self.model.validate()?;
@@ -315,7 +330,13 @@ pub fn train(
         let kernel_started = Instant::now();
         let net = &model.nets[k];
         let frames = demo.kernel_frames(k);
-        let mut pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap.max(config.frame_gap));
+        let mut gaps = config.frame_gap..=config.max_frame_gap.max(config.frame_gap);
+        if config.objective.reward_form == RewardForm::Chained && frames.len() <= config.frame_gap {
+            // A demo shorter than the horizon: one transition over its whole length.
+            let whole = frames.len().saturating_sub(1).max(1);
+            gaps = whole..=whole;
+        }
+        let mut pairs = transitions(&frames, gaps);
         let mut changes = match config.objective.reward_form {
             RewardForm::Independent => None,
             form @ (RewardForm::Tracked | RewardForm::Chained) => {
