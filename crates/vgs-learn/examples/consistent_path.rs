@@ -19,9 +19,7 @@ use vgs_learn::skill::Skill;
 use vgs_sim::{Setting, Task};
 use vgs_vision::klt::Pyramid;
 
-fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
-    std::env::var(k).ok().and_then(|s| s.parse().ok()).unwrap_or(d)
-}
+use common::env;
 
 fn main() {
     let task = Task::Sorting;

@@ -22,9 +22,7 @@ use vgs_learn::skill::Skill;
 use vgs_sim::{Setting, Task};
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
-fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
-    std::env::var(k).ok().and_then(|s| s.parse().ok()).unwrap_or(d)
-}
+use common::env;
 fn main() {
     let task = Task::Sorting;
     let skill = Skill::builtin(task.name()).unwrap();

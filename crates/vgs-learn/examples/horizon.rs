@@ -16,9 +16,7 @@ use vgs_sim::{Setting, Task};
 use vgs_vision::klt::Pyramid;
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
-fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
-    std::env::var(k).ok().and_then(|s| s.parse().ok()).unwrap_or(d)
-}
+use common::env;
 fn main() {
     let task: Task = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(Task::Sorting);
     let skill = Skill::builtin(task.name()).unwrap();

@@ -35,17 +35,21 @@ fn main() {
     // GRAD=1: luminance gradients (x, y, magnitude) divided by the patch's mean magnitude:
     // invariant to colour, brightness and contrast.
     let grad = std::env::var("GRAD").is_ok();
+    let size = fc.patch.size;
+    let transform = |patches: &mut Vec<f32>| {
+        if gray {
+            luminance(patches, side);
+        }
+        if grad {
+            gradients(patches, size);
+        }
+        if lcn {
+            standardise(patches, side);
+        }
+    };
     for f in demo.frames.iter_mut() {
         for k in f.iter_mut() {
-            if gray {
-                luminance(&mut k.patches, side);
-            }
-            if grad {
-                gradients(&mut k.patches, fc.patch.size);
-            }
-            if lcn {
-                standardise(&mut k.patches, side);
-            }
+            transform(&mut k.patches);
         }
     }
     // SEED=n: the weights' seed.
@@ -132,15 +136,7 @@ fn main() {
             for (f, image) in v.images.iter().enumerate() {
                 let mut prepared = test_front.frame(image).unwrap();
                 for k in prepared.iter_mut() {
-                    if gray {
-                        luminance(&mut k.patches, side);
-                    }
-                    if grad {
-                        gradients(&mut k.patches, fc.patch.size);
-                    }
-                    if lcn {
-                        standardise(&mut k.patches, side);
-                    }
+                    transform(&mut k.patches);
                 }
                 let k0 = &prepared[0];
                 if (0..k0.len()).any(|c| v.correct(f, 0, &k0.candidate_points(c))) {

@@ -19,7 +19,8 @@
 //!   merges onto one detection must not out-score them.
 //!
 //! With both (horizon 80, closed 12 px, floor 1 px) the truth ranks 2 / 4 / 34 on Sorting and
-//! 1 / 1 / 20 on Insertion p2p (horizon 40).
+//! 1 / 1 / 20 on Insertion p2p (horizon 40). Trained with horizon 40 (the default), Insertion
+//! p2p generalises to new target poses better on each of three seeds (the crate docs).
 //!
 //! **Tracks are shared.** Following every frame's detections separately over `H` frames costs
 //! `n·H` KLT steps. Instead one forward and one backward pass each keep a set of live tracks:

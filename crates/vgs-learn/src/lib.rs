@@ -44,10 +44,19 @@
 //!
 //! `J = mean[(1 − w)·r* − α_gcr‖b̄' − b̄‖²]`, `r* = −tanh(β·Δ‖Ec‖) − λ·RSW̄`, `w` from the
 //! closed-form InMaxEnt slope at `r*` (the surrogate `stopgrad(1 − w)·r*`), σ0 = 0.55,
-//! λ = 0.1, p = 10, α_gcr = 0.1, Adam (lr 1e-3), clip 1.0, 2 transitions per batch, gap 2.
-//! Deviations, each a switch in [`objective::ObjectiveConfig`] / [`train::TrainConfig`] /
-//! [`augment::AugmentConfig`], all measured on rendered Sorting (numbers below):
-//! * **Tracked reward** ([`objective::RewardForm::Tracked`], [`motion`]): `Δ‖Ec‖` of a
+//! λ = 0.1, p = 10, α_gcr = 0.1, Adam (lr 1e-3), clip 1.0, 2 transitions per batch of 40
+//! frames each. Deviations, each a switch in [`objective::ObjectiveConfig`] /
+//! [`train::TrainConfig`] / [`augment::AugmentConfig`], measured on rendered Sorting and
+//! Insertion (numbers below):
+//! * **Chained horizon reward, the default since session 4** ([`objective::RewardForm::Chained`],
+//!   [`chain`]): transitions `(t, t + 40)`, each candidate's points followed frame by frame
+//!   (shared tracks; a still point whose window stops matching is covered and ends), its change
+//!   `φ(E_s) − φ(E_t)` at the last frame `s` its points all reach, with `φ(E) = log(1 px +
+//!   max(E, 12 px))` and β = 1. On Insertion p2p it raises random-target Acc on every one of three
+//!   seeds (mean 62.7 % against 50.5 %, numbers below). [`train::TrainConfig::one_step_tracked`]
+//!   (`vgs learn --reward tracked`) restores the one-step form described next, with its
+//!   `log(10 px + E)` scale and β = 10.
+//! * **Tracked reward** (one-step, the default until session 4) ([`objective::RewardForm::Tracked`], [`motion`]): `Δ‖Ec‖` of a
 //!   transition is `½(Σ_j g_{t,j}Δ_j + Σ_j g_{t',j}Δ'_j)`, each candidate's *own* error change
 //!   with its points followed into the other frame by pyramidal KLT (forward–backward checked,
 //!   a lost point confirmed by a detection within 1.5 px). The paper's form compares two
@@ -63,12 +72,14 @@
 //! * `‖Ec‖ = Σ_j g_j φ(‖E_j‖)` over **all** candidates ([`objective::EcForm::All`], §3.5's
 //!   "equivalent in the limit" form) with `g = softmax(b/τ)`, τ = 4: with the top-p form, or
 //!   τ = 1, the gradient reaches only the current top few candidates and the selection collapses.
-//! * `φ(E) = log(10 px + E)` ([`objective::ErrorScale::Log`], a §9 normalised error): the
-//!   reward measures each association's *relative* change, so the pair that closes to 0 earns
-//!   more than pairs that merely shrink (in pixels every block-to-target pair earns the same).
-//! * β fixed at 10 instead of §4.1's median rule (`beta: None` keeps the rule): most tracked
-//!   transitions barely move, so the median rule saturates every moving step; β = 10 maps the
-//!   closing pair's typical step (`Δφ ≈ −0.1`) to `r ≈ 0.76`, what §4.1's rule aims for.
+//! * A log error ([`objective::ErrorScale::Log`], a §9 normalised error): the reward measures
+//!   each association's *relative* change, so the pair that closes earns more than pairs that
+//!   merely shrink (in pixels every block-to-target pair earns the same). With the one-step
+//!   reward `φ(E) = log(10 px + E)`; with the chained one `log(1 px + max(E, 12 px))`.
+//! * β fixed (1 chained, 10 one-step) instead of §4.1's median rule (`beta: None` keeps the
+//!   rule): most one-step transitions barely move, so the median rule saturates every moving
+//!   step; β = 10 maps the closing pair's typical step (`Δφ ≈ −0.1`) to `r ≈ 0.76`, what §4.1's
+//!   rule aims for. A 40-frame chained change is 10–30× larger, hence β = 1.
 //! * **best weights by `J`** ([`train::TrainConfig::keep_best`], on; [`best`]): the trainer
 //!   hands back the weights with the highest 50-iteration running mean of the batch objective,
 //!   not the last ones. This is model selection by the training objective, without labels. On
@@ -239,7 +250,8 @@
 //!   tray corner with a block point: demo Acc 0 % at β 10 / α_c 0.3 and at β 3 / floor 10 /
 //!   α_c 0.1. The oracle sums are 39.2 against 32.3 and 13.4 against 12.1.
 //!
-//! **A return over a horizon** (session 4, [`chain`], [`objective::RewardForm::Chained`], off).
+//! **A return over a horizon** (session 4, [`chain`], [`objective::RewardForm::Chained`], now the
+//! default).
 //! `--example horizon` gives every candidate of every demo frame the credit `φ(E_t) − φ(E_s)`,
 //! its points followed frame by frame up to `H` frames on (`s` the last frame they all reach,
 //! `φ = ln(e + f)`). The rank of the best correct candidate per frame (quartiles, Sorting,
@@ -264,9 +276,29 @@
 //!
 //! Trained (`HORIZON=H LOGR=1 CLOSED=12 BETA=1`, QUICK; p2p top-1 Acc on random-target
 //! 21 / 22, background 11 / 12):
-//! - Insertion, H 40, seed 1, 300 iterations: demo 83 % (every frame of the first 100),
-//!   random-target **85.3 / 63.3 %** against 60.0 / 36.0 % for the one-step default with the same
-//!   seed and iterations; background 0 / 0 % (default 0 / 0 %). l2l random-target 1.3 / 79.3 %.
+//! - Insertion p2p, H 40 (these settings are now the defaults), random-target 21 / 22 against
+//!   the one-step reward:
+//!
+//!   | weights seed, iterations | one-step tracked | chained, H 40 |
+//!   |---|---|---|
+//!   | 1, 300 | 60.0 / 36.0 % (demo 80 %) | **85.3 / 63.3 %** (demo 83 %) |
+//!   | 2, 400 | 72.0 / 16.7 % (session 3) | **70.7 / 36.0 %** (demo 92 %) |
+//!   | 3, 400 | 60.0 / 58.0 % (demo 56 %) | **61.3 / 59.3 %** (demo 83 %) |
+//!
+//!   Mean 62.7 % against 50.5 %, better on every seed (by 26, 9 and 1 points per seed).
+//!   Background 11 / 12 stays at 0–1.3 % either way. l2l (seed 1) random-target 1.3 / 79.3 %.
+//! - Insertion, the full 5 + 5 protocol, seed 1, 400 iterations (the defaults): p2p
+//!   random-target 64.0, 53.3, 16.0, 56.0, 12.7 % (mean 40.4 %; one-step, session 3: 61.3,
+//!   43.3, 0, 61.3, 13.3 %, mean 35.8 %), background 0, 18.0, 0, 0, 0 % (one-step: 0 on all
+//!   five); l2l random-target 1.3, 79.3, 2.7, 21.3, 5.3 % (one-step: 0 on all ten videos),
+//!   background 0 %.
+//! - Sorting, H 40 (the defaults), seed 1, 400 iterations: demo 0 %, test 0 % on background and
+//!   random-target 11–12 / 21–22 (conAcc 0.32–0.90), robot random-target / camera / occlusion
+//!   31–32 / 41–42 / 51–52: 0, 0, 0, 0, 0, 1.3 % (conAcc 0.36–0.97). Here the oracle puts the
+//!   truth *above* the trained top-1 (Σ r 4.63 against 3.03): the selection training finds
+//!   earns less than the truth would, so the optimiser falls short too. (Whether the truth is
+//!   the objective's optimum is open: the slot-corner pairs of `--example horizon` rank above
+//!   it per frame.)
 //! - Sorting, H 80, seed 1, 300 iterations: demo 0 %, test 0 % (conAcc 0.31–1.00). The oracle
 //!   now puts the truth level with the trained top-1 (Σ r 4.63 against 4.50; the one-step
 //!   default: 32.3 against 42.2): the signal no longer prefers a wrong association, but the

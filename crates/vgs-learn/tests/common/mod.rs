@@ -116,3 +116,8 @@ pub fn colour_blocks(width: u32, height: u32) -> RgbImage {
         .collect();
     RgbImage::from_fn(width, height, |u, v| image::Rgb(colours[((v / 8) * columns + u / 8) as usize]))
 }
+
+/// An environment knob of the examples: `k` parsed, or `d` when unset or unparsable.
+pub fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
+    std::env::var(k).ok().and_then(|s| s.parse().ok()).unwrap_or(d)
+}
