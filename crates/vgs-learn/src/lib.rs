@@ -294,11 +294,11 @@
 //!   background 0 %.
 //! - Sorting, H 40 (the defaults), seed 1, 400 iterations: demo 0 %, test 0 % on background and
 //!   random-target 11–12 / 21–22 (conAcc 0.32–0.90), robot random-target / camera / occlusion
-//!   31–32 / 41–42 / 51–52: 0, 0, 0, 0, 0, 1.3 % (conAcc 0.36–0.97). Here the oracle puts the
-//!   truth *above* the trained top-1 (Σ r 4.63 against 3.03): the selection training finds
-//!   earns less than the truth would, so the optimiser falls short too. (Whether the truth is
-//!   the objective's optimum is open: the slot-corner pairs of `--example horizon` rank above
-//!   it per frame.)
+//!   31–32 / 41–42 / 51–52: 0, 0, 0, 0, 0, 1.3 % (conAcc 0.36–0.97). The oracle puts the truth
+//!   above this run's top-1 (Σ r 4.63 against 3.03), but with seeds 2 and 3 (demo 0 %, test
+//!   0–0.7 %) the trained top-1 out-scores it (5.15 and 5.26). So the chained signal still
+//!   admits wrong selections worth more than the truth on Sorting — the slot-corner pairs that
+//!   `--example horizon` ranks above it per frame.
 //! - Sorting, H 80, seed 1, 300 iterations: demo 0 %, test 0 % (conAcc 0.31–1.00). The oracle
 //!   now puts the truth level with the trained top-1 (Σ r 4.63 against 4.50; the one-step
 //!   default: 32.3 against 42.2): the signal no longer prefers a wrong association, but the
