@@ -129,14 +129,17 @@
 //! | — same, RSW off (`NORSW=1`) | 0 % on all four | 0.99, 0.95, 0.82, 1.00 | 3.0, 4.2, 0.01, 2.7 % |
 //! | — same, GCR off (`GCR=0`) | 0 % on all four | 0.99, 0.94, 0.88, 0.99 | 13, 16, 10, 10 % |
 //! | the default of session 2 (tracked reward, trained convolutions, no augmentation, last weights) | 0 % on all four | 0.79, 0.66, 0.65, 0.98 | 3.1, 5.7, 4.2, 0.0 % |
-//! | **the default** (the same with the best weights by `J`, here those of iteration 398) | 0 % on all four | 0.85, 0.65, 0.66, 0.99 | 2.9, 4.3, 3.6, 0.0 % |
+//! | the session-3 default (the same with the best weights by `J`, here those of iteration 398) | 0 % on all four | 0.85, 0.65, 0.66, 0.99 | 2.9, 4.3, 3.6, 0.0 % |
 //! | Insertion p2p, best weights by `J` (`QUICK=1`), seeds 1 / 2 / 3 | background 0, 0 / 0, 24.7 / 0, 0 %; random-target 61.3, 43.3 / 72.0, 16.7 / 60.0, 58.0 % | 0.35–0.97 | 0–66 % |
 //! | Insertion p2p, last weights (`-- insertion`; 5 + 5 videos: `background` 11–15 / `random-target` 21–25) | 0, 0, 0, 0, 0 / 61.3, 42.7, 0, 61.3, 13.3 % (demo 70 %) | 0.17–0.97 / 0.60–0.97 | 0.0–1.6 % |
 //! | Insertion l2l, last weights (same videos) | 0 % on all ten | 0.11–0.54 | 0.06–97 % |
 //! | Insertion p2p, last weights, augmentation on (`AUG=1`) | 0, 0, 14.7, 0, 0 / 60.0, 20.0, 4.7, 62.7, 60.7 % | 0.04–0.99 | 0–72 % |
 //! | Insertion l2l, last weights, augmentation on | 0 % on background / 0.7, 46.7, 0, 10.0, 0 % | 0.16–0.49 | 0.01–97 % |
-//! | Edge (p2l, 20 keypoints), the default (400 iterations, best weights; `QUICK=1`) | 0 % on all four (demo 0 %) | 0.99, 0.43, 0.94, 0.72 | 0.0–1.0 % |
-//! | Rim (p2c, 10 keypoints), the default (same) | 0 % on all four (demo 0 %; no correct candidate on the diagnosed demo frames) | 0.88, 0.93, 0.28, 0.71 | 0.0–0.1 % |
+//! | **the default since session 4** (chained reward, H 40; seed 1, 400 iterations, `QUICK=1 ROBOT=1`) | 0 % on all four; robot 0, 0, 0, 0, 0, 1.3 % | 0.86, 0.57, 0.32, 0.90; robot means 0.77, 0.51, 0.49 | 0.00–0.16 % |
+//! | Edge (p2l, 20 keypoints), the session-3 default (400 iterations, best weights; `QUICK=1`) | 0 % on all four (demo 0 %) | 0.99, 0.43, 0.94, 0.72 | 0.0–1.0 % |
+//! | Rim (p2c, 10 keypoints), the session-3 default (same) | 0 % on all four (demo 0 %; no correct candidate on the diagnosed demo frames) | 0.88, 0.93, 0.28, 0.71 | 0.0–0.1 % |
+//! | Edge, the session-4 default (chained, H 40; 400 iterations, `QUICK=1`) | 0 % on all four (demo 0 %) | 0.97, 0.11, 0.98, 0.95 | 0.00–0.03 % |
+//! | Rim, the session-4 default (same) | 0 % on all four (demo 0 %) | 0.92, 0.87, 0.16, 0.63 | 0.3–13 % |
 //! | Edge (p2l, 20 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.07, 0.13, 0.29, −0.03 | 50–100 % |
 //! | Rim (p2c, 10 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.68, 0.92, 0.25, 0.19 | 2–5 % |
 //!
