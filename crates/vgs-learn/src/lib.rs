@@ -138,6 +138,8 @@
 //! | **the default since session 4** (chained reward, H 40; seed 1, 400 iterations, `QUICK=1 ROBOT=1`) | 0 % on all four; robot 0, 0, 0, 0, 0, 1.3 % | 0.86, 0.57, 0.32, 0.90; robot means 0.77, 0.51, 0.49 | 0.00–0.16 % |
 //! | Edge (p2l, 20 keypoints), the session-3 default (400 iterations, best weights; `QUICK=1`) | 0 % on all four (demo 0 %) | 0.99, 0.43, 0.94, 0.72 | 0.0–1.0 % |
 //! | Rim (p2c, 10 keypoints), the session-3 default (same) | 0 % on all four (demo 0 %; no correct candidate on the diagnosed demo frames) | 0.88, 0.93, 0.28, 0.71 | 0.0–0.1 % |
+//! | — the session-4 default, RSW off (`NORSW=1`) | 0 % on all four | 0.99, 0.83, 0.68, 1.00 | 6.4, 0.02, 0.74, 0.00 % |
+//! | — the session-4 default, GCR off (`GCR=0`) | 0 % on all four | 0.20, 0.87, 0.70, 1.00 | 2.1, 0.06, 0.73, 0.00 % |
 //! | Edge, the session-4 default (chained, H 40; 400 iterations, `QUICK=1`) | 0 % on all four (demo 0 %) | 0.97, 0.11, 0.98, 0.95 | 0.00–0.03 % |
 //! | Rim, the session-4 default (same) | 0 % on all four (demo 0 %) | 0.92, 0.87, 0.16, 0.63 | 0.3–13 % |
 //! | Edge (p2l, 20 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.07, 0.13, 0.29, −0.03 | 50–100 % |
