@@ -132,7 +132,7 @@ fn learn_and_infer(args: &DemoArgs) -> Result<()> {
         seed: args.seed,
         iterations: Some(args.learn_iterations),
         resume: false,
-        reward: "chained".into(),
+        reward: crate::learn::Reward::Chained,
     })?;
     let test = args.out.join("test-sorting");
     let spec = crate::sim::parse_spec("sorting", "human", "background", args.seed + 100, args.frames, &args.size)?;

@@ -32,8 +32,17 @@ pub struct LearnArgs {
     pub(crate) resume: bool,
     /// The training signal: `chained` (each candidate's own error over 40-frame chained
     /// tracks, the default) or `tracked` (the one-step tracked reward, the default before).
-    #[arg(long, default_value = "chained", value_parser = ["chained", "tracked"])]
-    pub(crate) reward: String,
+    #[arg(long, value_enum, default_value_t = Reward::Chained)]
+    pub(crate) reward: Reward,
+}
+
+/// The training signal `vgs learn --reward` selects.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub(crate) enum Reward {
+    /// Each candidate's own error over 40-frame point tracks (`TrainConfig::default()`).
+    Chained,
+    /// The one-step tracked reward, the default before session 4 (`TrainConfig::one_step_tracked()`).
+    Tracked,
 }
 
 pub fn run(args: LearnArgs) -> Result<()> {
@@ -47,7 +56,10 @@ pub fn run(args: LearnArgs) -> Result<()> {
         .with_context(|| format!("reading the demo {}", frames.display()))?;
     bar.finish_and_clear();
 
-    let base = if args.reward == "tracked" { TrainConfig::one_step_tracked() } else { TrainConfig::default() };
+    let base = match args.reward {
+        Reward::Chained => TrainConfig::default(),
+        Reward::Tracked => TrainConfig::one_step_tracked(),
+    };
     let mut config = TrainConfig { seed: args.seed, checkpoint_every: 50, diagnose_every: 25, ..base };
     config.model.seed = args.seed;
     if let Some(n) = args.iterations {

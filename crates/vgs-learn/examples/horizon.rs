@@ -10,6 +10,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_geometry::{kernel_error, Point2};
+use vgs_learn::chain::{ncc, window};
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
 use vgs_learn::skill::Skill;
 use vgs_sim::{Setting, Task};
@@ -40,7 +41,6 @@ fn main() {
     for &h in &hs {
         let mut ranks = Vec::new();
         let mut survived = 0;
-        let mut with_truth = 0;
         for t in 0..n.saturating_sub(1) {
             let f = frames[t];
             if f.is_empty() {
@@ -62,7 +62,9 @@ fn main() {
                     let covered = m.is_some_and(|p| {
                         let still = tracks[i].len() >= 2 && nalgebra::distance(&tracks[i][1], &tracks[i][0]) < 0.5;
                         let checked = still || std::env::var("NCCALL").is_ok();
-                        checked && ncc_min > -1.0 && ncc(&demo.grays[t], &tracks[i][0], &demo.grays[s], &p) < ncc_min
+                        checked
+                            && ncc_min > -1.0
+                            && ncc(&window(&demo.grays[t], &tracks[i][0]), &window(&demo.grays[s], &p)) < ncc_min
                     });
                     current[i] = if covered { None } else { m };
                     if let Some(p) = current[i] {
@@ -91,7 +93,6 @@ fn main() {
                 .collect();
             let truth: Vec<usize> = (0..f.len()).filter(|&c| video.correct(t, 0, &f.candidate_points(c))).collect();
             let Some(&best) = truth.iter().max_by(|&&a, &&b| credit[a].total_cmp(&credit[b])) else { continue };
-            with_truth += 1;
             let steps = f.candidate(best).unwrap().iter().map(|&i| tracks[i as usize].len()).min().unwrap_or(1) - 1;
             if steps >= h.min(n - 1 - t) {
                 survived += 1;
@@ -125,32 +126,5 @@ fn main() {
             q(3),
             ranks.len(),
         );
-        let _ = with_truth;
     }
-}
-
-/// Normalised cross-correlation of the 11 × 11 grey windows around `a` in `ga` and `b` in `gb`.
-fn ncc(ga: &image::GrayImage, a: &Point2<f64>, gb: &image::GrayImage, b: &Point2<f64>) -> f64 {
-    let sample = |g: &image::GrayImage, p: &Point2<f64>| -> Vec<f64> {
-        let (cx, cy) = (p.x.round() as i64, p.y.round() as i64);
-        let mut v = Vec::with_capacity(121);
-        for dy in -5..=5 {
-            for dx in -5..=5 {
-                let x = (cx + dx).clamp(0, g.width() as i64 - 1) as u32;
-                let y = (cy + dy).clamp(0, g.height() as i64 - 1) as u32;
-                v.push(f64::from(g.get_pixel(x, y)[0]));
-            }
-        }
-        v
-    };
-    let (u, w) = (sample(ga, a), sample(gb, b));
-    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    let (mu, mw) = (mean(&u), mean(&w));
-    let (mut num, mut du, mut dw) = (0.0, 0.0, 0.0);
-    for (x, y) in u.iter().zip(&w) {
-        num += (x - mu) * (y - mw);
-        du += (x - mu) * (x - mu);
-        dw += (y - mw) * (y - mw);
-    }
-    num / ((du * dw).sqrt() + 1e-9)
 }

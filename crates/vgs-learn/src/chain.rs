@@ -174,14 +174,15 @@ impl Tracks {
     /// `later` that all its points reach (`NaN` when that is `step` itself).
     fn norms(&self, kind: KernelKind, frame: &KernelFrame, step: usize, later: usize) -> Vec<f32> {
         let k = kind.spec().node_count();
+        // The last frame each point reaches: once per point, not once per candidate it is in.
+        let reached: Vec<Option<usize>> =
+            (0..frame.points.len()).map(|i| self.reach(step, i, later).map(|r| r.0)).collect();
         frame
             .candidates
             .chunks_exact(k)
             .map(|candidate| {
-                let Some(reach) = candidate
-                    .iter()
-                    .map(|&i| self.reach(step, i as usize, later).map(|r| r.0))
-                    .collect::<Option<Vec<_>>>()
+                let Some(reach) =
+                    candidate.iter().map(|&i| reached.get(i as usize).copied().flatten()).collect::<Option<Vec<_>>>()
                 else {
                     return f32::NAN;
                 };
@@ -233,8 +234,8 @@ pub fn chained_norms(
         .collect()
 }
 
-/// The 11 × 11 grey window around `p` (borders clamped).
-fn window(gray: &GrayImage, p: &Point2<f64>) -> Vec<f64> {
+/// The 11 × 11 grey window around `p` (borders clamped), as the cover check compares it.
+pub fn window(gray: &GrayImage, p: &Point2<f64>) -> Vec<f64> {
     let (cx, cy) = (p.x.round() as i64, p.y.round() as i64);
     let (w, h) = (i64::from(gray.width()), i64::from(gray.height()));
     let mut v = Vec::with_capacity(((2 * WINDOW_HALF + 1) * (2 * WINDOW_HALF + 1)) as usize);
@@ -249,7 +250,7 @@ fn window(gray: &GrayImage, p: &Point2<f64>) -> Vec<f64> {
 }
 
 /// Normalised cross-correlation of two equal-length windows (1 for two flat windows).
-fn ncc(a: &[f64], b: &[f64]) -> f64 {
+pub fn ncc(a: &[f64], b: &[f64]) -> f64 {
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
     let (ma, mb) = (mean(a), mean(b));
     let (mut num, mut da, mut db) = (0.0, 0.0, 0.0);

@@ -336,6 +336,7 @@ pub fn train(
             let whole = frames.len().saturating_sub(1).max(1);
             gaps = whole..=whole;
         }
+        let used_gap = *gaps.start();
         let mut pairs = transitions(&frames, gaps);
         let mut changes = match config.objective.reward_form {
             RewardForm::Independent => None,
@@ -351,7 +352,7 @@ pub fn train(
         if pairs.is_empty() {
             return Err(LearnError::BadDemo(format!(
                 "kernel {}: no two frames {} apart both have candidates",
-                skill.kernels[k].name, config.frame_gap
+                skill.kernels[k].name, used_gap
             )));
         }
         let beta = match (state.betas[k], config.objective.beta) {
