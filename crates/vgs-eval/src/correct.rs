@@ -22,7 +22,9 @@
 //! ([`KernelJudge::candidate_is_correct`]): millions of candidates per second.
 //!
 //! Role names map to labels through the scene truth ([`SceneJudge::from_truth`]): a kernel's
-//! `roles` (in the kernel's role order) → `roles[name].label`.
+//! `roles` (in the kernel's role order) → `roles[name].label`. A kernel's `alternatives` (role
+//! tuples that state the same task equally well, e.g. Sorting's other block corners with the
+//! slot corners they land on) are correct too: each adds its own allowed label orders.
 
 use nalgebra::Point2;
 use vgs_geometry::{KernelKind, KernelSpec};
@@ -162,7 +164,10 @@ pub struct KernelJudge {
     kind: KernelKind,
     role_names: Vec<String>,
     role_labels: Vec<u8>,
-    /// For each allowed role order, the label every node must carry (deduplicated).
+    /// Labels of each alternative role tuple (role order).
+    alternative_labels: Vec<Vec<u8>>,
+    /// For each allowed role order of the roles and of every alternative, the label every node
+    /// must carry (deduplicated).
     node_labels: Vec<Vec<u8>>,
 }
 
@@ -180,26 +185,53 @@ impl KernelJudge {
             .get(index)
             .ok_or_else(|| EvalError::InvalidConfig(format!("the truth has no kernel {index}")))?;
         let kind: KernelKind = kernel.kind.parse().map_err(|source| EvalError::UnknownKernel { index, source })?;
-        let labels = kernel
-            .roles
-            .iter()
-            .map(|name| truth.roles.get(name).map(|r| r.label).ok_or_else(|| EvalError::UnknownRole(name.clone())))
-            .collect::<Result<Vec<u8>, _>>()?;
-        for (name, &label) in kernel.roles.iter().zip(&labels) {
-            if label == 0 {
-                return Err(EvalError::ZeroLabel(name.clone()));
+        let labels_of = |names: &[String]| -> Result<Vec<u8>, EvalError> {
+            let labels = names
+                .iter()
+                .map(|name| truth.roles.get(name).map(|r| r.label).ok_or_else(|| EvalError::UnknownRole(name.clone())))
+                .collect::<Result<Vec<u8>, _>>()?;
+            if let Some(position) = labels.iter().position(|&l| l == 0) {
+                return Err(EvalError::ZeroLabel(names[position].clone()));
             }
+            Ok(labels)
+        };
+        let labels = labels_of(&kernel.roles)?;
+        let mut judge = Self::named(kind, kernel.roles.clone(), &labels)?;
+        for names in &kernel.alternatives {
+            judge.add_alternative(&labels_of(names)?)?;
         }
-        Self::named(kind, kernel.roles.clone(), &labels)
+        Ok(judge)
     }
 
     fn named(kind: KernelKind, role_names: Vec<String>, role_labels: &[u8]) -> Result<Self, EvalError> {
-        let spec = kind.spec();
+        let mut judge =
+            Self { kind, role_names, role_labels: Vec::new(), alternative_labels: Vec::new(), node_labels: Vec::new() };
+        judge.node_labels = judge.orders_of(role_labels)?;
+        judge.role_labels = role_labels.to_vec();
+        Ok(judge)
+    }
+
+    /// Also accepts the role tuple with labels `role_labels` (the kernel's role order): a
+    /// selection matching it, in any order the kernel's symmetries allow, is correct.
+    pub fn add_alternative(&mut self, role_labels: &[u8]) -> Result<(), EvalError> {
+        for labels in self.orders_of(role_labels)? {
+            if !self.node_labels.contains(&labels) {
+                self.node_labels.push(labels);
+            }
+        }
+        self.alternative_labels.push(role_labels.to_vec());
+        Ok(())
+    }
+
+    /// The node labels of every role order the symmetries allow for one role tuple.
+    fn orders_of(&self, role_labels: &[u8]) -> Result<Vec<Vec<u8>>, EvalError> {
+        let spec = self.kind.spec();
         if role_labels.len() != spec.roles.len() {
             return Err(EvalError::RoleCount { kernel: spec.name, expected: spec.roles.len(), got: role_labels.len() });
         }
         if let Some(position) = role_labels.iter().position(|&l| l == 0) {
-            return Err(EvalError::ZeroLabel(role_names[position].clone()));
+            let name = self.role_names.get(position).cloned().unwrap_or_else(|| format!("role {position}"));
+            return Err(EvalError::ZeroLabel(name));
         }
         let mut node_labels: Vec<Vec<u8>> = Vec::new();
         for order in role_orders(spec) {
@@ -213,7 +245,7 @@ impl KernelJudge {
                 node_labels.push(labels);
             }
         }
-        Ok(Self { kind, role_names, role_labels: role_labels.to_vec(), node_labels })
+        Ok(node_labels)
     }
 
     /// The kernel kind.
@@ -231,12 +263,19 @@ impl KernelJudge {
         &self.role_labels
     }
 
-    /// The labels of all roles: a point near none of them takes part in no correct candidate.
-    pub fn relevant_labels(&self) -> LabelSet {
-        self.role_labels.iter().copied().collect()
+    /// Labels of each alternative role tuple (role order); empty for most tasks.
+    pub fn alternative_labels(&self) -> &[Vec<u8>] {
+        &self.alternative_labels
     }
 
-    /// For each role order the kernel's symmetries allow, the label each node must carry.
+    /// The labels of all roles and alternatives: a point near none of them takes part in no
+    /// correct candidate.
+    pub fn relevant_labels(&self) -> LabelSet {
+        self.role_labels.iter().chain(self.alternative_labels.iter().flatten()).copied().collect()
+    }
+
+    /// For each role order the kernel's symmetries allow (of the roles and of every
+    /// alternative), the label each node must carry.
     pub fn allowed_node_labels(&self) -> &[Vec<u8>] {
         &self.node_labels
     }

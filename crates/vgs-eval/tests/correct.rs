@@ -73,6 +73,34 @@ fn p2p_accepts_either_order_and_nothing_else() {
     assert!(matches!(judge.is_correct(&regions, &[a]), Err(EvalError::WrongPointCount { expected: 2, got: 1, .. })));
 }
 
+/// Alternatives (equally correct role tuples) are accepted, in either order, but their roles
+/// do not mix with the kernel's own.
+#[test]
+fn alternatives_are_correct_and_do_not_mix() {
+    // Labels 1, 2 as in `two_squares`, plus 3 at x 10..=12 and 4 at x 20..=22 (y 2..=4).
+    let mut map = two_squares();
+    for y in 2..=4u32 {
+        for x in 10..=12u32 {
+            map[(y * W + x) as usize] = 3;
+            map[(y * W + x + 10) as usize] = 4;
+        }
+    }
+    let regions = RegionMap::new(&map, W, H, 1.0).unwrap();
+    let mut judge = KernelJudge::new(KernelKind::P2p, &[1, 2]).unwrap();
+    let (one, two, three, four) = (p(IN_1.0, IN_1.1), p(IN_2.0, IN_2.1), p(11.5, 3.5), p(21.5, 3.5));
+    assert!(!judge.is_correct(&regions, &[three, four]).unwrap(), "no alternative yet");
+    judge.add_alternative(&[3, 4]).unwrap();
+    assert_eq!(judge.alternative_labels(), &[vec![3, 4]]);
+    assert!(judge.relevant_labels().contains(3) && judge.relevant_labels().contains(4));
+    assert!(judge.is_correct(&regions, &[one, two]).unwrap());
+    assert!(judge.is_correct(&regions, &[three, four]).unwrap());
+    assert!(judge.is_correct(&regions, &[four, three]).unwrap());
+    assert!(!judge.is_correct(&regions, &[one, four]).unwrap(), "a corner with another corner's landing");
+    assert!(!judge.is_correct(&regions, &[three, two]).unwrap());
+    assert!(matches!(judge.add_alternative(&[3]), Err(EvalError::RoleCount { expected: 2, .. })));
+    assert!(matches!(judge.add_alternative(&[3, 0]), Err(EvalError::ZeroLabel(_))));
+}
+
 #[test]
 fn p2l_l2l_and_p2c_follow_their_roles() {
     let map = two_squares();

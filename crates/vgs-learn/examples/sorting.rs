@@ -266,6 +266,9 @@ fn main() {
                 let mut correct = Vec::new();
                 let mut norms = Vec::new();
                 let mut residual = Vec::new();
+                let mut hits = [0usize; 4];
+                let mut strict = 0usize;
+                let mut covered = 0usize;
                 for (f, image) in video.images.iter().enumerate() {
                     let prepared = test_front.frame(image).unwrap();
                     let out = inference.infer_prepared(&prepared).unwrap();
@@ -273,6 +276,13 @@ fn main() {
                     let pts: Vec<vgs_geometry::Point2<f64>> =
                         o.points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
                     correct.push(o.valid && video.correct(f, k, &pts));
+                    strict += usize::from(o.valid && video.correct_strict(f, k, &pts));
+                    let kf = &prepared[k];
+                    covered += usize::from((0..kf.len()).any(|c| video.correct(f, k, &kf.candidate_points(c))));
+                    let roles = video.roles_hit(f, k, &pts);
+                    let code = usize::from(o.valid && roles.first() == Some(&true))
+                        + 2 * usize::from(o.valid && roles.get(1) == Some(&true));
+                    hits[code] += 1;
                     norms.push(o.error.iter().map(|e| e * e).sum::<f64>().sqrt());
                     if !prepared[k].is_empty() {
                         let mut g = vgs_learn::infer::relevance(&inference.model().nets[k], &prepared[k]).unwrap();
@@ -287,6 +297,15 @@ fn main() {
                     "{who:?} {setting} seed {seed} kernel {}: acc {acc:.1}% conAcc {con:.3} residual mass outside top-10 {:.2}%",
                     skill.kernels[k].name,
                     100.0 * rsw
+                );
+                println!(
+                    "    top-1 touches: both roles {} (correct {}, of them the kernel's own roles {}), only role 0 {}, only role 1 {}, neither {}; frames with a correct candidate {covered}",
+                    hits[3],
+                    correct.iter().filter(|&&c| c).count(),
+                    strict,
+                    hits[1],
+                    hits[2],
+                    hits[0]
                 );
                 accs.push(acc);
                 cons.push(con);

@@ -30,6 +30,13 @@
 //!   tip, the cloth's corner…), capsules of 6–12 mm around a line role's segment, a 6 mm band
 //!   around a rim; first region wins where they overlap (point roles before line roles).
 //!   `tolerance_px` = 3.
+//! - **Equally correct associations** (session 5): a square block in a square slot closes the
+//!   task with any of its four bottom corners on the slot corner it lands on, and nothing in
+//!   the demonstrator's error tells them apart. Sorting's kernel keeps `block.corner` →
+//!   `slot.corner` (the corner the L mark points at) as its roles and lists the other three
+//!   pairs (`block.corner.N` → `slot.corner.N`, N = 2..4) as `alternatives`; a selection is
+//!   correct on any of them, never on a corner with another corner's landing. The other
+//!   tasks have no such symmetry and list none.
 //! - **Visibility** of a role point: a pixel within 2 px of its projection shows the role's
 //!   object at a surface point within 1 cm of it. Line-role points lie on the axis inside a
 //!   pen or cap; they count as visible when the body around them is seen.

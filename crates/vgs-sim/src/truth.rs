@@ -31,7 +31,10 @@
 //!   object at a surface point within 1 cm of it (so it is in the image and not occluded);
 //!   `visible` is true when all of them are;
 //! - a selected association is correct when each of its points falls in its role's region of
-//!   the parts map (interchangeable roles in either order) within `tolerance_px`;
+//!   the parts map (interchangeable roles in either order) within `tolerance_px`, for the
+//!   kernel's `roles` or for one of its `alternatives` (role tuples that state the same task
+//!   equally well; the field is left out when empty — Sorting lists the block's other bottom
+//!   corners, each with the slot corner it lands on);
 //! - `object_ids` maps names to the ids of the library's per-pixel object buffer; the library
 //!   also gives each pixel's object-frame surface point ([`crate::raster::RenderedImage`]).
 //! - the cloth's surface points (and its roles) are its rest coordinates, its pose the
@@ -56,6 +59,11 @@ pub struct KernelTruth {
     pub kind: String,
     /// Role names, in the kernel's role order.
     pub roles: Vec<String>,
+    /// Other role tuples (same order) that state the same task equally well; a selection
+    /// matching one of them is also correct. Absent (empty) for most tasks; Sorting lists the
+    /// block's other three bottom corners, each with the slot corner it lands on.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub alternatives: Vec<Vec<String>>,
 }
 
 /// Static facts about a role.
@@ -156,7 +164,11 @@ pub fn scene_truth(scene: &Scene) -> SceneTruth {
         kernels: scene
             .kernels
             .iter()
-            .map(|k| KernelTruth { kind: k.kind.name().into(), roles: k.roles.clone() })
+            .map(|k| KernelTruth {
+                kind: k.kind.name().into(),
+                roles: k.roles.clone(),
+                alternatives: k.alternatives.clone(),
+            })
             .collect(),
         roles: scene
             .roles

@@ -101,10 +101,13 @@ fn occlusion_hides_role_points_for_a_stretch() {
     for task in [Task::Sorting, Task::Screw] {
         let occluded = full(task, Demonstrator::Robot, Setting::Occlusion, 2);
         let plain = full(task, Demonstrator::Robot, Setting::Default, 2);
+        // The kernel's own roles (an alternative, such as a block's back corner, may always be hidden).
+        let names = &occluded.kernels[0].roles;
         let (mut run, mut longest) = (0, 0);
         for f in 60..130 {
-            let hidden = frame_truth(&occluded, f, &occluded.render(f)).roles.values().any(|r| !r.visible);
-            let shown = frame_truth(&plain, f, &plain.render(f)).roles.values().all(|r| r.visible);
+            let (a, b) = (frame_truth(&occluded, f, &occluded.render(f)), frame_truth(&plain, f, &plain.render(f)));
+            let hidden = names.iter().any(|n| !a.roles[n].visible);
+            let shown = names.iter().all(|n| b.roles[n].visible);
             run = if hidden && shown { run + 1 } else { 0 };
             longest = longest.max(run);
         }
@@ -167,6 +170,22 @@ fn random_target_moves_the_target() {
 }
 
 #[test]
+fn sorting_lists_the_other_block_corners_as_alternatives() {
+    let s = scene(Task::Sorting, Demonstrator::Human, Setting::Default, 1, 4, (64, 48));
+    let kernel = &s.kernels[0];
+    assert_eq!(kernel.roles, ["block.corner", "slot.corner"]);
+    assert_eq!(kernel.alternatives.len(), 3);
+    let truth = vgs_sim::truth::scene_truth(&s);
+    assert_eq!(truth.kernels[0].alternatives, kernel.alternatives);
+    assert_eq!(truth.labels.len(), 8, "four block corners and four slot corners, each its own label");
+    let insertion =
+        vgs_sim::truth::scene_truth(&scene(Task::Insertion, Demonstrator::Human, Setting::Default, 1, 4, (64, 48)));
+    assert!(insertion.kernels.iter().all(|k| k.alternatives.is_empty()));
+    let json = serde_json::to_string(&insertion.kernels[0]).unwrap();
+    assert!(!json.contains("alternatives"), "left out when empty: {json}");
+}
+
+#[test]
 fn every_demonstration_closes_its_constraints() {
     for &task in Task::ALL {
         for &who in Demonstrator::ALL {
@@ -177,6 +196,16 @@ fn every_demonstration_closes_its_constraints() {
                     let end = s.kernel_error(k, 149.0).unwrap().norm();
                     assert!(end < 3.0, "{task}/{who}/{seed} {}: final error {end:.2} px", kernel.kind);
                     assert!(end * 5.0 <= start, "{task}/{who}/{seed} {}: {start:.1} → {end:.2} px", kernel.kind);
+                    // An alternative states the same task: its roles close as well.
+                    for names in &kernel.alternatives {
+                        let pixel = |name: &String, t: f64| {
+                            let role = s.roles.iter().find(|r| &r.name == name).unwrap();
+                            s.role_pixels(role, t)[0]
+                        };
+                        let gap = |t: f64| (pixel(&names[0], t) - pixel(&names[1], t)).norm();
+                        assert!(gap(149.0) < 3.0, "{task}/{who}/{seed} {names:?}: final error {:.2} px", gap(149.0));
+                        assert!(gap(149.0) * 5.0 <= gap(0.0), "{task}/{who}/{seed} {names:?}");
+                    }
                 }
             }
         }

@@ -13,8 +13,9 @@ pub struct Rendered {
     pub labels: Vec<Vec<u8>>,
     pub width: u32,
     pub height: u32,
-    /// Per kernel of the scene: its kind and the label of each of its roles (role order).
-    pub kernels: Vec<(KernelKind, Vec<u8>)>,
+    /// Per kernel of the scene: its kind and the label of each of its roles (role order), for
+    /// its roles first and then for each of its equally correct alternatives.
+    pub kernels: Vec<(KernelKind, Vec<Vec<u8>>)>,
     pub tolerance_px: f64,
 }
 
@@ -44,9 +45,11 @@ pub fn render_by(
         .kernels
         .iter()
         .map(|k| {
-            let labels =
-                k.roles.iter().map(|name| scene.roles.iter().find(|r| &r.name == name).unwrap().label).collect();
-            (k.kind, labels)
+            let labels_of = |names: &[String]| -> Vec<u8> {
+                names.iter().map(|name| scene.roles.iter().find(|r| &r.name == name).unwrap().label).collect()
+            };
+            let tuples = std::iter::once(&k.roles).chain(&k.alternatives).map(|names| labels_of(names)).collect();
+            (k.kind, tuples)
         })
         .collect();
     Rendered { images, labels, width, height, kernels, tolerance_px: scene.tolerance_px }
@@ -73,9 +76,15 @@ impl Rendered {
         false
     }
 
-    /// The region test for kernel `kernel` of the scene on `frame`.
+    /// The region test for kernel `kernel` of the scene on `frame`: its roles or one of its
+    /// alternatives.
     pub fn correct(&self, frame: usize, kernel: usize, points: &[Point2<f64>]) -> bool {
-        let Some((kind, role_labels)) = self.kernels.get(kernel) else { return false };
+        let Some((kind, tuples)) = self.kernels.get(kernel) else { return false };
+        tuples.iter().any(|labels| self.correct_for(frame, *kind, labels, points))
+    }
+
+    /// The region test for one role tuple of a kernel of kind `kind`.
+    fn correct_for(&self, frame: usize, kind: KernelKind, role_labels: &[u8], points: &[Point2<f64>]) -> bool {
         let spec = kind.spec();
         if points.len() != spec.node_count() {
             return false;
@@ -98,6 +107,36 @@ impl Rendered {
                 assign(&order)
             }
         })
+    }
+}
+
+impl Rendered {
+    /// Which of kernel `kernel`'s roles the association's points touch on `frame`: one flag per
+    /// role, set when all nodes of some role of the association fall in that role's region.
+    /// A diagnostic for wrong top-1s (is it the object end or the target end that is off?).
+    /// Role `r` counts as touched when it is touched for the roles or for any alternative.
+    pub fn roles_hit(&self, frame: usize, kernel: usize, points: &[Point2<f64>]) -> Vec<bool> {
+        let Some((kind, tuples)) = self.kernels.get(kernel) else { return vec![] };
+        let spec = kind.spec();
+        let roles = tuples.first().map_or(0, Vec::len);
+        if points.len() != spec.node_count() {
+            return vec![false; roles];
+        }
+        (0..roles)
+            .map(|r| {
+                tuples.iter().any(|labels| {
+                    spec.roles
+                        .iter()
+                        .any(|role| role.nodes.iter().all(|&n| self.near_label(frame, &points[n], labels[r])))
+                })
+            })
+            .collect()
+    }
+
+    /// [`Rendered::correct`] with the kernel's roles only (no alternatives): the strict test.
+    pub fn correct_strict(&self, frame: usize, kernel: usize, points: &[Point2<f64>]) -> bool {
+        let Some((kind, tuples)) = self.kernels.get(kernel) else { return false };
+        tuples.first().is_some_and(|labels| self.correct_for(frame, *kind, labels, points))
     }
 }
 

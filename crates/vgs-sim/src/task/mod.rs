@@ -97,7 +97,15 @@ impl Build {
 
     /// Adds a kernel over the named roles.
     pub fn kernel(&mut self, kind: KernelKind, roles: &[&str]) {
-        self.kernels.push(KernelRoles { kind, roles: roles.iter().map(|r| r.to_string()).collect() });
+        let roles = roles.iter().map(|r| r.to_string()).collect();
+        self.kernels.push(KernelRoles { kind, roles, alternatives: Vec::new() });
+    }
+
+    /// Adds an equally correct role tuple to the last kernel added.
+    pub fn alternative(&mut self, roles: &[&str]) {
+        if let Some(kernel) = self.kernels.last_mut() {
+            kernel.alternatives.push(roles.iter().map(|r| r.to_string()).collect());
+        }
     }
 }
 

@@ -81,25 +81,41 @@ pub(super) fn sorting(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaC
     let block =
         build.add(object("block", block_mesh, Material::new(Arc::new(label), (0.5 / half) as f32), Placement::Carried));
 
-    let corner = Point3::new(-half, -half, 0.0);
-    build.role(
-        "block.corner",
-        block,
-        RoleKind::Point,
-        vec![corner],
-        RegionShape::Sphere { centre: corner, radius: 0.02 },
-        &[],
-    );
-    let landing = Point3::new(-half, -half, tray_h);
-    build.role(
-        "slot.corner",
-        tray,
-        RoleKind::Point,
-        vec![landing],
-        RegionShape::Sphere { centre: landing, radius: 0.02 },
-        &[],
-    );
+    // The block's four bottom corners and the slot corners they land on. The first pair (the
+    // corner the L mark points at) is the kernel's roles; each other pair closes the same task
+    // as well — a square block in a square slot gives the demonstrator's error no way to tell
+    // them apart — so it is listed as an equally correct alternative.
+    let names = [
+        ("block.corner", "slot.corner"),
+        ("block.corner.2", "slot.corner.2"),
+        ("block.corner.3", "slot.corner.3"),
+        ("block.corner.4", "slot.corner.4"),
+    ];
+    let signs = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)];
+    for (&(block_role, slot_role), &(sx, sy)) in names.iter().zip(&signs) {
+        let corner = Point3::new(sx * half, sy * half, 0.0);
+        build.role(
+            block_role,
+            block,
+            RoleKind::Point,
+            vec![corner],
+            RegionShape::Sphere { centre: corner, radius: 0.02 },
+            &[],
+        );
+        let landing = Point3::new(sx * half, sy * half, tray_h);
+        build.role(
+            slot_role,
+            tray,
+            RoleKind::Point,
+            vec![landing],
+            RegionShape::Sphere { centre: landing, radius: 0.02 },
+            &[],
+        );
+    }
     build.kernel(KernelKind::P2p, &["block.corner", "slot.corner"]);
+    for &(block_role, slot_role) in &names[1..] {
+        build.alternative(&[block_role, slot_role]);
+    }
 
     let start = jitter(pose_deg(-0.17, -0.02, 0.0, 0.0, 0.0, 25.0), 0.03, 15.0, rng);
     let goal = tray_pose * Isometry3::translation(0.0, 0.0, tray_h);

@@ -104,6 +104,10 @@ pub struct KernelRoles {
     pub kind: KernelKind,
     /// Role names in the kernel's role order.
     pub roles: Vec<String>,
+    /// Other role tuples (same order) that state the same task equally well, e.g. each of the
+    /// block's bottom corners with the slot corner it lands on: a selection matching one of them
+    /// is also correct. Empty for most tasks.
+    pub alternatives: Vec<Vec<String>>,
 }
 
 /// A role's points seen in one frame.
