@@ -1,7 +1,7 @@
 //! Prints the front-end coverage of every task (the numbers of the crate docs' table).
 //!
 //! `cargo run --release -p vgs-eval --example coverage_report -- [--frames 75] [--seed 1]
-//!  [--fast T] [--n N] [--nms R] [--lines points|segments] [--line-min L] [--line-density D] [--cap] [--tasks a,b] [--setting S] [--robot]`
+//!  [--fast T] [--n N] [--nms R] [--lines points|segments] [--line-min L] [--max-lines M] [--line-gradient G] [--line-density D] [--cap] [--tasks a,b] [--setting S] [--robot]`
 //! (`--cap`: the front end's default candidate cap instead of none)
 
 use vgs_eval::{scene_coverage, CoverageConfig, LineSource};
@@ -26,6 +26,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     if let Some(l) = value("--line-min") {
         config.lines.min_length = l.parse()?;
+    }
+    if let Some(m) = value("--max-lines") {
+        config.lines.max_lines = m.parse()?;
+    }
+    if let Some(g) = value("--line-gradient") {
+        config.lines.min_gradient = g.parse()?;
     }
     if let Some(d) = value("--line-density") {
         config.lines.min_density = d.parse()?;

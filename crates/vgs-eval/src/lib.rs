@@ -39,7 +39,7 @@
 //! |---|---|---|---|---|
 //! | sorting | p2p | 75/75 = 100 % | 100 % / 100 % | |
 //! | insertion | p2p | 71/71 = 100 % | 100 % / 100 % | |
-//! | insertion | l2l | 75/75 = 100 % | 100 % / 100 % | from segment pairs: 1/75 = 1.3 % (robot 0 %) |
+//! | insertion | l2l | 75/75 = 100 % | 100 % / 100 % | from segment pairs (what the skill uses), 150 frames: segments ≥ 8 px (the default since session 5) 150/150 = 100 %; ≥ 20 px 5/150 = 3.3 % (75 frames: 1/75, robot 0 %) |
 //! | folding | p2p | 42/42 = 100 % | 100 % / 97.6 % | full-depth gingham (before vgs-sim 94ab5ab): 33/42 = 79 % |
 //! | screw | p2p | 75/75 = 100 % | 98.7 % / 100 % | FAST 20: 40/75 = 53 %; FAST 12: 97 % |
 //! | edge | p2l | 75/75 = 100 % | 100 % / 100 % | |
@@ -47,8 +47,11 @@
 //!
 //! Why these settings (see [`coverage`]): the screwdriver tip is within 20 grey levels of the
 //! table; a larger NMS radius (12 px) drops one of the two points of p2p end states (Insertion
-//! 94 %, Edge 92 %); the LSD-style detector rarely finds a segment on the ≈ 6-px-wide printed pen (it does on the cap), so
-//! segment pairs almost never hold a pen–cap pair; the rim's keypoints are weaker than the
+//! 94 %, Edge 92 %); the LSD-style detector breaks the silhouette of the ≈ 6-px-wide printed pen
+//! and of the cap into 8–20 px pieces, so with segments of at least 20 px (the default until
+//! session 5) segment pairs almost never held a pen–cap pair, with 8 px they do (segment pairs
+//! on other seeds, 150 frames: random-target 21 / 22 44 % / 100 %, background 11 / 12 100 % /
+//! 94.6 %); the rim's keypoints are weaker than the
 //! hand's and the stylus print's, so a cap that keeps only the strongest points loses them.
 //!
 //! ## Measured repeatability

@@ -33,7 +33,10 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct LineConfig {
-    /// Shortest segment kept, in pixels. Default 20.
+    /// Shortest segment kept, in pixels. Default 8: the silhouette edges of Insertion's pen and
+    /// cap break into pieces of 8–20 px (print marks, the tip's cone, the cap's opening), so at
+    /// 20 px a frame held a correct pen–cap segment pair on 0–3 % of the frames of five rendered
+    /// videos, at 8 px on 44–100 % (vgs-eval's coverage report, session 5; 6 px adds nothing).
     pub min_length: f32,
     /// Keep at most this many segments, longest first. Default 40.
     pub max_lines: usize,
@@ -48,7 +51,7 @@ pub struct LineConfig {
 
 impl Default for LineConfig {
     fn default() -> Self {
-        LineConfig { min_length: 20.0, max_lines: 40, angle_tolerance_deg: 22.5, min_gradient: 6.0, min_density: 0.7 }
+        LineConfig { min_length: 8.0, max_lines: 40, angle_tolerance_deg: 22.5, min_gradient: 6.0, min_density: 0.7 }
     }
 }
 
