@@ -6,13 +6,16 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use vgs_eval::correct::{KernelJudge, RegionMap};
 use vgs_geometry::Point2;
-use vgs_sim::truth::SceneTruth;
+use vgs_sim::truth::{FrameTruth, SceneTruth};
 
-/// A `vgs sim` directory's truth: the scene record and every frame's parts map.
+/// A `vgs sim` directory's truth: the scene record, every frame's parts map and every frame's
+/// line-role segments (for the direction test of line roles).
 pub struct DatasetTruth {
     /// `truth.json`.
     pub scene: SceneTruth,
     parts: Vec<image::GrayImage>,
+    /// Per frame: label → projected segment of each line role (from `truth.jsonl`).
+    lines: Vec<Vec<(u8, [Point2<f64>; 2])>>,
 }
 
 /// The frames to read for `input`: `input/frames` when `input` is a `vgs sim` output
@@ -39,7 +42,30 @@ impl DatasetTruth {
             let p = input.join("truth/parts").join(format!("{f:06}.png"));
             parts.push(image::open(&p).with_context(|| format!("reading {}", p.display()))?.to_luma8());
         }
-        Ok(Some(Self { scene, parts }))
+        // Without `truth.jsonl` (a trimmed copy) line roles get the region test alone.
+        let path = input.join("truth.jsonl");
+        let text = if path.is_file() {
+            std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?
+        } else {
+            String::new()
+        };
+        let mut lines = Vec::with_capacity(scene.frames as usize);
+        for (i, line) in text.lines().filter(|l| !l.trim().is_empty()).enumerate() {
+            let frame: FrameTruth =
+                serde_json::from_str(line).with_context(|| format!("parsing line {} of {}", i + 1, path.display()))?;
+            let segments = frame
+                .roles
+                .iter()
+                .filter(|(_, role)| role.kind == "line" && role.points.len() >= 2)
+                .filter_map(|(name, role)| {
+                    let label = scene.roles.get(name)?.label;
+                    let (a, b) = (role.points[0], role.points[role.points.len() - 1]);
+                    Some((label, [Point2::new(a[0], a[1]), Point2::new(b[0], b[1])]))
+                })
+                .collect();
+            lines.push(segments);
+        }
+        Ok(Some(Self { scene, parts, lines }))
     }
 
     /// A judge for each of the truth's kernels whose kind is `kind` (in truth order).
@@ -48,11 +74,14 @@ impl DatasetTruth {
         KernelJudge::from_truth(&self.scene, index).ok()
     }
 
-    /// Whether `points` (kernel node order) are a correct association on frame `frame`.
+    /// Whether `points` (kernel node order) are a correct association on frame `frame`: the
+    /// region test, and line roles within 10° of their projected segment.
     pub fn correct(&self, judge: &KernelJudge, frame: usize, points: &[Point2<f64>]) -> bool {
         let Some(parts) = self.parts.get(frame) else { return false };
+        let segments = self.lines.get(frame).map(Vec::as_slice).unwrap_or(&[]);
+        let line_of = |label: u8| segments.iter().find(|(l, _)| *l == label).map(|(_, s)| *s);
         RegionMap::new(parts.as_raw(), parts.width(), parts.height(), self.scene.tolerance_px)
-            .and_then(|regions| judge.is_correct(&regions, points))
+            .and_then(|regions| judge.is_correct_with_lines(&regions, points, &line_of))
             .unwrap_or(false)
     }
 }

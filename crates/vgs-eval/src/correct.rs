@@ -21,6 +21,13 @@
 //! and a candidate then costs a few bit tests per allowed role order
 //! ([`KernelJudge::candidate_is_correct`]): millions of candidates per second.
 //!
+//! **Line roles also need the line's direction** ([`KernelJudge::is_correct_with_lines`],
+//! ALGORITHM.md §5.4: "within 10°"): a line role's band around a ruler edge or a pen's axis
+//! also holds short segments *across* it (tick marks, print, a silhouette's end), whose two
+//! points lie in the band while their line points anywhere. So where the frame's truth gives
+//! each line role's projected segment, a candidate's line for that role must be within
+//! [`LINE_ANGLE_DEG`] of it as well. [`KernelJudge::is_correct`] is the region test alone.
+//!
 //! Role names map to labels through the scene truth ([`SceneJudge::from_truth`]): a kernel's
 //! `roles` (in the kernel's role order) → `roles[name].label`. A kernel's `alternatives` (role
 //! tuples that state the same task equally well, e.g. Sorting's other block corners with the
@@ -32,6 +39,21 @@ use vgs_sim::raster::RenderedImage;
 use vgs_sim::truth::SceneTruth;
 
 use crate::EvalError;
+
+/// Largest angle between a candidate's line and its line role's projected segment, degrees
+/// (ALGORITHM.md §5.4).
+pub const LINE_ANGLE_DEG: f64 = 10.0;
+
+/// The angle between the lines through `a` and through `b`, degrees in `[0, 90]` (`NaN` for a
+/// degenerate one).
+pub fn line_angle_deg(a: [Point2<f64>; 2], b: [Point2<f64>; 2]) -> f64 {
+    let (u, v) = (a[1] - a[0], b[1] - b[0]);
+    let norms = u.norm() * v.norm();
+    if norms.is_nan() || norms <= 1e-12 {
+        return f64::NAN;
+    }
+    (u.dot(&v).abs() / norms).min(1.0).acos().to_degrees()
+}
 
 /// A set of parts-map labels (any of `0..=255`; the region test never reports 0).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
@@ -302,6 +324,34 @@ impl KernelJudge {
     pub fn is_correct(&self, regions: &RegionMap<'_>, points: &[Point2<f64>]) -> Result<bool, EvalError> {
         self.check_count(points.len())?;
         self.sets_are_correct(&regions.label_sets(points))
+    }
+
+    /// [`KernelJudge::is_correct`] with the direction test of the line roles: `line_of(label)`
+    /// is the projected segment of the line role labelled `label` on this frame (`None`: no
+    /// direction test for it). For each allowed role order, every point must be in its role's
+    /// region and every line role's line within [`LINE_ANGLE_DEG`] of its segment.
+    pub fn is_correct_with_lines(
+        &self,
+        regions: &RegionMap<'_>,
+        points: &[Point2<f64>],
+        line_of: &dyn Fn(u8) -> Option<[Point2<f64>; 2]>,
+    ) -> Result<bool, EvalError> {
+        self.check_count(points.len())?;
+        let sets = regions.label_sets(points);
+        let spec = self.kind.spec();
+        Ok(self.node_labels.iter().any(|labels| {
+            labels.iter().zip(&sets).all(|(&l, s)| s.contains(l))
+                && spec.roles.iter().filter(|r| r.primitive == vgs_geometry::kernel::Primitive::Line).all(|role| {
+                    let label = labels[role.nodes[0]];
+                    match line_of(label) {
+                        None => true,
+                        Some(segment) => {
+                            let line = [points[role.nodes[0]], points[role.nodes[role.nodes.len() - 1]]];
+                            line_angle_deg(line, segment) <= LINE_ANGLE_DEG
+                        }
+                    }
+                })
+        }))
     }
 
     /// Whether `candidate` — indices into the points whose label sets are `point_sets` — is a

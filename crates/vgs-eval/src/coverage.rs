@@ -15,7 +15,10 @@
 //!    pruned but exact: only the enumeration's used points near one of the kernel's regions
 //!    can form a correct candidate, so only candidates over them are visited (and none when a
 //!    counting bound, [`KernelJudge::could_be_correct`], already fails). p2c over 60 points
-//!    (3·10⁸ candidates) thus costs milliseconds.
+//!    (3·10⁸ candidates) thus costs milliseconds. Segment pairs also take the direction test
+//!    of line roles (a segment counts for a line role only within
+//!    [`crate::correct::LINE_ANGLE_DEG`] of its projected segment); lines from keypoint pairs
+//!    take the region test alone.
 //!
 //! The default configuration lifts the enumeration cap: the bar is about the candidates over
 //! all N = 60 keypoints, while the cap is a compute budget of the learner (with it, p2c keeps
@@ -187,7 +190,29 @@ pub fn frame_coverage(
         }
         let hit = if kernel.kind() == KernelKind::L2l && config.line_source == LineSource::Segments {
             let segments: Vec<[Point2<f64>; 2]> = detectors.lines.detect(&rgb).iter().map(|s| s.endpoints()).collect();
-            let sets = regions.label_sets(&segment_endpoints(&segments));
+            let mut sets = regions.label_sets(&segment_endpoints(&segments));
+            // The direction test of line roles (`crate::correct`): a segment counts for a line
+            // role only within LINE_ANGLE_DEG of the role's projected segment.
+            for (s, segment) in segments.iter().enumerate() {
+                let keep = |label: u8| {
+                    scene.roles.iter().find(|r| r.label == label).and_then(|r| truth.roles.get(&r.name)).is_none_or(
+                        |role| {
+                            role.kind != "line"
+                                || role.points.len() < 2
+                                || crate::correct::line_angle_deg(
+                                    *segment,
+                                    [
+                                        Point2::new(role.points[0][0], role.points[0][1]),
+                                        Point2::new(role.points[1][0], role.points[1][1]),
+                                    ],
+                                ) <= crate::correct::LINE_ANGLE_DEG
+                        },
+                    )
+                };
+                for end in [2 * s, 2 * s + 1] {
+                    sets[end] = sets[end].iter().filter(|&l| keep(l)).collect();
+                }
+            }
             kernel.could_be_correct(&sets)
                 && any_correct(kernel, &sets, enumerate_segment_pairs(&segments, &config.candidates)?)?
         } else {

@@ -50,8 +50,8 @@
 //! 94 %, Edge 92 %); the LSD-style detector breaks the silhouette of the ≈ 6-px-wide printed pen
 //! and of the cap into 8–20 px pieces, so with segments of at least 20 px (the default until
 //! session 5) segment pairs almost never held a pen–cap pair, with 8 px they do (segment pairs
-//! on other seeds, 150 frames: random-target 21 / 22 44 % / 100 %, background 11 / 12 100 % /
-//! 94.6 %); the rim's keypoints are weaker than the
+//! on other seeds, 150 frames, with the direction test of line roles: random-target 21 / 22
+//! 30 % / 100 %, background 11 / 12 100 % / 94.6 %); the rim's keypoints are weaker than the
 //! hand's and the stylus print's, so a cap that keeps only the strongest points loses them.
 //!
 //! ## Measured repeatability

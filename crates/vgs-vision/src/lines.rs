@@ -36,7 +36,7 @@ pub struct LineConfig {
     /// Shortest segment kept, in pixels. Default 8: the silhouette edges of Insertion's pen and
     /// cap break into pieces of 8–20 px (print marks, the tip's cone, the cap's opening), so at
     /// 20 px a frame held a correct pen–cap segment pair on 0–3 % of the frames of five rendered
-    /// videos, at 8 px on 44–100 % (vgs-eval's coverage report, session 5; 6 px adds nothing).
+    /// videos, at 8 px on 30–100 % (vgs-eval's coverage report, session 5; 6 px adds nothing).
     pub min_length: f32,
     /// Keep at most this many segments, longest first. Default 40.
     pub max_lines: usize,

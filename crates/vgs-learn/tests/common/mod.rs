@@ -17,6 +17,8 @@ pub struct Rendered {
     /// its roles first and then for each of its equally correct alternatives.
     pub kernels: Vec<(KernelKind, Vec<Vec<u8>>)>,
     pub tolerance_px: f64,
+    /// Per frame, each line role's label and projected segment (the direction test).
+    pub lines: Vec<Vec<(u8, [Point2<f64>; 2])>>,
 }
 
 pub fn render(task: Task, setting: Setting, seed: u64, frames: u32, width: u32, height: u32) -> Rendered {
@@ -36,9 +38,21 @@ pub fn render_by(
     let scene = build_scene(&spec, &SceneOptions::default()).unwrap();
     let mut images = Vec::new();
     let mut labels = Vec::new();
+    let mut lines = Vec::new();
     for f in 0..frames {
         let r = scene.render(f);
         labels.push(r.label.clone());
+        lines.push(
+            scene
+                .roles
+                .iter()
+                .filter(|role| role.kind == vgs_sim::world::RoleKind::Line)
+                .map(|role| {
+                    let p = scene.role_pixels(role, f64::from(f));
+                    (role.label, [p[0], p[p.len() - 1]])
+                })
+                .collect(),
+        );
         images.push(RgbImage::from_raw(r.width, r.height, r.rgb).unwrap());
     }
     let kernels = scene
@@ -52,7 +66,7 @@ pub fn render_by(
             (k.kind, tuples)
         })
         .collect();
-    Rendered { images, labels, width, height, kernels, tolerance_px: scene.tolerance_px }
+    Rendered { images, labels, width, height, kernels, tolerance_px: scene.tolerance_px, lines }
 }
 
 impl Rendered {
@@ -83,7 +97,8 @@ impl Rendered {
         tuples.iter().any(|labels| self.correct_for(frame, *kind, labels, points))
     }
 
-    /// The region test for one role tuple of a kernel of kind `kind`.
+    /// The region test for one role tuple of a kernel of kind `kind`, with vgs-eval's
+    /// direction test for line roles (the candidate's line within 10° of the role's segment).
     fn correct_for(&self, frame: usize, kind: KernelKind, role_labels: &[u8], points: &[Point2<f64>]) -> bool {
         let spec = kind.spec();
         if points.len() != spec.node_count() {
@@ -92,7 +107,13 @@ impl Rendered {
         let assign = |order: &[usize]| -> bool {
             spec.roles.iter().enumerate().all(|(r, role)| {
                 let label = role_labels[order[r]];
-                role.nodes.iter().all(|&n| self.near_label(frame, &points[n], label))
+                let inside = role.nodes.iter().all(|&n| self.near_label(frame, &points[n], label));
+                inside
+                    && (role.primitive != vgs_geometry::kernel::Primitive::Line
+                        || self.lines[frame].iter().filter(|(l, _)| *l == label).all(|(_, segment)| {
+                            let line = [points[role.nodes[0]], points[role.nodes[role.nodes.len() - 1]]];
+                            angle_deg(line, *segment) <= 10.0
+                        }))
             })
         };
         let identity: Vec<usize> = (0..spec.roles.len()).collect();
@@ -154,6 +175,12 @@ pub fn colour_blocks(width: u32, height: u32) -> RgbImage {
         })
         .collect();
     RgbImage::from_fn(width, height, |u, v| image::Rgb(colours[((v / 8) * columns + u / 8) as usize]))
+}
+
+/// The angle between two lines, degrees in [0, 90] (NaN when one is degenerate).
+fn angle_deg(a: [Point2<f64>; 2], b: [Point2<f64>; 2]) -> f64 {
+    let (u, v) = (a[1] - a[0], b[1] - b[0]);
+    (u.dot(&v).abs() / (u.norm() * v.norm())).min(1.0).acos().to_degrees()
 }
 
 /// An environment knob of the examples: `k` parsed, or `d` when unset or unparsable.
