@@ -20,7 +20,14 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 use common::env;
 fn main() {
     let task: Task = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(Task::Sorting);
-    let skill = Skill::builtin(task.name()).unwrap();
+    let mut skill = Skill::builtin(task.name()).unwrap();
+    // P2LSEG=N: p2l from N keypoints onto the detected segments.
+    if let Some(n) = std::env::var("P2LSEG").ok().and_then(|s| s.parse().ok()) {
+        for k in skill.kernels.iter_mut().filter(|k| k.kind == vgs_geometry::KernelKind::P2l) {
+            k.source = vgs_learn::PointSource::KeypointsSegments;
+            k.max_points = n;
+        }
+    }
     let kind = skill.kernels[0].kind;
     let k = kind.spec().node_count();
     let fc = FrontEndConfig::default();
@@ -49,6 +56,7 @@ fn main() {
             // Per point, its position at each later step while it is followed.
             let mut tracks: Vec<Vec<Point2<f64>>> = f.points.iter().map(|p| vec![*p]).collect();
             let mut current: Vec<Option<Point2<f64>>> = f.points.iter().map(|p| Some(*p)).collect();
+            let mut ended_covered = vec![false; f.points.len()];
             for s in t + 1..(t + 1 + h).min(n) {
                 let alive: Vec<usize> = (0..current.len()).filter(|&i| current[i].is_some()).collect();
                 if alive.is_empty() {
@@ -66,6 +74,7 @@ fn main() {
                             && ncc_min > -1.0
                             && ncc(&window(&demo.grays[t], &tracks[i][0]), &window(&demo.grays[s], &p)) < ncc_min
                     });
+                    ended_covered[i] |= covered;
                     current[i] = if covered { None } else { m };
                     if let Some(p) = current[i] {
                         tracks[i].push(p);
@@ -79,6 +88,26 @@ fn main() {
                     let steps = idx.iter().map(|&i| tracks[i as usize].len()).min().unwrap_or(1) - 1;
                     // FULL=1: only candidates whose points all survive the whole horizon count.
                     if steps == 0 || full && steps < h.min(n - 1 - t) {
+                        return 0.0;
+                    }
+                    // COVERZERO: a candidate one of whose points got covered earns nothing;
+                    // COVERBACK=k: it is measured k frames before the cover instead.
+                    // STATICLOST=d: so is one with a point that ended (lost or covered) before the
+                    // horizon while within d px of where it started: a still point is lost only
+                    // when something covers it.
+                    let static_lost = |i: usize| {
+                        let tr = &tracks[i];
+                        let d: f64 = env("STATICLOST", -1.0);
+                        d >= 0.0
+                            && tr.len() - 1 < h.min(n - 1 - t)
+                            && nalgebra::distance(&tr[tr.len() - 1], &tr[0]) <= d
+                    };
+                    let covered = idx.iter().any(|&i| ended_covered[i as usize] || static_lost(i as usize));
+                    if covered && std::env::var("COVERZERO").is_ok() {
+                        return 0.0;
+                    }
+                    let steps = if covered { steps.saturating_sub(env("COVERBACK", 0usize)) } else { steps };
+                    if steps == 0 {
                         return 0.0;
                     }
                     let at = |s: usize| -> Option<f64> {

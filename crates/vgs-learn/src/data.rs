@@ -13,7 +13,9 @@ use std::path::Path;
 
 use image::{GrayImage, RgbImage};
 use serde::{Deserialize, Serialize};
-use vgs_geometry::candidates::{enumerate_point_candidates, enumerate_segment_pairs, segment_endpoints};
+use vgs_geometry::candidates::{
+    enumerate_point_candidates, enumerate_point_line_candidates, enumerate_segment_pairs, segment_endpoints,
+};
 use vgs_geometry::{kernel_error, ErrorVec, KernelKind, Point2};
 use vgs_vision::{DetectorConfig, KeypointDetector, LineConfig, LineDetector, PatchConfig, PatchExtractor};
 
@@ -86,16 +88,18 @@ impl FrontEnd {
     pub fn new(config: &FrontEndConfig, skill: &Skill) -> Result<Self> {
         skill.validate()?;
         let mut config = config.clone();
-        let keypoints_needed = skill
+        let keypoints_needed =
+            skill.kernels.iter().filter(|k| k.source != PointSource::Segments).map(|k| k.max_points).max().unwrap_or(0);
+        config.detector.max_keypoints = config.detector.max_keypoints.max(keypoints_needed);
+        let segments_needed = skill
             .kernels
             .iter()
-            .filter(|k| k.source == PointSource::Keypoints)
-            .map(|k| k.max_points)
-            .max()
-            .unwrap_or(0);
-        config.detector.max_keypoints = config.detector.max_keypoints.max(keypoints_needed);
-        let segments_needed =
-            skill.kernels.iter().filter(|k| k.source == PointSource::Segments).map(|k| k.max_points).max();
+            .filter_map(|k| match k.source {
+                PointSource::Keypoints => None,
+                PointSource::Segments => Some(k.max_points),
+                PointSource::KeypointsSegments => Some(k.max_segments),
+            })
+            .max();
         let lines = match segments_needed {
             Some(n) => {
                 config.lines.max_lines = config.lines.max_lines.max(n);
@@ -146,24 +150,49 @@ impl FrontEnd {
                         .collect();
                     (points, anchors)
                 }
+                PointSource::KeypointsSegments => {
+                    let used = &keypoints[..keypoints.len().min(settings.max_points)];
+                    let lines = &segments[..segments.len().min(settings.max_segments)];
+                    let ends: Vec<[Point2<f64>; 2]> = lines.iter().map(|s| s.endpoints()).collect();
+                    let mut points: Vec<Point2<f64>> = used.iter().map(|k| k.position()).collect();
+                    points.extend(segment_endpoints(&ends));
+                    let mut anchors = used.to_vec();
+                    anchors.extend(points[used.len()..].iter().map(|p| vgs_vision::Keypoint {
+                        x: p.x as f32,
+                        y: p.y as f32,
+                        score: 0.0,
+                    }));
+                    (points, anchors)
+                }
+            };
+            let keypoint_count = match settings.source {
+                PointSource::KeypointsSegments => keypoints.len().min(settings.max_points),
+                _ => points.len(),
             };
             let patches = self.patches.extract(image, &anchors).data;
             let mut frame = KernelFrame { points, patches, ..KernelFrame::default() };
-            fill_candidates(settings, &mut frame)?;
+            fill_candidates(settings, keypoint_count, &mut frame)?;
             out.push(frame);
         }
         Ok(out)
     }
 }
 
-/// Enumerates the candidates of `frame.points` and keeps those with a defined error.
-fn fill_candidates(settings: &KernelSettings, frame: &mut KernelFrame) -> Result<()> {
+/// Enumerates the candidates of `frame.points` and keeps those with a defined error. With
+/// [`PointSource::KeypointsSegments`] the first `keypoint_count` points are keypoints and the
+/// rest segment endpoints.
+fn fill_candidates(settings: &KernelSettings, keypoint_count: usize, frame: &mut KernelFrame) -> Result<()> {
     let config = settings.candidate_config();
     let chunks: Box<dyn Iterator<Item = vgs_geometry::CandidateChunk>> = match settings.source {
         PointSource::Keypoints => Box::new(enumerate_point_candidates(settings.kind, &frame.points, &config)?),
         PointSource::Segments => {
             let segments: Vec<[Point2<f64>; 2]> = frame.points.chunks_exact(2).map(|pair| [pair[0], pair[1]]).collect();
             Box::new(enumerate_segment_pairs(&segments, &config)?)
+        }
+        PointSource::KeypointsSegments => {
+            let (keypoints, ends) = frame.points.split_at(keypoint_count.min(frame.points.len()));
+            let segments: Vec<[Point2<f64>; 2]> = ends.chunks_exact(2).map(|pair| [pair[0], pair[1]]).collect();
+            Box::new(enumerate_point_line_candidates(keypoints, &segments, &config)?)
         }
     };
     let kind: KernelKind = settings.kind;

@@ -10,8 +10,10 @@
 //! [[kernel]]
 //! kind = "p2p"            # p2p | p2l | l2l | p2c (required)
 //! name = "tip"            # optional, default: the kind; unique in the skill
-//! source = "keypoints"    # keypoints | segments (l2l only); default: segments for l2l
+//! source = "keypoints"    # keypoints | segments (l2l only) | keypoints+segments (p2l only);
+//!                         # default: segments for l2l
 //! max_points = 60         # keypoints (or segments) used, strongest first
+//! max_segments = 30       # segments used by keypoints+segments, longest first
 //! max_candidates = 120000 # cap on candidates per frame (vgs-geometry's cap rule)
 //! min_point_separation_px = 5.0
 //! min_line_length_px = 8.0
@@ -38,6 +40,15 @@ pub enum PointSource {
     Keypoints,
     /// Endpoints of detected line segments (l2l only: a candidate is a pair of segments).
     Segments,
+    /// Keypoints for the point role, detected segments for the line role (p2l only: a
+    /// candidate is a keypoint onto a segment's line, `vgs_geometry`'s
+    /// `enumerate_point_line_candidates`).
+    #[serde(rename = "keypoints+segments")]
+    KeypointsSegments,
+}
+
+fn default_max_segments() -> usize {
+    30
 }
 
 /// One kernel of a skill and its front-end settings.
@@ -52,6 +63,9 @@ pub struct KernelSettings {
     pub source: PointSource,
     /// Keypoints (or segments) used, strongest first.
     pub max_points: usize,
+    /// Segments used by [`PointSource::KeypointsSegments`], longest first. Default 30.
+    #[serde(default = "default_max_segments")]
+    pub max_segments: usize,
     /// Cap on the unfiltered candidate count per frame.
     pub max_candidates: u64,
     /// Points closer than this to a stronger one are dropped, pixels.
@@ -76,6 +90,7 @@ impl KernelSettings {
             kind,
             source,
             max_points,
+            max_segments: default_max_segments(),
             max_candidates: geometry.max_candidates,
             min_point_separation_px: geometry.min_point_separation_px,
             min_line_length_px: geometry.min_line_length_px,
@@ -100,6 +115,12 @@ impl KernelSettings {
         }
         if self.source == PointSource::Segments && self.kind != KernelKind::L2l {
             return bad(format!("source = segments needs kind l2l, not {}", self.kind));
+        }
+        if self.source == PointSource::KeypointsSegments && self.kind != KernelKind::P2l {
+            return bad(format!("source = keypoints+segments needs kind p2l, not {}", self.kind));
+        }
+        if self.max_segments == 0 || self.max_segments > 10_000 {
+            return bad("max_segments must be in 1..=10000".into());
         }
         if self.name.is_empty() || self.name.contains(['.', '/']) {
             return bad("name must be non-empty without '.' or '/'".into());
@@ -158,13 +179,17 @@ impl Skill {
                     None => d.source,
                     Some("keypoints") => PointSource::Keypoints,
                     Some("segments") => PointSource::Segments,
-                    Some(other) => return Err(bad(format!("unknown source {other:?} (keypoints, segments)"))),
+                    Some("keypoints+segments") => PointSource::KeypointsSegments,
+                    Some(other) => {
+                        return Err(bad(format!("unknown source {other:?} (keypoints, segments, keypoints+segments)")))
+                    }
                 };
                 Ok(KernelSettings {
                     name: k.name.unwrap_or(d.name),
                     kind,
                     source,
                     max_points: k.max_points.unwrap_or(d.max_points),
+                    max_segments: k.max_segments.unwrap_or(d.max_segments),
                     max_candidates: k.max_candidates.unwrap_or(d.max_candidates),
                     min_point_separation_px: k.min_point_separation_px.unwrap_or(d.min_point_separation_px),
                     min_line_length_px: k.min_line_length_px.unwrap_or(d.min_line_length_px),
@@ -222,6 +247,7 @@ struct KernelFile {
     name: Option<String>,
     source: Option<String>,
     max_points: Option<usize>,
+    max_segments: Option<usize>,
     max_candidates: Option<u64>,
     min_point_separation_px: Option<f64>,
     min_line_length_px: Option<f64>,
@@ -258,6 +284,21 @@ mod tests {
         assert!(Skill::builtin("juggling").is_none());
     }
 
+    /// p2l may take its line from detected segments; the field round-trips and old model files
+    /// (without `max_segments`) still load.
+    #[test]
+    fn p2l_from_keypoints_and_segments() {
+        let text = "name = \"x\"\n[[kernel]]\nkind = \"p2l\"\nsource = \"keypoints+segments\"\nmax_points = 50\nmax_segments = 20\n";
+        let skill = Skill::from_toml(text, Path::new("x.toml")).unwrap();
+        let k = &skill.kernels[0];
+        assert_eq!((k.source, k.max_points, k.max_segments), (PointSource::KeypointsSegments, 50, 20));
+        let json = serde_json::to_string(&skill).unwrap();
+        assert!(json.contains("\"keypoints+segments\""), "{json}");
+        assert_eq!(serde_json::from_str::<Skill>(&json).unwrap(), skill);
+        let old = json.replace(",\"max_segments\":20", "");
+        assert_eq!(serde_json::from_str::<Skill>(&old).unwrap().kernels[0].max_segments, 30);
+    }
+
     #[test]
     fn toml_round_trip_and_errors() {
         let text =
@@ -272,6 +313,8 @@ mod tests {
             "name = \"x\"\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p9p\"\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nsource = \"segments\"\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"l2l\"\nsource = \"keypoints+segments\"\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2l\"\nsource = \"keypoints+segments\"\nmax_segments = 0\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\ncolour = 3\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\n[[kernel]]\nkind = \"p2p\"\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 0\n",

@@ -205,3 +205,28 @@ proptest! {
         prop_assert_eq!(total as u64, candidate_count(kind, n));
     }
 }
+
+#[test]
+fn keypoints_pair_with_every_segment_but_not_their_own_ends() {
+    let keypoints = [Point2::new(0.0, 0.0), Point2::new(50.0, 50.0), Point2::new(100.0, 0.0)];
+    // Segment 0 starts at keypoint 1; segment 1 is too short; segment 2 is far from all.
+    let segments = [
+        [Point2::new(50.0, 51.0), Point2::new(90.0, 51.0)],
+        [Point2::new(0.0, 90.0), Point2::new(3.0, 90.0)],
+        [Point2::new(0.0, 120.0), Point2::new(60.0, 120.0)],
+    ];
+    let all: Vec<Vec<u32>> = enumerate_point_line_candidates(&keypoints, &segments, &CandidateConfig::default())
+        .unwrap()
+        .flat_map(|chunk| chunk.iter().map(<[u32]>::to_vec).collect::<Vec<_>>())
+        .collect();
+    // Points 0..3 are keypoints; segment s has endpoints 3 + 2s, 4 + 2s.
+    assert_eq!(all, vec![vec![0, 3, 4], vec![0, 7, 8], vec![1, 7, 8], vec![2, 3, 4], vec![2, 7, 8]]);
+    // The cap keeps ⌊cap / N⌋ segments for all keypoints.
+    let capped = CandidateConfig { max_candidates: 3, chunk_size: 1, ..CandidateConfig::default() };
+    let stream = enumerate_point_line_candidates(&keypoints, &segments, &capped).unwrap();
+    assert_eq!((stream.used_keypoints(), stream.used_segments()), (3, 1));
+    assert!(stream.clone().all(|chunk| chunk.len() == 1));
+    assert_eq!(stream.count(), 2, "keypoint 1 ends segment 0");
+    let bad = [Point2::new(f64::NAN, 0.0)];
+    assert!(enumerate_point_line_candidates(&bad, &segments, &CandidateConfig::default()).is_err());
+}
