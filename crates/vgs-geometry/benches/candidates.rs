@@ -1,9 +1,9 @@
-//! Candidate enumeration speed: all C(200, 2) = 19,900 p2p pairs and the p2l triples of 60
-//! points, streamed in chunks.
+//! Candidate enumeration speed: all C(200, 2) = 19,900 p2p pairs, the p2l triples of 60
+//! points and the 60 × 30 p2l keypoint–segment pairs, streamed in chunks.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use nalgebra::Point2;
-use vgs_geometry::candidates::{enumerate_point_candidates, CandidateConfig};
+use vgs_geometry::candidates::{enumerate_point_candidates, enumerate_point_line_candidates, CandidateConfig};
 use vgs_geometry::KernelKind;
 
 /// `n` points on a jittered grid (no two closer than the duplicate filter's 5 px).
@@ -25,6 +25,18 @@ fn enumerate(c: &mut Criterion) {
             })
         });
     }
+    let keypoints = points(60);
+    let segments: Vec<[Point2<f64>; 2]> =
+        (0..30).map(|i| [Point2::new(3.0 + 21.0 * i as f64, 7.0), Point2::new(13.0 + 21.0 * i as f64, 470.0)]).collect();
+    c.bench_function("enumerate_p2l_keypoints60_segments30", |b| {
+        b.iter(|| {
+            let mut count = 0;
+            for chunk in enumerate_point_line_candidates(black_box(&keypoints), &segments, &config).unwrap() {
+                count += chunk.len();
+            }
+            count
+        })
+    });
 }
 
 criterion_group!(benches, enumerate);

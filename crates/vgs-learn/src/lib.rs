@@ -312,9 +312,51 @@
 //! The chained precompute takes 8.3 s at H 40 and 8.9 s at H 80 on the Sorting demo (medians),
 //! against 2.4 s for the one-step tracks (BENCHMARKS.md).
 //!
-//! Next levers: on Sorting, a prior that separates the truth from the other corner pairs the
-//! demonstrator closes (its points stay visible at the goal; the slot's corners are covered),
-//! with a tracker that keeps the block corner through the final approach.
+//! **Session 5: what the measurements were blind to.** A breakdown of every wrong top-1 (which
+//! of the kernel's roles its points touch) and a count of the frames that hold a correct
+//! candidate at all (`--example sorting` prints both) showed three things.
+//! - *l2l had almost nothing to choose from.* Segment pairs held a correct pen–cap pair on
+//!   0 / 51 / 2 / 121 of the 150 frames of background 11 / 12 and random-target 21 / 22: the
+//!   pen's and cap's silhouettes break into 8–20 px pieces and the detector kept segments of
+//!   20 px and more. At 8 px (`vgs-vision`'s default now) the same videos hold one on
+//!   150 / 142 / 45 / 150 frames. The correctness test of line roles now also checks the
+//!   line's direction (within 10°, ALGORITHM.md §5.4; short segments across the band no
+//!   longer count). Insertion l2l, seed 1, QUICK: background 82.7 / 0 %, random-target
+//!   8.0 / 90.7 % (before: 0 / 0 / 1.3 / 79.3 %, by the region test alone). The full 5 + 5
+//!   protocol is in the table below.
+//! - *Sorting's truth was one of four equal answers.* The block's other bottom corners, each
+//!   with the slot corner it lands on, close the task as well; the truth now lists them as
+//!   alternatives (`vgs-sim`). Per-frame credit ranks of the best correct candidate
+//!   (`--example horizon`, quartiles; before → with the alternatives): H 1 27 / 83 / 214 →
+//!   12 / 43 / 120; H 40 7 / 26 / 50 → 6 / 13 / 40; H 80 6 / 6 / 16 → 5 / 6 / 10; H 150
+//!   5 / 6 / 8; H 80 with the cover rule (`NCC=0.8`) 3 / 4 / 8. Trained, nothing changes: demo
+//!   0 % and test 0 % at H 40 and at H 80 (QUICK, seed 1). The trained top-1 pairs a tray
+//!   point with a point of the hand or block that approaches it without closing (‖E‖ 61–75 px
+//!   at the goal).
+//! - *What still out-ranks the truth on Sorting* (`DUMP=1`): a static tray point that the
+//!   arriving block covers, paired with the block corner passing over it at that moment (its
+//!   track ends there, so the pair is measured "closed"); hand points arriving next to a tray
+//!   corner. Giving no credit to candidates whose point got covered (`COVERZERO`) or whose
+//!   still point was lost (`STATICLOST=3`) moves H 80 to 3 / 5 / 9 and 2 / 4 / 12, H 40 to
+//!   4 / 12 / 30 and 5 / 13 / 34: not enough to try in training.
+//! - *Edge's line is a segment.* p2l over 20 keypoints held a correct candidate on 13–47 % of
+//!   the frames (coverage report, seeds 1, 11, 21); keypoints onto detected segments
+//!   (`source = "keypoints+segments"`, 60 keypoints × 30 segments, ≈ 1,760 candidates) on
+//!   148–150 of 150. It still learns 0 % (QUICK, seed 1, 400 iterations: background 0 / 0,
+//!   random-target 0 / 0 %, demo 0 %; the oracle puts the trained top-1 far above the
+//!   truth, Σ r 4.92 against 0.99): the demo's tip travels along the ruler edge's line, so
+//!   the true p2l error changes little while other keypoint–segment pairs close. It stays an
+//!   option, not the Edge default.
+//! - *Insertion p2p on a new table is not a coverage problem*: every background frame holds a
+//!   correct candidate, and the wrong top-1s touch neither role (background 11: 142 of 150
+//!   frames, residual mass outside the top-10 97 %): the scorer does not recognise the parts
+//!   on the new table (a blue table under a blue cap on seed 11).
+//!
+//! Next levers: for Sorting, credit that does not reward a point for being covered (a pair is
+//! closed only if both points are still seen there), and an optimiser that finds the
+//! associations the signal does rank first (the demo's top-1 is not the oracle's); for Edge, a
+//! demo whose p2l error closes across the line (or a segment-only line role); for Insertion
+//! p2p, appearance that survives a new table.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

@@ -57,6 +57,8 @@ fn baselines_and_lines(c: &mut Criterion) {
     let mut group = c.benchmark_group("other 640x480");
     let mut lines = LineDetector::new(LineConfig::default()).unwrap();
     group.bench_function("lines L=40", |b| b.iter(|| lines.detect_gray(black_box(&gray))));
+    let mut long = LineDetector::new(LineConfig { min_length: 20.0, ..LineConfig::default() }).unwrap();
+    group.bench_function("lines L=40, min 20 px (before session 5)", |b| b.iter(|| long.detect_gray(black_box(&gray))));
     let orb = OrbExtractor::new(OrbConfig::default()).unwrap();
     group.bench_function("steered BRIEF N=60", |b| b.iter(|| orb.compute(black_box(&gray), &keypoints)));
     group.bench_function("SIFT-like N=60", |b| {
