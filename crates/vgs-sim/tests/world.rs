@@ -185,6 +185,17 @@ fn sorting_lists_the_other_block_corners_as_alternatives() {
     assert!(!json.contains("alternatives"), "left out when empty: {json}");
 }
 
+/// Edge's tip starts well away from the edge's line in the image (it began 21 px from it
+/// until session 5, so the demonstration's p2l error hardly changed).
+#[test]
+fn edge_starts_far_from_the_line() {
+    for seed in [0, 1, 2] {
+        let s = full(Task::Edge, Demonstrator::Human, Setting::Default, seed);
+        let start = s.kernel_error(0, 0.0).unwrap().norm();
+        assert!(start > 50.0, "seed {seed}: the tip starts {start:.1} px from the edge's line");
+    }
+}
+
 #[test]
 fn every_demonstration_closes_its_constraints() {
     for &task in Task::ALL {

@@ -243,7 +243,10 @@ pub(super) fn edge(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8
 
     let along = rng.random_range(-0.05..0.05);
     let goal = ruler_pose * pose_deg(along, y, z, -10.0, 0.0, 0.0);
-    let start = jitter(ruler_pose * pose_deg(-0.13, -0.11, 0.06, -30.0, 15.0, 0.0), 0.03, 15.0, rng);
+    // The tip starts low and well in front of the edge: from 6 cm up and 11 cm in front (the
+    // layout until session 5) the two offsets cancelled in the image, so the tip began 21 px
+    // from the edge's line and the demonstration's p2l error barely changed (21 → 3 → 28 → 0).
+    let start = jitter(ruler_pose * pose_deg(-0.13, -0.16, 0.015, -30.0, 15.0, 0.0), 0.03, 15.0, rng);
     stylus_layout(start, goal)
 }
 
