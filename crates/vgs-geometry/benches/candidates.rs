@@ -26,8 +26,9 @@ fn enumerate(c: &mut Criterion) {
         });
     }
     let keypoints = points(60);
-    let segments: Vec<[Point2<f64>; 2]> =
-        (0..30).map(|i| [Point2::new(3.0 + 21.0 * i as f64, 7.0), Point2::new(13.0 + 21.0 * i as f64, 470.0)]).collect();
+    let segments: Vec<[Point2<f64>; 2]> = (0..30)
+        .map(|i| [Point2::new(3.0 + 21.0 * i as f64, 7.0), Point2::new(13.0 + 21.0 * i as f64, 470.0)])
+        .collect();
     c.bench_function("enumerate_p2l_keypoints60_segments30", |b| {
         b.iter(|| {
             let mut count = 0;

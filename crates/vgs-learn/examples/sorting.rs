@@ -84,6 +84,10 @@ fn main() {
             *closed_px = c;
         }
     }
+    // STILLLOST=d: chained candidates with a still point lost within d px get no change.
+    if let Some(d) = std::env::var("STILLLOST").ok().and_then(|s| s.parse().ok()) {
+        config.objective.still_lost_px = d;
+    }
     if let Some(t) = std::env::var("TAU").ok().and_then(|s| s.parse().ok()) {
         config.objective.ec_temperature = t;
     }

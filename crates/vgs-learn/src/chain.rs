@@ -18,6 +18,13 @@
 //!   `closed_px`): detected corners of two parts in contact stay ≈ 10 px apart, and a pair that
 //!   merges onto one detection must not out-score them.
 //!
+//! * Optionally ([`crate::objective::ObjectiveConfig::still_lost_px`], off): a point that stops
+//!   being followed (lost or covered) while still within that many pixels of where it was at
+//!   the transition's start gives its candidates no change at all, instead of measuring them
+//!   at the moment something covers the point (when the coverer's own corner is right there).
+//!   Measured (session 5, Sorting, H 80, 3 px, QUICK, seed 1): demo 0 %, test 0 / 0 / 0 /
+//!   0.7 % — the selection moves to another covered slot corner, dragged 3.2 px.
+//!
 //! With both (horizon 80, closed 12 px, floor 1 px) the truth ranks 2 / 4 / 34 on Sorting and
 //! 1 / 1 / 20 on Insertion p2p (horizon 40). Trained with horizon 40 (the default), Insertion
 //! p2p generalises to new target poses better on each of three seeds (the crate docs).
@@ -59,6 +66,8 @@ struct Track {
     /// The first frame's window (only for still points, filled after the first step).
     template: Option<Vec<f64>>,
     alive: bool,
+    /// Whether it stopped because the point was lost or covered (not for the horizon).
+    ended: bool,
     /// The last pass frame a detection joined it (it is followed at most `horizon` further).
     last_member: usize,
 }
@@ -115,6 +124,7 @@ impl Tracks {
                                 positions: vec![*p],
                                 template: None,
                                 alive: true,
+                                ended: false,
                                 last_member: step,
                             });
                             (out.tracks.len() - 1, [0.0, 0.0])
@@ -145,6 +155,7 @@ impl Tracks {
             let track = &mut self.tracks[i];
             let Some(p) = m else {
                 track.alive = false;
+                track.ended = true;
                 continue;
             };
             if track.positions.len() == 1 && nalgebra::distance(&p, &track.positions[0]) < STILL_PX {
@@ -153,6 +164,7 @@ impl Tracks {
             if let Some(template) = &track.template {
                 if ncc(template, &window(&grays[to], &p)) < COVERED_NCC {
                     track.alive = false;
+                    track.ended = true;
                     continue;
                 }
             }
@@ -170,13 +182,36 @@ impl Tracks {
         Some((last, Point2::new(at.x + offset[0], at.y + offset[1])))
     }
 
+    /// Whether detected point `point` of pass frame `step` stops being followed before `later`
+    /// (lost or covered) within `still_px` of where it was at `step`: a still point is lost
+    /// only when something covers it.
+    fn covered_still(&self, step: usize, point: usize, later: usize, still_px: f64) -> bool {
+        let Some(&(track, _)) = self.members.get(step).and_then(|m| m.get(point)) else { return false };
+        let track = &self.tracks[track];
+        let last = track.first + track.positions.len() - 1;
+        track.ended
+            && last < later
+            && step >= track.first
+            && nalgebra::distance(&track.positions[last - track.first], &track.positions[step - track.first])
+                <= still_px
+    }
+
     /// Per candidate of pass frame `step` (`frame`), `‖E‖` at the last pass frame up to
-    /// `later` that all its points reach (`NaN` when that is `step` itself).
-    fn norms(&self, kind: KernelKind, frame: &KernelFrame, step: usize, later: usize) -> Vec<f32> {
+    /// `later` that all its points reach (`NaN` when that is `step` itself, and — with
+    /// `still_lost_px > 0` — when one of its points is [`Tracks::covered_still`]).
+    fn norms(&self, kind: KernelKind, frame: &KernelFrame, step: usize, later: usize, still_lost_px: f64) -> Vec<f32> {
         let k = kind.spec().node_count();
         // The last frame each point reaches: once per point, not once per candidate it is in.
-        let reached: Vec<Option<usize>> =
-            (0..frame.points.len()).map(|i| self.reach(step, i, later).map(|r| r.0)).collect();
+        let reached: Vec<Option<usize>> = (0..frame.points.len())
+            .map(|i| {
+                let covered = still_lost_px > 0.0 && self.covered_still(step, i, later, still_lost_px);
+                if covered {
+                    None
+                } else {
+                    self.reach(step, i, later).map(|r| r.0)
+                }
+            })
+            .collect();
         frame
             .candidates
             .chunks_exact(k)
@@ -207,6 +242,7 @@ pub fn chained_norms(
     grays: &[GrayImage],
     transitions: &[(usize, usize)],
     config: &KltConfig,
+    still_lost_px: f64,
 ) -> Vec<TrackedNorms> {
     let n = frames.len().min(grays.len());
     let pyramids: Vec<Pyramid> = grays[..n].iter().map(|g| Pyramid::new(g, config.levels)).collect();
@@ -226,8 +262,8 @@ pub fn chained_norms(
                 };
             }
             TrackedNorms {
-                forward: forward.norms(kind, frames[a], a, b),
-                backward: backward.norms(kind, frames[b], n - 1 - b, n - 1 - a),
+                forward: forward.norms(kind, frames[a], a, b, still_lost_px),
+                backward: backward.norms(kind, frames[b], n - 1 - b, n - 1 - a, still_lost_px),
                 links: vec![],
             }
         })
@@ -306,7 +342,7 @@ mod tests {
         let first = frame(vec![Point2::new(10.0, 20.0), Point2::new(120.0, 60.0), Point2::new(60.0, 100.0)]);
         let empty = frame(vec![]);
         let frames: Vec<&KernelFrame> = std::iter::once(&first).chain(std::iter::repeat_n(&empty, 7)).collect();
-        let norms = chained_norms(KernelKind::P2p, &frames, &grays, &[(0, 4), (0, 7)], &KltConfig::default());
+        let norms = chained_norms(KernelKind::P2p, &frames, &grays, &[(0, 4), (0, 7)], &KltConfig::default(), 0.0);
         // Candidate 0 = (moving corner, far corner): at frame 4 the corner is at (34, 20) …
         let expect = (86f32 * 86.0 + 40.0 * 40.0).sqrt();
         assert!((norms[0].forward[0] - expect).abs() < 0.7, "{:?} vs {expect}", norms[0].forward);
@@ -327,6 +363,13 @@ mod tests {
         assert_eq!(tracks.reach(0, 1, 7).map(|r| r.0), Some(7));
         // Frame 7 has no detections, so the backward pass has no candidates to follow.
         assert!(norms[1].backward.is_empty());
+        // With `still_lost_px`, the covered still point gives its candidates no change at all;
+        // the followed ones keep theirs.
+        let strict = chained_norms(KernelKind::P2p, &frames, &grays, &[(0, 7)], &KltConfig::default(), 3.0);
+        assert!(strict[0].forward[1].is_nan() && strict[0].forward[2].is_nan(), "{:?}", strict[0].forward);
+        assert_eq!(strict[0].forward[0], norms[1].forward[0]);
+        assert!(tracks.covered_still(0, 2, 7, 3.0));
+        assert!(!tracks.covered_still(0, 1, 7, 3.0) && !tracks.covered_still(0, 0, 7, 3.0), "followed to the end");
     }
 
     /// A detection within the join radius of a live track shares it (with its offset); a
@@ -369,6 +412,7 @@ mod tests {
                     positions: vec![far, far],
                     template: Some(template),
                     alive: true,
+                    ended: false,
                     last_member: 0,
                 }],
                 members: vec![],
@@ -379,7 +423,14 @@ mod tests {
         }
         // A point still on its first step gets its template then.
         let mut tracks = Tracks {
-            tracks: vec![Track { first: 0, positions: vec![far], template: None, alive: true, last_member: 0 }],
+            tracks: vec![Track {
+                first: 0,
+                positions: vec![far],
+                template: None,
+                alive: true,
+                ended: false,
+                last_member: 0,
+            }],
             members: vec![],
         };
         tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default());

@@ -323,7 +323,10 @@
 //!   line's direction (within 10°, ALGORITHM.md §5.4; short segments across the band no
 //!   longer count). Insertion l2l, seed 1, QUICK: background 82.7 / 0 %, random-target
 //!   8.0 / 90.7 % (before: 0 / 0 / 1.3 / 79.3 %, by the region test alone). The full 5 + 5
-//!   protocol is in the table below.
+//!   protocol (seed 1, 400 iterations): background 11–15 82.7, 0, 90.0, 0, 0 %, random-target
+//!   21–25 8.0, 90.7, 2.0, 72.7, 0 % (mean 34.6 %, before ≈ 11 %); frames holding a correct
+//!   pair 150, 142, 142, 0, 149 / 45, 150, 90, 143, 139 of 150. p2p on the same videos is
+//!   unchanged (0, 18.0, 0, 0, 0 / 64.0, 53.3, 16.0, 56.0, 12.7 %).
 //! - *Sorting's truth was one of four equal answers.* The block's other bottom corners, each
 //!   with the slot corner it lands on, close the task as well; the truth now lists them as
 //!   alternatives (`vgs-sim`). Per-frame credit ranks of the best correct candidate

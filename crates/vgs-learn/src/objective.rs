@@ -110,6 +110,13 @@ pub struct ObjectiveConfig {
     /// transitions (deviation, see the crate docs and [`crate::chain`]; [`RewardForm::Tracked`]
     /// was the default until session 4).
     pub reward_form: RewardForm,
+    /// [`RewardForm::Chained`] only: a point that stops being followed before the transition
+    /// ends while still within this many pixels of where it was at its start was covered (a
+    /// still point is lost only when something moves over it), and its candidates get no
+    /// change — they are not measured "closed" at the moment something covers them. 0 = off
+    /// (the default; see the crate docs for what it measured).
+    #[serde(default)]
+    pub still_lost_px: f64,
     /// How candidate errors enter `‖Ec‖`. Default `Log { floor_px: 1, closed_px: 12 }`
     /// (deviation, see the crate docs and [`crate::chain`]; `Pixels` is the paper's form; the
     /// one-step tracked reward used `Log { floor_px: 10, closed_px: 0 }`).
@@ -175,6 +182,7 @@ impl Default for ObjectiveConfig {
     fn default() -> Self {
         Self {
             reward_form: RewardForm::Chained,
+            still_lost_px: 0.0,
             error_scale: ErrorScale::Log { floor_px: 1.0, closed_px: 12.0 },
             beta: Some(1.0),
             top_p: 10,
@@ -208,6 +216,7 @@ impl ObjectiveConfig {
             && finite_nonneg(self.lambda_rsw)
             && finite_nonneg(self.alpha_gcr)
             && finite_nonneg(self.alpha_consistency)
+            && finite_nonneg(self.still_lost_px)
             && finite_nonneg(self.gamma_closure)
             && finite_pos(self.closure_epsilon)
             && self.closure_window >= 1

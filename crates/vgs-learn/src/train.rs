@@ -497,7 +497,9 @@ fn tracked_changes(
     }
     let klt = vgs_vision::KltConfig::default();
     let norms = match form {
-        RewardForm::Chained => crate::chain::chained_norms(kind, frames, &demo.grays, pairs, &klt),
+        RewardForm::Chained => {
+            crate::chain::chained_norms(kind, frames, &demo.grays, pairs, &klt, config.still_lost_px)
+        }
         _ => crate::motion::tracked_norms(kind, frames, &demo.grays, pairs, &klt),
     };
     Ok(pairs
