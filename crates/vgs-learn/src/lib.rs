@@ -342,14 +342,16 @@
 //!   corner. Giving no credit to candidates whose point got covered (`COVERZERO`) or whose
 //!   still point was lost (`STATICLOST=3`) moves H 80 to 3 / 5 / 9 and 2 / 4 / 12, H 40 to
 //!   4 / 12 / 30 and 5 / 13 / 34: not enough to try in training.
-//! - *Edge's line is a segment.* p2l over 20 keypoints held a correct candidate on 13–47 % of
-//!   the frames (coverage report, seeds 1, 11, 21); keypoints onto detected segments
-//!   (`source = "keypoints+segments"`, 60 keypoints × 30 segments, ≈ 1,760 candidates) on
-//!   148–150 of 150. It still learns 0 % (QUICK, seed 1, 400 iterations: background 0 / 0,
-//!   random-target 0 / 0 %, demo 0 %; the oracle puts the trained top-1 far above the
-//!   truth, Σ r 4.92 against 0.99): the demo's tip travels along the ruler edge's line, so
-//!   the true p2l error changes little while other keypoint–segment pairs close. It stays an
-//!   option, not the Edge default.
+//! - *Edge's line is a segment, and its demo hardly moved.* p2l over 20 keypoints held a
+//!   correct candidate on 13–47 % of the frames (coverage report, seeds 1, 11, 21); keypoints
+//!   onto detected segments (`source = "keypoints+segments"`, 60 keypoints × 30 segments,
+//!   ≈ 1,760 candidates) on 142–150 of 150. Trained (QUICK, seed 1, 400 iterations) it still
+//!   learns 0 %: the demo's tip started 21 px from the edge's line (its start offsets cancelled
+//!   in the image; `vgs-sim` now starts it 93 px away). With that fixed it is 0 % again
+//!   (demo 0 %, every test top-1 on the ruler's edge but with the wrong point): the selection
+//!   is the converse constraint — a ruler point near the goal onto the line of the stylus's
+//!   silhouette, which closes as well (oracle Σ r 4.74 against the truth's 3.61). Keypoints
+//!   onto segments stay an option, not the Edge default.
 //! - *Insertion p2p on a new table is not a coverage problem*: every background frame holds a
 //!   correct candidate, and the wrong top-1s touch neither role (background 11: 142 of 150
 //!   frames, residual mass outside the top-10 97 %): the scorer does not recognise the parts
@@ -358,8 +360,9 @@
 //! Next levers: for Sorting, credit that does not reward a point for being covered (a pair is
 //! closed only if both points are still seen there), and an optimiser that finds the
 //! associations the signal does rank first (the demo's top-1 is not the oracle's); for Edge, a
-//! demo whose p2l error closes across the line (or a segment-only line role); for Insertion
-//! p2p, appearance that survives a new table.
+//! way to tell the tool's point onto the target's line from the converse (the line of a p2l
+//! candidate on the part that stays still); for Insertion p2p, appearance that survives a new
+//! table.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
