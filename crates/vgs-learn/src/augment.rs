@@ -1,5 +1,6 @@
 //! Augmentation of a frame's patches during training: photometric (off by default) and a
-//! per-patch rotation ([`AugmentConfig::rotation_deg`]; see "Rotation" below).
+//! per-patch rotation ([`AugmentConfig::rotation_deg`], ±35° by default since session 5, not
+//! for segment endpoints; see "Rotation" below).
 //!
 //! **Why it exists, and why it is off (measured).** One demo shows one table and one light.
 //! With the encoder's convolutions frozen (a bug until session 2), a supervised check with the
@@ -53,8 +54,25 @@
 //!
 //! Mean over the three seeds (the 400-iteration run for seed 3): 50.5 % without rotation, 57.1 %
 //! with. Seed 3 selects the true pair on every demo frame and still generalises worse: one demo
-//! constrains the encoder too little either way. The rotation stays **off** by default until a
-//! change generalises on every seed.
+//! constrains the encoder too little either way.
+//!
+//! **Under the chained reward (the default since session 4), ±35° is better on every seed**
+//! (session 5; `--example sorting -- insertion`, QUICK, 400 iterations; p2p top-1 Acc on
+//! random-target 21 / 22, background 11 / 12):
+//!
+//! | weights seed | no rotation: random-target / background | ±35°: random-target / background |
+//! |---|---|---|
+//! | 1 | 64.0 / 53.3 %, 0 / 18.0 % | **98.0 / 78.7 %**, 0 / 0 % (demo 100 %) |
+//! | 2 | 70.7 / 36.0 %, 0 / 1.3 % | **65.3 / 60.7 %**, 0 / 0 % |
+//! | 3 | 61.3 / 59.3 % (session 4), 0–1.3 % | **62.7 / 62.0 %**, 0 / 0 % |
+//!
+//! Per seed the mean over random-target rises 58.7 → 88.4, 53.4 → 63.0, 60.3 → 62.4 %; over all
+//! four videos and three seeds 30.4 → 35.6 %. So ±35° is the **default** since session 5. For
+//! l2l, whose nodes are segment endpoints, it costs more than it gains (seed 1: background
+//! 82.7 / 0 → 70.0 / 0 %, random-target 8.0 / 90.7 → 2.7 / 42.7 %; seed 2 random-target
+//! 8.0 / 92.7 → 8.7 / 91.3 %, background 0 / 40.7 → 0 / 0 %): a segment end's patch is
+//! oriented by its edge, and that orientation is part of what marks the pen's axis. Kernels fed
+//! by segments therefore train without it ([`AugmentConfig::rotate_segments`], default false).
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -70,8 +88,11 @@ pub struct AugmentConfig {
     /// Apply the colour transform. Default false (see the module docs for the measurement).
     pub enabled: bool,
     /// Largest per-patch rotation, degrees (0 = none), applied whether or not `enabled` is.
-    /// Default 0.
+    /// Default 35 since session 5 (it was 0; see "Rotation" in the module docs).
     pub rotation_deg: f32,
+    /// Also rotate the patches of kernels whose nodes are segment endpoints (l2l from
+    /// segments). Default false: measured, it costs l2l more than it gains (module docs).
+    pub rotate_segments: bool,
     /// Largest hue rotation, radians. Default π (any hue).
     pub hue: f32,
     /// Saturation scale range half-width. Default 0.4.
@@ -88,7 +109,8 @@ impl Default for AugmentConfig {
     fn default() -> Self {
         Self {
             enabled: false,
-            rotation_deg: 0.0,
+            rotation_deg: 35.0,
+            rotate_segments: false,
             hue: std::f32::consts::PI,
             saturation: 0.4,
             gain: 0.3,
@@ -99,6 +121,14 @@ impl Default for AugmentConfig {
 }
 
 impl AugmentConfig {
+    /// The settings a kernel whose nodes come from `source` trains with: without rotation for
+    /// segment endpoints unless [`AugmentConfig::rotate_segments`].
+    pub fn for_source(&self, source: crate::skill::PointSource) -> Self {
+        let segments = source == crate::skill::PointSource::Segments;
+        let rotation_deg = if segments && !self.rotate_segments { 0.0 } else { self.rotation_deg };
+        Self { rotation_deg, ..*self }
+    }
+
     /// Checks ranges.
     pub fn validate(&self) -> Result<()> {
         let fields = [self.hue, self.saturation, self.gain, self.offset, self.noise, self.rotation_deg];
@@ -267,10 +297,23 @@ mod tests {
         assert_ne!(a, c);
         assert_ne!(a, original);
         let mut off = original.clone();
-        augment_patches(&mut off, &patch, &AugmentConfig { enabled: false, ..config }, 7);
+        augment_patches(&mut off, &patch, &AugmentConfig { enabled: false, rotation_deg: 0.0, ..config }, 7);
         assert_eq!(off, original);
         assert!(AugmentConfig { gain: 1.5, ..config }.validate().is_err());
         assert!(AugmentConfig { rotation_deg: -1.0, ..config }.validate().is_err());
+    }
+
+    /// Kernels fed by segment endpoints train without rotation unless asked to.
+    #[test]
+    fn segment_kernels_are_not_rotated_by_default() {
+        use crate::skill::PointSource;
+        let config = AugmentConfig::default();
+        assert_eq!(config.rotation_deg, 35.0);
+        assert_eq!(config.for_source(PointSource::Keypoints).rotation_deg, 35.0);
+        assert_eq!(config.for_source(PointSource::KeypointsSegments).rotation_deg, 35.0);
+        assert_eq!(config.for_source(PointSource::Segments).rotation_deg, 0.0);
+        let both = AugmentConfig { rotate_segments: true, ..config };
+        assert_eq!(both.for_source(PointSource::Segments).rotation_deg, 35.0);
     }
 
     /// A quarter turn moves the top row onto a side column; 0 leaves the patch as it is; the

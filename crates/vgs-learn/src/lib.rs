@@ -12,7 +12,7 @@
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
 //! | [`chain`] | chained point tracks for long transitions (shared tracks, covered points end; `RewardForm::Chained`) |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure switches |
-//! | [`augment`] | photometric augmentation of training patches (one random colour transform per frame; off by default, measured) |
+//! | [`augment`] | augmentation of training patches: a random colour transform per frame (off by default) and a per-patch rotation (±35° by default since session 5, not for segment endpoints), both measured |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
 //! | [`best`] | the best weights of a run by the running mean of `J` (handed back at the end) |
 //! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
@@ -56,6 +56,10 @@
 //!   seeds (mean 62.7 % against 50.5 %, numbers below). [`train::TrainConfig::one_step_tracked`]
 //!   (`vgs learn --reward tracked`) restores the one-step form described next, with its
 //!   `log(10 px + E)` scale and β = 10.
+//! * **Patch rotation, the default since session 5** ([`augment::AugmentConfig::rotation_deg`]
+//!   ±35°, not for l2l's segment endpoints): one demo shows the target at one angle; on
+//!   Insertion p2p it raises random-target Acc on every one of three seeds (mean 71.2 %
+//!   against 57.4 %, [`augment`]).
 //! * **Tracked reward** (one-step, the default until session 4) ([`objective::RewardForm::Tracked`], [`motion`]): `Δ‖Ec‖` of a
 //!   transition is `½(Σ_j g_{t,j}Δ_j + Σ_j g_{t',j}Δ'_j)`, each candidate's *own* error change
 //!   with its points followed into the other frame by pyramidal KLT (forward–backward checked,
@@ -352,6 +356,12 @@
 //!   is the converse constraint — a ruler point near the goal onto the line of the stylus's
 //!   silhouette, which closes as well (oracle Σ r 4.74 against the truth's 3.61). Keypoints
 //!   onto segments stay an option, not the Edge default.
+//! - *Patch rotation pays under the chained reward.* ±35° per patch (`augment`) lifts Insertion
+//!   p2p on random-target 21 / 22 on every seed (98.0 / 78.7, 65.3 / 60.7, 62.7 / 62.0 %
+//!   against 64.0 / 53.3, 70.7 / 36.0, 61.3 / 59.3 %; mean 71.2 against 57.4 %), so it is the
+//!   default now, except for kernels fed by segment endpoints (l2l), which it costs (see
+//!   [`augment`]). The l2l figures above were measured without rotation, and l2l still trains
+//!   without it.
 //! - *Insertion p2p on a new table is not a coverage problem*: every background frame holds a
 //!   correct candidate, and the wrong top-1s touch neither role (background 11: 142 of 150
 //!   frames, residual mass outside the top-10 97 %): the scorer does not recognise the parts

@@ -368,6 +368,7 @@ pub fn train(
             best = BestWeights::from_checkpoint(config.best_window, config.iterations, &state.best, &tensors);
         }
         let non_empty: Vec<usize> = (0..frames.len()).filter(|&t| !frames[t].is_empty()).collect();
+        let kernel_augment = config.augment.for_source(skill.kernels[k].source);
         let mut logs: Vec<BatchLog> = Vec::new();
         let mut diagnosis: Option<Diagnosis> = None;
         for it in first..config.iterations {
@@ -385,9 +386,9 @@ pub fn train(
             wanted.dedup();
             let subset: Vec<&KernelFrame> = wanted.iter().map(|&t| frames[t]).collect();
             let position = |t: usize| wanted.binary_search(&t).unwrap_or(0);
-            let augment = (config.augment.enabled || config.augment.rotation_deg > 0.0).then(|| FrameAugment {
+            let augment = (kernel_augment.enabled || kernel_augment.rotation_deg > 0.0).then(|| FrameAugment {
                 patch: &front.patch,
-                config: &config.augment,
+                config: &kernel_augment,
                 seeds: wanted.iter().map(|&t| mix(config.seed, k as u64, (it * frames.len() + t) as u64, 3)).collect(),
             });
             let stats = frame_stats_with(net, &subset, &config.objective, augment.as_ref())?;
