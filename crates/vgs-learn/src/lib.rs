@@ -361,7 +361,10 @@
 //!   against 64.0 / 53.3, 70.7 / 36.0, 61.3 / 59.3 %; mean 71.2 against 57.4 %), so it is the
 //!   default now, except for kernels fed by segment endpoints (l2l), which it costs (see
 //!   [`augment`]). The l2l figures above were measured without rotation, and l2l still trains
-//!   without it.
+//!   without it. The full 5 + 5 protocol with the new defaults (seed 1, 400 iterations): p2p
+//!   random-target 21–25 98.0, 78.7, 64.0, 74.7, 54.7 % (mean **74.0 %**, before 40.4 %),
+//!   background 11–15 0 % on all five (before 0, 18.0, 0, 0, 0 %); l2l identical to the
+//!   figures above.
 //! - *Insertion p2p on a new table is not a coverage problem*: every background frame holds a
 //!   correct candidate, and the wrong top-1s touch neither role (background 11: 142 of 150
 //!   frames, residual mass outside the top-10 97 %): the scorer does not recognise the parts
