@@ -140,7 +140,7 @@
 //! | Insertion p2p, last weights, augmentation on (`AUG=1`) | 0, 0, 14.7, 0, 0 / 60.0, 20.0, 4.7, 62.7, 60.7 % | 0.04–0.99 | 0–72 % |
 //! | Insertion l2l, last weights, augmentation on | 0 % on background / 0.7, 46.7, 0, 10.0, 0 % | 0.16–0.49 | 0.01–97 % |
 //! | **the default since session 4** (chained reward, H 40; seed 1, 400 iterations, `QUICK=1 ROBOT=1`) | 0 % on all four; robot 0, 0, 0, 0, 0, 1.3 % | 0.86, 0.57, 0.32, 0.90; robot means 0.77, 0.51, 0.49 | 0.00–0.16 % |
-//! | **the default since session 5** (chained H 40, ±35° rotation; the corner alternatives count; `QUICK=1 ROBOT=1`) | background 0, 0; random-target 3.3, 0 %; robot 0 % on all six (demo 0 %) | 0.14, 0.48, 0.54, 0.97; robot means 0.84, 0.87, 0.64 | 0.06–52 % |
+//! | **the default since session 5** (chained H 40, ±35° rotation; the corner alternatives count; `QUICK=1 ROBOT=1`) | background 0, 0; random-target 3.3, 0 %; robot 0 % on all six (demo 0 %) | 0.14, 0.48, 0.54, 0.97; robot means 0.84, 0.87, 0.64 | 0.00–52 % |
 //! | Edge (p2l, 20 keypoints), the session-3 default (400 iterations, best weights; `QUICK=1`) | 0 % on all four (demo 0 %) | 0.99, 0.43, 0.94, 0.72 | 0.0–1.0 % |
 //! | Rim (p2c, 10 keypoints), the session-3 default (same) | 0 % on all four (demo 0 %; no correct candidate on the diagnosed demo frames) | 0.88, 0.93, 0.28, 0.71 | 0.0–0.1 % |
 //! | — the session-4 default, RSW off (`NORSW=1`) | 0 % on all four | 0.99, 0.83, 0.68, 1.00 | 6.4, 0.02, 0.74, 0.00 % |
