@@ -23,7 +23,11 @@
 //!   the transition's start gives its candidates no change at all, instead of measuring them
 //!   at the moment something covers the point (when the coverer's own corner is right there).
 //!   Measured (session 5, Sorting, H 80, 3 px, QUICK, seed 1): demo 0 %, test 0 / 0 / 0 /
-//!   0.7 % — the selection moves to another covered slot corner, dragged 3.2 px.
+//!   0.7 % — the selection moves to another covered slot corner, dragged 3.2 px. At 6 px
+//!   (no rotation) H 80 gave background 6.7 / 2.0 %, random-target 0 / 0 %, and H 40 gave
+//!   random-target 21 34.7 % (on alternative corners), the others ≤ 0.7 %; with the
+//!   session-5 rotation default it is 0 % on every video for seeds 1 and 2 (demo 0 %
+//!   throughout): not a gain that holds.
 //!
 //! With both (horizon 80, closed 12 px, floor 1 px) the truth ranks 2 / 4 / 34 on Sorting and
 //! 1 / 1 / 20 on Insertion p2p (horizon 40). Trained with horizon 40 (the default), Insertion
