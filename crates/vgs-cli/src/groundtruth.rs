@@ -53,16 +53,7 @@ impl DatasetTruth {
         for (i, line) in text.lines().filter(|l| !l.trim().is_empty()).enumerate() {
             let frame: FrameTruth =
                 serde_json::from_str(line).with_context(|| format!("parsing line {} of {}", i + 1, path.display()))?;
-            let segments = frame
-                .roles
-                .iter()
-                .filter(|(_, role)| role.kind == "line" && role.points.len() >= 2)
-                .filter_map(|(name, role)| {
-                    let label = scene.roles.get(name)?.label;
-                    let (a, b) = (role.points[0], role.points[role.points.len() - 1]);
-                    Some((label, [Point2::new(a[0], a[1]), Point2::new(b[0], b[1])]))
-                })
-                .collect();
+            let segments = vgs_eval::correct::line_segments(&frame, |name| scene.roles.get(name).map(|r| r.label));
             lines.push(segments);
         }
         Ok(Some(Self { scene, parts, lines }))
@@ -79,9 +70,8 @@ impl DatasetTruth {
     pub fn correct(&self, judge: &KernelJudge, frame: usize, points: &[Point2<f64>]) -> bool {
         let Some(parts) = self.parts.get(frame) else { return false };
         let segments = self.lines.get(frame).map(Vec::as_slice).unwrap_or(&[]);
-        let line_of = |label: u8| segments.iter().find(|(l, _)| *l == label).map(|(_, s)| *s);
         RegionMap::new(parts.as_raw(), parts.width(), parts.height(), self.scene.tolerance_px)
-            .and_then(|regions| judge.is_correct_with_lines(&regions, points, &line_of))
+            .and_then(|regions| judge.is_correct_with_lines(&regions, points, segments))
             .unwrap_or(false)
     }
 }

@@ -36,7 +36,7 @@
 use nalgebra::Point2;
 use vgs_geometry::{KernelKind, KernelSpec};
 use vgs_sim::raster::RenderedImage;
-use vgs_sim::truth::SceneTruth;
+use vgs_sim::truth::{FrameTruth, SceneTruth};
 
 use crate::EvalError;
 
@@ -53,6 +53,26 @@ pub fn line_angle_deg(a: [Point2<f64>; 2], b: [Point2<f64>; 2]) -> f64 {
         return f64::NAN;
     }
     (u.dot(&v).abs() / norms).min(1.0).acos().to_degrees()
+}
+
+/// The direction test of a line role: the line through `line` is within [`LINE_ANGLE_DEG`] of
+/// the role's projected `segment` (never for a degenerate one).
+pub fn lines_agree(line: [Point2<f64>; 2], segment: [Point2<f64>; 2]) -> bool {
+    line_angle_deg(line, segment) <= LINE_ANGLE_DEG
+}
+
+/// Each line role's label and projected segment (its first and last point) on one frame of
+/// the truth; `label_of` maps a role name to its label (roles it does not know are left out).
+pub fn line_segments(frame: &FrameTruth, label_of: impl Fn(&str) -> Option<u8>) -> Vec<(u8, [Point2<f64>; 2])> {
+    frame
+        .roles
+        .iter()
+        .filter(|(_, role)| role.kind == "line" && role.points.len() >= 2)
+        .filter_map(|(name, role)| {
+            let (a, b) = (role.points[0], role.points[role.points.len() - 1]);
+            Some((label_of(name)?, [Point2::new(a[0], a[1]), Point2::new(b[0], b[1])]))
+        })
+        .collect()
 }
 
 /// A set of parts-map labels (any of `0..=255`; the region test never reports 0).
@@ -326,15 +346,16 @@ impl KernelJudge {
         self.sets_are_correct(&regions.label_sets(points))
     }
 
-    /// [`KernelJudge::is_correct`] with the direction test of the line roles: `line_of(label)`
-    /// is the projected segment of the line role labelled `label` on this frame (`None`: no
-    /// direction test for it). For each allowed role order, every point must be in its role's
-    /// region and every line role's line within [`LINE_ANGLE_DEG`] of its segment.
+    /// [`KernelJudge::is_correct`] with the direction test of the line roles: `segments` holds
+    /// this frame's projected segment of each line role by label ([`line_segments`]; a line
+    /// role without one gets no direction test). For each allowed role order, every point must
+    /// be in its role's region and every line role's line within [`LINE_ANGLE_DEG`] of its
+    /// segment.
     pub fn is_correct_with_lines(
         &self,
         regions: &RegionMap<'_>,
         points: &[Point2<f64>],
-        line_of: &dyn Fn(u8) -> Option<[Point2<f64>; 2]>,
+        segments: &[(u8, [Point2<f64>; 2])],
     ) -> Result<bool, EvalError> {
         self.check_count(points.len())?;
         let sets = regions.label_sets(points);
@@ -343,13 +364,8 @@ impl KernelJudge {
             labels.iter().zip(&sets).all(|(&l, s)| s.contains(l))
                 && spec.roles.iter().filter(|r| r.primitive == vgs_geometry::kernel::Primitive::Line).all(|role| {
                     let label = labels[role.nodes[0]];
-                    match line_of(label) {
-                        None => true,
-                        Some(segment) => {
-                            let line = [points[role.nodes[0]], points[role.nodes[role.nodes.len() - 1]]];
-                            line_angle_deg(line, segment) <= LINE_ANGLE_DEG
-                        }
-                    }
+                    let line = [points[role.nodes[0]], points[role.nodes[role.nodes.len() - 1]]];
+                    segments.iter().find(|(l, _)| *l == label).is_none_or(|(_, segment)| lines_agree(line, *segment))
                 })
         }))
     }

@@ -193,21 +193,15 @@ pub fn frame_coverage(
             let mut sets = regions.label_sets(&segment_endpoints(&segments));
             // The direction test of line roles (`crate::correct`): a segment counts for a line
             // role only within LINE_ANGLE_DEG of the role's projected segment.
+            let role_segments = crate::correct::line_segments(&truth, |name| {
+                scene.roles.iter().find(|r| r.name == name).map(|r| r.label)
+            });
             for (s, segment) in segments.iter().enumerate() {
                 let keep = |label: u8| {
-                    scene.roles.iter().find(|r| r.label == label).and_then(|r| truth.roles.get(&r.name)).is_none_or(
-                        |role| {
-                            role.kind != "line"
-                                || role.points.len() < 2
-                                || crate::correct::line_angle_deg(
-                                    *segment,
-                                    [
-                                        Point2::new(role.points[0][0], role.points[0][1]),
-                                        Point2::new(role.points[1][0], role.points[1][1]),
-                                    ],
-                                ) <= crate::correct::LINE_ANGLE_DEG
-                        },
-                    )
+                    role_segments
+                        .iter()
+                        .find(|(l, _)| *l == label)
+                        .is_none_or(|(_, role)| crate::correct::lines_agree(*segment, *role))
                 };
                 for end in [2 * s, 2 * s + 1] {
                     sets[end] = sets[end].iter().filter(|&l| keep(l)).collect();

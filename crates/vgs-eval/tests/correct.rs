@@ -116,14 +116,14 @@ fn line_roles_need_the_direction_too() {
     let regions = RegionMap::new(&map, W, H, 3.0).unwrap();
     let judge = KernelJudge::new(KernelKind::P2l, &[1, 2]).unwrap();
     let segment = [p(5.0, 11.5), p(35.0, 11.5)];
-    let line_of = |label: u8| (label == 2).then_some(segment);
+    let segments = [(2u8, segment)];
     let tip = p(2.5, 2.5);
     let along = [tip, p(8.0, 11.0), p(30.0, 12.0)];
     let across = [tip, p(20.0, 10.0), p(21.0, 13.0)];
     assert!(judge.is_correct(&regions, &across).unwrap(), "the region test alone accepts it");
-    assert!(!judge.is_correct_with_lines(&regions, &across, &line_of).unwrap());
-    assert!(judge.is_correct_with_lines(&regions, &along, &line_of).unwrap());
-    assert!(judge.is_correct_with_lines(&regions, &across, &|_| None).unwrap(), "no segment: region test");
+    assert!(!judge.is_correct_with_lines(&regions, &across, &segments).unwrap());
+    assert!(judge.is_correct_with_lines(&regions, &along, &segments).unwrap());
+    assert!(judge.is_correct_with_lines(&regions, &across, &[]).unwrap(), "no segment: region test");
     let deg = vgs_eval::correct::line_angle_deg(along[1..].try_into().unwrap(), segment);
     assert!((deg - (1.0f64 / 22.0).atan().to_degrees()).abs() < 1e-9, "{deg}");
 }
@@ -197,14 +197,9 @@ fn true_role_points_are_correct_on_every_task() {
                 let mut points: Vec<Point2<f64>> =
                     views.iter().flat_map(|v| v.points.iter().map(|q| p(q[0], q[1]))).collect();
                 assert!(kernel.is_correct(&regions, &points).unwrap(), "{task} frame {frame}: {:?}", kernel.kind());
-                let line_of = |label: u8| {
-                    let name = &scene_facts.labels[&label.to_string()];
-                    let role = &truth.roles[name];
-                    (role.kind == "line")
-                        .then(|| [p(role.points[0][0], role.points[0][1]), p(role.points[1][0], role.points[1][1])])
-                };
+                let segments = vgs_eval::correct::line_segments(&truth, |n| scene_facts.roles.get(n).map(|r| r.label));
                 assert!(
-                    kernel.is_correct_with_lines(&regions, &points, &line_of).unwrap(),
+                    kernel.is_correct_with_lines(&regions, &points, &segments).unwrap(),
                     "{task} frame {frame}: lines"
                 );
                 if kernel.kind() == KernelKind::P2p || kernel.kind() == KernelKind::L2l {

@@ -98,7 +98,7 @@ impl Rendered {
     }
 
     /// The region test for one role tuple of a kernel of kind `kind`, with vgs-eval's
-    /// direction test for line roles (the candidate's line within 10° of the role's segment).
+    /// direction test for line roles ([`vgs_eval::correct::lines_agree`]).
     fn correct_for(&self, frame: usize, kind: KernelKind, role_labels: &[u8], points: &[Point2<f64>]) -> bool {
         let spec = kind.spec();
         if points.len() != spec.node_count() {
@@ -112,7 +112,7 @@ impl Rendered {
                     && (role.primitive != vgs_geometry::kernel::Primitive::Line
                         || self.lines[frame].iter().filter(|(l, _)| *l == label).all(|(_, segment)| {
                             let line = [points[role.nodes[0]], points[role.nodes[role.nodes.len() - 1]]];
-                            angle_deg(line, *segment) <= 10.0
+                            vgs_eval::correct::lines_agree(line, *segment)
                         }))
             })
         };
@@ -175,12 +175,6 @@ pub fn colour_blocks(width: u32, height: u32) -> RgbImage {
         })
         .collect();
     RgbImage::from_fn(width, height, |u, v| image::Rgb(colours[((v / 8) * columns + u / 8) as usize]))
-}
-
-/// The angle between two lines, degrees in [0, 90] (NaN when one is degenerate).
-fn angle_deg(a: [Point2<f64>; 2], b: [Point2<f64>; 2]) -> f64 {
-    let (u, v) = (a[1] - a[0], b[1] - b[0]);
-    (u.dot(&v).abs() / (u.norm() * v.norm())).min(1.0).acos().to_degrees()
 }
 
 /// An environment knob of the examples: `k` parsed, or `d` when unset or unparsable.
