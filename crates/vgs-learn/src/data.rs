@@ -135,64 +135,50 @@ impl FrontEnd {
         };
         let mut out = Vec::with_capacity(self.skill.kernels.len());
         for settings in &self.skill.kernels {
-            let (points, anchors): (Vec<Point2<f64>>, Vec<vgs_vision::Keypoint>) = match settings.source {
-                PointSource::Keypoints => {
-                    let used = &keypoints[..keypoints.len().min(settings.max_points)];
-                    (used.iter().map(|k| k.position()).collect(), used.to_vec())
-                }
-                PointSource::Segments => {
-                    let used = &segments[..segments.len().min(settings.max_points)];
-                    let ends: Vec<[Point2<f64>; 2]> = used.iter().map(|s| s.endpoints()).collect();
-                    let points = segment_endpoints(&ends);
-                    let anchors = points
-                        .iter()
-                        .map(|p| vgs_vision::Keypoint { x: p.x as f32, y: p.y as f32, score: 0.0 })
-                        .collect();
-                    (points, anchors)
-                }
+            // The kernel's keypoints, then its segments: the point list is the keypoints'
+            // positions followed by the segments' endpoints (`segment_endpoints`).
+            let used_keypoints = |n: usize| &keypoints[..keypoints.len().min(n)];
+            let used_ends = |n: usize| -> Vec<[Point2<f64>; 2]> {
+                segments[..segments.len().min(n)].iter().map(|s| s.endpoints()).collect()
+            };
+            let (kept, ends) = match settings.source {
+                PointSource::Keypoints => (used_keypoints(settings.max_points), Vec::new()),
+                PointSource::Segments => (&keypoints[..0], used_ends(settings.max_points)),
                 PointSource::KeypointsSegments => {
-                    let used = &keypoints[..keypoints.len().min(settings.max_points)];
-                    let lines = &segments[..segments.len().min(settings.max_segments)];
-                    let ends: Vec<[Point2<f64>; 2]> = lines.iter().map(|s| s.endpoints()).collect();
-                    let mut points: Vec<Point2<f64>> = used.iter().map(|k| k.position()).collect();
-                    points.extend(segment_endpoints(&ends));
-                    let mut anchors = used.to_vec();
-                    anchors.extend(points[used.len()..].iter().map(|p| vgs_vision::Keypoint {
-                        x: p.x as f32,
-                        y: p.y as f32,
-                        score: 0.0,
-                    }));
-                    (points, anchors)
+                    (used_keypoints(settings.max_points), used_ends(settings.max_segments))
                 }
             };
-            let keypoint_count = match settings.source {
-                PointSource::KeypointsSegments => keypoints.len().min(settings.max_points),
-                _ => points.len(),
-            };
+            let mut points: Vec<Point2<f64>> = kept.iter().map(|k| k.position()).collect();
+            points.extend(segment_endpoints(&ends));
+            let mut anchors = kept.to_vec();
+            anchors.extend(points[kept.len()..].iter().map(|p| vgs_vision::Keypoint {
+                x: p.x as f32,
+                y: p.y as f32,
+                score: 0.0,
+            }));
             let patches = self.patches.extract(image, &anchors).data;
             let mut frame = KernelFrame { points, patches, ..KernelFrame::default() };
-            fill_candidates(settings, keypoint_count, &mut frame)?;
+            fill_candidates(settings, kept.len(), &ends, &mut frame)?;
             out.push(frame);
         }
         Ok(out)
     }
 }
 
-/// Enumerates the candidates of `frame.points` and keeps those with a defined error. With
-/// [`PointSource::KeypointsSegments`] the first `keypoint_count` points are keypoints and the
-/// rest segment endpoints.
-fn fill_candidates(settings: &KernelSettings, keypoint_count: usize, frame: &mut KernelFrame) -> Result<()> {
+/// Enumerates the candidates of `frame.points` — its first `keypoint_count` points keypoints,
+/// then the endpoints of `segments` — and keeps those with a defined error.
+fn fill_candidates(
+    settings: &KernelSettings,
+    keypoint_count: usize,
+    segments: &[[Point2<f64>; 2]],
+    frame: &mut KernelFrame,
+) -> Result<()> {
     let config = settings.candidate_config();
     let chunks: Box<dyn Iterator<Item = vgs_geometry::CandidateChunk>> = match settings.source {
         PointSource::Keypoints => Box::new(enumerate_point_candidates(settings.kind, &frame.points, &config)?),
-        PointSource::Segments => {
-            let segments: Vec<[Point2<f64>; 2]> = frame.points.chunks_exact(2).map(|pair| [pair[0], pair[1]]).collect();
-            Box::new(enumerate_segment_pairs(&segments, &config)?)
-        }
+        PointSource::Segments => Box::new(enumerate_segment_pairs(segments, &config)?),
         PointSource::KeypointsSegments => {
-            let (keypoints, ends) = frame.points.split_at(keypoint_count.min(frame.points.len()));
-            let segments: Vec<[Point2<f64>; 2]> = ends.chunks_exact(2).map(|pair| [pair[0], pair[1]]).collect();
-            Box::new(enumerate_point_line_candidates(keypoints, &segments, &config)?)
+            Box::new(enumerate_point_line_candidates(&frame.points[..keypoint_count], segments, &config)?)
         }
     };
     let kind: KernelKind = settings.kind;
