@@ -21,13 +21,7 @@ use common::env;
 fn main() {
     let task: Task = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(Task::Sorting);
     let mut skill = Skill::builtin(task.name()).unwrap();
-    // P2LSEG=N: p2l from N keypoints onto the detected segments.
-    if let Some(n) = std::env::var("P2LSEG").ok().and_then(|s| s.parse().ok()) {
-        for k in skill.kernels.iter_mut().filter(|k| k.kind == vgs_geometry::KernelKind::P2l) {
-            k.source = vgs_learn::PointSource::KeypointsSegments;
-            k.max_points = n;
-        }
-    }
+    common::p2l_from_segments(&mut skill);
     let kind = skill.kernels[0].kind;
     let k = kind.spec().node_count();
     let fc = FrontEndConfig::default();
@@ -45,6 +39,8 @@ fn main() {
     let phi = |e: f64| (e.max(hinge) + floor).ln();
     let ncc_min: f64 = env("NCC", -2.0);
     let full = std::env::var("FULL").is_ok();
+    let (ncc_all, cover_zero) = (std::env::var("NCCALL").is_ok(), std::env::var("COVERZERO").is_ok());
+    let (static_lost_px, cover_back): (f64, usize) = (env("STATICLOST", -1.0), env("COVERBACK", 0));
     for &h in &hs {
         let mut ranks = Vec::new();
         let mut survived = 0;
@@ -69,7 +65,7 @@ fn main() {
                     // window no longer matches its first frame's (NCC below x): the track ends.
                     let covered = m.is_some_and(|p| {
                         let still = tracks[i].len() >= 2 && nalgebra::distance(&tracks[i][1], &tracks[i][0]) < 0.5;
-                        let checked = still || std::env::var("NCCALL").is_ok();
+                        let checked = still || ncc_all;
                         checked
                             && ncc_min > -1.0
                             && ncc(&window(&demo.grays[t], &tracks[i][0]), &window(&demo.grays[s], &p)) < ncc_min
@@ -97,16 +93,15 @@ fn main() {
                     // when something covers it.
                     let static_lost = |i: usize| {
                         let tr = &tracks[i];
-                        let d: f64 = env("STATICLOST", -1.0);
-                        d >= 0.0
+                        static_lost_px >= 0.0
                             && tr.len() - 1 < h.min(n - 1 - t)
-                            && nalgebra::distance(&tr[tr.len() - 1], &tr[0]) <= d
+                            && nalgebra::distance(&tr[tr.len() - 1], &tr[0]) <= static_lost_px
                     };
                     let covered = idx.iter().any(|&i| ended_covered[i as usize] || static_lost(i as usize));
-                    if covered && std::env::var("COVERZERO").is_ok() {
+                    if covered && cover_zero {
                         return 0.0;
                     }
-                    let steps = if covered { steps.saturating_sub(env("COVERBACK", 0usize)) } else { steps };
+                    let steps = if covered { steps.saturating_sub(cover_back) } else { steps };
                     if steps == 0 {
                         return 0.0;
                     }

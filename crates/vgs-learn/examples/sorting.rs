@@ -25,13 +25,7 @@ fn main() {
     let iterations: usize = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(300);
     let closure = args.get(2).is_some_and(|s| s == "1");
     let mut skill = Skill::builtin(task.name()).unwrap();
-    // P2LSEG=N: p2l from N keypoints onto the detected segments (`source = keypoints+segments`).
-    if let Some(n) = std::env::var("P2LSEG").ok().and_then(|s| s.parse().ok()) {
-        for k in skill.kernels.iter_mut().filter(|k| k.kind == vgs_geometry::KernelKind::P2l) {
-            k.source = vgs_learn::PointSource::KeypointsSegments;
-            k.max_points = n;
-        }
-    }
+    common::p2l_from_segments(&mut skill);
     let mut front_config = FrontEndConfig::default();
     if let Some(size) = std::env::var("PATCH").ok().and_then(|s| s.parse().ok()) {
         front_config.patch.size = size;

@@ -115,7 +115,6 @@ pub struct ObjectiveConfig {
     /// still point is lost only when something moves over it), and its candidates get no
     /// change — they are not measured "closed" at the moment something covers them. 0 = off
     /// (the default; see the crate docs for what it measured).
-    #[serde(default)]
     pub still_lost_px: f64,
     /// How candidate errors enter `‖Ec‖`. Default `Log { floor_px: 1, closed_px: 12 }`
     /// (deviation, see the crate docs and [`crate::chain`]; `Pixels` is the paper's form; the

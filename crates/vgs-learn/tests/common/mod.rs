@@ -177,6 +177,17 @@ pub fn colour_blocks(width: u32, height: u32) -> RgbImage {
     RgbImage::from_fn(width, height, |u, v| image::Rgb(colours[((v / 8) * columns + u / 8) as usize]))
 }
 
+/// The examples' `P2LSEG=N` knob: p2l kernels take N keypoints onto the detected segments
+/// (`source = "keypoints+segments"`).
+pub fn p2l_from_segments(skill: &mut vgs_learn::Skill) {
+    if let Some(n) = std::env::var("P2LSEG").ok().and_then(|s| s.parse().ok()) {
+        for k in skill.kernels.iter_mut().filter(|k| k.kind == KernelKind::P2l) {
+            k.source = vgs_learn::PointSource::KeypointsSegments;
+            k.max_points = n;
+        }
+    }
+}
+
 /// An environment knob of the examples: `k` parsed, or `d` when unset or unparsable.
 pub fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
     std::env::var(k).ok().and_then(|s| s.parse().ok()).unwrap_or(d)
