@@ -30,12 +30,13 @@ pub fn enumerate_point_line_candidates(
     config.validate()?;
     ensure_finite_points(keypoints, "keypoint")?;
     let total = keypoints.len().saturating_add(segments.len().saturating_mul(2));
+    // Each long-enough segment with the index of its first endpoint in the caller's list.
     let mut kept = Vec::new();
     for (s, [a, b]) in segments.iter().enumerate() {
         ensure_finite_points(&[*a, *b], "segment endpoint")?;
         if (b - a).norm() >= config.min_line_length_px {
             to_index(keypoints.len() + 2 * s + 1, total)?;
-            kept.push(s);
+            kept.push((to_index(keypoints.len() + 2 * s, total)?, [*a, *b]));
         }
     }
     let cap = usize::try_from(config.max_candidates).unwrap_or(usize::MAX);
@@ -46,13 +47,9 @@ pub fn enumerate_point_line_candidates(
         points = points.min(cap / lines.max(1));
     }
     kept.truncate(lines);
-    let ends: Vec<[Point2<f64>; 2]> = kept.iter().map(|&s| segments[s]).collect();
-    let first_endpoint = keypoints.len();
-    let segments = kept.iter().map(|&s| to_index(first_endpoint + 2 * s, total)).collect::<Result<Vec<_>, _>>()?;
     Ok(PointLines {
         keypoints: keypoints[..points].to_vec(),
-        ends,
-        segments,
+        segments: kept,
         separation: config.min_point_separation_px,
         chunk_size: config.chunk_size,
         point: 0,
@@ -64,9 +61,8 @@ pub fn enumerate_point_line_candidates(
 #[derive(Debug, Clone)]
 pub struct PointLines {
     keypoints: Vec<Point2<f64>>,
-    ends: Vec<[Point2<f64>; 2]>,
-    /// Index of each used segment's first endpoint in the caller's point list.
-    segments: Vec<u32>,
+    /// Each used segment: the index of its first endpoint in the caller's point list, its ends.
+    segments: Vec<(u32, [Point2<f64>; 2])>,
     separation: f64,
     chunk_size: usize,
     point: usize,
@@ -98,10 +94,9 @@ impl Iterator for PointLines {
                 continue;
             }
             let p = self.keypoints[self.point];
-            let [a, b] = self.ends[self.line];
+            let (q, [a, b]) = self.segments[self.line];
             let coincident = (p - a).norm() < self.separation || (p - b).norm() < self.separation;
             if !coincident {
-                let q = self.segments[self.line];
                 // `point < keypoints.len() ≤ u32::MAX` was checked with the endpoint indices.
                 indices.extend([self.point as u32, q, q + 1]);
             }
