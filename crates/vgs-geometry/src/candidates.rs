@@ -13,7 +13,8 @@
 //! **Counts** (unfiltered, [`candidate_count`]): `∏_roles C(remaining, size)` divided by
 //! `k!` for each class of `k` interchangeable roles — p2p `C(N,2)`, p2l `N·C(N−1,2)`, l2l from
 //! points `C(N,2)·C(N−2,2)/2`, p2c `N·C(N−1,5)`; l2l from segments `C(L,2)`; p2l from
-//! keypoints onto segments `N·L` ([`enumerate_point_line_candidates`]).
+//! keypoints onto segments `N·L` ([`enumerate_point_line_candidates`]); p2c from keypoints onto
+//! detected ellipses `N·E` ([`enumerate_point_conic_candidates`]).
 //!
 //! **Degenerate-candidate filter.** Points are taken to be in detector rank order (strongest
 //! first). A point closer than `min_point_separation_px` to an earlier kept point is a
@@ -34,10 +35,12 @@
 //! **Streaming.** [`PointCandidates`] and [`SegmentPairs`] are iterators of chunks of at most
 //! `chunk_size` candidates; memory is `O(chunk_size · node_count + N)` whatever the count.
 
+mod point_conics;
 mod point_lines;
 mod points;
 mod segments;
 
+pub use point_conics::{enumerate_point_conic_candidates, CONIC_POINTS};
 pub use point_lines::{enumerate_point_line_candidates, PointLines};
 pub use points::{enumerate_point_candidates, PointCandidates};
 pub use segments::{enumerate_segment_pairs, segment_endpoints, SegmentPairs};

@@ -41,4 +41,4 @@ pub use error::{kernel_error, ErrorVec};
 pub use geometry_error::GeometryError;
 pub use kernel::{KernelKind, KernelSpec};
 pub use nalgebra::{Isometry3, Point2, Point3, Translation3, UnitQuaternion, Vector2, Vector3};
-pub use primitives::{Conic, Line};
+pub use primitives::{Conic, Ellipse, Line};

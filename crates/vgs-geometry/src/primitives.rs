@@ -15,6 +15,8 @@
 //!   conditions the coordinates first (Hartley: centroid to the origin, mean distance √2),
 //!   solves the 5×6 design system `[u², uv, v², u, v, 1]` by SVD in those coordinates and maps
 //!   the conic back; a degenerate fit is an error, never a conic.
+//! * [`Ellipse`] ([`Conic::ellipse`], [`Conic::fit_least_squares`]): a real ellipse's centre,
+//!   semi-axes and orientation, for the ellipse detector of vgs-vision.
 
 use nalgebra::{Matrix3, Matrix6, Point2, SymmetricEigen, Vector2, Vector3, SVD};
 
@@ -269,6 +271,9 @@ fn hartley_normaliser(points: &[Point2<f64>]) -> Result<HartleyNormaliser, Geome
     }
     Ok(HartleyNormaliser { centroid, scale: std::f64::consts::SQRT_2 / mean_distance })
 }
+
+mod ellipse;
+pub use ellipse::Ellipse;
 
 #[cfg(test)]
 mod tests;

@@ -6,11 +6,13 @@ mod common;
 
 use candle_core::Device;
 use criterion::{criterion_group, criterion_main, Criterion};
+use rand::SeedableRng;
 use vgs_learn::adam::Adam;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig, KernelFrame};
 use vgs_learn::infer::{new_skill_model, Inference};
 use vgs_learn::objective::{frame_stats, objective};
 use vgs_learn::skill::Skill;
+use vgs_learn::surface::{randomise_surface, SurfaceColours, SurfaceTexture, SURFACE_SHARE};
 use vgs_learn::train::TrainConfig;
 use vgs_model::{CandidateBatch, FrameCandidates};
 use vgs_sim::{Setting, Task};
@@ -35,6 +37,22 @@ fn benches(c: &mut Criterion) {
     let video = common::render(Task::Sorting, Setting::Default, 1, 80, 640, 480);
     let front = FrontEndConfig::default();
     let config = TrainConfig::default();
+    // Surface randomisation (training only, off by default): the fit once per demo, the
+    // replacement per training frame.
+    let colours = SurfaceColours::fit(&video.images[0], SURFACE_SHARE);
+    c.bench_function("surface_fit_640x480", |b| b.iter(|| SurfaceColours::fit(&video.images[0], SURFACE_SHARE)));
+    {
+        let mut fe = FrontEnd::new(&front, &skill(60)).unwrap();
+        let frame = fe.frame(&video.images[40]).unwrap().remove(0);
+        let texture = SurfaceTexture::draw(&mut rand_chacha::ChaCha8Rng::seed_from_u64(1));
+        let count = frame.points.len();
+        c.bench_function(&format!("surface_randomise_frame_{count}_patches"), |b| {
+            b.iter(|| {
+                let mut patches = frame.patches.clone();
+                randomise_surface(&mut patches, &frame.points, &front.patch, &colours, 0.12, &texture)
+            })
+        });
+    }
     for n in [60usize, 200] {
         let skill = skill(n);
         let mut fe = FrontEnd::new(&front, &skill).unwrap();

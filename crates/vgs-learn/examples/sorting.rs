@@ -110,6 +110,10 @@ fn main() {
     if std::env::var("AUG").is_ok() {
         config.augment.enabled = true;
     }
+    // SURF=0 / SURF=1: surface randomisation off / on (vgs_learn::surface).
+    if let Some(on) = std::env::var("SURF").ok().and_then(|s| s.parse::<u8>().ok()) {
+        config.augment.surface = on == 1;
+    }
     if let Some(a) = std::env::var("CONS").ok().and_then(|s| s.parse().ok()) {
         config.objective.consistency = true;
         config.objective.alpha_consistency = a;

@@ -1,6 +1,6 @@
 //! Sanity check: can the network represent and generalise the true association when told it?
 //! `cargo run --release -p vgs-learn --example supervised -- [task]` (`NOAUG=1`: no
-//! augmentation; `LCN=1`: every patch standardised per channel; `GRAY=1`: luminance only; `PATCH=S`: patch side; `ROT=deg`: per-patch rotation in ±deg; `SEED`: weights; kernel 0 of the task's skill).
+//! augmentation; `LCN=1`: every patch standardised per channel; `GRAY=1`: luminance only; `PATCH=S`: patch side; `ROT=deg`: per-patch rotation in ±deg; `SURF=1`: surface randomisation; `SEED`: weights; kernel 0 of the task's skill).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use candle_core::{Tensor, D};
@@ -98,15 +98,19 @@ fn main() {
         let subset: Vec<&KernelFrame> = rotated.iter().collect();
         // `NOAUG=1`: without the photometric augmentation of vgs_learn::augment.
         let full = vgs_learn::augment::AugmentConfig { enabled: std::env::var("NOAUG").is_err(), ..Default::default() };
-        let augment_config = if std::env::var("MILD").is_ok() {
+        let mut augment_config = if std::env::var("MILD").is_ok() {
             vgs_learn::augment::AugmentConfig { hue: 0.35, saturation: 0.2, gain: 0.2, ..full }
         } else {
             full
         };
+        augment_config.rotation_deg = 0.0;
+        // SURF=1: the demo's surface colours re-textured (vgs_learn::surface).
+        augment_config.surface = std::env::var("SURF").is_ok();
         let augment = FrameAugment {
             patch: &fc.patch,
             config: &augment_config,
             seeds: ts.iter().map(|&t| (it * 1000 + t) as u64).collect(),
+            surface: Some(&demo.surface),
         };
         let stats = frame_stats_with(net, &subset, &cfg, Some(&augment)).unwrap();
         let mut loss = Vec::new();
@@ -132,6 +136,8 @@ fn main() {
             let v = common::render(task, setting, seed, 150, 640, 480);
             let mut correct = Vec::new();
             let mut covered = 0;
+            // Wrong top-1s by the roles they touch: neither, role 0 only, role 1 only.
+            let mut hits = [0usize; 4];
             let mut test_front = FrontEnd::new(&fc, &skill).unwrap();
             for (f, image) in v.images.iter().enumerate() {
                 let mut prepared = test_front.frame(image).unwrap();
@@ -145,12 +151,18 @@ fn main() {
                 let out = inference.infer_prepared(&prepared).unwrap();
                 let pts: Vec<vgs_geometry::Point2<f64>> =
                     out[0].points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
-                correct.push(out[0].valid && v.correct(f, 0, &pts));
+                let right = out[0].valid && v.correct(f, 0, &pts);
+                if !right {
+                    let roles = v.roles_hit(f, 0, &pts);
+                    hits[usize::from(roles.first() == Some(&true)) + 2 * usize::from(roles.get(1) == Some(&true))] += 1;
+                }
+                correct.push(right);
             }
             println!(
-                "{setting} {seed}: acc {:.1}% (frames with a correct candidate: {covered} of {})",
+                "{setting} {seed}: acc {:.1}% (frames with a correct candidate: {covered} of {}; wrong top-1 touching neither / role 0 / role 1 / both roles: {:?})",
                 vgs_geometry::metrics::acc(&correct),
-                v.images.len()
+                v.images.len(),
+                hits
             );
         }
     }

@@ -1,6 +1,7 @@
-//! Augmentation of a frame's patches during training: photometric (off by default) and a
+//! Augmentation of a frame's patches during training: photometric (off by default), a
 //! per-patch rotation ([`AugmentConfig::rotation_deg`], ±35° by default since session 5, not
-//! for segment endpoints; see "Rotation" below).
+//! for segment endpoints; see "Rotation" below) and the surface randomisation of
+//! [`crate::surface`] ([`AugmentConfig::surface`], off by default: measured there).
 //!
 //! **Why it exists, and why it is off (measured).** One demo shows one table and one light.
 //! With the encoder's convolutions frozen (a bug until session 2), a supervised check with the
@@ -80,6 +81,8 @@ use serde::{Deserialize, Serialize};
 use vgs_vision::PatchConfig;
 
 use crate::error::{LearnError, Result};
+use crate::surface::{randomise_surface, SurfaceColours, SurfaceTexture};
+use vgs_geometry::Point2;
 
 /// Ranges of the random colour transform (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -103,6 +106,15 @@ pub struct AugmentConfig {
     pub offset: f32,
     /// Pixel noise standard deviation ([0, 1] scale). Default 0.02.
     pub noise: f32,
+    /// Re-texture the demo's surface colours (the table) in the training patches
+    /// ([`crate::surface`]), whether or not `enabled` is. Default false: measured, it costs
+    /// random-target more than it gains on background (module docs of [`crate::surface`]).
+    pub surface: bool,
+    /// Probability that a frame's surface is re-textured. Default 0.8.
+    pub surface_probability: f32,
+    /// Largest distance ([0, 1] RGB) of a pixel from a surface colour to count as surface.
+    /// Default 0.12.
+    pub surface_distance: f32,
 }
 
 impl Default for AugmentConfig {
@@ -116,6 +128,9 @@ impl Default for AugmentConfig {
             gain: 0.3,
             offset: 0.05,
             noise: 0.02,
+            surface: false,
+            surface_probability: 0.8,
+            surface_distance: 0.12,
         }
     }
 }
@@ -129,14 +144,32 @@ impl AugmentConfig {
         Self { rotation_deg, ..*self }
     }
 
+    /// Whether any part of the augmentation changes patches.
+    pub fn any(&self) -> bool {
+        self.enabled || self.rotation_deg > 0.0 || self.surface
+    }
+
     /// Checks ranges.
     pub fn validate(&self) -> Result<()> {
-        let fields = [self.hue, self.saturation, self.gain, self.offset, self.noise, self.rotation_deg];
-        if fields.iter().all(|v| v.is_finite() && *v >= 0.0) && self.saturation <= 1.0 && self.gain < 1.0 {
+        let fields = [
+            self.hue,
+            self.saturation,
+            self.gain,
+            self.offset,
+            self.noise,
+            self.rotation_deg,
+            self.surface_probability,
+            self.surface_distance,
+        ];
+        if fields.iter().all(|v| v.is_finite() && *v >= 0.0)
+            && self.saturation <= 1.0
+            && self.gain < 1.0
+            && self.surface_probability <= 1.0
+        {
             Ok(())
         } else {
             Err(LearnError::InvalidConfig(
-                "augment: all ranges (rotation included) finite and ≥ 0, saturation ≤ 1, gain < 1".into(),
+                "augment: all ranges (rotation, surface included) finite and ≥ 0, saturation ≤ 1, gain < 1, surface_probability ≤ 1".into(),
             ))
         }
     }
@@ -192,10 +225,33 @@ pub fn hue_saturation_matrix(theta: f32, saturation: f32) -> [[f32; 3]; 3] {
     m
 }
 
-/// Applies one random transform per frame to `patches` (`[count][3][S][S]`, normalised with
-/// `patch`), drawn from `seed`.
-pub fn augment_patches(patches: &mut [f32], patch: &PatchConfig, config: &AugmentConfig, seed: u64) {
+/// One frame's surface: its patches' centre points and the demo's surface colours.
+#[derive(Debug, Clone, Copy)]
+pub struct FrameSurface<'a> {
+    /// The point each patch is cropped around (`KernelFrame::points`).
+    pub points: &'a [Point2<f64>],
+    /// The demo's surface colours.
+    pub colours: &'a SurfaceColours,
+}
+
+/// Applies one frame's augmentation to `patches` (`[count][3][S][S]`, normalised with
+/// `patch`), drawn from `seed`: the surface texture first (it is laid out in image
+/// coordinates), then each patch's rotation, then the colour transform.
+pub fn augment_patches(
+    patches: &mut [f32],
+    patch: &PatchConfig,
+    config: &AugmentConfig,
+    seed: u64,
+    surface: Option<FrameSurface<'_>>,
+) {
     let plane = patch.size * patch.size;
+    if let (true, Some(frame)) = (config.surface, surface) {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x2545_f491_4f6c_dd1d);
+        if rng.random::<f32>() < config.surface_probability {
+            let texture = SurfaceTexture::draw(&mut rng);
+            randomise_surface(patches, frame.points, patch, frame.colours, config.surface_distance, &texture);
+        }
+    }
     if config.rotation_deg > 0.0 {
         let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5bd1_e995);
         let half = config.rotation_deg.to_radians();
@@ -290,17 +346,54 @@ mod tests {
         let original = normalise(&raw);
         let config = AugmentConfig { enabled: true, noise: 0.0, ..AugmentConfig::default() };
         let (mut a, mut b, mut c) = (original.clone(), original.clone(), original.clone());
-        augment_patches(&mut a, &patch, &config, 7);
-        augment_patches(&mut b, &patch, &config, 7);
-        augment_patches(&mut c, &patch, &config, 8);
+        augment_patches(&mut a, &patch, &config, 7, None);
+        augment_patches(&mut b, &patch, &config, 7, None);
+        augment_patches(&mut c, &patch, &config, 8, None);
         assert_eq!(a, b);
         assert_ne!(a, c);
         assert_ne!(a, original);
         let mut off = original.clone();
-        augment_patches(&mut off, &patch, &AugmentConfig { enabled: false, rotation_deg: 0.0, ..config }, 7);
+        augment_patches(&mut off, &patch, &AugmentConfig { enabled: false, rotation_deg: 0.0, ..config }, 7, None);
         assert_eq!(off, original);
         assert!(AugmentConfig { gain: 1.5, ..config }.validate().is_err());
         assert!(AugmentConfig { rotation_deg: -1.0, ..config }.validate().is_err());
+    }
+
+    /// The surface randomisation runs only when asked, with a frame's surface at hand, and at
+    /// probability 0 never; it changes surface-coloured pixels and leaves the others.
+    #[test]
+    fn surface_randomisation_follows_its_switches() {
+        let patch = PatchConfig { size: 4, ..PatchConfig::default() };
+        let brown = [0.55f32, 0.38, 0.22];
+        let blue = [0.1f32, 0.2, 0.8];
+        // One patch: left half brown (the surface), right half blue.
+        let mut original = vec![0.0f32; 48];
+        for p in 0..16 {
+            let colour = if p % 4 < 2 { brown } else { blue };
+            (0..3).for_each(|c| original[c * 16 + p] = (colour[c] - patch.mean[c]) / patch.std[c]);
+        }
+        let colours = SurfaceColours { centres: vec![brown] };
+        let points = [Point2::new(20.0, 20.0)];
+        let frame = || Some(FrameSurface { points: &points, colours: &colours });
+        let on =
+            AugmentConfig { rotation_deg: 0.0, surface: true, surface_probability: 1.0, ..AugmentConfig::default() };
+        assert!(on.any() && !AugmentConfig { rotation_deg: 0.0, ..AugmentConfig::default() }.any());
+        let run = |config: &AugmentConfig, surface: Option<FrameSurface<'_>>| {
+            let mut data = original.clone();
+            augment_patches(&mut data, &patch, config, 5, surface);
+            data
+        };
+        let changed = run(&on, frame());
+        let moved: Vec<bool> = (0..16).map(|p| (0..3).any(|c| changed[c * 16 + p] != original[c * 16 + p])).collect();
+        // A random texture could match brown by chance on some pixel, not on all eight.
+        assert!(moved.iter().enumerate().filter(|(p, _)| p % 4 < 2).filter(|(_, m)| **m).count() >= 7, "{moved:?}");
+        assert!(moved.iter().enumerate().all(|(p, m)| p % 4 < 2 || !m), "blue pixels stay: {moved:?}");
+        assert_eq!(run(&on, frame()), changed, "seeded");
+        assert_eq!(run(&on, None), original, "no surface colours, no change");
+        assert_eq!(run(&AugmentConfig { surface_probability: 0.0, ..on }, frame()), original);
+        assert_eq!(run(&AugmentConfig { surface: false, ..on }, frame()), original);
+        assert!(AugmentConfig { surface_probability: 1.5, ..on }.validate().is_err());
+        assert!(AugmentConfig { surface_distance: f32::NAN, ..on }.validate().is_err());
     }
 
     /// Kernels fed by segment endpoints train without rotation unless asked to.
@@ -336,9 +429,9 @@ mod tests {
         let config = AugmentConfig { rotation_deg: 90.0, ..AugmentConfig::default() };
         let p = PatchConfig { size, ..PatchConfig::default() };
         let (mut a, mut b, mut c) = (original.clone(), original.clone(), original.clone());
-        augment_patches(&mut a, &p, &config, 3);
-        augment_patches(&mut b, &p, &config, 3);
-        augment_patches(&mut c, &p, &config, 4);
+        augment_patches(&mut a, &p, &config, 3, None);
+        augment_patches(&mut b, &p, &config, 3, None);
+        augment_patches(&mut c, &p, &config, 4, None);
         assert_eq!(a, b);
         assert_ne!(a, original);
         assert_ne!(a, c);

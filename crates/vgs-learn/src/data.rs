@@ -6,7 +6,9 @@
 //! through `vgs_vision::open`; [`Demo::from_images`] takes images in memory). Keypoints are
 //! detected once per frame with `N` = the largest keypoint kernel's `max_points`; each kernel
 //! uses its strongest `max_points`. l2l kernels with `source = segments` take the endpoints of
-//! the longest `max_points` line segments. A candidate whose error is undefined (a degenerate
+//! the longest `max_points` line segments; p2c kernels with `source = keypoints+ellipses` add
+//! five points on each of the `max_ellipses` best detected ellipses
+//! (`vgs_vision::EllipseDetector`). A candidate whose error is undefined (a degenerate
 //! conic, …) is dropped here, so every stored candidate has an error.
 
 use std::path::Path;
@@ -14,13 +16,18 @@ use std::path::Path;
 use image::{GrayImage, RgbImage};
 use serde::{Deserialize, Serialize};
 use vgs_geometry::candidates::{
-    enumerate_point_candidates, enumerate_point_line_candidates, enumerate_segment_pairs, segment_endpoints,
+    enumerate_point_candidates, enumerate_point_conic_candidates, enumerate_point_line_candidates,
+    enumerate_segment_pairs, segment_endpoints,
 };
 use vgs_geometry::{kernel_error, ErrorVec, KernelKind, Point2};
-use vgs_vision::{DetectorConfig, KeypointDetector, LineConfig, LineDetector, PatchConfig, PatchExtractor};
+use vgs_vision::{
+    DetectorConfig, EllipseConfig, EllipseDetector, KeypointDetector, LineConfig, LineDetector, PatchConfig,
+    PatchExtractor,
+};
 
 use crate::error::{LearnError, Result};
 use crate::skill::{KernelSettings, PointSource, Skill};
+use crate::surface::{SurfaceColours, SURFACE_SHARE};
 
 /// Detector, patch and line settings shared by a skill's kernels (stored in model files).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -33,6 +40,8 @@ pub struct FrontEndConfig {
     pub patch: PatchConfig,
     /// Line segments (l2l kernels).
     pub lines: LineConfig,
+    /// Ellipses (p2c kernels with `source = "keypoints+ellipses"`).
+    pub ellipses: EllipseConfig,
 }
 
 /// One kernel's view of one frame.
@@ -81,6 +90,7 @@ pub struct FrontEnd {
     detector: KeypointDetector,
     patches: PatchExtractor,
     lines: Option<LineDetector>,
+    ellipses: Option<EllipseDetector>,
 }
 
 impl FrontEnd {
@@ -95,7 +105,7 @@ impl FrontEnd {
             .kernels
             .iter()
             .filter_map(|k| match k.source {
-                PointSource::Keypoints => None,
+                PointSource::Keypoints | PointSource::KeypointsEllipses => None,
                 PointSource::Segments => Some(k.max_points),
                 PointSource::KeypointsSegments => Some(k.max_segments),
             })
@@ -107,7 +117,17 @@ impl FrontEnd {
             }
             None => None,
         };
+        let ellipses_needed =
+            skill.kernels.iter().filter(|k| k.source == PointSource::KeypointsEllipses).map(|k| k.max_ellipses).max();
+        let ellipses = match ellipses_needed {
+            Some(n) => {
+                config.ellipses.max_ellipses = config.ellipses.max_ellipses.max(n);
+                Some(EllipseDetector::new(config.ellipses.clone())?)
+            }
+            None => None,
+        };
         Ok(Self {
+            ellipses,
             detector: KeypointDetector::new(config.detector.clone())?,
             patches: PatchExtractor::new(config.patch.clone())?,
             lines,
@@ -133,6 +153,10 @@ impl FrontEnd {
             Some(detector) => detector.detect(image),
             None => Vec::new(),
         };
+        let ellipses = match &mut self.ellipses {
+            Some(detector) => detector.detect(image),
+            None => Vec::new(),
+        };
         let mut out = Vec::with_capacity(self.skill.kernels.len());
         for settings in &self.skill.kernels {
             // The kernel's keypoints, then its segments: the point list is the keypoints'
@@ -142,7 +166,9 @@ impl FrontEnd {
                 segments[..segments.len().min(n)].iter().map(|s| s.endpoints()).collect()
             };
             let (kept, ends) = match settings.source {
-                PointSource::Keypoints => (used_keypoints(settings.max_points), Vec::new()),
+                PointSource::Keypoints | PointSource::KeypointsEllipses => {
+                    (used_keypoints(settings.max_points), Vec::new())
+                }
                 PointSource::Segments => (&keypoints[..0], used_ends(settings.max_points)),
                 PointSource::KeypointsSegments => {
                     (used_keypoints(settings.max_points), used_ends(settings.max_segments))
@@ -150,6 +176,12 @@ impl FrontEnd {
             };
             let mut points: Vec<Point2<f64>> = kept.iter().map(|k| k.position()).collect();
             points.extend(segment_endpoints(&ends));
+            // Then five points on each used ellipse (`enumerate_point_conic_candidates`).
+            let used_ellipses = match settings.source {
+                PointSource::KeypointsEllipses => &ellipses[..ellipses.len().min(settings.max_ellipses)],
+                _ => &ellipses[..0],
+            };
+            points.extend(used_ellipses.iter().flat_map(|e| e.conic_points()));
             let mut anchors = kept.to_vec();
             anchors.extend(points[kept.len()..].iter().map(|p| vgs_vision::Keypoint {
                 x: p.x as f32,
@@ -158,7 +190,7 @@ impl FrontEnd {
             }));
             let patches = self.patches.extract(image, &anchors).data;
             let mut frame = KernelFrame { points, patches, ..KernelFrame::default() };
-            fill_candidates(settings, kept.len(), &ends, &mut frame)?;
+            fill_candidates(settings, kept.len(), &ends, used_ellipses.len(), &mut frame)?;
             out.push(frame);
         }
         Ok(out)
@@ -166,11 +198,13 @@ impl FrontEnd {
 }
 
 /// Enumerates the candidates of `frame.points` — its first `keypoint_count` points keypoints,
-/// then the endpoints of `segments` — and keeps those with a defined error.
+/// then the endpoints of `segments`, then five points on each of `ellipse_count` ellipses —
+/// and keeps those with a defined error.
 fn fill_candidates(
     settings: &KernelSettings,
     keypoint_count: usize,
     segments: &[[Point2<f64>; 2]],
+    ellipse_count: usize,
     frame: &mut KernelFrame,
 ) -> Result<()> {
     let config = settings.candidate_config();
@@ -179,6 +213,9 @@ fn fill_candidates(
         PointSource::Segments => Box::new(enumerate_segment_pairs(segments, &config)?),
         PointSource::KeypointsSegments => {
             Box::new(enumerate_point_line_candidates(&frame.points[..keypoint_count], segments, &config)?)
+        }
+        PointSource::KeypointsEllipses => {
+            Box::new(enumerate_point_conic_candidates(keypoint_count, ellipse_count, &config)?.into_iter())
         }
     };
     let kind: KernelKind = settings.kind;
@@ -210,6 +247,9 @@ pub struct Demo {
     /// The grey (BT.601 luma) frames, kept for the trainer's tracked error changes
     /// ([`crate::motion`]): 0.3 MB per 640×480 frame.
     pub grays: Vec<GrayImage>,
+    /// The dominant colours of the first frame (the table, the wall), for the training
+    /// augmentation's surface randomisation ([`crate::surface`]).
+    pub surface: SurfaceColours,
 }
 
 impl Demo {
@@ -220,6 +260,9 @@ impl Demo {
     {
         let mut demo = Demo::default();
         for (i, image) in images.into_iter().enumerate() {
+            if i == 0 {
+                demo.surface = SurfaceColours::fit(&image, SURFACE_SHARE);
+            }
             demo.frames.push(front.frame(&image)?);
             demo.grays.push(vgs_vision::gray::to_gray(&image));
             demo.source_indices.push(i);
@@ -238,6 +281,9 @@ impl Demo {
         let mut demo = Demo::default();
         for frame in vgs_vision::open(path, options)? {
             let frame = frame?;
+            if demo.frames.is_empty() {
+                demo.surface = SurfaceColours::fit(&frame.image, SURFACE_SHARE);
+            }
             demo.frames.push(front.frame(&frame.image)?);
             demo.grays.push(vgs_vision::gray::to_gray(&frame.image));
             demo.source_indices.push(frame.index);

@@ -13,6 +13,7 @@
 //! | [`chain`] | chained point tracks for long transitions (shared tracks, covered points end; `RewardForm::Chained`) |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure switches |
 //! | [`augment`] | augmentation of training patches: a random colour transform per frame (off by default) and a per-patch rotation (±35° by default since session 5, not for segment endpoints), both measured |
+//! | [`surface`] | surface randomisation: the demo's dominant colours (the table) re-textured in training patches |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
 //! | [`best`] | the best weights of a run by the running mean of `J` (handed back at the end) |
 //! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
@@ -397,6 +398,7 @@ pub mod inmaxent;
 pub mod motion;
 pub mod objective;
 pub mod skill;
+pub mod surface;
 pub mod train;
 
 pub use data::{Demo, FrontEnd, FrontEndConfig, KernelFrame};

@@ -255,6 +255,8 @@ pub struct FrameAugment<'a> {
     pub config: &'a crate::augment::AugmentConfig,
     /// One seed per frame of the batch.
     pub seeds: Vec<u64>,
+    /// The demo's surface colours, for [`crate::augment::AugmentConfig::surface`].
+    pub surface: Option<&'a crate::surface::SurfaceColours>,
 }
 
 /// Runs the network on `frames` (one encoder call, one graph-network call) and returns each
@@ -283,7 +285,8 @@ pub fn frame_stats_with(
         patches.extend_from_slice(&frame.patches);
         if let Some(a) = augment {
             let seed = a.seeds.get(i).copied().unwrap_or(i as u64);
-            crate::augment::augment_patches(&mut patches[start..], a.patch, a.config, seed);
+            let surface = a.surface.map(|colours| crate::augment::FrameSurface { points: &frame.points, colours });
+            crate::augment::augment_patches(&mut patches[start..], a.patch, a.config, seed, surface);
         }
         described.push(FrameCandidates {
             indices: &frame.candidates,

@@ -10,10 +10,11 @@
 //! [[kernel]]
 //! kind = "p2p"            # p2p | p2l | l2l | p2c (required)
 //! name = "tip"            # optional, default: the kind; unique in the skill
-//! source = "keypoints"    # keypoints | segments (l2l only) | keypoints+segments (p2l only);
-//!                         # default: segments for l2l
+//! source = "keypoints"    # keypoints | segments (l2l only) | keypoints+segments (p2l only)
+//!                         # | keypoints+ellipses (p2c only); default: segments for l2l
 //! max_points = 60         # keypoints (or segments) used, strongest first
 //! max_segments = 30       # segments used by keypoints+segments, longest first
+//! max_ellipses = 8        # ellipses used by keypoints+ellipses, best covered first
 //! max_candidates = 120000 # cap on candidates per frame (vgs-geometry's cap rule)
 //! min_point_separation_px = 5.0
 //! min_line_length_px = 8.0
@@ -45,6 +46,14 @@ pub enum PointSource {
     /// `enumerate_point_line_candidates`).
     #[serde(rename = "keypoints+segments")]
     KeypointsSegments,
+    /// Keypoints for the point role, five points on a detected ellipse for the conic role
+    /// (p2c only: a candidate is a keypoint onto an ellipse, `vgs_vision::EllipseDetector`).
+    #[serde(rename = "keypoints+ellipses")]
+    KeypointsEllipses,
+}
+
+fn default_max_ellipses() -> usize {
+    8
 }
 
 fn default_max_segments() -> usize {
@@ -66,6 +75,9 @@ pub struct KernelSettings {
     /// Segments used by [`PointSource::KeypointsSegments`], longest first. Default 30.
     #[serde(default = "default_max_segments")]
     pub max_segments: usize,
+    /// Ellipses used by [`PointSource::KeypointsEllipses`], best covered first. Default 8.
+    #[serde(default = "default_max_ellipses")]
+    pub max_ellipses: usize,
     /// Cap on the unfiltered candidate count per frame.
     pub max_candidates: u64,
     /// Points closer than this to a stronger one are dropped, pixels.
@@ -91,6 +103,7 @@ impl KernelSettings {
             source,
             max_points,
             max_segments: default_max_segments(),
+            max_ellipses: default_max_ellipses(),
             max_candidates: geometry.max_candidates,
             min_point_separation_px: geometry.min_point_separation_px,
             min_line_length_px: geometry.min_line_length_px,
@@ -119,8 +132,14 @@ impl KernelSettings {
         if self.source == PointSource::KeypointsSegments && self.kind != KernelKind::P2l {
             return bad(format!("source = keypoints+segments needs kind p2l, not {}", self.kind));
         }
+        if self.source == PointSource::KeypointsEllipses && self.kind != KernelKind::P2c {
+            return bad(format!("source = keypoints+ellipses needs kind p2c, not {}", self.kind));
+        }
         if self.max_segments == 0 || self.max_segments > 10_000 {
             return bad("max_segments must be in 1..=10000".into());
+        }
+        if self.max_ellipses == 0 || self.max_ellipses > 1_000 {
+            return bad("max_ellipses must be in 1..=1000".into());
         }
         if self.name.is_empty() || self.name.contains(['.', '/']) {
             return bad("name must be non-empty without '.' or '/'".into());
@@ -180,8 +199,11 @@ impl Skill {
                     Some("keypoints") => PointSource::Keypoints,
                     Some("segments") => PointSource::Segments,
                     Some("keypoints+segments") => PointSource::KeypointsSegments,
+                    Some("keypoints+ellipses") => PointSource::KeypointsEllipses,
                     Some(other) => {
-                        return Err(bad(format!("unknown source {other:?} (keypoints, segments, keypoints+segments)")))
+                        return Err(bad(format!(
+                            "unknown source {other:?} (keypoints, segments, keypoints+segments, keypoints+ellipses)"
+                        )))
                     }
                 };
                 Ok(KernelSettings {
@@ -190,6 +212,7 @@ impl Skill {
                     source,
                     max_points: k.max_points.unwrap_or(d.max_points),
                     max_segments: k.max_segments.unwrap_or(d.max_segments),
+                    max_ellipses: k.max_ellipses.unwrap_or(d.max_ellipses),
                     max_candidates: k.max_candidates.unwrap_or(d.max_candidates),
                     min_point_separation_px: k.min_point_separation_px.unwrap_or(d.min_point_separation_px),
                     min_line_length_px: k.min_line_length_px.unwrap_or(d.min_line_length_px),
@@ -248,6 +271,7 @@ struct KernelFile {
     source: Option<String>,
     max_points: Option<usize>,
     max_segments: Option<usize>,
+    max_ellipses: Option<usize>,
     max_candidates: Option<u64>,
     min_point_separation_px: Option<f64>,
     min_line_length_px: Option<f64>,
@@ -297,6 +321,27 @@ mod tests {
         assert_eq!(serde_json::from_str::<Skill>(&json).unwrap(), skill);
         let old = json.replace(",\"max_segments\":20", "");
         assert_eq!(serde_json::from_str::<Skill>(&old).unwrap().kernels[0].max_segments, 30);
+    }
+
+    /// p2c may take its conic from detected ellipses; the field round-trips, old model files
+    /// (without `max_ellipses`) load with the default, and other kinds refuse the source.
+    #[test]
+    fn p2c_from_keypoints_and_ellipses() {
+        let text = "name = \"x\"\n[[kernel]]\nkind = \"p2c\"\nsource = \"keypoints+ellipses\"\nmax_points = 40\nmax_ellipses = 5\n";
+        let skill = Skill::from_toml(text, Path::new("x.toml")).unwrap();
+        let k = &skill.kernels[0];
+        assert_eq!((k.source, k.max_points, k.max_ellipses), (PointSource::KeypointsEllipses, 40, 5));
+        let json = serde_json::to_string(&skill).unwrap();
+        assert!(json.contains("\"keypoints+ellipses\""), "{json}");
+        assert_eq!(serde_json::from_str::<Skill>(&json).unwrap(), skill);
+        let old = json.replace(",\"max_ellipses\":5", "");
+        assert_eq!(serde_json::from_str::<Skill>(&old).unwrap().kernels[0].max_ellipses, 8);
+        for bad in [
+            "name = \"x\"\n[[kernel]]\nkind = \"p2l\"\nsource = \"keypoints+ellipses\"\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2c\"\nsource = \"keypoints+ellipses\"\nmax_ellipses = 0\n",
+        ] {
+            assert!(Skill::from_toml(bad, Path::new("bad.toml")).is_err(), "{bad}");
+        }
     }
 
     #[test]

@@ -386,10 +386,11 @@ pub fn train(
             wanted.dedup();
             let subset: Vec<&KernelFrame> = wanted.iter().map(|&t| frames[t]).collect();
             let position = |t: usize| wanted.binary_search(&t).unwrap_or(0);
-            let augment = (kernel_augment.enabled || kernel_augment.rotation_deg > 0.0).then(|| FrameAugment {
+            let augment = kernel_augment.any().then(|| FrameAugment {
                 patch: &front.patch,
                 config: &kernel_augment,
                 seeds: wanted.iter().map(|&t| mix(config.seed, k as u64, (it * frames.len() + t) as u64, 3)).collect(),
+                surface: Some(&demo.surface),
             });
             let stats = frame_stats_with(net, &subset, &config.objective, augment.as_ref())?;
             let batch_pairs: Vec<(usize, usize)> =

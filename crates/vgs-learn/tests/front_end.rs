@@ -1,9 +1,9 @@
-//! The front end's p2l candidates from keypoints onto detected segments
-//! (`source = "keypoints+segments"`).
+//! The front end: p2l candidates from keypoints onto detected segments
+//! (`source = "keypoints+segments"`), and the demo's surface colours.
 mod common;
 
 use vgs_geometry::{kernel_error, KernelKind};
-use vgs_learn::data::{FrontEnd, FrontEndConfig};
+use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
 use vgs_learn::{PointSource, Skill};
 use vgs_sim::{Setting, Task};
 
@@ -30,4 +30,52 @@ fn p2l_pairs_keypoints_with_segments_and_holds_the_truth_at_the_goal() {
     assert!(frame.len() <= first_end * (n - first_end) / 2);
     let correct = (0..frame.len()).filter(|&c| video.correct(last, 0, &frame.candidate_points(c))).count();
     assert!(correct > 0, "no keypoint onto the ruler's edge segment at the goal");
+}
+
+/// The demo's surface colours (for the training augmentation's surface randomisation) are
+/// the wood table's, fitted on the first frame: brown, and neither the blue cap nor the white
+/// pen; a `background` demo's blue fabric is found instead.
+#[test]
+fn a_demo_knows_its_table_colours() {
+    let skill = Skill::builtin("insertion").unwrap();
+    let fc = FrontEndConfig::default();
+    let fit = |setting, seed| {
+        let video = common::render(Task::Insertion, setting, seed, 2, 640, 480);
+        let mut front = FrontEnd::new(&fc, &skill).unwrap();
+        Demo::from_images(video.images, &mut front, &mut |_| {}).unwrap().surface.centres
+    };
+    let wood = fit(Setting::Default, 1);
+    assert!(wood.len() >= 2, "{wood:?}");
+    // Every centre is brown (red > green > blue), far from the cap's blue and the pen's white.
+    assert!(wood.iter().all(|c| c[0] > c[1] + 0.08 && c[1] > c[2] + 0.08), "{wood:?}");
+    let fabric = fit(Setting::Background, 11);
+    assert!(!fabric.is_empty() && fabric.iter().all(|c| c[2] > c[0] + 0.15), "{fabric:?}");
+}
+
+/// p2c from keypoints onto detected ellipses: each candidate is a keypoint and five points of
+/// one ellipse, its stored error is the kernel's, and on Rim's first frames some candidate is
+/// the stylus tip onto the marker's rim.
+#[test]
+fn p2c_pairs_keypoints_with_ellipses_and_holds_the_truth() {
+    let mut skill = Skill::builtin("rim").unwrap();
+    skill.kernels[0].source = PointSource::KeypointsEllipses;
+    skill.kernels[0].max_points = 40;
+    let video = common::render(Task::Rim, Setting::Default, 1, 20, 640, 480);
+    let mut front = FrontEnd::new(&FrontEndConfig::default(), &skill).unwrap();
+    for t in [0, 5] {
+        let frame = front.frame(&video.images[t]).unwrap().remove(0);
+        let n = frame.points.len();
+        let first_conic = frame.candidates.chunks_exact(6).map(|c| c[1] as usize).min().unwrap();
+        let ellipses = (n - first_conic) / 5;
+        assert!((n - first_conic) % 5 == 0 && (1..=8).contains(&ellipses), "{first_conic} of {n}");
+        assert_eq!(frame.len(), first_conic * ellipses, "every keypoint onto every ellipse");
+        for (c, idx) in frame.candidates.chunks_exact(6).enumerate() {
+            assert!((idx[0] as usize) < first_conic);
+            assert!((1..6).all(|k| idx[k] == idx[1] + k as u32 - 1) && (idx[1] as usize - first_conic) % 5 == 0);
+            let e = kernel_error(KernelKind::P2c, &frame.candidate_points(c)).unwrap();
+            assert!((e.norm() as f32 - frame.norms[c]).abs() < 1e-3);
+        }
+        let correct = (0..frame.len()).filter(|&c| video.correct(t, 0, &frame.candidate_points(c))).count();
+        assert!(correct > 0, "frame {t}: no keypoint onto the rim's ellipse");
+    }
 }

@@ -8,7 +8,10 @@ use std::time::Duration;
 use vgs_vision::descriptors::{compute_sift, OrbConfig, OrbExtractor, SiftConfig};
 use vgs_vision::gray::to_gray;
 use vgs_vision::klt::{track_points, KltConfig, Pyramid};
-use vgs_vision::{DetectorConfig, KeypointDetector, LineConfig, LineDetector, PatchConfig, PatchExtractor};
+use vgs_vision::{
+    DetectorConfig, EllipseConfig, EllipseDetector, KeypointDetector, LineConfig, LineDetector, PatchConfig,
+    PatchExtractor,
+};
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -59,6 +62,8 @@ fn baselines_and_lines(c: &mut Criterion) {
     group.bench_function("lines L=40", |b| b.iter(|| lines.detect_gray(black_box(&gray))));
     let mut long = LineDetector::new(LineConfig { min_length: 20.0, ..LineConfig::default() }).unwrap();
     group.bench_function("lines L=40, min 20 px (before session 5)", |b| b.iter(|| long.detect_gray(black_box(&gray))));
+    let mut ellipses = EllipseDetector::new(EllipseConfig::default()).unwrap();
+    group.bench_function("ellipses E=8", |b| b.iter(|| ellipses.detect_gray(black_box(&gray))));
     let orb = OrbExtractor::new(OrbConfig::default()).unwrap();
     group.bench_function("steered BRIEF N=60", |b| b.iter(|| orb.compute(black_box(&gray), &keypoints)));
     group.bench_function("SIFT-like N=60", |b| {

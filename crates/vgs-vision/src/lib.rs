@@ -12,6 +12,7 @@
 //! | [`keypoints`] | FAST-9 corners ranked by Harris, radius NMS, top-N, sub-pixel refinement ([`KeypointDetector`]) |
 //! | [`patches`] | S×S RGB patches around keypoints, normalised, in one `[N, 3, S, S]` `f32` buffer ([`PatchBatch`]) |
 //! | [`lines`] | LSD-style line segments (region growing + rectangle fit) for the l2l kernel ([`LineDetector`]) |
+//! | [`ellipses`] | ellipses from edge contours (RANSAC on five-point conics, perimeter coverage) for the p2c kernel ([`EllipseDetector`]) |
 //! | [`descriptors`] | Baseline2's hand-crafted descriptors: steered BRIEF (256 bits) and SIFT-like (128 floats), Hamming / L2 |
 //! | [`klt`] | Baseline1's pyramidal Lucas–Kanade tracker ([`KltTracker`]) |
 //! | [`overlay`] | drawing points, ranked associations, segments and 5×7-font labels; atomic PNG / GIF writers |
@@ -28,6 +29,7 @@
 
 pub mod atomic;
 pub mod descriptors;
+pub mod ellipses;
 pub mod error;
 pub mod features;
 pub mod gray;
@@ -38,6 +40,7 @@ pub mod overlay;
 pub mod patches;
 pub mod source;
 
+pub use ellipses::{detect_ellipses, DetectedEllipse, EllipseConfig, EllipseDetector};
 pub use error::VisionError;
 pub use features::{features, FeaturesConfig, FeaturesProgress, FeaturesSummary, OverlayOptions};
 pub use keypoints::{detect_keypoints, DetectorConfig, Keypoint, KeypointDetector};

@@ -230,3 +230,32 @@ fn keypoints_pair_with_every_segment_but_not_their_own_ends() {
     let bad = [Point2::new(f64::NAN, 0.0)];
     assert!(enumerate_point_line_candidates(&bad, &segments, &CandidateConfig::default()).is_err());
 }
+
+#[test]
+fn keypoints_pair_with_every_ellipse_in_canonical_form() {
+    use super::enumerate_point_conic_candidates;
+    let all = |n, e, config: &CandidateConfig| -> Vec<Vec<u32>> {
+        enumerate_point_conic_candidates(n, e, config)
+            .unwrap()
+            .iter()
+            .flat_map(|chunk| chunk.iter().map(<[u32]>::to_vec).collect::<Vec<_>>())
+            .collect()
+    };
+    // Points 0, 1 are keypoints; ellipse e has points 2 + 5e … 6 + 5e.
+    let two_by_two = all(2, 2, &CandidateConfig::default());
+    assert_eq!(
+        two_by_two,
+        vec![vec![0, 2, 3, 4, 5, 6], vec![0, 7, 8, 9, 10, 11], vec![1, 2, 3, 4, 5, 6], vec![1, 7, 8, 9, 10, 11]]
+    );
+    for candidate in &two_by_two {
+        assert_eq!(KernelKind::P2c.spec().canonical_form(candidate).unwrap(), *candidate);
+    }
+    // The cap keeps ⌊cap / N⌋ ellipses for all keypoints; chunks hold at most chunk_size.
+    let capped = CandidateConfig { max_candidates: 5, chunk_size: 2, ..CandidateConfig::default() };
+    let chunks = enumerate_point_conic_candidates(3, 4, &capped).unwrap();
+    assert!(chunks.iter().all(|c| c.len() <= 2));
+    assert_eq!(all(3, 4, &capped).len(), 3, "one ellipse for each of three keypoints");
+    assert!(all(0, 3, &CandidateConfig::default()).is_empty());
+    assert!(all(4, 0, &CandidateConfig::default()).is_empty());
+    assert!(enumerate_point_conic_candidates(1, 1, &CandidateConfig { chunk_size: 0, ..capped }).is_err());
+}

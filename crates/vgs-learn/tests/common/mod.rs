@@ -178,12 +178,19 @@ pub fn colour_blocks(width: u32, height: u32) -> RgbImage {
 }
 
 /// The examples' `P2LSEG=N` knob: p2l kernels take N keypoints onto the detected segments
-/// (`source = "keypoints+segments"`).
+/// (`source = "keypoints+segments"`); and `P2CELL=N`: p2c kernels take N keypoints onto the
+/// detected ellipses (`source = "keypoints+ellipses"`).
 pub fn p2l_from_segments(skill: &mut vgs_learn::Skill) {
-    if let Some(n) = std::env::var("P2LSEG").ok().and_then(|s| s.parse().ok()) {
-        for k in skill.kernels.iter_mut().filter(|k| k.kind == KernelKind::P2l) {
-            k.source = vgs_learn::PointSource::KeypointsSegments;
-            k.max_points = n;
+    let knobs = [
+        ("P2LSEG", KernelKind::P2l, vgs_learn::PointSource::KeypointsSegments),
+        ("P2CELL", KernelKind::P2c, vgs_learn::PointSource::KeypointsEllipses),
+    ];
+    for (knob, kind, source) in knobs {
+        if let Some(n) = std::env::var(knob).ok().and_then(|s| s.parse().ok()) {
+            for k in skill.kernels.iter_mut().filter(|k| k.kind == kind) {
+                k.source = source;
+                k.max_points = n;
+            }
         }
     }
 }

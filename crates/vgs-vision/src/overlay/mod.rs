@@ -18,6 +18,7 @@ pub mod write;
 
 pub use write::{write_png, GifFrame, GifWriter};
 
+use crate::ellipses::DetectedEllipse;
 use crate::keypoints::Keypoint;
 use crate::lines::LineSegment;
 use draw::{fill_disc, fill_rect, stroke_circle, stroke_line};
@@ -48,6 +49,23 @@ pub fn draw_points(image: &mut RgbImage, points: &[[f32; 2]], radius: f32, colou
     for &[x, y] in points {
         fill_disc(image, (x, y), radius + 1.0, HALO_COLOUR, 0.6);
         fill_disc(image, (x, y), radius, colour, 1.0);
+    }
+}
+
+/// Draws each ellipse as a closed polyline (one chord per ≈ 4 px of perimeter) with dots at
+/// its five conic points.
+pub fn draw_ellipses(image: &mut RgbImage, ellipses: &[DetectedEllipse], width: f32, colour: Rgb<u8>) {
+    for detected in ellipses {
+        let e = &detected.ellipse;
+        let chords = (e.perimeter() / 4.0).ceil().clamp(12.0, 400.0) as usize;
+        let ring = e.points(chords, 0.0);
+        for (k, a) in ring.iter().enumerate() {
+            let b = ring[(k + 1) % chords];
+            stroke_line(image, (a.x as f32, a.y as f32), (b.x as f32, b.y as f32), width, colour, 1.0);
+        }
+        for p in detected.conic_points() {
+            fill_disc(image, (p.x as f32, p.y as f32), 0.5 * width + 1.5, colour, 1.0);
+        }
     }
 }
 

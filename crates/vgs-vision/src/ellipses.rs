@@ -1,0 +1,411 @@
+//! Ellipses for the point-to-conic kernel: edge contours fitted by RANSAC, kept when edges
+//! cover enough of their perimeter.
+//!
+//! A conic role (the rim of a round marker, a cup's lip) is five points on one ellipse.
+//! Five keypoints rarely lie on the same rim (Rim's p2c held no correct candidate on any
+//! diagnosed frame at the learner's keypoint counts, session 4), so the p2c kernel can take
+//! its conic from detected ellipses instead (vgs-learn's `source = "keypoints+ellipses"`).
+//!
+//! Steps on the luma image:
+//! 1. Sobel gradient; edge pixels are local maxima of the magnitude along the gradient
+//!    (four directions), at least [`EllipseConfig::min_gradient`] grey levels per pixel;
+//! 2. 8-connected contours of edge pixels, each at least [`EllipseConfig::min_points`] long
+//!    and with a bounding box that an allowed ellipse arc could fill;
+//! 3. per contour, RANSAC: five random pixels of the contour, their conic
+//!    ([`vgs_geometry::Conic::fit_five_points`]), its inliers (Sampson distance within
+//!    [`EllipseConfig::inlier_px`]); the best real ellipse within the size bounds is refitted to
+//!    its inliers ([`vgs_geometry::Conic::fit_least_squares`]); then the same on what is left
+//!    of the contour, up to [`EllipseConfig::per_contour`] ellipses;
+//! 4. an ellipse is kept when edge pixels (of any contour: the stylus crossing a rim breaks
+//!    it) lie within 1.5 px of at least [`EllipseConfig::min_coverage`] of its perimeter,
+//!    sampled every pixel;
+//! 5. duplicates (centres and semi-axes within 2 px: a contour fitted twice, two arcs of one
+//!    rim) keep the longer covered arc; the [`EllipseConfig::max_ellipses`] with the longest
+//!    covered arc (coverage × perimeter) first, so a rim outranks the small closed blobs of a
+//!    print.
+//!
+//! Deterministic: the RANSAC samples come from [`EllipseConfig::seed`] and the contour's
+//! rank. Coordinates are pixel centres (`(i + 0.5, j + 0.5)`), no sub-pixel edge refinement:
+//! the least-squares refit over a contour averages the half-pixel quantisation out.
+
+use crate::gray::{to_gray, Gradients};
+use crate::VisionError;
+use image::{GrayImage, RgbImage};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use vgs_geometry::{Conic, Ellipse, Point2};
+
+/// Parameters of the ellipse detector.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct EllipseConfig {
+    /// Smallest gradient magnitude of an edge pixel, grey levels (0–255) per pixel. Default 12.
+    pub min_gradient: f32,
+    /// Fewest pixels of a contour, and of an ellipse's inliers. Default 20.
+    pub min_points: usize,
+    /// Smallest semi-minor axis, pixels. Default 4.
+    pub min_semi_axis: f32,
+    /// Largest semi-major axis, pixels. Default 200.
+    pub max_semi_axis: f32,
+    /// Largest ratio of the semi-major to the semi-minor axis. Default 6 (a circle seen 10°
+    /// above its plane).
+    pub max_axis_ratio: f32,
+    /// Largest Sampson distance of an inlier, pixels. Default 1.5.
+    pub inlier_px: f32,
+    /// Smallest fraction of the perimeter with an edge pixel within 1.5 px. Default 0.6.
+    pub min_coverage: f32,
+    /// RANSAC samples per contour and ellipse. Default 150.
+    pub iterations: usize,
+    /// Ellipses fitted per contour at most. Default 2.
+    pub per_contour: usize,
+    /// Keep at most this many ellipses. Default 8.
+    pub max_ellipses: usize,
+    /// Seed of the RANSAC samples. Default 0.
+    pub seed: u64,
+}
+
+impl Default for EllipseConfig {
+    fn default() -> Self {
+        Self {
+            min_gradient: 12.0,
+            min_points: 20,
+            min_semi_axis: 4.0,
+            max_semi_axis: 200.0,
+            max_axis_ratio: 6.0,
+            inlier_px: 1.5,
+            min_coverage: 0.6,
+            iterations: 150,
+            per_contour: 2,
+            max_ellipses: 8,
+            seed: 0,
+        }
+    }
+}
+
+impl EllipseConfig {
+    /// Checks that every value is in range.
+    pub fn validate(&self) -> Result<(), VisionError> {
+        let positive = |v: f32| v.is_finite() && v > 0.0;
+        let ok = self.min_gradient.is_finite()
+            && self.min_gradient >= 0.0
+            && self.min_points >= 5
+            && positive(self.min_semi_axis)
+            && positive(self.max_semi_axis)
+            && self.max_semi_axis >= self.min_semi_axis
+            && self.max_axis_ratio.is_finite()
+            && self.max_axis_ratio >= 1.0
+            && positive(self.inlier_px)
+            && (0.0..=1.0).contains(&self.min_coverage)
+            && self.iterations > 0
+            && self.per_contour > 0;
+        if ok {
+            Ok(())
+        } else {
+            Err(VisionError::InvalidConfig(format!(
+                "EllipseConfig out of range (min_gradient ≥ 0, min_points ≥ 5, 0 < min_semi_axis ≤ \
+                 max_semi_axis, max_axis_ratio ≥ 1, inlier_px > 0, min_coverage in [0, 1], \
+                 iterations and per_contour ≥ 1): {self:?}"
+            )))
+        }
+    }
+}
+
+/// A detected ellipse and how well edges support it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DetectedEllipse {
+    /// The ellipse.
+    pub ellipse: Ellipse,
+    /// Fraction of its perimeter with an edge pixel within 1.5 px.
+    pub coverage: f32,
+    /// Inliers of the contour it was fitted to.
+    pub inliers: usize,
+}
+
+impl DetectedEllipse {
+    /// Five points on the ellipse at parameters 0°, 72°, …, 288°: the conic nodes of a p2c
+    /// candidate (their order does not matter to the kernel).
+    pub fn conic_points(&self) -> [Point2<f64>; 5] {
+        let e = &self.ellipse;
+        std::array::from_fn(|k| e.point_at(std::f64::consts::TAU * k as f64 / 5.0))
+    }
+}
+
+/// Reusable ellipse detector (buffers kept between frames).
+#[derive(Debug, Clone)]
+pub struct EllipseDetector {
+    config: EllipseConfig,
+    gradients: Gradients,
+    /// 1 for an edge pixel, 2 once assigned to a contour.
+    edges: Vec<u8>,
+}
+
+const EDGE: u8 = 1;
+const TAKEN: u8 = 2;
+
+impl EllipseDetector {
+    /// A detector with the given configuration (validated).
+    pub fn new(config: EllipseConfig) -> Result<Self, VisionError> {
+        config.validate()?;
+        Ok(Self { config, gradients: Gradients::default(), edges: Vec::new() })
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &EllipseConfig {
+        &self.config
+    }
+
+    /// Ellipses of an RGB frame (via its luma).
+    pub fn detect(&mut self, image: &RgbImage) -> Vec<DetectedEllipse> {
+        self.detect_gray(&to_gray(image))
+    }
+
+    /// Ellipses of a grey image, longest covered arc first.
+    pub fn detect_gray(&mut self, gray: &GrayImage) -> Vec<DetectedEllipse> {
+        self.mark_edges(gray);
+        let (width, height) = (self.gradients.width, self.gradients.height);
+        let contours = self.contours();
+        // The edge map of every contour pixel, for the coverage test.
+        let covered = |x: f64, y: f64, edges: &[u8]| {
+            let (cx, cy) = (x.floor() as i64, y.floor() as i64);
+            (-1..=1).any(|dy| {
+                (-1..=1).any(|dx| {
+                    let (px, py) = (cx + dx, cy + dy);
+                    px >= 0 && py >= 0 && (px as usize) < width && (py as usize) < height && {
+                        edges[py as usize * width + px as usize] != 0
+                    }
+                })
+            })
+        };
+        let mut found: Vec<DetectedEllipse> = Vec::new();
+        for (rank, contour) in contours.iter().enumerate() {
+            let mut rng =
+                ChaCha8Rng::seed_from_u64(self.config.seed ^ (rank as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15));
+            let mut left: Vec<Point2<f64>> = contour.clone();
+            for _ in 0..self.config.per_contour {
+                if left.len() < self.config.min_points {
+                    break;
+                }
+                let Some((ellipse, inliers)) = self.ransac(&left, &mut rng) else { break };
+                let perimeter = ellipse.perimeter();
+                let samples = perimeter.ceil().max(8.0) as usize;
+                let hits = ellipse.points(samples, 0.0).iter().filter(|p| covered(p.x, p.y, &self.edges)).count();
+                let coverage = hits as f32 / samples as f32;
+                if coverage >= self.config.min_coverage && inliers.len() >= self.config.min_points {
+                    found.push(DetectedEllipse { ellipse, coverage, inliers: inliers.len() });
+                }
+                let mut is_inlier = vec![false; left.len()];
+                inliers.iter().for_each(|&i| is_inlier[i] = true);
+                left = left.into_iter().zip(is_inlier).filter(|(_, inlier)| !inlier).map(|(p, _)| p).collect();
+            }
+        }
+        // Longest covered arc first: a rim outranks the small closed blobs of a print.
+        let covered_length = |d: &DetectedEllipse| f64::from(d.coverage) * d.ellipse.perimeter();
+        found.sort_by(|a, b| covered_length(b).total_cmp(&covered_length(a)));
+        let mut kept: Vec<DetectedEllipse> = Vec::new();
+        for candidate in found {
+            let duplicate = kept.iter().any(|k| {
+                (k.ellipse.centre - candidate.ellipse.centre).norm() < 2.0
+                    && (k.ellipse.semi_axes.0 - candidate.ellipse.semi_axes.0).abs() < 2.0
+                    && (k.ellipse.semi_axes.1 - candidate.ellipse.semi_axes.1).abs() < 2.0
+            });
+            if !duplicate {
+                kept.push(candidate);
+            }
+        }
+        kept.truncate(self.config.max_ellipses);
+        kept
+    }
+
+    /// Edge pixels: gradient maxima along the (quantised) gradient direction.
+    fn mark_edges(&mut self, gray: &GrayImage) {
+        self.gradients.compute_into(gray);
+        let (width, height) = (self.gradients.width, self.gradients.height);
+        self.edges.clear();
+        self.edges.resize(width * height, 0);
+        if width < 3 || height < 3 {
+            return;
+        }
+        // Raw Sobel values are 8× a per-pixel grey-level derivative.
+        let threshold = (8.0 * self.config.min_gradient).powi(2);
+        let magnitude = |i: usize| {
+            let (gx, gy) = (self.gradients.gx[i] as f32, self.gradients.gy[i] as f32);
+            gx * gx + gy * gy
+        };
+        for y in 1..height - 1 {
+            for x in 1..width - 1 {
+                let i = y * width + x;
+                let m = magnitude(i);
+                if m < threshold {
+                    continue;
+                }
+                let (gx, gy) = (self.gradients.gx[i] as f32, self.gradients.gy[i] as f32);
+                // Neighbours along the gradient: horizontal, vertical or one of the diagonals.
+                let step = if gx.abs() > 2.414 * gy.abs() {
+                    1
+                } else if gy.abs() > 2.414 * gx.abs() {
+                    width
+                } else if (gx > 0.0) == (gy > 0.0) {
+                    width + 1
+                } else {
+                    width - 1
+                };
+                if m >= magnitude(i - step) && m > magnitude(i + step) {
+                    self.edges[i] = EDGE;
+                }
+            }
+        }
+    }
+
+    /// 8-connected contours of edge pixels (pixel centres), long enough and of a plausible
+    /// extent, in raster order of their first pixel.
+    fn contours(&mut self) -> Vec<Vec<Point2<f64>>> {
+        let (width, height) = (self.gradients.width, self.gradients.height);
+        let min_extent = f64::from(self.config.min_semi_axis);
+        let max_extent = 2.0 * f64::from(self.config.max_semi_axis) + 2.0;
+        let mut contours = Vec::new();
+        let mut stack = Vec::new();
+        for start in 0..width * height {
+            if self.edges[start] != EDGE {
+                continue;
+            }
+            self.edges[start] = TAKEN;
+            stack.push(start);
+            let mut pixels = Vec::new();
+            while let Some(i) = stack.pop() {
+                pixels.push(i);
+                let (x, y) = ((i % width) as i64, (i / width) as i64);
+                for dy in -1..=1 {
+                    for dx in -1..=1 {
+                        let (nx, ny) = (x + dx, y + dy);
+                        if nx < 0 || ny < 0 || nx as usize >= width || ny as usize >= height {
+                            continue;
+                        }
+                        let n = ny as usize * width + nx as usize;
+                        if self.edges[n] == EDGE {
+                            self.edges[n] = TAKEN;
+                            stack.push(n);
+                        }
+                    }
+                }
+            }
+            if pixels.len() < self.config.min_points {
+                continue;
+            }
+            let points: Vec<Point2<f64>> =
+                pixels.iter().map(|&i| Point2::new((i % width) as f64 + 0.5, (i / width) as f64 + 0.5)).collect();
+            let (lo, hi) = points
+                .iter()
+                .fold((Point2::new(f64::MAX, f64::MAX), Point2::new(f64::MIN, f64::MIN)), |(lo, hi), p| {
+                    (Point2::new(lo.x.min(p.x), lo.y.min(p.y)), Point2::new(hi.x.max(p.x), hi.y.max(p.y)))
+                });
+            let extent = (hi.x - lo.x).max(hi.y - lo.y);
+            if extent >= min_extent && extent <= max_extent {
+                contours.push(points);
+            }
+        }
+        contours
+    }
+
+    /// The best ellipse of `points` by RANSAC and its inliers (indices), refitted to them.
+    fn ransac(&self, points: &[Point2<f64>], rng: &mut ChaCha8Rng) -> Option<(Ellipse, Vec<usize>)> {
+        let tolerance = f64::from(self.config.inlier_px);
+        let inliers_of = |conic: &Conic| -> Vec<usize> {
+            (0..points.len())
+                .filter(|&i| conic.sampson_distance(&points[i]).is_ok_and(|d| d.abs() <= tolerance))
+                .collect()
+        };
+        let mut best: Option<(Conic, usize)> = None;
+        for _ in 0..self.config.iterations {
+            let mut sample = [Point2::origin(); 5];
+            for slot in sample.iter_mut() {
+                *slot = points[rng.random_range(0..points.len())];
+            }
+            let Some(conic) = conic_through_five(&sample) else { continue };
+            if !conic.ellipse().is_some_and(|e| self.allowed(&e)) {
+                continue;
+            }
+            let count = inliers_of(&conic).len();
+            if count >= self.config.min_points && best.as_ref().is_none_or(|(_, b)| count > *b) {
+                best = Some((conic, count));
+                if 10 * count >= 9 * points.len() {
+                    break; // nine in ten points on it: no sample will do much better
+                }
+            }
+        }
+        let (conic, _) = best?;
+        let inliers = inliers_of(&conic);
+        let subset: Vec<Point2<f64>> = inliers.iter().map(|&i| points[i]).collect();
+        // The refit over every inlier, unless it leaves the bounds (then the sample's conic).
+        let refit = Conic::fit_least_squares(&subset).ok().filter(|c| c.ellipse().is_some_and(|e| self.allowed(&e)));
+        let conic = refit.unwrap_or(conic);
+        let ellipse = conic.ellipse()?;
+        Some((ellipse, inliers_of(&conic)))
+    }
+
+    /// Within the size and shape bounds.
+    fn allowed(&self, e: &Ellipse) -> bool {
+        let (a, b) = e.semi_axes;
+        b >= f64::from(self.config.min_semi_axis)
+            && a <= f64::from(self.config.max_semi_axis)
+            && a <= f64::from(self.config.max_axis_ratio) * b
+    }
+}
+
+/// The conic through five points by Gaussian elimination on the normalised 5×6 design
+/// system. `vgs_geometry::Conic::fit_five_points` solves the same system by SVD with rank and
+/// degeneracy checks; in the RANSAC loop that SVD was ≈ 40 % of the detector's time (perf, four
+/// Rim frames), and a degenerate sample here only costs a rejected hypothesis (the ellipse
+/// test follows). `None` for coincident or rank-deficient samples.
+fn conic_through_five(sample: &[Point2<f64>; 5]) -> Option<Conic> {
+    let centroid = sample.iter().fold(nalgebra::Vector2::zeros(), |sum, p| sum + p.coords) / 5.0;
+    let spread = sample.iter().map(|p| (p.coords - centroid).norm()).sum::<f64>() / 5.0;
+    if spread < 1e-9 {
+        return None;
+    }
+    let scale = std::f64::consts::SQRT_2 / spread;
+    let mut rows = [[0.0f64; 6]; 5];
+    for (row, p) in rows.iter_mut().zip(sample) {
+        let (x, y) = ((p.x - centroid.x) * scale, (p.y - centroid.y) * scale);
+        *row = [x * x, x * y, y * y, x, y, 1.0];
+    }
+    // Row echelon form with partial pivoting; the one column without a pivot is free.
+    let mut pivots = [usize::MAX; 5];
+    let mut rank = 0;
+    for column in 0..6 {
+        if rank == 5 {
+            break;
+        }
+        let best = (rank..5).max_by(|&a, &b| rows[a][column].abs().total_cmp(&rows[b][column].abs()))?;
+        if rows[best][column].abs() < 1e-10 {
+            continue;
+        }
+        rows.swap(rank, best);
+        let pivot_row = rows[rank];
+        for (r, row) in rows.iter_mut().enumerate() {
+            if r != rank {
+                let factor = row[column] / pivot_row[column];
+                row.iter_mut().zip(&pivot_row).skip(column).for_each(|(v, p)| *v -= factor * p);
+            }
+        }
+        pivots[rank] = column;
+        rank += 1;
+    }
+    if rank < 5 {
+        return None;
+    }
+    let free = (0..6).find(|c| !pivots.contains(c))?;
+    let mut k = [0.0f64; 6];
+    k[free] = 1.0;
+    for (r, &column) in pivots.iter().enumerate() {
+        k[column] = -rows[r][free] / rows[r][column];
+    }
+    let normalised = Conic::from_coefficients(k).ok()?;
+    let t = nalgebra::Matrix3::new(scale, 0.0, -scale * centroid.x, 0.0, scale, -scale * centroid.y, 0.0, 0.0, 1.0);
+    Conic::from_matrix(t.transpose() * normalised.matrix() * t).ok()
+}
+
+/// Ellipses with a one-off detector.
+pub fn detect_ellipses(image: &RgbImage, config: &EllipseConfig) -> Result<Vec<DetectedEllipse>, VisionError> {
+    Ok(EllipseDetector::new(config.clone())?.detect(image))
+}
