@@ -1,10 +1,10 @@
 //! Prints the front-end coverage of every task (the numbers of the crate docs' table).
 //!
 //! `cargo run --release -p vgs-eval --example coverage_report -- [--frames 75] [--seed 1]
-//!  [--fast T] [--n N] [--nms R] [--lines points|segments] [--line-min L] [--max-lines M] [--line-gradient G] [--line-density D] [--cap] [--tasks a,b] [--setting S] [--robot]`
+//!  [--fast T] [--n N] [--nms R] [--lines points|segments] [--line-min L] [--max-lines M] [--line-gradient G] [--line-density D] [--cap] [--conics points|ellipses] [--tasks a,b] [--setting S] [--robot]`
 //! (`--cap`: the front end's default candidate cap instead of none)
 
-use vgs_eval::{scene_coverage, CoverageConfig, LineSource};
+use vgs_eval::{scene_coverage, ConicSource, CoverageConfig, LineSource};
 use vgs_sim::{build_scene, Demonstrator, SceneOptions, SceneSpec, Setting, Task};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -42,6 +42,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     match value("--lines").as_deref() {
         Some("points") => config.line_source = LineSource::Points,
         Some("segments") => config.line_source = LineSource::Segments,
+        _ => {}
+    }
+    match value("--conics").as_deref() {
+        Some("points") => config.conic_source = ConicSource::Points,
+        Some("ellipses") => config.conic_source = ConicSource::Ellipses,
         _ => {}
     }
     let tasks: Vec<Task> = match value("--tasks") {

@@ -10,7 +10,10 @@
 //!    [`CoverageConfig::candidates`] (its duplicate filter and cap included, so what is
 //!    measured is what a learner would be offered) — for l2l either pairs of detected line
 //!    segments, endpoints as each line's two points ([`LineSource::Segments`]), or the point
-//!    enumeration over keypoints ([`LineSource::Points`]);
+//!    enumeration over keypoints ([`LineSource::Points`]); for p2c either five keypoints
+//!    ([`ConicSource::Points`]) or each keypoint onto five points of each detected ellipse
+//!    ([`ConicSource::Ellipses`], `vgs_vision::EllipseDetector`, the learner's
+//!    `source = "keypoints+ellipses"`);
 //! 4. stops at the first candidate the [`crate::correct`] predicate accepts. The search is
 //!    pruned but exact: only the enumeration's used points near one of the kernel's regions
 //!    can form a correct candidate, so only candidates over them are visited (and none when a
@@ -34,12 +37,14 @@ use image::RgbImage;
 use nalgebra::Point2;
 use rayon::prelude::*;
 use serde::Serialize;
-use vgs_geometry::candidates::{enumerate_point_candidates, enumerate_segment_pairs, segment_endpoints};
+use vgs_geometry::candidates::{
+    enumerate_point_candidates, enumerate_point_conic_candidates, enumerate_segment_pairs, segment_endpoints,
+};
 use vgs_geometry::{CandidateChunk, CandidateConfig, KernelKind};
 use vgs_sim::raster::RenderedImage;
 use vgs_sim::truth::{frame_truth, scene_truth};
 use vgs_sim::Scene;
-use vgs_vision::{DetectorConfig, KeypointDetector, LineConfig, LineDetector};
+use vgs_vision::{DetectorConfig, EllipseConfig, EllipseDetector, KeypointDetector, LineConfig, LineDetector};
 
 use crate::correct::{KernelJudge, LabelSet, SceneJudge};
 use crate::EvalError;
@@ -53,6 +58,16 @@ pub enum LineSource {
     Points,
 }
 
+/// Where p2c candidates take their conic from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum ConicSource {
+    /// Five keypoints (the point enumeration over the keypoints).
+    Points,
+    /// Five points on a detected ellipse (`vgs_vision::EllipseDetector`), each keypoint onto
+    /// each ellipse (`vgs_geometry::candidates::enumerate_point_conic_candidates`).
+    Ellipses,
+}
+
 /// What [`scene_coverage`] measures with.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoverageConfig {
@@ -64,6 +79,10 @@ pub struct CoverageConfig {
     pub candidates: CandidateConfig,
     /// Where l2l candidates come from.
     pub line_source: LineSource,
+    /// The ellipse detector (p2c with [`ConicSource::Ellipses`]).
+    pub ellipses: EllipseConfig,
+    /// Where p2c candidates take their conic from.
+    pub conic_source: ConicSource,
     /// Measure every `frame_stride`-th frame (≥ 1).
     pub frame_stride: u32,
 }
@@ -78,6 +97,8 @@ impl Default for CoverageConfig {
             lines: LineConfig::default(),
             candidates: uncapped_candidates(),
             line_source: LineSource::Points,
+            ellipses: EllipseConfig::default(),
+            conic_source: ConicSource::Points,
             frame_stride: 1,
         }
     }
@@ -150,6 +171,7 @@ pub struct FrameCoverage {
 pub struct Detectors {
     keypoints: KeypointDetector,
     lines: LineDetector,
+    ellipses: EllipseDetector,
 }
 
 impl Detectors {
@@ -158,6 +180,7 @@ impl Detectors {
         Ok(Self {
             keypoints: KeypointDetector::new(config.detector.clone())?,
             lines: LineDetector::new(config.lines.clone())?,
+            ellipses: EllipseDetector::new(config.ellipses.clone())?,
         })
     }
 }
@@ -209,6 +232,18 @@ pub fn frame_coverage(
             }
             kernel.could_be_correct(&sets)
                 && any_correct(kernel, &sets, enumerate_segment_pairs(&segments, &config.candidates)?)?
+        } else if kernel.kind() == KernelKind::P2c && config.conic_source == ConicSource::Ellipses {
+            // Every keypoint is a point candidate; the conic nodes are five points per ellipse.
+            let ellipses = detectors.ellipses.detect(&rgb);
+            let mut nodes = points.clone();
+            nodes.extend(ellipses.iter().flat_map(|e| e.conic_points()));
+            let sets = regions.label_sets(&nodes);
+            kernel.could_be_correct(&sets)
+                && any_correct(
+                    kernel,
+                    &sets,
+                    enumerate_point_conic_candidates(points.len(), ellipses.len(), &config.candidates)?.into_iter(),
+                )?
         } else {
             point_candidates_cover(kernel, &points, &point_sets, &config.candidates)?
         };

@@ -84,7 +84,7 @@ pub mod repeatability;
 pub mod video;
 
 pub use correct::{KernelJudge, LabelSet, RegionMap, SceneJudge};
-pub use coverage::{scene_coverage, CoverageConfig, KernelCoverage, LineSource, SceneCoverage};
+pub use coverage::{scene_coverage, ConicSource, CoverageConfig, KernelCoverage, LineSource, SceneCoverage};
 pub use error::EvalError;
 pub use repeatability::{map_point, repeatability, MappedPoint, Repeatability, RepeatabilityConfig};
 pub use video::{psnr, round_trip, RoundTrip};

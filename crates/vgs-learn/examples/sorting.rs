@@ -213,6 +213,7 @@ fn main() {
     // associations (mean change of the followed correct candidates), (b) the trained top-1.
     {
         let frames = demo.kernel_frames(0);
+        let kernel_objective = config.objective.for_source(skill.kernels[0].source);
         let pairs: Vec<(usize, usize)> = (0..frames.len() - 2).map(|t| (t, t + 2)).collect();
         let tracked = vgs_learn::motion::tracked_norms(
             skill.kernels[0].kind,
@@ -225,7 +226,7 @@ fn main() {
             .iter()
             .zip(&tracked)
             .map(|(&(a, b), t)| {
-                vgs_learn::objective::TransitionChanges::new(frames[a], frames[b], t, config.objective.error_scale)
+                vgs_learn::objective::TransitionChanges::new(frames[a], frames[b], t, kernel_objective.error_scale)
             })
             .collect();
         let moving = vgs_learn::train::moving_transitions(&changes);

@@ -58,6 +58,10 @@ pub const STILL_PX: f64 = 0.5;
 /// A detection within this distance (pixels) of a live track joins it.
 pub const JOIN_RADIUS_PX: f64 = 1.5;
 
+/// A conic node's track continues onto the next frame's conic node within this distance
+/// (pixels); else it ends.
+pub const CONIC_FOLLOW_PX: f64 = 3.0;
+
 /// Half side of the window compared by the cover check (11 × 11).
 const WINDOW_HALF: i64 = 5;
 
@@ -74,6 +78,8 @@ struct Track {
     ended: bool,
     /// The last pass frame a detection joined it (it is followed at most `horizon` further).
     last_member: usize,
+    /// A conic node (a point on a detected ellipse): followed by detection, not by KLT.
+    conic: bool,
 }
 
 /// One pass of shared tracks (frame order of the pass).
@@ -104,15 +110,18 @@ impl Tracks {
             if step > 0 {
                 out.advance(order[step - 1], t, frames[t], grays, pyramids, config);
             }
+            let conic_from = frames[t].conic_nodes_from.unwrap_or(usize::MAX);
             let members = frames[t]
                 .points
                 .iter()
-                .map(|p| {
+                .enumerate()
+                .map(|(index, p)| {
+                    let conic = index >= conic_from;
                     let joined = out
                         .tracks
                         .iter()
                         .enumerate()
-                        .filter(|(_, tr)| tr.alive && tr.first + tr.positions.len() == step + 1)
+                        .filter(|(_, tr)| tr.alive && tr.conic == conic && tr.first + tr.positions.len() == step + 1)
                         .map(|(i, tr)| (nalgebra::distance(&tr.positions[tr.positions.len() - 1], p), i))
                         .filter(|(d, _)| *d <= JOIN_RADIUS_PX)
                         .min_by(|a, b| a.0.total_cmp(&b.0));
@@ -130,6 +139,7 @@ impl Tracks {
                                 alive: true,
                                 ended: false,
                                 last_member: step,
+                                conic,
                             });
                             (out.tracks.len() - 1, [0.0, 0.0])
                         }
@@ -151,7 +161,10 @@ impl Tracks {
         pyramids: &[Pyramid],
         config: &KltConfig,
     ) {
-        let live: Vec<usize> = (0..self.tracks.len()).filter(|&i| self.tracks[i].alive).collect();
+        let conic_from = frame.conic_nodes_from.unwrap_or(frame.points.len()).min(frame.points.len());
+        self.advance_conic_nodes(&frame.points[conic_from..]);
+        let live: Vec<usize> =
+            (0..self.tracks.len()).filter(|&i| self.tracks[i].alive && !self.tracks[i].conic).collect();
         let points: Vec<Point2<f64>> =
             live.iter().map(|&i| self.tracks[i].positions[self.tracks[i].positions.len() - 1]).collect();
         let moved = follow(&points, &frame.points, &pyramids[from], &pyramids[to], config);
@@ -173,6 +186,28 @@ impl Tracks {
                 }
             }
             track.positions.push(p);
+        }
+    }
+
+    /// Follows every live conic-node track onto the nearest of the next frame's conic nodes
+    /// within [`CONIC_FOLLOW_PX`], or ends it. A point on an ellipse sits on an edge, where KLT
+    /// slides along the curve (the aperture problem) and a passing tool drags it: measured on
+    /// Rim (`--example horizon`), KLT moved rim points by 5–11 px towards the stylus.
+    fn advance_conic_nodes(&mut self, detected: &[Point2<f64>]) {
+        for track in self.tracks.iter_mut().filter(|t| t.alive && t.conic) {
+            let at = track.positions[track.positions.len() - 1];
+            let nearest = detected
+                .iter()
+                .map(|d| (nalgebra::distance(&at, d), *d))
+                .filter(|(distance, _)| *distance <= CONIC_FOLLOW_PX)
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            match nearest {
+                Some((_, d)) => track.positions.push(d),
+                None => {
+                    track.alive = false;
+                    track.ended = true;
+                }
+            }
         }
     }
 
@@ -335,7 +370,7 @@ mod tests {
         let n = points.len() as u32;
         let candidates: Vec<u32> = (0..n).flat_map(|i| (i + 1..n).flat_map(move |j| [i, j])).collect();
         let count = candidates.len() / 2;
-        KernelFrame { points, candidates, norms: vec![0.0; count], errors: vec![], patches: vec![] }
+        KernelFrame { points, candidates, norms: vec![0.0; count], ..KernelFrame::default() }
     }
 
     /// The moving corner is followed along the whole chain and the far static corner stays;
@@ -400,6 +435,36 @@ mod tests {
         assert!((at.x - 22.5).abs() < 0.5, "{at:?}");
     }
 
+    /// Conic nodes follow the next frame's conic nodes, not KLT: on the moving square (which
+    /// KLT would follow 6 px a frame) a conic node stays where the detections put it, hops
+    /// onto one within 3 px, ends where none is; keypoints never join conic tracks.
+    #[test]
+    fn conic_nodes_are_followed_by_detection() {
+        let grays: Vec<GrayImage> = (0..4).map(scene).collect();
+        let with_conic =
+            |points: Vec<Point2<f64>>, from: usize| KernelFrame { conic_nodes_from: Some(from), ..frame(points) };
+        // Point 0 a keypoint (the moving corner), point 1 a conic node on the square's corner.
+        let a = with_conic(vec![Point2::new(10.0, 20.0), Point2::new(10.0, 20.0)], 1);
+        let b = with_conic(vec![Point2::new(16.0, 20.0), Point2::new(12.0, 21.0)], 1);
+        let c = with_conic(vec![Point2::new(22.0, 20.0), Point2::new(30.0, 30.0)], 1);
+        let d = with_conic(vec![], 0);
+        let frames = [&a, &b, &c, &d];
+        let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2, 3], 3, &KltConfig::default());
+        // The keypoint rides the square to frame 3 (x 28); the conic node hops to (12, 21) in
+        // frame 1 and ends there (frame 2's conic node is 13 px away).
+        let (last, at) = tracks.reach(0, 0, 3).unwrap();
+        assert_eq!(last, 3);
+        assert!((at.x - 28.0).abs() < 0.7, "{at:?}");
+        let (last, at) = tracks.reach(0, 1, 3).unwrap();
+        assert_eq!(last, 1);
+        assert!(nalgebra::distance(&at, &Point2::new(12.0, 21.0)) < 1e-9, "{at:?}");
+        // Frame 1's keypoint joined the keypoint's track, its conic node the conic track.
+        assert_eq!(tracks.members[1][0].0, tracks.members[0][0].0);
+        assert_eq!(tracks.members[1][1].0, tracks.members[0][1].0);
+        assert_ne!(tracks.members[0][0].0, tracks.members[0][1].0, "same place, separate tracks");
+    }
+
     /// The cover rule itself: a still track whose window no longer matches its first frame's
     /// template ends, even though KLT follows it; with its own template it goes on.
     #[test]
@@ -418,6 +483,7 @@ mod tests {
                     alive: true,
                     ended: false,
                     last_member: 0,
+                    conic: false,
                 }],
                 members: vec![],
             };
@@ -434,6 +500,7 @@ mod tests {
                 alive: true,
                 ended: false,
                 last_member: 0,
+                conic: false,
             }],
             members: vec![],
         };

@@ -57,6 +57,10 @@ pub struct KernelFrame {
     pub errors: Vec<ErrorVec>,
     /// `‖E_j‖` of each candidate (pixels).
     pub norms: Vec<f32>,
+    /// Index of the first conic node (five points per detected ellipse, after the keypoints)
+    /// for `source = keypoints+ellipses`; `None` otherwise. The chained reward follows these
+    /// nodes by detection, not by KLT ([`crate::chain`]).
+    pub conic_nodes_from: Option<usize>,
 }
 
 impl KernelFrame {
@@ -189,7 +193,8 @@ impl FrontEnd {
                 score: 0.0,
             }));
             let patches = self.patches.extract(image, &anchors).data;
-            let mut frame = KernelFrame { points, patches, ..KernelFrame::default() };
+            let conic_nodes_from = (settings.source == PointSource::KeypointsEllipses).then_some(kept.len());
+            let mut frame = KernelFrame { points, patches, conic_nodes_from, ..KernelFrame::default() };
             fill_candidates(settings, kept.len(), &ends, used_ellipses.len(), &mut frame)?;
             out.push(frame);
         }

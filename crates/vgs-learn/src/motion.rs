@@ -215,7 +215,7 @@ mod tests {
             }
         }
         let count = candidates.len() / 2;
-        KernelFrame { points, candidates, norms: vec![0.0; count], errors: vec![], patches: vec![] }
+        KernelFrame { points, candidates, norms: vec![0.0; count], ..KernelFrame::default() }
     }
 
     /// A corner that moves 4 px right is followed there; the pair of that corner with a fixed

@@ -88,13 +88,16 @@ pub struct KernelSettings {
 
 impl KernelSettings {
     /// Defaults per kind (§3.3's caps): p2p 60 keypoints (1,770 pairs), p2l 20 keypoints
-    /// (3,420), l2l 30 segments (435 pairs), p2c 10 keypoints (1,260).
+    /// (3,420), l2l 30 segments (435 pairs), p2c 40 keypoints onto up to 8 detected ellipses
+    /// (≤ 320; since session 6, was 10 keypoints, 1,260 quintuple candidates, which held the
+    /// rim on no frame: vgs-eval's `rim_ellipses_give_the_learner_a_correct_candidate`).
     pub fn for_kind(kind: KernelKind) -> Self {
         let (source, max_points) = match kind {
             KernelKind::P2p => (PointSource::Keypoints, 60),
             KernelKind::P2l => (PointSource::Keypoints, 20),
             KernelKind::L2l => (PointSource::Segments, 30),
-            KernelKind::P2c => (PointSource::Keypoints, 10),
+            // p2c from ellipses since session 6: five of 10 keypoints held the rim on no frame.
+            KernelKind::P2c => (PointSource::KeypointsEllipses, 40),
         };
         let geometry = CandidateConfig::default();
         Self {

@@ -330,6 +330,8 @@ pub fn train(
         let kernel_started = Instant::now();
         let net = &model.nets[k];
         let frames = demo.kernel_frames(k);
+        // The kernel's own objective settings (the closure tolerance of ellipse kernels).
+        let objective_config = config.objective.for_source(skill.kernels[k].source);
         let mut gaps = config.frame_gap..=config.max_frame_gap.max(config.frame_gap);
         if config.objective.reward_form == RewardForm::Chained && frames.len() <= config.frame_gap {
             // A demo shorter than the horizon: one transition over its whole length.
@@ -341,7 +343,7 @@ pub fn train(
         let mut changes = match config.objective.reward_form {
             RewardForm::Independent => None,
             form @ (RewardForm::Tracked | RewardForm::Chained) => {
-                Some(tracked_changes(demo, skill.kernels[k].kind, &frames, &pairs, &config.objective, form)?)
+                Some(tracked_changes(demo, skill.kernels[k].kind, &frames, &pairs, &objective_config, form)?)
             }
         };
         if let (Some(all), true) = (&mut changes, config.skip_still) {
@@ -357,7 +359,7 @@ pub fn train(
         }
         let beta = match (state.betas[k], config.objective.beta) {
             (Some(b), _) | (None, Some(b)) => b,
-            (None, None) => initial_beta(net, &frames, &pairs, changes.as_deref(), &config.objective)?,
+            (None, None) => initial_beta(net, &frames, &pairs, changes.as_deref(), &objective_config)?,
         };
         state.betas[k] = Some(beta);
         let mut adam = Adam::new(net.vars(), config.learning_rate)?;
@@ -392,14 +394,14 @@ pub fn train(
                 seeds: wanted.iter().map(|&t| mix(config.seed, k as u64, (it * frames.len() + t) as u64, 3)).collect(),
                 surface: Some(&demo.surface),
             });
-            let stats = frame_stats_with(net, &subset, &config.objective, augment.as_ref())?;
+            let stats = frame_stats_with(net, &subset, &objective_config, augment.as_ref())?;
             let batch_pairs: Vec<(usize, usize)> =
                 chosen.iter().map(|&i| (position(pairs[i].0), position(pairs[i].1))).collect();
             let closure_pos = closure.map(|(a, b)| (position(a), position(b)));
             let batch_changes: Option<Vec<&TransitionChanges>> =
                 changes.as_ref().map(|all| chosen.iter().map(|&i| &all[i]).collect());
             let (j, log) =
-                objective(&stats, &batch_pairs, batch_changes.as_deref(), closure_pos, beta, &config.objective)?;
+                objective(&stats, &batch_pairs, batch_changes.as_deref(), closure_pos, beta, &objective_config)?;
             let grads = j.neg()?.backward()?;
             adam.step(&grads, config.clip_norm)?;
             logs.push(log);

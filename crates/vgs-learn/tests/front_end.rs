@@ -52,14 +52,14 @@ fn a_demo_knows_its_table_colours() {
     assert!(!fabric.is_empty() && fabric.iter().all(|c| c[2] > c[0] + 0.15), "{fabric:?}");
 }
 
-/// p2c from keypoints onto detected ellipses: each candidate is a keypoint and five points of
+/// p2c from keypoints onto detected ellipses (Rim's default): each candidate is a keypoint and five points of
 /// one ellipse, its stored error is the kernel's, and on Rim's first frames some candidate is
 /// the stylus tip onto the marker's rim.
 #[test]
 fn p2c_pairs_keypoints_with_ellipses_and_holds_the_truth() {
-    let mut skill = Skill::builtin("rim").unwrap();
-    skill.kernels[0].source = PointSource::KeypointsEllipses;
-    skill.kernels[0].max_points = 40;
+    let skill = Skill::builtin("rim").unwrap();
+    // The built-in Rim kernel: 40 keypoints onto the detected ellipses.
+    assert_eq!((skill.kernels[0].source, skill.kernels[0].max_points), (PointSource::KeypointsEllipses, 40));
     let video = common::render(Task::Rim, Setting::Default, 1, 20, 640, 480);
     let mut front = FrontEnd::new(&FrontEndConfig::default(), &skill).unwrap();
     for t in [0, 5] {
