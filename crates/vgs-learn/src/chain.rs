@@ -33,6 +33,20 @@
 //! 1 / 1 / 20 on Insertion p2p (horizon 40). Trained with horizon 40 (the default), Insertion
 //! p2p generalises to new target poses better on each of three seeds (the crate docs).
 //!
+//! **Nodes of fitted features are snapped to detections.** The points of a detected ellipse
+//! (`source = keypoints+ellipses`; [`crate::skill::PointSource::fitted_nodes`]) sit on
+//! edges, where KLT slides along the curve (the aperture problem) and a tool passing over
+//! drags them: measured on Rim (`--example horizon`), KLT moved rim points 5–11 px towards the
+//! stylus, which let a stylus point above the tip "close" onto the dragged rim. Such a node
+//! moves onto the next frame's nearest node of a fitted feature within [`DETECTED_FOLLOW_PX`]
+//! of where it was (a still feature), else within that of where KLT puts it (a moving one);
+//! if there is none (the feature was covered, not detected, or re-fitted elsewhere) its track
+//! ends. Keypoints never join these tracks, nor these nodes keypoint tracks (nor rescue them).
+//! Each node snaps on its own, so the five points of one ellipse could land on two
+//! concentric ellipses whose points at the same parameter are within 3 px (not seen on Rim,
+//! whose rim edges are ≈ 6 px apart), and a near-circle's points, placed by its ill-defined
+//! major axis, may turn along the curve and end their tracks.
+//!
 //! **Tracks are shared.** Following every frame's detections separately over `H` frames costs
 //! `n·H` KLT steps. Instead one forward and one backward pass each keep a set of live tracks:
 //! every frame, the live tracks are followed one step ([`crate::motion::follow`]: the
@@ -58,9 +72,20 @@ pub const STILL_PX: f64 = 0.5;
 /// A detection within this distance (pixels) of a live track joins it.
 pub const JOIN_RADIUS_PX: f64 = 1.5;
 
-/// A conic node's track continues onto the next frame's conic node within this distance
-/// (pixels); else it ends.
-pub const CONIC_FOLLOW_PX: f64 = 3.0;
+/// A fitted feature's node continues onto the next frame's node of a fitted feature within
+/// this distance (pixels) of where KLT puts it; else its track ends.
+pub const DETECTED_FOLLOW_PX: f64 = 3.0;
+
+/// The detected node of a fitted feature nearest to `predicted`, within
+/// [`DETECTED_FOLLOW_PX`].
+fn snap(predicted: &Point2<f64>, detected: &[Point2<f64>]) -> Option<Point2<f64>> {
+    detected
+        .iter()
+        .map(|d| (nalgebra::distance(predicted, d), *d))
+        .filter(|(distance, _)| *distance <= DETECTED_FOLLOW_PX)
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, d)| d)
+}
 
 /// Half side of the window compared by the cover check (11 × 11).
 const WINDOW_HALF: i64 = 5;
@@ -78,7 +103,8 @@ struct Track {
     ended: bool,
     /// The last pass frame a detection joined it (it is followed at most `horizon` further).
     last_member: usize,
-    /// A conic node (a point on a detected ellipse): followed by detection, not by KLT.
+    /// A node of a fitted feature (segment end, point on an ellipse): KLT predicts, the next
+    /// frame's detection decides.
     conic: bool,
 }
 
@@ -110,7 +136,7 @@ impl Tracks {
             if step > 0 {
                 out.advance(order[step - 1], t, frames[t], grays, pyramids, config);
             }
-            let conic_from = frames[t].conic_nodes_from.unwrap_or(usize::MAX);
+            let conic_from = frames[t].detected_nodes_from.unwrap_or(usize::MAX);
             let members = frames[t]
                 .points
                 .iter()
@@ -161,15 +187,28 @@ impl Tracks {
         pyramids: &[Pyramid],
         config: &KltConfig,
     ) {
-        let conic_from = frame.conic_nodes_from.unwrap_or(frame.points.len()).min(frame.points.len());
-        self.advance_conic_nodes(&frame.points[conic_from..]);
-        let live: Vec<usize> =
-            (0..self.tracks.len()).filter(|&i| self.tracks[i].alive && !self.tracks[i].conic).collect();
+        let fitted_from = frame.detected_nodes_from.unwrap_or(frame.points.len()).min(frame.points.len());
+        let fitted = &frame.points[fitted_from..];
+        let live: Vec<usize> = (0..self.tracks.len()).filter(|&i| self.tracks[i].alive).collect();
         let points: Vec<Point2<f64>> =
             live.iter().map(|&i| self.tracks[i].positions[self.tracks[i].positions.len() - 1]).collect();
-        let moved = follow(&points, &frame.points, &pyramids[from], &pyramids[to], config);
+        // Only keypoints rescue a lost track: a fitted node is not the same kind of point.
+        let moved = follow(&points, &frame.points[..fitted_from], &pyramids[from], &pyramids[to], config);
         for (&i, m) in live.iter().zip(moved) {
             let track = &mut self.tracks[i];
+            if track.conic {
+                // The next frame's fitted nodes decide: near where the node was (a still
+                // feature), else near where KLT puts it (a moving one; module docs).
+                let at = track.positions[track.positions.len() - 1];
+                match snap(&at, fitted).or_else(|| m.and_then(|p| snap(&p, fitted))) {
+                    Some(d) => track.positions.push(d),
+                    None => {
+                        track.alive = false;
+                        track.ended = true;
+                    }
+                }
+                continue;
+            }
             let Some(p) = m else {
                 track.alive = false;
                 track.ended = true;
@@ -186,28 +225,6 @@ impl Tracks {
                 }
             }
             track.positions.push(p);
-        }
-    }
-
-    /// Follows every live conic-node track onto the nearest of the next frame's conic nodes
-    /// within [`CONIC_FOLLOW_PX`], or ends it. A point on an ellipse sits on an edge, where KLT
-    /// slides along the curve (the aperture problem) and a passing tool drags it: measured on
-    /// Rim (`--example horizon`), KLT moved rim points by 5–11 px towards the stylus.
-    fn advance_conic_nodes(&mut self, detected: &[Point2<f64>]) {
-        for track in self.tracks.iter_mut().filter(|t| t.alive && t.conic) {
-            let at = track.positions[track.positions.len() - 1];
-            let nearest = detected
-                .iter()
-                .map(|d| (nalgebra::distance(&at, d), *d))
-                .filter(|(distance, _)| *distance <= CONIC_FOLLOW_PX)
-                .min_by(|a, b| a.0.total_cmp(&b.0));
-            match nearest {
-                Some((_, d)) => track.positions.push(d),
-                None => {
-                    track.alive = false;
-                    track.ended = true;
-                }
-            }
         }
     }
 
@@ -435,31 +452,37 @@ mod tests {
         assert!((at.x - 22.5).abs() < 0.5, "{at:?}");
     }
 
-    /// Conic nodes follow the next frame's conic nodes, not KLT: on the moving square (which
-    /// KLT would follow 6 px a frame) a conic node stays where the detections put it, hops
-    /// onto one within 3 px, ends where none is; keypoints never join conic tracks.
+    /// Nodes of fitted features land on the next frame's detections (near where they were,
+    /// else near where KLT puts them): on the moving square a node follows a detection 0.7 px
+    /// off KLT's prediction, and ends where the only detection is farther; a node on a static patch whose
+    /// detection moved 5 px (a dragged or re-fitted edge point) ends too. Keypoints never join
+    /// these tracks.
     #[test]
-    fn conic_nodes_are_followed_by_detection() {
+    fn fitted_nodes_are_snapped_to_detections() {
         let grays: Vec<GrayImage> = (0..4).map(scene).collect();
-        let with_conic =
-            |points: Vec<Point2<f64>>, from: usize| KernelFrame { conic_nodes_from: Some(from), ..frame(points) };
-        // Point 0 a keypoint (the moving corner), point 1 a conic node on the square's corner.
-        let a = with_conic(vec![Point2::new(10.0, 20.0), Point2::new(10.0, 20.0)], 1);
-        let b = with_conic(vec![Point2::new(16.0, 20.0), Point2::new(12.0, 21.0)], 1);
-        let c = with_conic(vec![Point2::new(22.0, 20.0), Point2::new(30.0, 30.0)], 1);
-        let d = with_conic(vec![], 0);
+        let fitted =
+            |points: Vec<Point2<f64>>, from: usize| KernelFrame { detected_nodes_from: Some(from), ..frame(points) };
+        // Point 0 a keypoint, point 1 a fitted node, both on the moving corner; point 2 a
+        // fitted node on the far static patch.
+        let a = fitted(vec![Point2::new(10.0, 20.0), Point2::new(10.0, 20.0), Point2::new(120.0, 60.0)], 1);
+        let b = fitted(vec![Point2::new(16.0, 20.0), Point2::new(16.5, 20.5), Point2::new(125.0, 60.0)], 1);
+        let c = fitted(vec![Point2::new(22.0, 20.0), Point2::new(40.0, 40.0)], 1);
+        let d = fitted(vec![], 0);
         let frames = [&a, &b, &c, &d];
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
         let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2, 3], 3, &KltConfig::default());
-        // The keypoint rides the square to frame 3 (x 28); the conic node hops to (12, 21) in
-        // frame 1 and ends there (frame 2's conic node is 13 px away).
+        // The keypoint rides the square to frame 3 (x 28).
         let (last, at) = tracks.reach(0, 0, 3).unwrap();
         assert_eq!(last, 3);
         assert!((at.x - 28.0).abs() < 0.7, "{at:?}");
+        // The fitted node lands on (16.5, 20.5) in frame 1 and ends there: frame 2's only
+        // fitted node is far from where KLT puts it.
         let (last, at) = tracks.reach(0, 1, 3).unwrap();
         assert_eq!(last, 1);
-        assert!(nalgebra::distance(&at, &Point2::new(12.0, 21.0)) < 1e-9, "{at:?}");
-        // Frame 1's keypoint joined the keypoint's track, its conic node the conic track.
+        assert!(nalgebra::distance(&at, &Point2::new(16.5, 20.5)) < 1e-9, "{at:?}");
+        // The static node's detection jumped 5 px: its track ends at frame 0.
+        assert_eq!(tracks.reach(0, 2, 3).map(|r| r.0), Some(0));
+        // Frame 1's keypoint joined the keypoint's track, its fitted node the fitted track.
         assert_eq!(tracks.members[1][0].0, tracks.members[0][0].0);
         assert_eq!(tracks.members[1][1].0, tracks.members[0][1].0);
         assert_ne!(tracks.members[0][0].0, tracks.members[0][1].0, "same place, separate tracks");

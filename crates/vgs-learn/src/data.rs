@@ -47,7 +47,9 @@ pub struct FrontEndConfig {
 /// One kernel's view of one frame.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct KernelFrame {
-    /// Node points (pixels): keypoints, or segment endpoints `2s, 2s + 1`.
+    /// Node points (pixels): keypoints (`keypoints`); segment endpoints `2s, 2s + 1`
+    /// (`segments`); keypoints, then segment endpoints (`keypoints+segments`); or keypoints,
+    /// then five points per ellipse (`keypoints+ellipses`).
     pub points: Vec<Point2<f64>>,
     /// Their patches, `[points.len()][3][S][S]`.
     pub patches: Vec<f32>,
@@ -57,10 +59,11 @@ pub struct KernelFrame {
     pub errors: Vec<ErrorVec>,
     /// `‖E_j‖` of each candidate (pixels).
     pub norms: Vec<f32>,
-    /// Index of the first conic node (five points per detected ellipse, after the keypoints)
-    /// for `source = keypoints+ellipses`; `None` otherwise. The chained reward follows these
-    /// nodes by detection, not by KLT ([`crate::chain`]).
-    pub conic_nodes_from: Option<usize>,
+    /// Index of the first node of a fitted feature (a segment's endpoints for
+    /// `source = keypoints+segments`, five points per ellipse for `keypoints+ellipses`), after
+    /// the keypoints; `None` otherwise. The chained reward follows these nodes by detection,
+    /// not by KLT ([`crate::chain`]).
+    pub detected_nodes_from: Option<usize>,
 }
 
 impl KernelFrame {
@@ -193,8 +196,8 @@ impl FrontEnd {
                 score: 0.0,
             }));
             let patches = self.patches.extract(image, &anchors).data;
-            let conic_nodes_from = (settings.source == PointSource::KeypointsEllipses).then_some(kept.len());
-            let mut frame = KernelFrame { points, patches, conic_nodes_from, ..KernelFrame::default() };
+            let detected_nodes_from = settings.source.fitted_nodes().then_some(kept.len());
+            let mut frame = KernelFrame { points, patches, detected_nodes_from, ..KernelFrame::default() };
             fill_candidates(settings, kept.len(), &ends, used_ellipses.len(), &mut frame)?;
             out.push(frame);
         }

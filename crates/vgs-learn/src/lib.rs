@@ -6,7 +6,7 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p + l2l, folding, screw, edge = p2l, rim = p2c) and the TOML format |
+//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p + l2l, folding, screw, edge = p2l, rim = p2c from ellipses) and the TOML format |
 //! | [`data`] | [`FrontEnd`] and [`Demo`]: per frame and kernel the node points, patches, valid candidates and their errors `E_j`, computed once |
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
@@ -148,6 +148,7 @@
 //! | — the session-4 default, GCR off (`GCR=0`) | 0 % on all four | 0.20, 0.87, 0.70, 1.00 | 2.1, 0.06, 0.73, 0.00 % |
 //! | Edge, the session-4 default (chained, H 40; 400 iterations, `QUICK=1`) | 0 % on all four (demo 0 %) | 0.97, 0.11, 0.98, 0.95 | 0.00–0.03 % |
 //! | Rim, the session-4 default (same) | 0 % on all four (demo 0 %) | 0.92, 0.87, 0.16, 0.63 | 0.3–13 % |
+//! | **Rim, the session-6 default** (40 keypoints onto detected ellipses, ellipse points snapped to detections, closed at 4 px; QUICK, seed 1) | background 0, 10.7 %; random-target **41.3, 54.0 %** (demo 61 %; seeds 2, 3 below) | 0.81, 0.78, 0.99, 0.69 | 0.00–0.02 % |
 //! | Edge (p2l, 20 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.07, 0.13, 0.29, −0.03 | 50–100 % |
 //! | Rim (p2c, 10 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.68, 0.92, 0.25, 0.19 | 2–5 % |
 //!
@@ -378,6 +379,61 @@
 //! way to tell the tool's point onto the target's line from the converse (the line of a p2l
 //! candidate on the part that stays still); for Insertion p2p, appearance that survives a new
 //! table.
+//!
+//! **Session 6: Rim learns; a new table is still not learned.**
+//! - *p2c from detected ellipses, Rim's default now* ([`skill::PointSource::KeypointsEllipses`],
+//!   `vgs_vision::EllipseDetector`): 40 keypoints, each onto five points of each of up to 8
+//!   detected ellipses (≤ 320 candidates, against 1,260 quintuples of 10 keypoints, which held
+//!   the rim on no frame). Frames with a correct candidate on the test videos: 142, 134 / 122,
+//!   137 of 150. Two more changes were needed before anything was learned, both measured on
+//!   Rim (QUICK, 400 iterations):
+//!   - the ellipse's points are snapped to the next frame's ellipse points in the chained
+//!     tracks ([`chain`]; near where they were, else near where KLT puts them): on an edge
+//!     KLT slides along the curve, and the passing stylus dragged the rim points 5–11 px
+//!     towards itself, which made a stylus point above the tip "close";
+//!   - an ellipse kernel closes at 4 px ([`objective::FITTED_CLOSED_PX`]), not 12: a stylus
+//!     point 13–16 px above the tip, which never reaches the rim, was "closed" as well as the
+//!     tip.
+//!
+//!   Seed 1 (background 11 / 12, random-target 21 / 22): KLT and 12 px 0 / 0, 0 / 4.0 %
+//!   (demo 0 %); detection only 0 % on all four; 4 px only 0 / 0, 0.7 / 2.7 %. With both:
+//!
+//!   | weights seed | demo | background 11 / 12 | random-target 21 / 22 |
+//!   |---|---|---|---|
+//!   | 1 | 61 % | 0 / 10.7 % | 41.3 / 54.0 % |
+//!   | 2 | 61 % | 0 / 36.0 % | 42.7 / 54.0 % |
+//!   | 3 | 61 % | 0 / 0 % | 48.7 / 53.3 % |
+//!
+//!   Mean 28.4 % over the twelve (0 % before); random-target 49.0 %, background 7.8 %. The
+//!   bar is 80 %. Two
+//!   other snapping rules measured lower: ellipse points that follow detections from where
+//!   they were only (seeds 1 / 2 / 3: 0 / 0, 51.3 / 57.3; 0 / 26.0, 7.3 / 54.0; 0 / 22.0,
+//!   49.3 / 53.3 %, mean 26.7 %), and KLT first, then the detection near it (seed 1: 0 / 0,
+//!   6.0 / 52.0 %). The demo is right up to the contact (frames 0–90) and wrong after: there
+//!   the tip meets the rim's edge and its keypoint merges with the rim or is lost (no correct
+//!   candidate on the last ≈ 40 frames). The same two rules for p2l onto segments
+//!   (`keypoints+segments`, Edge) measured 0 % on all four videos (demo 0 %), so they apply
+//!   to ellipses only ([`skill::PointSource::fitted_nodes`]).
+//! - *Surface randomisation* ([`surface`], off): the table under the parts re-textured in the
+//!   training patches. It does not make Insertion p2p carry over to a new table (background
+//!   0 → 13.8 % over three seeds) and costs random-target (71.2 → 43.4 %); measured in
+//!   [`surface`]. With labels (`--example supervised`) the failures are the cases where a
+//!   part's colour matches the new table (blue cap on blue fabric, white pen on marble), and
+//!   patch sizes 16, 24 and 48 (against 32) do not help either (background 11 / 12: 0 / 0,
+//!   2.7 / 6.0, 41.3 / 7.3 against 37.3 / 46.0 %).
+//! - *The regularisers on Insertion* (QUICK, seed 1, 400 iterations, the defaults; p2p and l2l
+//!   on background 11 / 12 and random-target 21 / 22, eight figures each):
+//!
+//!   | run | mean Acc | mean conAcc | mean residual mass outside the top-10 |
+//!   |---|---|---|---|
+//!   | defaults | 44.8 % | 0.48 | 16.5 % |
+//!   | RSW off (`NORSW=1`) | 30.3 % | 0.43 | **30.9 %** |
+//!   | GCR off (`GCR=0`) | 26.5 % | **0.45** | 18.0 % |
+//!
+//!   RSW off almost doubles the residual mass (background p2p 93 % on both videos, against
+//!   82 / 45 %; random-target p2p reaches 90.0 / 90.7 % though). GCR off lowers conAcc a little
+//!   (random-target 0.64 → 0.52 over both kernels). Both are one seed: smaller effects than
+//!   the paper's ≈ 75 % against < 0.1 %.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

@@ -205,26 +205,27 @@ impl Default for ObjectiveConfig {
     }
 }
 
-/// The closure tolerance of kernels whose conic comes from a detected ellipse (pixels): at
+/// The closure tolerance of kernels whose target role is a fitted feature (pixels): a
+/// detected ellipse (`keypoints+ellipses`, [`crate::skill::PointSource::fitted_nodes`]); at
 /// most this, whatever [`ErrorScale::Log`]'s `closed_px` says.
 ///
 /// Why: the 12 px default is for corners of two parts in contact, whose detections stay
 /// ≈ 10 px apart. A fitted ellipse is sub-pixel and a tip on a rim touches it: at 12 px a
 /// stylus point 13–16 px above the tip, which never reaches the rim, is "closed" as well as
-/// the tip. Measured on Rim (QUICK, seed 1, 400 iterations, 40 keypoints onto ellipses, conic
-/// nodes followed by detection): demo 0 % and test 0 % on all four videos at 12 px;
-/// demo 60 %, random-target 51.3 / 57.3 %, background 0 / 0 % at 4 px.
-pub const ELLIPSE_CLOSED_PX: f64 = 4.0;
+/// the tip. Measured on Rim (QUICK, seed 1, 400 iterations, 40 keypoints onto ellipses, their
+/// points following detections): demo 0 % and test 0 % on all four videos at 12 px;
+/// demo 60 %, random-target 51.3 / 57.3 %, background 0 / 0 % at 4 px (the crate docs).
+pub const FITTED_CLOSED_PX: f64 = 4.0;
 
 impl ObjectiveConfig {
-    /// The settings a kernel whose nodes come from `source` trains with: for
-    /// [`PointSource::KeypointsEllipses`](crate::skill::PointSource::KeypointsEllipses) the
-    /// closure tolerance is at most [`ELLIPSE_CLOSED_PX`].
+    /// The settings a kernel whose nodes come from `source` trains with: for a fitted target
+    /// ([`crate::skill::PointSource::fitted_nodes`]) the closure tolerance is at most
+    /// [`FITTED_CLOSED_PX`].
     pub fn for_source(&self, source: crate::skill::PointSource) -> Self {
         let mut out = self.clone();
-        if source == crate::skill::PointSource::KeypointsEllipses {
+        if source.fitted_nodes() {
             if let ErrorScale::Log { closed_px, .. } = &mut out.error_scale {
-                *closed_px = closed_px.min(ELLIPSE_CLOSED_PX);
+                *closed_px = closed_px.min(FITTED_CLOSED_PX);
             }
         }
         out
@@ -565,7 +566,7 @@ pub(crate) mod tests {
             candidates: vec![0, 1, 0, 2, 1, 2],
             errors: norms.iter().map(|&n| ErrorVec::scalar(n as f64)).collect(),
             norms: norms.to_vec(),
-            conic_nodes_from: None,
+            detected_nodes_from: None,
         }
     }
 
@@ -584,7 +585,8 @@ pub(crate) mod tests {
     }
 
     /// Maximising J raises the relevance of the candidate whose error decreases.
-    /// Ellipse kernels close at most at ELLIPSE_CLOSED_PX; other sources keep the setting, and
+    /// Kernels onto fitted features close at most at FITTED_CLOSED_PX; other sources keep the
+    /// setting, and
     /// a tolerance already below it stays.
     #[test]
     fn ellipse_kernels_close_tighter() {
@@ -595,9 +597,10 @@ pub(crate) mod tests {
             ErrorScale::Pixels => f64::NAN,
         };
         assert_eq!(closed(&config), 12.0);
-        assert_eq!(closed(&config.for_source(PointSource::KeypointsEllipses)), ELLIPSE_CLOSED_PX);
+        assert_eq!(closed(&config.for_source(PointSource::KeypointsEllipses)), FITTED_CLOSED_PX);
         assert_eq!(config.for_source(PointSource::Keypoints), config);
         assert_eq!(config.for_source(PointSource::KeypointsSegments), config);
+        assert_eq!(config.for_source(PointSource::Segments), config);
         let tight = ObjectiveConfig { error_scale: ErrorScale::Log { floor_px: 1.0, closed_px: 2.0 }, ..config };
         assert_eq!(closed(&tight.for_source(PointSource::KeypointsEllipses)), 2.0);
     }

@@ -52,6 +52,17 @@ pub enum PointSource {
     KeypointsEllipses,
 }
 
+impl PointSource {
+    /// Whether the kernel's target role comes from a fitted feature after its keypoints: its
+    /// nodes are snapped to detections in the chained reward ([`crate::chain`]) and close at
+    /// most at `objective::FITTED_CLOSED_PX`. Ellipses only: for p2l onto segments
+    /// (`keypoints+segments`) the same two rules measured no gain on Edge (demo 0 %, QUICK,
+    /// seed 1), and a segment's endpoints shift along its line from frame to frame.
+    pub fn fitted_nodes(self) -> bool {
+        self == PointSource::KeypointsEllipses
+    }
+}
+
 fn default_max_ellipses() -> usize {
     8
 }

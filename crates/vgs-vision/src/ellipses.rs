@@ -16,9 +16,10 @@
 //!    [`EllipseConfig::inlier_px`]); the best real ellipse within the size bounds is refitted to
 //!    its inliers ([`vgs_geometry::Conic::fit_least_squares`]); then the same on what is left
 //!    of the contour, up to [`EllipseConfig::per_contour`] ellipses;
-//! 4. an ellipse is kept when edge pixels (of any contour: the stylus crossing a rim breaks
-//!    it) lie within 1.5 px of at least [`EllipseConfig::min_coverage`] of its perimeter,
-//!    sampled every pixel;
+//! 4. an ellipse is kept when, of its samples (about one per pixel of perimeter, evenly
+//!    spaced in the ellipse's parameter, so denser at the ends of the major axis), at least
+//!    [`EllipseConfig::min_coverage`] have an edge pixel (of any contour: the stylus crossing
+//!    a rim breaks it) in the 3 × 3 pixels around them;
 //! 5. duplicates (centres and semi-axes within 2 px: a contour fitted twice, two arcs of one
 //!    rim) keep the longer covered arc; the [`EllipseConfig::max_ellipses`] with the longest
 //!    covered arc (coverage × perimeter) first, so a rim outranks the small closed blobs of a
@@ -53,7 +54,8 @@ pub struct EllipseConfig {
     pub max_axis_ratio: f32,
     /// Largest Sampson distance of an inlier, pixels. Default 1.5.
     pub inlier_px: f32,
-    /// Smallest fraction of the perimeter with an edge pixel within 1.5 px. Default 0.6.
+    /// Smallest fraction of the perimeter's samples with an edge pixel in the 3 × 3 pixels
+    /// around them. Default 0.6.
     pub min_coverage: f32,
     /// RANSAC samples per contour and ellipse. Default 150.
     pub iterations: usize,
@@ -98,14 +100,15 @@ impl EllipseConfig {
             && positive(self.inlier_px)
             && (0.0..=1.0).contains(&self.min_coverage)
             && self.iterations > 0
-            && self.per_contour > 0;
+            && self.per_contour > 0
+            && self.max_ellipses > 0;
         if ok {
             Ok(())
         } else {
             Err(VisionError::InvalidConfig(format!(
                 "EllipseConfig out of range (min_gradient ≥ 0, min_points ≥ 5, 0 < min_semi_axis ≤ \
                  max_semi_axis, max_axis_ratio ≥ 1, inlier_px > 0, min_coverage in [0, 1], \
-                 iterations and per_contour ≥ 1): {self:?}"
+                 iterations, per_contour and max_ellipses ≥ 1): {self:?}"
             )))
         }
     }
@@ -116,7 +119,7 @@ impl EllipseConfig {
 pub struct DetectedEllipse {
     /// The ellipse.
     pub ellipse: Ellipse,
-    /// Fraction of its perimeter with an edge pixel within 1.5 px.
+    /// Fraction of its perimeter's samples with an edge pixel in the 3 × 3 pixels around them.
     pub coverage: f32,
     /// Inliers of the contour it was fitted to.
     pub inliers: usize,
@@ -369,7 +372,9 @@ fn conic_through_five(sample: &[Point2<f64>; 5]) -> Option<Conic> {
         let (x, y) = ((p.x - centroid.x) * scale, (p.y - centroid.y) * scale);
         *row = [x * x, x * y, y * y, x, y, 1.0];
     }
-    // Row echelon form with partial pivoting; the one column without a pivot is free.
+    // Reduced row echelon form with partial pivoting (Gauss–Jordan); the one column without a
+    // pivot is free. Entries left of a pivot are not cleared: they are ≈ 0 by then, and a
+    // near-degenerate sample only yields a conic the ellipse test rejects.
     let mut pivots = [usize::MAX; 5];
     let mut rank = 0;
     for column in 0..6 {

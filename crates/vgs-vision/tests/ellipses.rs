@@ -97,6 +97,7 @@ fn bad_settings_are_errors() {
         EllipseConfig { min_coverage: 1.5, ..EllipseConfig::default() },
         EllipseConfig { inlier_px: f32::NAN, ..EllipseConfig::default() },
         EllipseConfig { iterations: 0, ..EllipseConfig::default() },
+        EllipseConfig { max_ellipses: 0, ..EllipseConfig::default() },
     ] {
         assert!(detect_ellipses(&RgbImage::new(8, 8), &bad).is_err(), "{bad:?}");
     }
