@@ -414,6 +414,10 @@
 //!   candidate on the last ≈ 40 frames). The same two rules for p2l onto segments
 //!   (`keypoints+segments`, Edge) measured 0 % on all four videos (demo 0 %), so they apply
 //!   to ellipses only ([`skill::PointSource::fitted_nodes`]).
+//!
+//!   Through the CLI: `vgs learn DEMO --skill rim` (a `vgs sim --task rim` demo, weights seed
+//!   0, 400 iterations) reports demo Acc 60.0 % and took 271 s with a clean-clone CI build
+//!   beside it; `vgs infer` on random-target 21 gives Acc 41.3 %, conAcc 0.99.
 //! - *Surface randomisation* ([`surface`], off): the table under the parts re-textured in the
 //!   training patches. It does not make Insertion p2p carry over to a new table (background
 //!   0 → 13.8 % over three seeds) and costs random-target (71.2 → 43.4 %); measured in
