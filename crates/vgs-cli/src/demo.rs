@@ -37,7 +37,7 @@ pub struct DemoArgs {
     /// Seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Learning iterations for the Sorting skill (0 skips learning).
+    /// Learning iterations for each learned skill, Sorting and Rim (0 skips learning).
     #[arg(long, default_value_t = 100)]
     learn_iterations: usize,
     /// Overwrite a non-empty directory that `vgs demo` did not write.
@@ -116,36 +116,49 @@ pub fn run(args: DemoArgs) -> Result<()> {
     if args.learn_iterations > 0 {
         learn_and_infer(&args)?;
     }
-    println!("wrote {} (one folder per task, contact_sheet.png, model/, test-sorting/)", args.out.display());
+    println!("wrote {} (one folder per task, contact_sheet.png, model/, test-sorting/, test-rim/)", args.out.display());
     Ok(())
 }
 
-/// Learns the Sorting skill from the rendered human demonstration and infers on a fresh human
-/// video with another background and a random target (the seed's Table I protocol).
+/// The skills `vgs demo` learns, each from its task's rendered human demonstration, and the
+/// setting of the fresh test video it infers on: Sorting (p2p) on another table, as the seed's
+/// Table I; Rim (p2c from detected ellipses, the kernel that learns on new target poses) on a
+/// random target.
+const LEARNED: [(&str, Setting); 2] = [("sorting", Setting::Background), ("rim", Setting::RandomTarget)];
+
+/// Learns each skill of [`LEARNED`] from its task's demonstration and infers on a fresh human
+/// test video.
 fn learn_and_infer(args: &DemoArgs) -> Result<()> {
-    println!("\nlearning the sorting skill from {} …", args.out.join("sorting").display());
-    let model = args.out.join("model").join("sorting");
-    crate::learn::run(crate::learn::LearnArgs {
-        demo: args.out.join("sorting"),
-        skill: "sorting".into(),
-        out: model.clone(),
-        seed: args.seed,
-        iterations: Some(args.learn_iterations),
-        resume: false,
-        reward: crate::learn::Reward::Chained,
-    })?;
-    let test = args.out.join("test-sorting");
-    let spec = crate::sim::parse_spec("sorting", "human", "background", args.seed + 100, args.frames, &args.size)?;
-    let scene = build_scene(&SceneSpec { setting: Setting::Background, ..spec }, &SceneOptions::default())?;
-    let bar = crate::progress::bar(scene.spec.frames as u64, "test video");
-    dataset::write_dataset(&scene, &test, true, &|| bar.inc(1))
-        .with_context(|| format!("writing {}", test.display()))?;
-    bar.finish_and_clear();
-    let out = test.join("inferred");
-    let scores = crate::infer::infer(&crate::infer::InferArgs { model, video: test.clone(), out: out.clone() })?;
-    for s in scores {
-        let acc = s.acc.map_or("n/a".to_string(), |a| format!("{a:.1} %"));
-        println!("test video (background): {} Acc {acc}, conAcc {:.3} → {}", s.name, s.con_acc, out.display());
+    for (task, setting) in LEARNED {
+        println!("\nlearning the {task} skill from {} …", args.out.join(task).display());
+        let model = args.out.join("model").join(task);
+        crate::learn::run(crate::learn::LearnArgs {
+            demo: args.out.join(task),
+            skill: task.into(),
+            out: model.clone(),
+            seed: args.seed,
+            iterations: Some(args.learn_iterations),
+            resume: false,
+            reward: crate::learn::Reward::Chained,
+        })?;
+        let test = args.out.join(format!("test-{task}"));
+        let spec = crate::sim::parse_spec(task, "human", setting.name(), args.seed + 100, args.frames, &args.size)?;
+        let scene = build_scene(&spec, &SceneOptions::default())?;
+        let bar = crate::progress::bar(scene.spec.frames as u64, "test video");
+        dataset::write_dataset(&scene, &test, true, &|| bar.inc(1))
+            .with_context(|| format!("writing {}", test.display()))?;
+        bar.finish_and_clear();
+        let out = test.join("inferred");
+        let scores = crate::infer::infer(&crate::infer::InferArgs { model, video: test.clone(), out: out.clone() })?;
+        for s in scores {
+            let acc = s.acc.map_or("n/a".to_string(), |a| format!("{a:.1} %"));
+            println!(
+                "{task} test video ({setting}): {} Acc {acc}, conAcc {:.3} → {}",
+                s.name,
+                s.con_acc,
+                out.display()
+            );
+        }
     }
     Ok(())
 }
