@@ -415,6 +415,12 @@
 //!   (`keypoints+segments`, Edge) measured 0 % on all four videos (demo 0 %), so they apply
 //!   to ellipses only ([`skill::PointSource::fitted_nodes`]).
 //!
+//!   The full 5 + 5 protocol (seed 1): background 11–15 0, 10.7, 1.3, 0, 0 % (mean 2.4 %),
+//!   random-target 21–25 41.3, 54.0, 0, 51.3, 14.7 % (mean 32.3 %); frames with a correct
+//!   candidate 142, 134, 119, **48** (the checker table), 102 / 122, 137, 147, 141, 138 of
+//!   150. Random-target 23 and 25 fail with the truth on ≥ 138 frames, so the choice is at
+//!   fault there.
+//!
 //!   Through the CLI: `vgs learn DEMO --skill rim` (a `vgs sim --task rim` demo, weights seed
 //!   0, 400 iterations) reports demo Acc 60.0 % and took 271 s with a clean-clone CI build
 //!   beside it; `vgs infer` on random-target 21 gives Acc 41.3 %, conAcc 0.99.
