@@ -415,6 +415,11 @@
 //!   (`keypoints+segments`, Edge) measured 0 % on all four videos (demo 0 %), so they apply
 //!   to ellipses only ([`skill::PointSource::fitted_nodes`]).
 //!
+//!   60 keypoints instead of 40 (480 candidates): seeds 1 / 2 background 0.7 / 0, 0 / 32.7 %,
+//!   random-target 55.3 / 54.7, 52.0 / 52.0 % (mean 30.9 % against 29.8 % on the same
+//!   videos and seeds), the same frames with a correct candidate and the same 60 % demo: no
+//!   reason for 50 % more candidates, so 40 stays.
+//!
 //!   The full 5 + 5 protocol (seed 1): background 11–15 0, 10.7, 1.3, 0, 0 % (mean 2.4 %),
 //!   random-target 21–25 41.3, 54.0, 0, 51.3, 14.7 % (mean 32.3 %); frames with a correct
 //!   candidate 142, 134, 119, **48** (the checker table), 102 / 122, 137, 147, 141, 138 of
