@@ -12,7 +12,7 @@
 //! 2. 8-connected contours of edge pixels, each at least [`EllipseConfig::min_points`] long
 //!    and with a bounding box that an allowed ellipse arc could fill;
 //! 3. per contour, RANSAC: five random pixels of the contour, their conic
-//!    ([`vgs_geometry::Conic::fit_five_points`]), its inliers (Sampson distance within
+//!    ([`vgs_geometry::Conic::fit_five_points_fast`]), its inliers (Sampson distance within
 //!    [`EllipseConfig::inlier_px`]); the best real ellipse within the size bounds is refitted to
 //!    its inliers ([`vgs_geometry::Conic::fit_least_squares`]); then the same on what is left
 //!    of the contour, up to [`EllipseConfig::per_contour`] ellipses;
@@ -324,7 +324,7 @@ impl EllipseDetector {
             for slot in sample.iter_mut() {
                 *slot = points[rng.random_range(0..points.len())];
             }
-            let Some(conic) = conic_through_five(&sample) else { continue };
+            let Some(conic) = Conic::fit_five_points_fast(&sample) else { continue };
             if !conic.ellipse().is_some_and(|e| self.allowed(&e)) {
                 continue;
             }
@@ -353,61 +353,6 @@ impl EllipseDetector {
             && a <= f64::from(self.config.max_semi_axis)
             && a <= f64::from(self.config.max_axis_ratio) * b
     }
-}
-
-/// The conic through five points by Gaussian elimination on the normalised 5×6 design
-/// system. `vgs_geometry::Conic::fit_five_points` solves the same system by SVD with rank and
-/// degeneracy checks; in the RANSAC loop that SVD was ≈ 40 % of the detector's time (perf, four
-/// Rim frames), and a degenerate sample here only costs a rejected hypothesis (the ellipse
-/// test follows). `None` for coincident or rank-deficient samples.
-fn conic_through_five(sample: &[Point2<f64>; 5]) -> Option<Conic> {
-    let centroid = sample.iter().fold(nalgebra::Vector2::zeros(), |sum, p| sum + p.coords) / 5.0;
-    let spread = sample.iter().map(|p| (p.coords - centroid).norm()).sum::<f64>() / 5.0;
-    if spread < 1e-9 {
-        return None;
-    }
-    let scale = std::f64::consts::SQRT_2 / spread;
-    let mut rows = [[0.0f64; 6]; 5];
-    for (row, p) in rows.iter_mut().zip(sample) {
-        let (x, y) = ((p.x - centroid.x) * scale, (p.y - centroid.y) * scale);
-        *row = [x * x, x * y, y * y, x, y, 1.0];
-    }
-    // Reduced row echelon form with partial pivoting (Gauss–Jordan); the one column without a
-    // pivot is free. Entries left of a pivot are not cleared: they are ≈ 0 by then, and a
-    // near-degenerate sample only yields a conic the ellipse test rejects.
-    let mut pivots = [usize::MAX; 5];
-    let mut rank = 0;
-    for column in 0..6 {
-        if rank == 5 {
-            break;
-        }
-        let best = (rank..5).max_by(|&a, &b| rows[a][column].abs().total_cmp(&rows[b][column].abs()))?;
-        if rows[best][column].abs() < 1e-10 {
-            continue;
-        }
-        rows.swap(rank, best);
-        let pivot_row = rows[rank];
-        for (r, row) in rows.iter_mut().enumerate() {
-            if r != rank {
-                let factor = row[column] / pivot_row[column];
-                row.iter_mut().zip(&pivot_row).skip(column).for_each(|(v, p)| *v -= factor * p);
-            }
-        }
-        pivots[rank] = column;
-        rank += 1;
-    }
-    if rank < 5 {
-        return None;
-    }
-    let free = (0..6).find(|c| !pivots.contains(c))?;
-    let mut k = [0.0f64; 6];
-    k[free] = 1.0;
-    for (r, &column) in pivots.iter().enumerate() {
-        k[column] = -rows[r][free] / rows[r][column];
-    }
-    let normalised = Conic::from_coefficients(k).ok()?;
-    let t = nalgebra::Matrix3::new(scale, 0.0, -scale * centroid.x, 0.0, scale, -scale * centroid.y, 0.0, 0.0, 1.0);
-    Conic::from_matrix(t.transpose() * normalised.matrix() * t).ok()
 }
 
 /// Ellipses with a one-off detector.

@@ -1,8 +1,7 @@
 //! # vgs-vision — pixels in, geometric features out
 //!
 //! Frames from files, the features VGS-IL builds its graphs from, the two baselines' hand-crafted
-//! front ends, and drawing. Depends on `vgs-geometry` and `image` (plus `gif`, `rayon`, `serde`, and
-//! `nalgebra` for the ellipse detector's conic algebra);
+//! front ends, and drawing. Depends on `vgs-geometry` and `image` (plus `gif`, `rayon`, `serde`);
 //! video goes through the `ffmpeg` command-line program (no FFI). `imageproc` was measured and is
 //! only a dev-dependency: our FAST+Harris is ≈ 2× faster than its FAST-9 alone, and drawing and
 //! the 5×7 font need no font file (see [`keypoints`], [`overlay`]).

@@ -5,6 +5,8 @@
 //!   `[u², uv, v², u, v, 1]`), and maps the conic back. With exactly five points it is the
 //!   five-point fit. It is algebraic, not geometric: unbiased enough on the well-spread
 //!   inliers of a detected ellipse, which is what it is for (vgs-vision's ellipse detector).
+//! * [`Conic::fit_five_points_fast`] solves the five-point system by elimination, without
+//!   the SVD's rank and degeneracy tests (for RANSAC hypotheses).
 //! * [`Conic::ellipse`] reads centre, semi-axes and orientation off a conic that is a real
 //!   ellipse (`b² − 4ac < 0` and the centre inside), and `None` for anything else.
 
@@ -76,6 +78,56 @@ impl Conic {
         Conic::from_matrix(t.transpose() * normalised.matrix * t)
     }
 
+    /// The conic through five points by Gaussian elimination on the same normalised 5×6
+    /// design system as [`Conic::fit_five_points`], without its SVD rank and degeneracy tests:
+    /// `None` for coincident points or a pivot below 1e-10. For RANSAC hypotheses (vgs-vision's
+    /// ellipse detector), where the SVD was ≈ 40 % of the detector's time (perf, four Rim
+    /// frames) and a degenerate sample only costs a hypothesis that the ellipse test rejects.
+    pub fn fit_five_points_fast(points: &[Point2<f64>; 5]) -> Option<Self> {
+        let normaliser = hartley_normaliser(points).ok()?;
+        let mut rows = [[0.0f64; 6]; 5];
+        for (row, p) in rows.iter_mut().zip(points) {
+            let q = normaliser.apply(p);
+            *row = [q.x * q.x, q.x * q.y, q.y * q.y, q.x, q.y, 1.0];
+        }
+        // Reduced row echelon form with partial pivoting (Gauss–Jordan); the one column
+        // without a pivot is free. Entries left of a pivot are not cleared: they are ≈ 0 by
+        // then, and a near-degenerate sample only yields a conic the ellipse test rejects.
+        let mut pivots = [usize::MAX; 5];
+        let mut rank = 0;
+        for column in 0..6 {
+            if rank == 5 {
+                break;
+            }
+            let best = (rank..5).max_by(|&a, &b| rows[a][column].abs().total_cmp(&rows[b][column].abs()))?;
+            if rows[best][column].abs() < 1e-10 {
+                continue;
+            }
+            rows.swap(rank, best);
+            let pivot_row = rows[rank];
+            for (r, row) in rows.iter_mut().enumerate() {
+                if r != rank {
+                    let factor = row[column] / pivot_row[column];
+                    row.iter_mut().zip(&pivot_row).skip(column).for_each(|(v, p)| *v -= factor * p);
+                }
+            }
+            pivots[rank] = column;
+            rank += 1;
+        }
+        if rank < 5 {
+            return None;
+        }
+        let free = (0..6).find(|c| !pivots.contains(c))?;
+        let mut k = [0.0f64; 6];
+        k[free] = 1.0;
+        for (r, &column) in pivots.iter().enumerate() {
+            k[column] = -rows[r][free] / rows[r][column];
+        }
+        let normalised = Conic::from_coefficients(k).ok()?;
+        let t = normaliser.matrix();
+        Conic::from_matrix(t.transpose() * normalised.matrix * t).ok()
+    }
+
     /// Centre, semi-axes and orientation if this conic is a real, non-degenerate ellipse.
     pub fn ellipse(&self) -> Option<Ellipse> {
         let [a, b, c, d, e, _] = self.coefficients();
@@ -135,6 +187,11 @@ mod tests {
         let five: [Point2<f64>; 5] = truth.points(5, 0.3).try_into().unwrap();
         let exact = Conic::fit_five_points(&five).unwrap().ellipse().unwrap();
         assert!((exact.centre - truth.centre).norm() < 1e-6 && (exact.semi_axes.1 - 25.0).abs() < 1e-6);
+        // The fast five-point fit gives the same conic; coincident points give none.
+        let fast = Conic::fit_five_points_fast(&five).unwrap();
+        let checked = Conic::fit_five_points(&five).unwrap();
+        assert!((fast.matrix() - checked.matrix()).norm() < 1e-9, "{fast:?} vs {checked:?}");
+        assert!(Conic::fit_five_points_fast(&[truth.centre; 5]).is_none());
         // Every sampled point lies on the conic it came from.
         let conic = Conic::fit_least_squares(&truth.points(12, 0.0)).unwrap();
         for p in truth.points(9, 0.2) {
