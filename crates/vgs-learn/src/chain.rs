@@ -73,7 +73,7 @@ pub const STILL_PX: f64 = 0.5;
 pub const JOIN_RADIUS_PX: f64 = 1.5;
 
 /// A fitted feature's node continues onto the next frame's node of a fitted feature within
-/// this distance (pixels) of where KLT puts it; else its track ends.
+/// this distance (pixels) of where it was, else of where KLT puts it; else its track ends.
 pub const DETECTED_FOLLOW_PX: f64 = 3.0;
 
 /// The detected node of a fitted feature nearest to `predicted`, within
@@ -103,9 +103,9 @@ struct Track {
     ended: bool,
     /// The last pass frame a detection joined it (it is followed at most `horizon` further).
     last_member: usize,
-    /// A node of a fitted feature (segment end, point on an ellipse): KLT predicts, the next
-    /// frame's detection decides.
-    conic: bool,
+    /// A node of a fitted feature (a point on a detected ellipse): snapped to the next frame's
+    /// detections (module docs).
+    fitted: bool,
 }
 
 /// One pass of shared tracks (frame order of the pass).
@@ -136,18 +136,18 @@ impl Tracks {
             if step > 0 {
                 out.advance(order[step - 1], t, frames[t], grays, pyramids, config);
             }
-            let conic_from = frames[t].detected_nodes_from.unwrap_or(usize::MAX);
+            let fitted_from = frames[t].fitted_from();
             let members = frames[t]
                 .points
                 .iter()
                 .enumerate()
                 .map(|(index, p)| {
-                    let conic = index >= conic_from;
+                    let fitted = index >= fitted_from;
                     let joined = out
                         .tracks
                         .iter()
                         .enumerate()
-                        .filter(|(_, tr)| tr.alive && tr.conic == conic && tr.first + tr.positions.len() == step + 1)
+                        .filter(|(_, tr)| tr.alive && tr.fitted == fitted && tr.first + tr.positions.len() == step + 1)
                         .map(|(i, tr)| (nalgebra::distance(&tr.positions[tr.positions.len() - 1], p), i))
                         .filter(|(d, _)| *d <= JOIN_RADIUS_PX)
                         .min_by(|a, b| a.0.total_cmp(&b.0));
@@ -165,7 +165,7 @@ impl Tracks {
                                 alive: true,
                                 ended: false,
                                 last_member: step,
-                                conic,
+                                fitted,
                             });
                             (out.tracks.len() - 1, [0.0, 0.0])
                         }
@@ -187,8 +187,8 @@ impl Tracks {
         pyramids: &[Pyramid],
         config: &KltConfig,
     ) {
-        let fitted_from = frame.detected_nodes_from.unwrap_or(frame.points.len()).min(frame.points.len());
-        let fitted = &frame.points[fitted_from..];
+        let fitted_from = frame.fitted_from();
+        let fitted_nodes = &frame.points[fitted_from..];
         let live: Vec<usize> = (0..self.tracks.len()).filter(|&i| self.tracks[i].alive).collect();
         let points: Vec<Point2<f64>> =
             live.iter().map(|&i| self.tracks[i].positions[self.tracks[i].positions.len() - 1]).collect();
@@ -196,11 +196,11 @@ impl Tracks {
         let moved = follow(&points, &frame.points[..fitted_from], &pyramids[from], &pyramids[to], config);
         for (&i, m) in live.iter().zip(moved) {
             let track = &mut self.tracks[i];
-            if track.conic {
+            if track.fitted {
                 // The next frame's fitted nodes decide: near where the node was (a still
                 // feature), else near where KLT puts it (a moving one; module docs).
                 let at = track.positions[track.positions.len() - 1];
-                match snap(&at, fitted).or_else(|| m.and_then(|p| snap(&p, fitted))) {
+                match snap(&at, fitted_nodes).or_else(|| m.and_then(|p| snap(&p, fitted_nodes))) {
                     Some(d) => track.positions.push(d),
                     None => {
                         track.alive = false;
@@ -506,7 +506,7 @@ mod tests {
                     alive: true,
                     ended: false,
                     last_member: 0,
-                    conic: false,
+                    fitted: false,
                 }],
                 members: vec![],
             };
@@ -523,7 +523,7 @@ mod tests {
                 alive: true,
                 ended: false,
                 last_member: 0,
-                conic: false,
+                fitted: false,
             }],
             members: vec![],
         };

@@ -59,10 +59,10 @@ pub struct KernelFrame {
     pub errors: Vec<ErrorVec>,
     /// `‖E_j‖` of each candidate (pixels).
     pub norms: Vec<f32>,
-    /// Index of the first node of a fitted feature (a segment's endpoints for
-    /// `source = keypoints+segments`, five points per ellipse for `keypoints+ellipses`), after
-    /// the keypoints; `None` otherwise. The chained reward follows these nodes by detection,
-    /// not by KLT ([`crate::chain`]).
+    /// Index of the first node of a fitted feature, after the keypoints: the five points per
+    /// ellipse of `source = keypoints+ellipses` ([`PointSource::fitted_nodes`]); `None`
+    /// otherwise. The chained reward snaps these nodes to detections instead of trusting KLT
+    /// ([`crate::chain`]).
     pub detected_nodes_from: Option<usize>,
 }
 
@@ -81,6 +81,12 @@ impl KernelFrame {
     pub fn candidate(&self, c: usize) -> Option<&[u32]> {
         let k = self.candidates.len().checked_div(self.norms.len())?;
         self.candidates.get(c * k..(c + 1) * k)
+    }
+
+    /// Where the nodes of fitted features start in [`KernelFrame::points`] (its length when
+    /// there are none).
+    pub fn fitted_from(&self) -> usize {
+        self.detected_nodes_from.unwrap_or(self.points.len()).min(self.points.len())
     }
 
     /// The points of candidate `c`, in kernel node (role) order.
@@ -166,28 +172,27 @@ impl FrontEnd {
         };
         let mut out = Vec::with_capacity(self.skill.kernels.len());
         for settings in &self.skill.kernels {
-            // The kernel's keypoints, then its segments: the point list is the keypoints'
-            // positions followed by the segments' endpoints (`segment_endpoints`).
+            // The kernel's keypoints, then its segments, then its ellipses: the point list is
+            // the keypoints' positions, the segments' endpoints (`segment_endpoints`), then five
+            // points on each ellipse (`enumerate_point_conic_candidates`).
             let used_keypoints = |n: usize| &keypoints[..keypoints.len().min(n)];
             let used_ends = |n: usize| -> Vec<[Point2<f64>; 2]> {
                 segments[..segments.len().min(n)].iter().map(|s| s.endpoints()).collect()
             };
-            let (kept, ends) = match settings.source {
-                PointSource::Keypoints | PointSource::KeypointsEllipses => {
-                    (used_keypoints(settings.max_points), Vec::new())
-                }
-                PointSource::Segments => (&keypoints[..0], used_ends(settings.max_points)),
+            let (kept, ends, used_ellipses) = match settings.source {
+                PointSource::Keypoints => (used_keypoints(settings.max_points), Vec::new(), &ellipses[..0]),
+                PointSource::Segments => (&keypoints[..0], used_ends(settings.max_points), &ellipses[..0]),
                 PointSource::KeypointsSegments => {
-                    (used_keypoints(settings.max_points), used_ends(settings.max_segments))
+                    (used_keypoints(settings.max_points), used_ends(settings.max_segments), &ellipses[..0])
                 }
+                PointSource::KeypointsEllipses => (
+                    used_keypoints(settings.max_points),
+                    Vec::new(),
+                    &ellipses[..ellipses.len().min(settings.max_ellipses)],
+                ),
             };
             let mut points: Vec<Point2<f64>> = kept.iter().map(|k| k.position()).collect();
             points.extend(segment_endpoints(&ends));
-            // Then five points on each used ellipse (`enumerate_point_conic_candidates`).
-            let used_ellipses = match settings.source {
-                PointSource::KeypointsEllipses => &ellipses[..ellipses.len().min(settings.max_ellipses)],
-                _ => &ellipses[..0],
-            };
             points.extend(used_ellipses.iter().flat_map(|e| e.conic_points()));
             let mut anchors = kept.to_vec();
             anchors.extend(points[kept.len()..].iter().map(|p| vgs_vision::Keypoint {
