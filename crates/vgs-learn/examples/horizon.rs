@@ -21,7 +21,7 @@ use common::env;
 fn main() {
     let task: Task = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(Task::Sorting);
     let mut skill = Skill::builtin(task.name()).unwrap();
-    common::p2l_from_segments(&mut skill);
+    common::feature_sources_from_knobs(&mut skill);
     let kind = skill.kernels[0].kind;
     let k = kind.spec().node_count();
     let fc = FrontEndConfig::default();

@@ -25,7 +25,7 @@ fn main() {
     let iterations: usize = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(300);
     let closure = args.get(2).is_some_and(|s| s == "1");
     let mut skill = Skill::builtin(task.name()).unwrap();
-    common::p2l_from_segments(&mut skill);
+    common::feature_sources_from_knobs(&mut skill);
     let mut front_config = FrontEndConfig::default();
     if let Some(size) = std::env::var("PATCH").ok().and_then(|s| s.parse().ok()) {
         front_config.patch.size = size;

@@ -584,10 +584,8 @@ pub(crate) mod tests {
         KernelNet::new(KernelKind::P2p, &config, &Device::Cpu).unwrap()
     }
 
-    /// Maximising J raises the relevance of the candidate whose error decreases.
     /// Kernels onto fitted features close at most at FITTED_CLOSED_PX; other sources keep the
-    /// setting, and
-    /// a tolerance already below it stays.
+    /// setting, and a tolerance already below it stays.
     #[test]
     fn ellipse_kernels_close_tighter() {
         use crate::skill::PointSource;
@@ -605,6 +603,7 @@ pub(crate) mod tests {
         assert_eq!(closed(&tight.for_source(PointSource::KeypointsEllipses)), 2.0);
     }
 
+    /// Maximising J raises the relevance of the candidate whose error decreases.
     #[test]
     fn ascent_selects_the_decreasing_candidate() {
         for (scale, beta) in [(ErrorScale::Pixels, 0.05), (ErrorScale::Log { floor_px: 1.0, closed_px: 0.0 }, 1.0)] {

@@ -322,34 +322,38 @@ mod tests {
         assert!(Skill::builtin("juggling").is_none());
     }
 
+    /// A one-kernel skill of `kind` with `source` and `field = value` from TOML; checks that its
+    /// JSON names the source and round-trips, and returns it with the kernel the JSON of an older
+    /// model file (without `field`) loads to.
+    fn source_round_trip(kind: &str, source: &str, field: &str, value: usize) -> (KernelSettings, KernelSettings) {
+        let text = format!(
+            "name = \"x\"\n[[kernel]]\nkind = \"{kind}\"\nsource = \"{source}\"\nmax_points = 40\n{field} = {value}\n"
+        );
+        let skill = Skill::from_toml(&text, Path::new("x.toml")).unwrap();
+        let json = serde_json::to_string(&skill).unwrap();
+        assert!(json.contains(&format!("\"{source}\"")), "{json}");
+        assert_eq!(serde_json::from_str::<Skill>(&json).unwrap(), skill);
+        let old = json.replace(&format!(",\"{field}\":{value}"), "");
+        let loaded = serde_json::from_str::<Skill>(&old).unwrap().kernels.remove(0);
+        (skill.kernels[0].clone(), loaded)
+    }
+
     /// p2l may take its line from detected segments; the field round-trips and old model files
     /// (without `max_segments`) still load.
     #[test]
     fn p2l_from_keypoints_and_segments() {
-        let text = "name = \"x\"\n[[kernel]]\nkind = \"p2l\"\nsource = \"keypoints+segments\"\nmax_points = 50\nmax_segments = 20\n";
-        let skill = Skill::from_toml(text, Path::new("x.toml")).unwrap();
-        let k = &skill.kernels[0];
-        assert_eq!((k.source, k.max_points, k.max_segments), (PointSource::KeypointsSegments, 50, 20));
-        let json = serde_json::to_string(&skill).unwrap();
-        assert!(json.contains("\"keypoints+segments\""), "{json}");
-        assert_eq!(serde_json::from_str::<Skill>(&json).unwrap(), skill);
-        let old = json.replace(",\"max_segments\":20", "");
-        assert_eq!(serde_json::from_str::<Skill>(&old).unwrap().kernels[0].max_segments, 30);
+        let (k, old) = source_round_trip("p2l", "keypoints+segments", "max_segments", 20);
+        assert_eq!((k.source, k.max_points, k.max_segments), (PointSource::KeypointsSegments, 40, 20));
+        assert_eq!(old.max_segments, 30);
     }
 
     /// p2c may take its conic from detected ellipses; the field round-trips, old model files
     /// (without `max_ellipses`) load with the default, and other kinds refuse the source.
     #[test]
     fn p2c_from_keypoints_and_ellipses() {
-        let text = "name = \"x\"\n[[kernel]]\nkind = \"p2c\"\nsource = \"keypoints+ellipses\"\nmax_points = 40\nmax_ellipses = 5\n";
-        let skill = Skill::from_toml(text, Path::new("x.toml")).unwrap();
-        let k = &skill.kernels[0];
+        let (k, old) = source_round_trip("p2c", "keypoints+ellipses", "max_ellipses", 5);
         assert_eq!((k.source, k.max_points, k.max_ellipses), (PointSource::KeypointsEllipses, 40, 5));
-        let json = serde_json::to_string(&skill).unwrap();
-        assert!(json.contains("\"keypoints+ellipses\""), "{json}");
-        assert_eq!(serde_json::from_str::<Skill>(&json).unwrap(), skill);
-        let old = json.replace(",\"max_ellipses\":5", "");
-        assert_eq!(serde_json::from_str::<Skill>(&old).unwrap().kernels[0].max_ellipses, 8);
+        assert_eq!(old.max_ellipses, 8);
         for bad in [
             "name = \"x\"\n[[kernel]]\nkind = \"p2l\"\nsource = \"keypoints+ellipses\"\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2c\"\nsource = \"keypoints+ellipses\"\nmax_ellipses = 0\n",

@@ -180,7 +180,7 @@ pub fn colour_blocks(width: u32, height: u32) -> RgbImage {
 /// The examples' `P2LSEG=N` knob: p2l kernels take N keypoints onto the detected segments
 /// (`source = "keypoints+segments"`); and `P2CELL=N`: p2c kernels take N keypoints onto the
 /// detected ellipses (`source = "keypoints+ellipses"`).
-pub fn p2l_from_segments(skill: &mut vgs_learn::Skill) {
+pub fn feature_sources_from_knobs(skill: &mut vgs_learn::Skill) {
     let knobs = [
         ("P2LSEG", KernelKind::P2l, vgs_learn::PointSource::KeypointsSegments),
         ("P2CELL", KernelKind::P2c, vgs_learn::PointSource::KeypointsEllipses),
