@@ -9,14 +9,19 @@ use vgs_geometry::Point2;
 use vgs_sim::truth::{FrameTruth, SceneTruth};
 
 /// A `vgs sim` directory's truth: the scene record, every frame's parts map and every frame's
-/// line-role segments (for the direction test of line roles).
+/// line-role segments and conic-role conics (the direction test of line roles; conic nodes
+/// hidden under an occluder, `vgs_eval::correct::conic_node_agrees`).
 pub struct DatasetTruth {
     /// `truth.json`.
     pub scene: SceneTruth,
     parts: Vec<image::GrayImage>,
-    /// Per frame: label → projected segment of each line role (from `truth.jsonl`).
-    lines: Vec<Vec<(u8, [Point2<f64>; 2])>>,
+    /// Per frame: label → projected segment of each line role and label → projected conic of
+    /// each conic role (from `truth.jsonl`).
+    shapes: Vec<FrameShapes>,
 }
+
+/// One frame's line-role segments and conic-role conics, by label.
+type FrameShapes = (Vec<(u8, [Point2<f64>; 2])>, Vec<(u8, vgs_geometry::Conic)>);
 
 /// The frames to read for `input`: `input/frames` when `input` is a `vgs sim` output
 /// directory (it holds `truth.json` and `frames/`), else `input` itself.
@@ -49,14 +54,16 @@ impl DatasetTruth {
         } else {
             String::new()
         };
-        let mut lines = Vec::with_capacity(scene.frames as usize);
+        let mut shapes = Vec::with_capacity(scene.frames as usize);
         for (i, line) in text.lines().filter(|l| !l.trim().is_empty()).enumerate() {
             let frame: FrameTruth =
                 serde_json::from_str(line).with_context(|| format!("parsing line {} of {}", i + 1, path.display()))?;
-            let segments = vgs_eval::correct::line_segments(&frame, |name| scene.roles.get(name).map(|r| r.label));
-            lines.push(segments);
+            let label_of = |name: &str| scene.roles.get(name).map(|r| r.label);
+            let segments = vgs_eval::correct::line_segments(&frame, label_of);
+            let conics = vgs_eval::correct::role_conics(&frame, label_of);
+            shapes.push((segments, conics));
         }
-        Ok(Some(Self { scene, parts, lines }))
+        Ok(Some(Self { scene, parts, shapes }))
     }
 
     /// A judge for each of the truth's kernels whose kind is `kind` (in truth order).
@@ -66,12 +73,13 @@ impl DatasetTruth {
     }
 
     /// Whether `points` (kernel node order) are a correct association on frame `frame`: the
-    /// region test, and line roles within 10° of their projected segment.
+    /// region test, line roles within 10° of their projected segment, and hidden conic nodes on
+    /// their projected conic.
     pub fn correct(&self, judge: &KernelJudge, frame: usize, points: &[Point2<f64>]) -> bool {
         let Some(parts) = self.parts.get(frame) else { return false };
-        let segments = self.lines.get(frame).map(Vec::as_slice).unwrap_or(&[]);
+        let (segments, conics) = self.shapes.get(frame).map_or((&[][..], &[][..]), |(s, c)| (&s[..], &c[..]));
         RegionMap::new(parts.as_raw(), parts.width(), parts.height(), self.scene.tolerance_px)
-            .and_then(|regions| judge.is_correct_with_lines(&regions, points, segments))
+            .and_then(|regions| judge.is_correct_with_shapes(&regions, points, segments, conics))
             .unwrap_or(false)
     }
 }

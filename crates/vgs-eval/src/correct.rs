@@ -28,6 +28,13 @@
 //! each line role's projected segment, a candidate's line for that role must be within
 //! [`LINE_ANGLE_DEG`] of it as well. [`KernelJudge::is_correct`] is the region test alone.
 //!
+//! **Conic roles may be hidden in part** ([`KernelJudge::is_correct_with_shapes`], session 7):
+//! a detected ellipse puts its five nodes all round the rim, and where the stylus rests on the
+//! rim (the task's goal) it hides the rim's band under one of them, so the region test alone
+//! rejected the true association on every goal frame. Where the frame's truth gives a conic
+//! role's projected conic, a node of that role also counts when it lies within twice the
+//! tolerance of the conic ([`conic_node_agrees`]). The point role is never judged this way.
+//!
 //! Role names map to labels through the scene truth ([`SceneJudge::from_truth`]): a kernel's
 //! `roles` (in the kernel's role order) → `roles[name].label`. A kernel's `alternatives` (role
 //! tuples that state the same task equally well, e.g. Sorting's other block corners with the
@@ -61,6 +68,18 @@ pub fn lines_agree(line: [Point2<f64>; 2], segment: [Point2<f64>; 2]) -> bool {
     line_angle_deg(line, segment) <= LINE_ANGLE_DEG
 }
 
+/// Whether a node of a conic role that misses the role's region still lies on the role's
+/// projected `conic`: within `2 · tolerance_px` of it (Sampson distance).
+///
+/// A rim's region is the visible part of its band; where a stylus rests on the rim it hides
+/// the band under one of the five points a detected ellipse places on it, and the region test
+/// alone then rejected the true association on every frame of the goal state. Twice the
+/// tolerance because the region extends the band (≈ 5 px wide on the rendered Rim, drawn
+/// inside the projected rim) by the tolerance: this is its extent about the curve.
+pub fn conic_node_agrees(conic: &vgs_geometry::Conic, node: &Point2<f64>, tolerance_px: f64) -> bool {
+    conic.sampson_distance(node).is_ok_and(|d| d.abs() <= 2.0 * tolerance_px)
+}
+
 /// Each line role's label and projected segment (its first and last point) on one frame of
 /// the truth; `label_of` maps a role name to its label (roles it does not know are left out).
 pub fn line_segments(frame: &FrameTruth, label_of: impl Fn(&str) -> Option<u8>) -> Vec<(u8, [Point2<f64>; 2])> {
@@ -71,6 +90,21 @@ pub fn line_segments(frame: &FrameTruth, label_of: impl Fn(&str) -> Option<u8>) 
         .filter_map(|(name, role)| {
             let (a, b) = (role.points[0], role.points[role.points.len() - 1]);
             Some((label_of(name)?, [Point2::new(a[0], a[1]), Point2::new(b[0], b[1])]))
+        })
+        .collect()
+}
+
+/// Each conic role's label and projected conic (through its five points) on one frame of the
+/// truth; `label_of` maps a role name to its label (roles it does not know, and five points
+/// that fit no conic, are left out).
+pub fn role_conics(frame: &FrameTruth, label_of: impl Fn(&str) -> Option<u8>) -> Vec<(u8, vgs_geometry::Conic)> {
+    frame
+        .roles
+        .iter()
+        .filter(|(_, role)| role.kind == "conic" && role.points.len() >= 5)
+        .filter_map(|(name, role)| {
+            let five: [Point2<f64>; 5] = std::array::from_fn(|i| Point2::new(role.points[i][0], role.points[i][1]));
+            Some((label_of(name)?, vgs_geometry::Conic::fit_five_points(&five).ok()?))
         })
         .collect()
 }
@@ -357,11 +391,35 @@ impl KernelJudge {
         points: &[Point2<f64>],
         segments: &[(u8, [Point2<f64>; 2])],
     ) -> Result<bool, EvalError> {
+        self.is_correct_with_shapes(regions, points, segments, &[])
+    }
+
+    /// [`KernelJudge::is_correct_with_lines`] where a conic role's node may also miss the
+    /// role's region if it lies on the role's projected conic ([`conic_node_agrees`]):
+    /// `conics` holds this frame's conic of each conic role by label ([`role_conics`]).
+    pub fn is_correct_with_shapes(
+        &self,
+        regions: &RegionMap<'_>,
+        points: &[Point2<f64>],
+        segments: &[(u8, [Point2<f64>; 2])],
+        conics: &[(u8, vgs_geometry::Conic)],
+    ) -> Result<bool, EvalError> {
         self.check_count(points.len())?;
         let sets = regions.label_sets(points);
         let spec = self.kind.spec();
+        let mut on_conic_role = vec![false; points.len()];
+        for role in spec.roles.iter().filter(|r| r.primitive == vgs_geometry::kernel::Primitive::Conic) {
+            role.nodes.iter().for_each(|&n| on_conic_role[n] = true);
+        }
+        let node_agrees = |n: usize, label: u8| {
+            sets[n].contains(label)
+                || (on_conic_role[n]
+                    && conics
+                        .iter()
+                        .any(|(l, conic)| *l == label && conic_node_agrees(conic, &points[n], regions.tolerance_px())))
+        };
         Ok(self.node_labels.iter().any(|labels| {
-            labels.iter().zip(&sets).all(|(&l, s)| s.contains(l))
+            labels.iter().enumerate().all(|(n, &l)| node_agrees(n, l))
                 && spec.roles.iter().filter(|r| r.primitive == vgs_geometry::kernel::Primitive::Line).all(|role| {
                     let label = labels[role.nodes[0]];
                     let line = [points[role.nodes[0]], points[role.nodes[role.nodes.len() - 1]]];

@@ -233,3 +233,46 @@ fn true_role_points_are_correct_on_every_task() {
         assert!(!kernel.is_correct(&regions, &[p(own[0], own[1]), on_object]).unwrap(), "{task}: both on the object");
     }
 }
+
+/// A conic role's node hidden under an occluder (a stylus resting on the rim) counts when it
+/// lies on the role's projected conic; a node off the rim and off the conic never does.
+#[test]
+fn hidden_conic_nodes_on_the_projected_conic_count() {
+    // Label 2: an elliptic band (normalised radius 0.9..1.0 of a 40 × 25 ellipse at (60, 40)),
+    // hidden for x < 36; label 1: the tip, a pixel at (10, 5).
+    let (w, h) = (120u32, 80u32);
+    let (cx, cy, a, b) = (60.0, 40.0, 40.0, 25.0);
+    let radius = |x: f64, y: f64| (((x - cx) / a).powi(2) + ((y - cy) / b).powi(2)).sqrt();
+    let mut map = vec![0u8; (w * h) as usize];
+    for y in 0..h {
+        for x in 36..w {
+            if (0.9..=1.0).contains(&radius(x as f64 + 0.5, y as f64 + 0.5)) {
+                map[(y * w + x) as usize] = 2;
+            }
+        }
+    }
+    map[(5 * w + 10) as usize] = 1;
+    let regions = RegionMap::new(&map, w, h, 3.0).unwrap();
+    let on = |r: f64, k: usize| {
+        let t = std::f64::consts::TAU * k as f64 / 5.0;
+        p(cx + r * a * t.cos(), cy + r * b * t.sin())
+    };
+    let five: [Point2<f64>; 5] = std::array::from_fn(|k| on(1.0, k));
+    let conic = vgs_geometry::Conic::fit_five_points(&five).unwrap();
+    let conics = [(2u8, conic)];
+    let judge = KernelJudge::new(KernelKind::P2c, &[1, 2]).unwrap();
+    let tip = p(10.5, 5.5);
+    // Nodes on the band's middle: the two at 144° and 216° fall in the hidden part (x ≈ 29).
+    let rim: Vec<Point2<f64>> = std::iter::once(tip).chain((0..5).map(|k| on(0.95, k))).collect();
+    assert!(!judge.is_correct(&regions, &rim).unwrap(), "the region test alone rejects it");
+    assert!(!judge.is_correct_with_lines(&regions, &rim, &[]).unwrap());
+    assert!(judge.is_correct_with_shapes(&regions, &rim, &[], &conics).unwrap());
+    // A smaller ellipse inside the rim: off the band and 7.5 px or more off the conic.
+    let inner: Vec<Point2<f64>> = std::iter::once(tip).chain((0..5).map(|k| on(0.7, k))).collect();
+    assert!(!judge.is_correct_with_shapes(&regions, &inner, &[], &conics).unwrap());
+    // The conic never stands in for the point role: the tip elsewhere is wrong.
+    let far_tip: Vec<Point2<f64>> = std::iter::once(p(100.0, 75.0)).chain((0..5).map(|k| on(0.95, k))).collect();
+    assert!(!judge.is_correct_with_shapes(&regions, &far_tip, &[], &conics).unwrap());
+    assert!(vgs_eval::correct::conic_node_agrees(&conic, &on(0.95, 2), 3.0));
+    assert!(!vgs_eval::correct::conic_node_agrees(&conic, &on(0.7, 2), 3.0));
+}

@@ -15,18 +15,32 @@ fn main() {
     let mut front = FrontEnd::new(&FrontEndConfig::default(), &skill).unwrap();
     let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
     for k in 0..skill.kernels.len() {
-        for (t, f) in demo.kernel_frames(k).iter().enumerate().step_by(10) {
+        for (t, f) in demo.kernel_frames(k).iter().enumerate().step_by(common::env("STEP", 10)) {
             let correct: Vec<f32> =
                 (0..f.len()).filter(|&c| video.correct(t, k, &f.candidate_points(c))).map(|c| f.norms[c]).collect();
             let mean: f32 = f.norms.iter().sum::<f32>() / f.len().max(1) as f32;
+            // Candidates whose points touch each role's region (of the roles or an alternative).
+            let mut touching = [0usize; 2];
+            let (mut point_ok, mut rest_ok) = (0, 0);
+            let labels = &video.kernels[k].1[0];
+            for c in 0..f.len() {
+                let pts = f.candidate_points(c);
+                point_ok += usize::from(video.near_label(t, &pts[0], labels[0]));
+                rest_ok += usize::from(pts[1..].iter().all(|p| video.near_label(t, p, labels[labels.len() - 1])));
+                let hit = video.roles_hit(t, k, &f.candidate_points(c));
+                for (r, slot) in touching.iter_mut().enumerate() {
+                    *slot += usize::from(hit.get(r) == Some(&true));
+                }
+            }
             let mn = correct.iter().cloned().fold(f32::INFINITY, f32::min);
             println!(
-                "k{k} t{t}: pts {} cands {} correct {} min|E| {:.1} mean all {:.1}",
+                "k{k} t{t}: pts {} cands {} correct {} min|E| {:.1} mean all {:.1} touching role 0 / 1: {:?}; node 0 in role 0 {point_ok}, nodes 1.. in the last role {rest_ok}",
                 f.points.len(),
                 f.len(),
                 correct.len(),
                 mn,
-                mean
+                mean,
+                touching
             );
         }
     }

@@ -36,7 +36,13 @@ fn main() {
     // invariant to colour, brightness and contrast.
     let grad = std::env::var("GRAD").is_ok();
     let size = fc.patch.size;
+    // MASK=sigma: every patch weighted by a centred Gaussian window of sigma pixels (the
+    // surround fades to the normalised mean), to see whether less context carries over.
+    let mask_sigma: f32 = std::env::var("MASK").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
     let transform = |patches: &mut Vec<f32>| {
+        if mask_sigma > 0.0 {
+            gaussian_window(patches, size, mask_sigma);
+        }
         if gray {
             luminance(patches, side);
         }
@@ -165,6 +171,20 @@ fn main() {
                 hits
             );
         }
+    }
+}
+
+/// Each channel plane multiplied by `exp(-r² / 2σ²)`, `r` the distance to the patch centre.
+fn gaussian_window(patches: &mut [f32], size: usize, sigma: f32) {
+    let c = (size as f32 - 1.0) / 2.0;
+    let w: Vec<f32> = (0..size * size)
+        .map(|i| {
+            let (y, x) = ((i / size) as f32 - c, (i % size) as f32 - c);
+            (-(x * x + y * y) / (2.0 * sigma * sigma)).exp()
+        })
+        .collect();
+    for plane in patches.chunks_exact_mut(size * size) {
+        plane.iter_mut().zip(&w).for_each(|(v, w)| *v *= w);
     }
 }
 

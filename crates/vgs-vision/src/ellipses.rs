@@ -13,9 +13,13 @@
 //!    and with a bounding box that an allowed ellipse arc could fill;
 //! 3. per contour, RANSAC: five random pixels of the contour, their conic
 //!    ([`vgs_geometry::Conic::fit_five_points_fast`]), its inliers (Sampson distance within
-//!    [`EllipseConfig::inlier_px`]); the best real ellipse within the size bounds is refitted to
-//!    its inliers ([`vgs_geometry::Conic::fit_least_squares`]); then the same on what is left
-//!    of the contour, up to [`EllipseConfig::per_contour`] ellipses;
+//!    [`EllipseConfig::inlier_px`]); sampling goes on past [`EllipseConfig::iterations`] while
+//!    the best ellipse's inlier share says a clean sample may still be missing, up to
+//!    [`EllipseConfig::max_iterations`]; the best real ellipse within the size bounds is
+//!    refitted to its inliers ([`vgs_geometry::Conic::fit_least_squares`]), then to the edge
+//!    pixels of *all* contours within 2 px and then 1.5 px of it (the arcs of a rim that a
+//!    resting stylus cuts apart pin it together); then the same on what is left of the
+//!    contour, up to [`EllipseConfig::per_contour`] ellipses;
 //! 4. an ellipse is kept when, of its samples (about one per pixel of perimeter, evenly
 //!    spaced in the ellipse's parameter, so denser at the ends of the major axis), at least
 //!    [`EllipseConfig::min_coverage`] have an edge pixel (of any contour: the stylus crossing
@@ -57,8 +61,13 @@ pub struct EllipseConfig {
     /// Smallest fraction of the perimeter's samples with an edge pixel in the 3 × 3 pixels
     /// around them. Default 0.6.
     pub min_coverage: f32,
-    /// RANSAC samples per contour and ellipse. Default 150.
+    /// RANSAC samples per contour and ellipse, at least. Default 150.
     pub iterations: usize,
+    /// RANSAC samples per contour and ellipse, at most: once an allowed ellipse is found,
+    /// sampling goes on until a sample of five of its inliers would have been drawn with 99 %
+    /// confidence (the usual `ln 0.01 / ln(1 − w⁵)`, `w` its inlier share), within this cap.
+    /// Default 600.
+    pub max_iterations: usize,
     /// Ellipses fitted per contour at most. Default 2.
     pub per_contour: usize,
     /// Keep at most this many ellipses. Default 8.
@@ -78,6 +87,7 @@ impl Default for EllipseConfig {
             inlier_px: 1.5,
             min_coverage: 0.6,
             iterations: 150,
+            max_iterations: 600,
             per_contour: 2,
             max_ellipses: 8,
             seed: 0,
@@ -100,6 +110,7 @@ impl EllipseConfig {
             && positive(self.inlier_px)
             && (0.0..=1.0).contains(&self.min_coverage)
             && self.iterations > 0
+            && self.max_iterations >= self.iterations
             && self.per_contour > 0
             && self.max_ellipses > 0;
         if ok {
@@ -108,7 +119,7 @@ impl EllipseConfig {
             Err(VisionError::InvalidConfig(format!(
                 "EllipseConfig out of range (min_gradient ≥ 0, min_points ≥ 5, 0 < min_semi_axis ≤ \
                  max_semi_axis, max_axis_ratio ≥ 1, inlier_px > 0, min_coverage in [0, 1], \
-                 iterations, per_contour and max_ellipses ≥ 1): {self:?}"
+                 iterations, per_contour and max_ellipses ≥ 1, max_iterations ≥ iterations): {self:?}"
             )))
         }
     }
@@ -144,6 +155,8 @@ pub struct EllipseDetector {
 }
 
 const EDGE: u8 = 1;
+/// Tolerances (pixels) of the two refits over all edges near a contour's ellipse.
+const REFINE_TOLERANCES_PX: [f64; 2] = [2.0, 1.5];
 const TAKEN: u8 = 2;
 
 impl EllipseDetector {
@@ -189,7 +202,8 @@ impl EllipseDetector {
                 if left.len() < self.config.min_points {
                     break;
                 }
-                let Some((ellipse, inliers)) = self.ransac(&left, &mut rng) else { break };
+                let Some((conic, inliers)) = self.ransac(&left, &mut rng) else { break };
+                let Some(ellipse) = self.refine_over_all_edges(&conic, inliers.len()) else { break };
                 let perimeter = ellipse.perimeter();
                 let samples = perimeter.ceil().max(8.0) as usize;
                 let hits = ellipse.points(samples, 0.0).iter().filter(|p| covered(p.x, p.y, &self.edges)).count();
@@ -310,8 +324,55 @@ impl EllipseDetector {
         contours
     }
 
-    /// The best ellipse of `points` by RANSAC and its inliers (indices), refitted to them.
-    fn ransac(&self, points: &[Point2<f64>], rng: &mut ChaCha8Rng) -> Option<(Ellipse, Vec<usize>)> {
+    /// The contour's ellipse refitted to the edge pixels of *every* contour near it, twice.
+    ///
+    /// A stylus resting on a rim cuts the rim's edge into arcs, and the edge linking joins
+    /// them to the stylus's silhouette: fitted to one arc, the rim came out several pixels off
+    /// (Rim demo, frames 100–149). The edges near the fitted curve (within
+    /// [`REFINE_TOLERANCES_PX`]) from all arcs pin the whole ellipse. A refit that leaves the
+    /// bounds or gathers fewer edge pixels than the contour's inliers is not taken.
+    fn refine_over_all_edges(&self, conic: &Conic, contour_inliers: usize) -> Option<Ellipse> {
+        let mut best = (*conic, conic.ellipse()?);
+        let mut support = contour_inliers;
+        for tolerance in REFINE_TOLERANCES_PX {
+            let near = self.edges_near(&best.0, &best.1, tolerance);
+            if near.len() < support.max(self.config.min_points) {
+                break;
+            }
+            let Some(refit) = Conic::fit_least_squares(&near).ok() else { break };
+            let Some(ellipse) = refit.ellipse().filter(|e| self.allowed(e)) else { break };
+            support = near.len();
+            best = (refit, ellipse);
+        }
+        Some(best.1)
+    }
+
+    /// Edge pixels (of any contour) within `tolerance` pixels (Sampson distance) of `conic`.
+    fn edges_near(&self, conic: &Conic, ellipse: &Ellipse, tolerance: f64) -> Vec<Point2<f64>> {
+        let (width, height) = (self.gradients.width, self.gradients.height);
+        let reach = ellipse.semi_axes.0 + tolerance + 1.0;
+        let span = |c: f64, limit: usize| {
+            let lo = (c - reach).floor().max(0.0) as usize;
+            let hi = ((c + reach).ceil().max(0.0) as usize).min(limit);
+            lo..hi
+        };
+        let mut near = Vec::new();
+        for y in span(ellipse.centre.y, height) {
+            for x in span(ellipse.centre.x, width) {
+                if self.edges[y * width + x] == 0 {
+                    continue;
+                }
+                let p = Point2::new(x as f64 + 0.5, y as f64 + 0.5);
+                if conic.sampson_distance(&p).is_ok_and(|d| d.abs() <= tolerance) {
+                    near.push(p);
+                }
+            }
+        }
+        near
+    }
+
+    /// The best conic of `points` by RANSAC and its inliers (indices), refitted to them.
+    fn ransac(&self, points: &[Point2<f64>], rng: &mut ChaCha8Rng) -> Option<(Conic, Vec<usize>)> {
         let tolerance = f64::from(self.config.inlier_px);
         let inliers_of = |conic: &Conic| -> Vec<usize> {
             (0..points.len())
@@ -319,7 +380,10 @@ impl EllipseDetector {
                 .collect()
         };
         let mut best: Option<(Conic, usize)> = None;
-        for _ in 0..self.config.iterations {
+        let mut wanted = self.config.iterations;
+        let mut drawn = 0;
+        while drawn < wanted {
+            drawn += 1;
             let mut sample = [Point2::origin(); 5];
             for slot in sample.iter_mut() {
                 *slot = points[rng.random_range(0..points.len())];
@@ -334,6 +398,14 @@ impl EllipseDetector {
                 if 10 * count >= 9 * points.len() {
                     break; // nine in ten points on it: no sample will do much better
                 }
+                // A long contour that merges a rim with a print's lines (a cross-hair touching
+                // it) holds the rim on well under half its pixels: 150 samples then missed it
+                // on about one Rim frame in ten.
+                let share = count as f64 / points.len() as f64;
+                let needed = (0.01f64.ln() / (1.0 - share.powi(5)).ln()).ceil();
+                if needed.is_finite() {
+                    wanted = (needed as usize).clamp(self.config.iterations, self.config.max_iterations);
+                }
             }
         }
         let (conic, _) = best?;
@@ -342,8 +414,9 @@ impl EllipseDetector {
         // The refit over every inlier, unless it leaves the bounds (then the sample's conic).
         let refit = Conic::fit_least_squares(&subset).ok().filter(|c| c.ellipse().is_some_and(|e| self.allowed(&e)));
         let conic = refit.unwrap_or(conic);
-        let ellipse = conic.ellipse()?;
-        Some((ellipse, inliers_of(&conic)))
+        conic.ellipse()?;
+        let inliers = inliers_of(&conic);
+        Some((conic, inliers))
     }
 
     /// Within the size and shape bounds.

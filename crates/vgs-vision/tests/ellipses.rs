@@ -97,6 +97,7 @@ fn bad_settings_are_errors() {
         EllipseConfig { min_coverage: 1.5, ..EllipseConfig::default() },
         EllipseConfig { inlier_px: f32::NAN, ..EllipseConfig::default() },
         EllipseConfig { iterations: 0, ..EllipseConfig::default() },
+        EllipseConfig { iterations: 200, max_iterations: 100, ..EllipseConfig::default() },
         EllipseConfig { max_ellipses: 0, ..EllipseConfig::default() },
     ] {
         assert!(detect_ellipses(&RgbImage::new(8, 8), &bad).is_err(), "{bad:?}");
@@ -109,4 +110,51 @@ fn detection_is_deterministic() {
     let image = draw(&disc(), [30, 30, 35], [200, 170, 120], |x, _| (x - 130.0).abs() < 6.0);
     let config = EllipseConfig::default();
     assert_eq!(detect_ellipses(&image, &config).unwrap(), detect_ellipses(&image, &config).unwrap());
+}
+
+/// A rendered-marker look-alike: a white disc in a dark band on a brown table, and a red
+/// cross-hair whose arms touch the band, so the disc's edge, the arms and the red ring link
+/// into one long contour on which the disc's edge is a minority. Both edges of the band are
+/// found to about a pixel, with edges along the whole perimeter (on the Rim demo, 150 RANSAC
+/// samples missed the inner edge of such a contour on about one frame in ten; here they found
+/// it 2.3 px off centre, with coverage 0.75; the arms' ends bias the inner edge by ≈ 1 px).
+#[test]
+fn a_rim_whose_cross_hair_touches_it_is_found() {
+    let (cx, cy, a, b, angle) = (160.4, 120.2, 42.0, 26.0, 0.08f64);
+    let (s, c) = angle.sin_cos();
+    let colour = |x: f64, y: f64| -> [f32; 3] {
+        let (dx, dy) = (x - cx, y - cy);
+        let (u, v) = ((dx * c + dy * s) / a, (-dx * s + dy * c) / b);
+        let r = (u * u + v * v).sqrt();
+        if r > 1.0 {
+            [150.0, 105.0, 60.0]
+        } else if r > 0.84 {
+            [25.0, 25.0, 30.0]
+        } else if (u.abs() < 0.03 || v.abs() < 0.05) || (r > 0.5 && r < 0.56) {
+            [200.0, 30.0, 30.0] // cross-hair arms and ring
+        } else {
+            [240.0, 240.0, 235.0]
+        }
+    };
+    let image = RgbImage::from_fn(320, 240, |x, y| {
+        let mut sum = [0.0f32; 3];
+        for sy in 0..4 {
+            for sx in 0..4 {
+                let rgb = colour(x as f64 + (sx as f64 + 0.5) / 4.0, y as f64 + (sy as f64 + 0.5) / 4.0);
+                (0..3).for_each(|k| sum[k] += rgb[k] / 16.0);
+            }
+        }
+        Rgb(sum.map(|v| v.round() as u8))
+    });
+    let found = detect_ellipses(&image, &EllipseConfig::default()).unwrap();
+    for scale in [1.0, 0.84] {
+        let near = found.iter().find(|d| {
+            (d.ellipse.centre - Point2::new(cx, cy)).norm() < 1.0
+                && (d.ellipse.semi_axes.0 - scale * a).abs() < 1.2
+                && (d.ellipse.semi_axes.1 - scale * b).abs() < 1.2
+                && (d.ellipse.angle - angle).abs() < 0.03
+                && d.coverage > 0.95
+        });
+        assert!(near.is_some(), "no ellipse at {scale} × the rim: {found:#?}");
+    }
 }

@@ -19,6 +19,9 @@ pub struct Rendered {
     pub tolerance_px: f64,
     /// Per frame, each line role's label and projected segment (the direction test).
     pub lines: Vec<Vec<(u8, [Point2<f64>; 2])>>,
+    /// Per frame, each conic role's label and projected conic (hidden nodes near the curve
+    /// count, vgs-eval's `conic_node_agrees`).
+    pub conics: Vec<Vec<(u8, vgs_geometry::Conic)>>,
 }
 
 pub fn render(task: Task, setting: Setting, seed: u64, frames: u32, width: u32, height: u32) -> Rendered {
@@ -39,6 +42,7 @@ pub fn render_by(
     let mut images = Vec::new();
     let mut labels = Vec::new();
     let mut lines = Vec::new();
+    let mut conics = Vec::new();
     for f in 0..frames {
         let r = scene.render(f);
         labels.push(r.label.clone());
@@ -50,6 +54,18 @@ pub fn render_by(
                 .map(|role| {
                     let p = scene.role_pixels(role, f64::from(f));
                     (role.label, [p[0], p[p.len() - 1]])
+                })
+                .collect(),
+        );
+        conics.push(
+            scene
+                .roles
+                .iter()
+                .filter(|role| role.kind == vgs_sim::world::RoleKind::Conic)
+                .filter_map(|role| {
+                    let p = scene.role_pixels(role, f64::from(f));
+                    let five: [Point2<f64>; 5] = p.get(..5)?.try_into().ok()?;
+                    Some((role.label, vgs_geometry::Conic::fit_five_points(&five).ok()?))
                 })
                 .collect(),
         );
@@ -66,7 +82,7 @@ pub fn render_by(
             (k.kind, tuples)
         })
         .collect();
-    Rendered { images, labels, width, height, kernels, tolerance_px: scene.tolerance_px, lines }
+    Rendered { images, labels, width, height, kernels, tolerance_px: scene.tolerance_px, lines, conics }
 }
 
 impl Rendered {
@@ -107,7 +123,14 @@ impl Rendered {
         let assign = |order: &[usize]| -> bool {
             spec.roles.iter().enumerate().all(|(r, role)| {
                 let label = role_labels[order[r]];
-                let inside = role.nodes.iter().all(|&n| self.near_label(frame, &points[n], label));
+                let inside = role.nodes.iter().all(|&n| {
+                    self.near_label(frame, &points[n], label)
+                        || (role.primitive == vgs_geometry::kernel::Primitive::Conic
+                            && self.conics[frame].iter().any(|(l, conic)| {
+                                *l == label
+                                    && vgs_eval::correct::conic_node_agrees(conic, &points[n], self.tolerance_px)
+                            }))
+                });
                 inside
                     && (role.primitive != vgs_geometry::kernel::Primitive::Line
                         || self.lines[frame].iter().filter(|(l, _)| *l == label).all(|(_, segment)| {
