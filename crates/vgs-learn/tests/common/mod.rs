@@ -1,9 +1,11 @@
-//! Shared by the tests and examples: rendered demos and the ground-truth region test of
-//! `vgs_sim::truth` (each point in its role's region of the label map within `tolerance_px`,
-//! interchangeable roles in either order).
+//! Shared by the tests and examples: rendered demos and their correctness test, vgs-eval's
+//! judge (each point in its role's region of the label map within `tolerance_px`,
+//! interchangeable roles in either order, line roles' direction, hidden conic nodes on the
+//! projected conic), the same test as `vgs learn` / `vgs infer` on a `vgs sim` directory.
 #![allow(dead_code)]
 
 use image::RgbImage;
+use vgs_eval::{KernelJudge, RegionMap};
 use vgs_geometry::{KernelKind, Point2};
 use vgs_sim::{build_scene, Demonstrator, SceneOptions, SceneSpec, Setting, Task};
 
@@ -86,71 +88,39 @@ pub fn render_by(
 }
 
 impl Rendered {
-    /// Whether pixel `p` is within `tolerance_px` of a pixel labelled `label` on frame `frame`.
+    /// Whether pixel `p` is within `tolerance_px` of a pixel labelled `label` on frame `frame`
+    /// (vgs-eval's region test).
     pub fn near_label(&self, frame: usize, p: &Point2<f64>, label: u8) -> bool {
-        let map = &self.labels[frame];
-        let r = self.tolerance_px.ceil() as i64;
-        let (cx, cy) = (p.x.floor() as i64, p.y.floor() as i64);
-        for dy in -r..=r {
-            for dx in -r..=r {
-                if ((dx * dx + dy * dy) as f64) > self.tolerance_px * self.tolerance_px {
-                    continue;
-                }
-                let (x, y) = (cx + dx, cy + dy);
-                let inside = x >= 0 && y >= 0 && x < self.width as i64 && y < self.height as i64;
-                if inside && map[(y as usize) * self.width as usize + x as usize] == label {
-                    return true;
-                }
-            }
-        }
-        false
+        self.regions(frame).is_some_and(|regions| regions.in_region(*p, label))
     }
 
-    /// The region test for kernel `kernel` of the scene on `frame`: its roles or one of its
-    /// alternatives.
+    /// Frame `frame`'s region map (vgs-eval's), `None` past the last frame.
+    fn regions(&self, frame: usize) -> Option<RegionMap<'_>> {
+        RegionMap::new(self.labels.get(frame)?, self.width, self.height, self.tolerance_px).ok()
+    }
+
+    /// vgs-eval's judge of kernel `kernel` (its roles and, unless `strict`, its alternatives).
+    fn judge(&self, kernel: usize, strict: bool) -> Option<KernelJudge> {
+        let (kind, tuples) = self.kernels.get(kernel)?;
+        let mut judge = KernelJudge::new(*kind, tuples.first()?).ok()?;
+        if !strict {
+            for alternative in &tuples[1..] {
+                judge.add_alternative(alternative).ok()?;
+            }
+        }
+        Some(judge)
+    }
+
+    /// The correctness test of kernel `kernel` on `frame` (its roles or one of its
+    /// alternatives): vgs-eval's [`KernelJudge::is_correct_with_shapes`], with the frame's
+    /// line-role segments and conic-role conics, as `vgs learn` / `vgs infer` judge.
     pub fn correct(&self, frame: usize, kernel: usize, points: &[Point2<f64>]) -> bool {
-        let Some((kind, tuples)) = self.kernels.get(kernel) else { return false };
-        tuples.iter().any(|labels| self.correct_for(frame, *kind, labels, points))
+        self.correct_by(frame, kernel, points, false)
     }
 
-    /// The region test for one role tuple of a kernel of kind `kind`, with vgs-eval's
-    /// direction test for line roles ([`vgs_eval::correct::lines_agree`]).
-    fn correct_for(&self, frame: usize, kind: KernelKind, role_labels: &[u8], points: &[Point2<f64>]) -> bool {
-        let spec = kind.spec();
-        if points.len() != spec.node_count() {
-            return false;
-        }
-        let assign = |order: &[usize]| -> bool {
-            spec.roles.iter().enumerate().all(|(r, role)| {
-                let label = role_labels[order[r]];
-                let inside = role.nodes.iter().all(|&n| {
-                    self.near_label(frame, &points[n], label)
-                        || (role.primitive == vgs_geometry::kernel::Primitive::Conic
-                            && self.conics[frame].iter().any(|(l, conic)| {
-                                *l == label
-                                    && vgs_eval::correct::conic_node_agrees(conic, &points[n], self.tolerance_px)
-                            }))
-                });
-                inside
-                    && (role.primitive != vgs_geometry::kernel::Primitive::Line
-                        || self.lines[frame].iter().filter(|(l, _)| *l == label).all(|(_, segment)| {
-                            let line = [points[role.nodes[0]], points[role.nodes[role.nodes.len() - 1]]];
-                            vgs_eval::correct::lines_agree(line, *segment)
-                        }))
-            })
-        };
-        let identity: Vec<usize> = (0..spec.roles.len()).collect();
-        if assign(&identity) {
-            return true;
-        }
-        // Interchangeable role classes of two roles: try the swap.
-        spec.interchangeable_roles.iter().any(|class| {
-            class.len() == 2 && {
-                let mut order = identity.clone();
-                order.swap(class[0], class[1]);
-                assign(&order)
-            }
-        })
+    fn correct_by(&self, frame: usize, kernel: usize, points: &[Point2<f64>], strict: bool) -> bool {
+        let (Some(judge), Some(regions)) = (self.judge(kernel, strict), self.regions(frame)) else { return false };
+        judge.is_correct_with_shapes(&regions, points, &self.lines[frame], &self.conics[frame]).unwrap_or(false)
     }
 }
 
@@ -179,8 +149,7 @@ impl Rendered {
 
     /// [`Rendered::correct`] with the kernel's roles only (no alternatives): the strict test.
     pub fn correct_strict(&self, frame: usize, kernel: usize, points: &[Point2<f64>]) -> bool {
-        let Some((kind, tuples)) = self.kernels.get(kernel) else { return false };
-        tuples.first().is_some_and(|labels| self.correct_for(frame, *kind, labels, points))
+        self.correct_by(frame, kernel, points, true)
     }
 }
 
