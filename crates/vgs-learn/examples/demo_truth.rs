@@ -44,6 +44,13 @@ fn main() {
             );
         }
     }
+    // POINTS=1: kernel 0's keypoint nodes of every frame, one JSON line each (for offline checks).
+    if std::env::var("POINTS").is_ok() {
+        for (t, f) in demo.kernel_frames(0).iter().enumerate() {
+            let pts: Vec<[f64; 2]> = f.points[..f.fitted_from()].iter().map(|p| [p.x, p.y]).collect();
+            println!("POINTS {t} {}", serde_json::to_string(&pts).unwrap_or_default());
+        }
+    }
     video.images[75].save("/tmp/frame75.png").unwrap();
     video.images[0].save("/tmp/frame0.png").unwrap();
     video.images[149].save("/tmp/frame149.png").unwrap();

@@ -14,12 +14,13 @@
 //! 3. per contour, RANSAC: five random pixels of the contour, their conic
 //!    ([`vgs_geometry::Conic::fit_five_points_fast`]), its inliers (Sampson distance within
 //!    [`EllipseConfig::inlier_px`]); sampling goes on past [`EllipseConfig::iterations`] while
-//!    the best ellipse's inlier share says a clean sample may still be missing, up to
-//!    [`EllipseConfig::max_iterations`]; the best real ellipse within the size bounds is
-//!    refitted to its inliers ([`vgs_geometry::Conic::fit_least_squares`]), then to the edge
-//!    pixels of *all* contours within 2 px and then 1.5 px of it (the arcs of a rim that a
-//!    resting stylus cuts apart pin it together); then the same on what is left of the
-//!    contour, up to [`EllipseConfig::per_contour`] ellipses;
+//!    the best ellipse's inlier share (if at least a quarter) says a clean sample may still be
+//!    missing, up to [`EllipseConfig::max_iterations`]; the best real ellipse within the size
+//!    bounds is refitted to its inliers ([`vgs_geometry::Conic::fit_least_squares`]) and, if
+//!    edges cover at least `min_coverage − 0.2` of it, to the edge pixels of *all* contours
+//!    within 2 px and then 1.5 px of it (the arcs of a rim that a resting stylus cuts apart pin
+//!    it together); then the same on what is left of the contour, up to
+//!    [`EllipseConfig::per_contour`] ellipses;
 //! 4. an ellipse is kept when, of its samples (about one per pixel of perimeter, evenly
 //!    spaced in the ellipse's parameter, so denser at the ends of the major axis), at least
 //!    [`EllipseConfig::min_coverage`] have an edge pixel (of any contour: the stylus crossing
@@ -155,6 +156,12 @@ pub struct EllipseDetector {
 }
 
 const EDGE: u8 = 1;
+/// Smallest inlier share of a contour's best ellipse for which RANSAC samples past
+/// [`EllipseConfig::iterations`].
+const MIN_EXTENDED_SHARE: f64 = 0.25;
+/// A contour's ellipse is refitted over all edges only if its coverage is at most this much
+/// below [`EllipseConfig::min_coverage`].
+const REFINE_COVERAGE_SLACK: f32 = 0.2;
 /// Tolerances (pixels) of the two refits over all edges near a contour's ellipse.
 const REFINE_TOLERANCES_PX: [f64; 2] = [2.0, 1.5];
 const TAKEN: u8 = 2;
@@ -203,11 +210,21 @@ impl EllipseDetector {
                     break;
                 }
                 let Some((conic, inliers)) = self.ransac(&left, &mut rng) else { break };
-                let Some(ellipse) = self.refine_over_all_edges(&conic, inliers.len()) else { break };
-                let perimeter = ellipse.perimeter();
-                let samples = perimeter.ceil().max(8.0) as usize;
-                let hits = ellipse.points(samples, 0.0).iter().filter(|p| covered(p.x, p.y, &self.edges)).count();
-                let coverage = hits as f32 / samples as f32;
+                let Some(fitted) = conic.ellipse() else { break };
+                let coverage_of = |e: &Ellipse| {
+                    let samples = e.perimeter().ceil().max(8.0) as usize;
+                    let hits = e.points(samples, 0.0).iter().filter(|p| covered(p.x, p.y, &self.edges)).count();
+                    hits as f32 / samples as f32
+                };
+                // Only a contour ellipse that edges nearly support is refitted over all edges:
+                // scanning the box of every junk hypothesis doubled the time on cluttered frames.
+                let (ellipse, coverage) = match coverage_of(&fitted) {
+                    c if c + REFINE_COVERAGE_SLACK < self.config.min_coverage => (fitted, c),
+                    c => match self.refine_over_all_edges(&conic, inliers.len()) {
+                        Some(refined) => (refined, coverage_of(&refined)),
+                        None => (fitted, c),
+                    },
+                };
                 if coverage >= self.config.min_coverage && inliers.len() >= self.config.min_points {
                     found.push(DetectedEllipse { ellipse, coverage, inliers: inliers.len() });
                 }
@@ -392,8 +409,17 @@ impl EllipseDetector {
             if !conic.ellipse().is_some_and(|e| self.allowed(&e)) {
                 continue;
             }
-            let count = inliers_of(&conic).len();
-            if count >= self.config.min_points && best.as_ref().is_none_or(|(_, b)| count > *b) {
+            // Inliers counted only as far as they can still beat the best (perf: this count
+            // and the five-point fits are the detector's time on cluttered frames).
+            let need = best.as_ref().map_or(0, |(_, b)| b + 1).max(self.config.min_points);
+            let mut count = 0;
+            for (i, p) in points.iter().enumerate() {
+                if count + (points.len() - i) < need {
+                    break;
+                }
+                count += usize::from(conic.sampson_distance(p).is_ok_and(|d| d.abs() <= tolerance));
+            }
+            if count >= need {
                 best = Some((conic, count));
                 if 10 * count >= 9 * points.len() {
                     break; // nine in ten points on it: no sample will do much better
@@ -401,9 +427,11 @@ impl EllipseDetector {
                 // A long contour that merges a rim with a print's lines (a cross-hair touching
                 // it) holds the rim on well under half its pixels: 150 samples then missed it
                 // on about one Rim frame in ten.
+                // Below a quarter, even the cap rarely draws a clean sample: junk contours
+                // (print, texture) stop at the minimum.
                 let share = count as f64 / points.len() as f64;
                 let needed = (0.01f64.ln() / (1.0 - share.powi(5)).ln()).ceil();
-                if needed.is_finite() {
+                if needed.is_finite() && share >= MIN_EXTENDED_SHARE {
                     wanted = (needed as usize).clamp(self.config.iterations, self.config.max_iterations);
                 }
             }
