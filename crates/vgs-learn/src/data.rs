@@ -200,13 +200,31 @@ impl FrontEnd {
                 y: p.y as f32,
                 score: 0.0,
             }));
-            let patches = self.patches.extract(image, &anchors).data;
+            let mut patches = self.patches.extract(image, &anchors).data;
+            if settings.oriented_segment_patches {
+                orient_segment_patches(&mut patches, self.config.patch.size, kept.len(), &ends);
+            }
             let detected_nodes_from = settings.source.fitted_nodes().then_some(kept.len());
             let mut frame = KernelFrame { points, patches, detected_nodes_from, ..KernelFrame::default() };
             fill_candidates(settings, kept.len(), &ends, used_ellipses.len(), &mut frame)?;
             out.push(frame);
         }
         Ok(out)
+    }
+}
+
+/// Turns the patches of segment endpoints (nodes `first + 2s` and `first + 2s + 1` for
+/// segment `s`) so that each one's segment runs along +x, towards the other endpoint
+/// ([`KernelSettings::oriented_segment_patches`]).
+fn orient_segment_patches(patches: &mut [f32], size: usize, first: usize, segments: &[[Point2<f64>; 2]]) {
+    let len = 3 * size * size;
+    for (s, [a, b]) in segments.iter().enumerate() {
+        for (node, from, to) in [(first + 2 * s, a, b), (first + 2 * s + 1, b, a)] {
+            let toward = to - from;
+            if let Some(patch) = patches.get_mut(node * len..(node + 1) * len) {
+                crate::augment::rotate_patch(patch, size, -(toward.y.atan2(toward.x) as f32));
+            }
+        }
     }
 }
 
@@ -321,5 +339,30 @@ impl Demo {
     /// Kernel `kernel` of every frame.
     pub fn kernel_frames(&self, kernel: usize) -> Vec<&KernelFrame> {
         self.frames.iter().filter_map(|f| f.get(kernel)).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A vertical segment's endpoint patches, turned: what lay down the segment (increasing
+    /// rows) lies along +x for the top endpoint, and along −x for the bottom one.
+    #[test]
+    fn segment_patches_turn_to_their_segment() {
+        let size = 8;
+        let plane = size * size;
+        // Two patches, each channel's value its row.
+        let one: Vec<f32> = (0..3 * plane).map(|i| ((i % plane) / size) as f32).collect();
+        let mut patches = [one.clone(), one].concat();
+        let segment = [Point2::new(10.0, 10.0), Point2::new(10.0, 40.0)];
+        orient_segment_patches(&mut patches, size, 0, &[segment]);
+        let at = |node: usize, row: usize, col: usize| patches[node * 3 * plane + row * size + col];
+        for row in 1..size - 1 {
+            for col in 1..size - 1 {
+                assert!((at(0, row, col) - col as f32).abs() < 1e-4, "top {row} {col}: {}", at(0, row, col));
+                assert!((at(1, row, col) - (size - 1 - col) as f32).abs() < 1e-4, "bottom {row} {col}");
+            }
+        }
     }
 }

@@ -149,6 +149,7 @@
 //! | Edge, the session-4 default (chained, H 40; 400 iterations, `QUICK=1`) | 0 % on all four (demo 0 %) | 0.97, 0.11, 0.98, 0.95 | 0.00–0.03 % |
 //! | Rim, the session-4 default (same) | 0 % on all four (demo 0 %) | 0.92, 0.87, 0.16, 0.63 | 0.3–13 % |
 //! | **Rim, the session-6 default** (40 keypoints onto detected ellipses, ellipse points snapped to detections, closed at 4 px; QUICK, seed 1) | background 0, 10.7 %; random-target **41.3, 54.0 %** (demo 61 %; seeds 2, 3 below) | 0.81, 0.78, 0.99, 0.69 | 0.00–0.02 % |
+//! | **Rim, session 7** (the same, with the session-7 ellipse detector and judge; full protocol, seed 1) | background 0 % on all five; random-target 56.0, 58.0, 0, 52.7, 0 % (session 7 notes below) | 0.86, 0.94, 0.95, 0.77 (videos 11, 12, 21, 22) | 0.00 % |
 //! | Edge (p2l, 20 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.07, 0.13, 0.29, −0.03 | 50–100 % |
 //! | Rim (p2c, 10 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.68, 0.92, 0.25, 0.19 | 2–5 % |
 //!
@@ -449,6 +450,49 @@
 //!   82 / 45 %; random-target p2p reaches 90.0 / 90.7 % though). GCR off lowers conAcc a little
 //!   (random-target 0.64 → 0.52 over both kernels). Both are one seed: smaller effects than
 //!   the paper's ≈ 75 % against < 0.1 %.
+//!
+//! **Session 7: Rim's goal frames are judged and detected right; learning unchanged.**
+//! - *The judge rejected Rim's true association on every goal frame.* A detected ellipse puts
+//!   its five nodes all round the rim, and the stylus resting on the rim hides the band under
+//!   one of them, so the region test failed whatever was selected. A conic role's node now
+//!   also counts on the role's projected conic (vgs-eval `conic_node_agrees`, within twice
+//!   the tolerance). The examples (`tests/common`) now judge with vgs-eval's `KernelJudge`
+//!   itself, as `vgs learn` / `vgs infer` do, instead of a copy of the region test (Insertion:
+//!   the same counts on every diagnosed demo frame; the full protocol's l2l moved by ≤ 0.7
+//!   points on two videos).
+//! - *The ellipse detector missed or tilted the rim under the stylus* (vgs-vision): 150
+//!   RANSAC samples missed the disc's edge where a cross-hair links it into a long contour,
+//!   and an arc cut by the stylus was fitted alone. Sampling now goes on while the inlier
+//!   share says a clean sample may be missing (≤ 600), and ellipses are refitted over the
+//!   edges of all contours near them. Demo frames 105–135 (every 5th) held no correct
+//!   candidate; now all do, most at |E| ≈ 1 px (`--example demo_truth`). Test frames with a
+//!   correct candidate (full protocol): background 149, 140, 148, 56, 106 (session 6: 142,
+//!   134, 119, 48, 102), random-target 150, 150, 150, 148, 149 (122, 137, 147, 141, 138).
+//! - *Learned Rim is unchanged within its spread.* Full protocol, seed 1: background 0 % on
+//!   all five, random-target 56.0, 58.0, 0, 52.7, 0 % (33.3 %; session 6 2.4 % / 32.3 %; an
+//!   intermediate build of the detector, before its speed-ups, gave 2.0 % / 48.1 %). QUICK,
+//!   seeds 1 / 2 / 3 (intermediate build): background 0 / 10.0, 0 / 1.3, 0 / 24.7 %,
+//!   random-target 56.0 / 56.0, 0 / 57.3, 8.7 / 54.0 % (mean 22.3 %, session 6 28.4 %). Per
+//!   video it is bimodal: ≈ 55 % (right until the contact, wrong after: the demo's top-1
+//!   after the contact is a stylus point 11 px off the rim) or ≈ 0 % (the rim's ellipse with a
+//!   point that is not the tip on 134–142 of 150 frames).
+//! - *Negative results.* β = 0.3 instead of 1 for the chained reward (to keep gradient where
+//!   the tanh saturates: a transition's two frames share one tanh, so a selection that closes
+//!   on the first frame leaves the second almost no gradient): Rim seeds 1 / 2 background
+//!   0 / 16.0, 0 / 20.7 %, random-target 1.3 / 56.0, 43.3 / 57.3 %; Sorting demo 0–23 %
+//!   during training, test 0–6 % (β 0.1: 0–0.7 %). Segment endpoints' patches turned to their
+//!   segment ([`skill::KernelSettings::oriented_segment_patches`], off): Insertion l2l
+//!   background 0 / 0 %, random-target 1.3 / 0.7 % against 82.7 / 0, 8.0 / 91.3 % (seed 1);
+//!   p2p unchanged. A Gaussian window on patches (supervised check, `MASK=8`): Insertion
+//!   background 11 / 12 21.3 / 0.7 % against 40.0 / 0 %.
+//! - *RSW on the test settings* (Insertion, QUICK, seed 1): without RSW (`NORSW=1`) the
+//!   residual mass outside the top-10 is 93.4 / 93.3 % on p2p background (82.4 / 45.4 % with
+//!   it) and 0.00–0.11 % on random-target either way: the regulariser matters where the
+//!   scorer is unsure. p2p random-target Acc is 90.0 / 90.7 % without it (98.0 / 78.7 %).
+//! - *Sorting's credit, per frame* (`--example horizon`, H 80, `HINGE=12 LOGR=1 NCC=0.8`):
+//!   the truth's rank quartiles are 2 / 3 / 8, and the pairs above it score within 0.04 of it
+//!   (2.97 against 2.93 at frame 16): hand and block points that end 10–15 px from a tray
+//!   point, inside the 12 px closure. The signal cannot tell them apart on one demo.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

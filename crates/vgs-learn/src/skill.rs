@@ -22,6 +22,7 @@
 //! [[kernel]]
 //! kind = "l2l"
 //! max_points = 30
+//! oriented_segment_patches = false # segment endpoints' patches turned to their segment
 //! ```
 //! Omitted fields take the kind's defaults ([`KernelSettings::for_kind`]); unknown fields are
 //! errors.
@@ -95,6 +96,11 @@ pub struct KernelSettings {
     pub min_point_separation_px: f64,
     /// Lines shorter than this are skipped, pixels.
     pub min_line_length_px: f64,
+    /// Turn each segment endpoint's patch so that its segment runs along the patch's +x axis,
+    /// towards the other endpoint (an orientation like SIFT's, taken from the segment): a
+    /// part turned on the table then gives the same patches. Default off.
+    #[serde(default)]
+    pub oriented_segment_patches: bool,
 }
 
 impl KernelSettings {
@@ -121,6 +127,7 @@ impl KernelSettings {
             max_candidates: geometry.max_candidates,
             min_point_separation_px: geometry.min_point_separation_px,
             min_line_length_px: geometry.min_line_length_px,
+            oriented_segment_patches: false,
         }
     }
 
@@ -230,6 +237,7 @@ impl Skill {
                     max_candidates: k.max_candidates.unwrap_or(d.max_candidates),
                     min_point_separation_px: k.min_point_separation_px.unwrap_or(d.min_point_separation_px),
                     min_line_length_px: k.min_line_length_px.unwrap_or(d.min_line_length_px),
+                    oriented_segment_patches: k.oriented_segment_patches.unwrap_or(d.oriented_segment_patches),
                 })
             })
             .collect::<Result<Vec<_>>>()?;
@@ -289,6 +297,7 @@ struct KernelFile {
     max_candidates: Option<u64>,
     min_point_separation_px: Option<f64>,
     min_line_length_px: Option<f64>,
+    oriented_segment_patches: Option<bool>,
 }
 
 /// Serialises a [`KernelKind`] by its short name.

@@ -185,6 +185,10 @@ pub fn feature_sources_from_knobs(skill: &mut vgs_learn::Skill) {
             }
         }
     }
+    // ORIENT=0 / ORIENT=1: segment endpoints' patches turned to their segment (all kernels).
+    if let Some(on) = std::env::var("ORIENT").ok().and_then(|s| s.parse::<u8>().ok()) {
+        skill.kernels.iter_mut().for_each(|k| k.oriented_segment_patches = on == 1);
+    }
 }
 
 /// An environment knob of the examples: `k` parsed, or `d` when unset or unparsable.
