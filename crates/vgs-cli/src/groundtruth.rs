@@ -9,8 +9,8 @@ use vgs_geometry::Point2;
 use vgs_sim::truth::{FrameTruth, SceneTruth};
 
 /// A `vgs sim` directory's truth: the scene record, every frame's parts map and every frame's
-/// line-role segments and conic-role conics (the direction test of line roles; conic nodes
-/// hidden under an occluder, `vgs_eval::correct::conic_node_agrees`).
+/// line-role segments and conic-role conics (the direction test of line roles; conic-role
+/// nodes on the projected conic, `vgs_eval::correct::conic_node_agrees`).
 pub struct DatasetTruth {
     /// `truth.json`.
     pub scene: SceneTruth,
@@ -73,8 +73,8 @@ impl DatasetTruth {
     }
 
     /// Whether `points` (kernel node order) are a correct association on frame `frame`: the
-    /// region test, line roles within 10° of their projected segment, and hidden conic nodes on
-    /// their projected conic.
+    /// region test, line roles within 10° of their projected segment, and conic-role nodes off
+    /// their region counted on their projected conic (`vgs_eval::correct::conic_node_agrees`).
     pub fn correct(&self, judge: &KernelJudge, frame: usize, points: &[Point2<f64>]) -> bool {
         let Some(parts) = self.parts.get(frame) else { return false };
         let (segments, conics) = self.shapes.get(frame).map_or((&[][..], &[][..]), |(s, c)| (&s[..], &c[..]));

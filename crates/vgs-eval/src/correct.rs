@@ -32,8 +32,12 @@
 //! a detected ellipse puts its five nodes all round the rim, and where the stylus rests on the
 //! rim (the task's goal) it hides the rim's band under one of them, so the region test alone
 //! rejected the true association on every goal frame. Where the frame's truth gives a conic
-//! role's projected conic, a node of that role also counts when it lies within twice the
-//! tolerance of the conic ([`conic_node_agrees`]). The point role is never judged this way.
+//! role's projected conic, any node of that role also counts when it lies within twice the
+//! tolerance of the conic ([`conic_node_agrees`]), hidden or not: looser than the region
+//! outside the rim (6 px against 3 px on the worlds), tighter inside (the band of the rendered
+//! Rim reaches ≈ 8 px in with the tolerance). The point role is never judged this way, and
+//! the candidate-level tests ([`KernelJudge::candidate_is_correct`],
+//! [`KernelJudge::could_be_correct`], used by `coverage`) stay region-only.
 //!
 //! Role names map to labels through the scene truth ([`SceneJudge::from_truth`]): a kernel's
 //! `roles` (in the kernel's role order) → `roles[name].label`. A kernel's `alternatives` (role
@@ -68,14 +72,15 @@ pub fn lines_agree(line: [Point2<f64>; 2], segment: [Point2<f64>; 2]) -> bool {
     line_angle_deg(line, segment) <= LINE_ANGLE_DEG
 }
 
-/// Whether a node of a conic role that misses the role's region still lies on the role's
-/// projected `conic`: within `2 · tolerance_px` of it (Sampson distance).
+/// Whether a node of a conic role lies on the role's projected `conic`: within
+/// `2 · tolerance_px` of it (Sampson distance), whether or not the role's region shows there.
 ///
 /// A rim's region is the visible part of its band; where a stylus rests on the rim it hides
 /// the band under one of the five points a detected ellipse places on it, and the region test
 /// alone then rejected the true association on every frame of the goal state. Twice the
-/// tolerance because the region extends the band (≈ 5 px wide on the rendered Rim, drawn
-/// inside the projected rim) by the tolerance: this is its extent about the curve.
+/// tolerance: the band (≈ 5 px wide on the rendered Rim, inside the projected rim) plus the
+/// region's tolerance spans about that much about the curve (it is one-sided; this test is
+/// symmetric, so it is looser outside the rim).
 pub fn conic_node_agrees(conic: &vgs_geometry::Conic, node: &Point2<f64>, tolerance_px: f64) -> bool {
     conic.sampson_distance(node).is_ok_and(|d| d.abs() <= 2.0 * tolerance_px)
 }

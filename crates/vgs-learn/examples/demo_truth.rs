@@ -21,13 +21,14 @@ fn main() {
             let mean: f32 = f.norms.iter().sum::<f32>() / f.len().max(1) as f32;
             // Candidates whose points touch each role's region (of the roles or an alternative).
             let mut touching = [0usize; 2];
+            // For p2l / p2c: node 0 is the point role, nodes 1.. the line or conic role.
             let (mut point_ok, mut rest_ok) = (0, 0);
             let labels = &video.kernels[k].1[0];
             for c in 0..f.len() {
                 let pts = f.candidate_points(c);
                 point_ok += usize::from(video.near_label(t, &pts[0], labels[0]));
                 rest_ok += usize::from(pts[1..].iter().all(|p| video.near_label(t, p, labels[labels.len() - 1])));
-                let hit = video.roles_hit(t, k, &f.candidate_points(c));
+                let hit = video.roles_hit(t, k, &pts);
                 for (r, slot) in touching.iter_mut().enumerate() {
                     *slot += usize::from(hit.get(r) == Some(&true));
                 }

@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`,
-//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec).
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `TOPDUMP=n` (every n-th test frame's top-1 point).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -268,6 +268,7 @@ fn main() {
     let mut summary: Vec<(String, f64, f64, f64)> = Vec::new();
     for (who, setting, seeds) in runs {
         let seeds = if quick { seeds[..2].to_vec() } else { seeds };
+        let dump_every: usize = common::env("TOPDUMP", 0);
         let (mut accs, mut cons, mut rsws) = (Vec::new(), Vec::new(), Vec::new());
         for seed in seeds {
             let video = common::render_by(task, who, setting, seed, 150, 640, 480);
@@ -294,6 +295,13 @@ fn main() {
                         + 2 * usize::from(o.valid && roles.get(1) == Some(&true));
                     hits[code] += 1;
                     norms.push(o.error.iter().map(|e| e * e).sum::<f64>().sqrt());
+                    // TOPDUMP=n: every n-th test frame's top-1 first node, its error and which
+                    // roles it touches (for p2c and p2l the first node is the point).
+                    if dump_every > 0 && f % dump_every == 0 {
+                        let p = o.points.first().copied().unwrap_or([f64::NAN; 2]);
+                        let e = norms.last().copied().unwrap_or(f64::NAN);
+                        println!("    frame {f}: top-1 node 0 ({:.0}, {:.0}) |e| {e:.1} roles {roles:?}", p[0], p[1]);
+                    }
                     if !prepared[k].is_empty() {
                         let mut g = vgs_learn::infer::relevance(&inference.model().nets[k], &prepared[k]).unwrap();
                         g.sort_by(|a, b| b.total_cmp(a));

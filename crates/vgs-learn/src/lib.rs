@@ -481,10 +481,11 @@
 //!   on the first frame leaves the second almost no gradient): Rim seeds 1 / 2 background
 //!   0 / 16.0, 0 / 20.7 %, random-target 1.3 / 56.0, 43.3 / 57.3 %; Sorting demo 0–23 %
 //!   during training, test 0–6 % (β 0.1: 0–0.7 %). Segment endpoints' patches turned to their
-//!   segment ([`skill::KernelSettings::oriented_segment_patches`], off): Insertion l2l
-//!   background 0 / 0 %, random-target 1.3 / 0.7 % against 82.7 / 0, 8.0 / 91.3 % (seed 1);
-//!   p2p unchanged. A Gaussian window on patches (supervised check, `MASK=8`): Insertion
-//!   background 11 / 12 21.3 / 0.7 % against 40.0 / 0 %.
+//!   segment ([`skill::KernelSettings::oriented_segment_patches`], off): Insertion l2l,
+//!   seed 1, background 11 / 12 0 / 0 % with it against 82.7 / 0 % without, random-target
+//!   21 / 22 1.3 / 0.7 % against 8.0 / 91.3 %; p2p unchanged. A Gaussian window on patches
+//!   (supervised check, `MASK=8`): Insertion background 11 21.3 % against 40.0 % without it,
+//!   background 12 0.7 % against 0 %.
 //! - *RSW on the test settings* (Insertion, QUICK, seed 1): without RSW (`NORSW=1`) the
 //!   residual mass outside the top-10 is 93.4 / 93.3 % on p2p background (82.4 / 45.4 % with
 //!   it) and 0.00–0.11 % on random-target either way: the regulariser matters where the

@@ -98,7 +98,9 @@ pub struct KernelSettings {
     pub min_line_length_px: f64,
     /// Turn each segment endpoint's patch so that its segment runs along the patch's +x axis,
     /// towards the other endpoint (an orientation like SIFT's, taken from the segment): a
-    /// part turned on the table then gives the same patches. Default off.
+    /// part turned on the table then gives the same patches. Default off (measured worse on
+    /// Insertion l2l, crate docs). The turned patches are what surface randomisation
+    /// ([`crate::surface`]) then sees, as if axis-aligned: do not combine the two.
     #[serde(default)]
     pub oriented_segment_patches: bool,
 }

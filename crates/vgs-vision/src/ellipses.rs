@@ -62,12 +62,15 @@ pub struct EllipseConfig {
     /// Smallest fraction of the perimeter's samples with an edge pixel in the 3 × 3 pixels
     /// around them. Default 0.6.
     pub min_coverage: f32,
-    /// RANSAC samples per contour and ellipse, at least. Default 150.
+    /// RANSAC samples per contour and ellipse (fewer once nine in ten of the contour's pixels
+    /// lie on one ellipse). Default 150.
     pub iterations: usize,
-    /// RANSAC samples per contour and ellipse, at most: once an allowed ellipse is found,
-    /// sampling goes on until a sample of five of its inliers would have been drawn with 99 %
-    /// confidence (the usual `ln 0.01 / ln(1 − w⁵)`, `w` its inlier share), within this cap.
-    /// Default 600.
+    /// RANSAC samples per contour and ellipse at most: once an allowed ellipse with at least
+    /// [`EllipseConfig::min_points`] inliers, and a quarter or more of the contour, is found,
+    /// sampling goes on past [`EllipseConfig::iterations`] until a sample of five of its
+    /// inliers would have been drawn with 99 % confidence (the usual `ln 0.01 / ln(1 − w⁵)`,
+    /// `w` its inlier share), within this cap. A value below `iterations` means no extension
+    /// (settings saved before session 7 lack it and read the default). Default 600.
     pub max_iterations: usize,
     /// Ellipses fitted per contour at most. Default 2.
     pub per_contour: usize,
@@ -111,7 +114,6 @@ impl EllipseConfig {
             && positive(self.inlier_px)
             && (0.0..=1.0).contains(&self.min_coverage)
             && self.iterations > 0
-            && self.max_iterations >= self.iterations
             && self.per_contour > 0
             && self.max_ellipses > 0;
         if ok {
@@ -120,7 +122,7 @@ impl EllipseConfig {
             Err(VisionError::InvalidConfig(format!(
                 "EllipseConfig out of range (min_gradient ≥ 0, min_points ≥ 5, 0 < min_semi_axis ≤ \
                  max_semi_axis, max_axis_ratio ≥ 1, inlier_px > 0, min_coverage in [0, 1], \
-                 iterations, per_contour and max_ellipses ≥ 1, max_iterations ≥ iterations): {self:?}"
+                 iterations, per_contour and max_ellipses ≥ 1): {self:?}"
             )))
         }
     }
@@ -133,7 +135,8 @@ pub struct DetectedEllipse {
     pub ellipse: Ellipse,
     /// Fraction of its perimeter's samples with an edge pixel in the 3 × 3 pixels around them.
     pub coverage: f32,
-    /// Inliers of the contour it was fitted to.
+    /// Inliers, on its contour, of the contour's RANSAC ellipse (before the refit over all
+    /// edges).
     pub inliers: usize,
 }
 
@@ -218,12 +221,16 @@ impl EllipseDetector {
                 };
                 // Only a contour ellipse that edges nearly support is refitted over all edges:
                 // scanning the box of every junk hypothesis doubled the time on cluttered frames.
+                // The refit is kept only if edges cover it at least as well.
                 let (ellipse, coverage) = match coverage_of(&fitted) {
                     c if c + REFINE_COVERAGE_SLACK < self.config.min_coverage => (fitted, c),
-                    c => match self.refine_over_all_edges(&conic, inliers.len()) {
-                        Some(refined) => (refined, coverage_of(&refined)),
-                        None => (fitted, c),
-                    },
+                    c => {
+                        let refined = self.refine_over_all_edges(&conic, fitted, inliers.len());
+                        match coverage_of(&refined) {
+                            r if r >= c => (refined, r),
+                            _ => (fitted, c),
+                        }
+                    }
                 };
                 if coverage >= self.config.min_coverage && inliers.len() >= self.config.min_points {
                     found.push(DetectedEllipse { ellipse, coverage, inliers: inliers.len() });
@@ -346,22 +353,21 @@ impl EllipseDetector {
     /// A stylus resting on a rim cuts the rim's edge into arcs, and the edge linking joins
     /// them to the stylus's silhouette: fitted to one arc, the rim came out several pixels off
     /// (Rim demo, frames 100–149). The edges near the fitted curve (within
-    /// [`REFINE_TOLERANCES_PX`]) from all arcs pin the whole ellipse. A refit that leaves the
-    /// bounds or gathers fewer edge pixels than the contour's inliers is not taken.
-    fn refine_over_all_edges(&self, conic: &Conic, contour_inliers: usize) -> Option<Ellipse> {
-        let mut best = (*conic, conic.ellipse()?);
-        let mut support = contour_inliers;
+    /// [`REFINE_TOLERANCES_PX`]) from all arcs pin the whole ellipse. A pass that leaves the
+    /// bounds or gathers fewer edge pixels than the contour's inliers is not taken (the
+    /// caller also keeps the contour's ellipse if edges cover the refit less).
+    fn refine_over_all_edges(&self, conic: &Conic, fitted: Ellipse, contour_inliers: usize) -> Ellipse {
+        let mut best = (*conic, fitted);
         for tolerance in REFINE_TOLERANCES_PX {
             let near = self.edges_near(&best.0, &best.1, tolerance);
-            if near.len() < support.max(self.config.min_points) {
+            if near.len() < contour_inliers.max(self.config.min_points) {
                 break;
             }
             let Some(refit) = Conic::fit_least_squares(&near).ok() else { break };
             let Some(ellipse) = refit.ellipse().filter(|e| self.allowed(e)) else { break };
-            support = near.len();
             best = (refit, ellipse);
         }
-        Some(best.1)
+        best.1
     }
 
     /// Edge pixels (of any contour) within `tolerance` pixels (Sampson distance) of `conic`.
@@ -432,7 +438,8 @@ impl EllipseDetector {
                 let share = count as f64 / points.len() as f64;
                 let needed = (0.01f64.ln() / (1.0 - share.powi(5)).ln()).ceil();
                 if needed.is_finite() && share >= MIN_EXTENDED_SHARE {
-                    wanted = (needed as usize).clamp(self.config.iterations, self.config.max_iterations);
+                    let cap = self.config.max_iterations.max(self.config.iterations);
+                    wanted = (needed as usize).clamp(self.config.iterations, cap);
                 }
             }
         }
@@ -442,7 +449,6 @@ impl EllipseDetector {
         // The refit over every inlier, unless it leaves the bounds (then the sample's conic).
         let refit = Conic::fit_least_squares(&subset).ok().filter(|c| c.ellipse().is_some_and(|e| self.allowed(&e)));
         let conic = refit.unwrap_or(conic);
-        conic.ellipse()?;
         let inliers = inliers_of(&conic);
         Some((conic, inliers))
     }

@@ -97,7 +97,6 @@ fn bad_settings_are_errors() {
         EllipseConfig { min_coverage: 1.5, ..EllipseConfig::default() },
         EllipseConfig { inlier_px: f32::NAN, ..EllipseConfig::default() },
         EllipseConfig { iterations: 0, ..EllipseConfig::default() },
-        EllipseConfig { iterations: 200, max_iterations: 100, ..EllipseConfig::default() },
         EllipseConfig { max_ellipses: 0, ..EllipseConfig::default() },
     ] {
         assert!(detect_ellipses(&RgbImage::new(8, 8), &bad).is_err(), "{bad:?}");
@@ -110,6 +109,10 @@ fn detection_is_deterministic() {
     let image = draw(&disc(), [30, 30, 35], [200, 170, 120], |x, _| (x - 130.0).abs() < 6.0);
     let config = EllipseConfig::default();
     assert_eq!(detect_ellipses(&image, &config).unwrap(), detect_ellipses(&image, &config).unwrap());
+    // A cap below the minimum (settings saved before the cap existed may say so) means no
+    // extension, not an error.
+    let uncapped = EllipseConfig { iterations: 800, max_iterations: 600, ..EllipseConfig::default() };
+    assert!(!detect_ellipses(&image, &uncapped).unwrap().is_empty());
 }
 
 /// A rendered-marker look-alike: a white disc in a dark band on a brown table, and a red

@@ -24,6 +24,8 @@ pub struct Rendered {
     /// Per frame, each conic role's label and projected conic (hidden nodes near the curve
     /// count, vgs-eval's `conic_node_agrees`).
     pub conics: Vec<Vec<(u8, vgs_geometry::Conic)>>,
+    /// Per kernel, vgs-eval's judge with the alternatives and without them (built once).
+    judges: Vec<Option<(KernelJudge, KernelJudge)>>,
 }
 
 pub fn render(task: Task, setting: Setting, seed: u64, frames: u32, width: u32, height: u32) -> Rendered {
@@ -73,7 +75,7 @@ pub fn render_by(
         );
         images.push(RgbImage::from_raw(r.width, r.height, r.rgb).unwrap());
     }
-    let kernels = scene
+    let kernels: Vec<(KernelKind, Vec<Vec<u8>>)> = scene
         .kernels
         .iter()
         .map(|k| {
@@ -84,12 +86,23 @@ pub fn render_by(
             (k.kind, tuples)
         })
         .collect();
-    Rendered { images, labels, width, height, kernels, tolerance_px: scene.tolerance_px, lines, conics }
+    let judges = kernels
+        .iter()
+        .map(|(kind, tuples)| {
+            let strict = KernelJudge::new(*kind, tuples.first()?).ok()?;
+            let mut all = strict.clone();
+            for alternative in &tuples[1..] {
+                all.add_alternative(alternative).ok()?;
+            }
+            Some((all, strict))
+        })
+        .collect();
+    Rendered { images, labels, width, height, kernels, tolerance_px: scene.tolerance_px, lines, conics, judges }
 }
 
 impl Rendered {
-    /// Whether pixel `p` is within `tolerance_px` of a pixel labelled `label` on frame `frame`
-    /// (vgs-eval's region test).
+    /// Whether point `p` is within `tolerance_px` of a pixel (as its unit square) labelled
+    /// `label` on frame `frame` (vgs-eval's region test; never for label 0).
     pub fn near_label(&self, frame: usize, p: &Point2<f64>, label: u8) -> bool {
         self.regions(frame).is_some_and(|regions| regions.in_region(*p, label))
     }
@@ -97,18 +110,6 @@ impl Rendered {
     /// Frame `frame`'s region map (vgs-eval's), `None` past the last frame.
     fn regions(&self, frame: usize) -> Option<RegionMap<'_>> {
         RegionMap::new(self.labels.get(frame)?, self.width, self.height, self.tolerance_px).ok()
-    }
-
-    /// vgs-eval's judge of kernel `kernel` (its roles and, unless `strict`, its alternatives).
-    fn judge(&self, kernel: usize, strict: bool) -> Option<KernelJudge> {
-        let (kind, tuples) = self.kernels.get(kernel)?;
-        let mut judge = KernelJudge::new(*kind, tuples.first()?).ok()?;
-        if !strict {
-            for alternative in &tuples[1..] {
-                judge.add_alternative(alternative).ok()?;
-            }
-        }
-        Some(judge)
     }
 
     /// The correctness test of kernel `kernel` on `frame` (its roles or one of its
@@ -119,7 +120,8 @@ impl Rendered {
     }
 
     fn correct_by(&self, frame: usize, kernel: usize, points: &[Point2<f64>], strict: bool) -> bool {
-        let (Some(judge), Some(regions)) = (self.judge(kernel, strict), self.regions(frame)) else { return false };
+        let judge = self.judges.get(kernel).and_then(Option::as_ref).map(|(all, only)| if strict { only } else { all });
+        let (Some(judge), Some(regions)) = (judge, self.regions(frame)) else { return false };
         judge.is_correct_with_shapes(&regions, points, &self.lines[frame], &self.conics[frame]).unwrap_or(false)
     }
 }
@@ -129,6 +131,9 @@ impl Rendered {
     /// role, set when all nodes of some role of the association fall in that role's region.
     /// A diagnostic for wrong top-1s (is it the object end or the target end that is off?).
     /// Role `r` counts as touched when it is touched for the roles or for any alternative.
+    /// Region test only (no line direction, no conic leniency), so on Rim's goal frames a
+    /// correct association may show its rim untouched; any role of the kernel may touch `r`
+    /// (a p2c point lying on the rim touches the rim's role).
     pub fn roles_hit(&self, frame: usize, kernel: usize, points: &[Point2<f64>]) -> Vec<bool> {
         let Some((kind, tuples)) = self.kernels.get(kernel) else { return vec![] };
         let spec = kind.spec();
