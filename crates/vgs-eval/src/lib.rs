@@ -5,7 +5,7 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`correct`] | the correctness predicate of ALGORITHM.md §5.4: [`RegionMap`] (one frame's parts map + tolerance), [`KernelJudge`] (a kernel's role labels and allowed role orders), [`SceneJudge`] (all kernels of a scene, from its truth) |
+//! | [`correct`] | the correctness predicate of ALGORITHM.md §5.4: [`RegionMap`] (one frame's parts map + tolerance), [`KernelJudge`] (a kernel's role labels and allowed role orders), [`SceneJudge`] (all kernels of a scene, from its truth); line roles also by direction and conic roles also by their projected conic (`KernelJudge::is_correct_with_shapes`) |
 //! | [`coverage`] | the front-end bar: per kernel, the fraction of frames (role points visible) whose candidate set holds a correct association ([`scene_coverage`], [`coverage::bar_detector`]) |
 //! | [`repeatability`](mod@repeatability) | keypoint repeatability under the `camera` and `illumination` settings, by the known geometry ([`repeatability()`], [`map_point`]) |
 //! | [`video`] | the video path: render → MP4 ([`vgs_vision::VideoWriter`]) → decode ([`vgs_vision::open`]), frame count and PSNR ([`round_trip`], [`psnr`]) |

@@ -149,7 +149,7 @@
 //! | Edge, the session-4 default (chained, H 40; 400 iterations, `QUICK=1`) | 0 % on all four (demo 0 %) | 0.97, 0.11, 0.98, 0.95 | 0.00–0.03 % |
 //! | Rim, the session-4 default (same) | 0 % on all four (demo 0 %) | 0.92, 0.87, 0.16, 0.63 | 0.3–13 % |
 //! | **Rim, the session-6 default** (40 keypoints onto detected ellipses, ellipse points snapped to detections, closed at 4 px; QUICK, seed 1) | background 0, 10.7 %; random-target **41.3, 54.0 %** (demo 61 %; seeds 2, 3 below) | 0.81, 0.78, 0.99, 0.69 | 0.00–0.02 % |
-//! | **Rim, session 7** (the same, with the session-7 ellipse detector and judge; full protocol, seed 1) | background 0 % on all five; random-target 56.0, 58.0, 0, 52.7, 0 % (session 7 notes below) | 0.86, 0.94, 0.95, 0.77 (videos 11, 12, 21, 22) | 0.00 % |
+//! | **Rim, session 7** (the same front end, vgs-eval's judge with conic nodes on the projected conic; full protocol, seed 1) | background 0, 10.7, 1.3, 0, 0 %; random-target 41.3, 54.0, 0, 52.0, 14.7 % (session 7 notes below) | 0.81, 0.78, 0.99, 0.69 (videos 11, 12, 21, 22) | 0.00–0.02 % |
 //! | Edge (p2l, 20 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.07, 0.13, 0.29, −0.03 | 50–100 % |
 //! | Rim (p2c, 10 keypoints, 200 iterations, augmentation on) | 0 % on all four | 0.68, 0.92, 0.25, 0.19 | 2–5 % |
 //!
@@ -451,7 +451,8 @@
 //!   (random-target 0.64 → 0.52 over both kernels). Both are one seed: smaller effects than
 //!   the paper's ≈ 75 % against < 0.1 %.
 //!
-//! **Session 7: Rim's goal frames are judged and detected right; learning unchanged.**
+//! **Session 7: Rim's goal frames are judged right; keeping the rim under the stylus does not
+//! help learning.**
 //! - *The judge rejected Rim's true association on every goal frame.* A detected ellipse puts
 //!   its five nodes all round the rim, and the stylus resting on the rim hides the band under
 //!   one of them, so the region test failed whatever was selected. A conic role's node now
@@ -459,23 +460,33 @@
 //!   the tolerance). The examples (`tests/common`) now judge with vgs-eval's `KernelJudge`
 //!   itself, as `vgs learn` / `vgs infer` do, instead of a copy of the region test (Insertion:
 //!   the same counts on every diagnosed demo frame; the full protocol's l2l moved by ≤ 0.7
-//!   points on two videos).
-//! - *The ellipse detector missed or tilted the rim under the stylus* (vgs-vision): 150
-//!   RANSAC samples missed the disc's edge where a cross-hair links it into a long contour,
-//!   and an arc cut by the stylus was fitted alone. Sampling now goes on while the inlier
-//!   share says a clean sample may be missing (≤ 600), and ellipses are refitted over the
-//!   edges of all contours near them. Demo frames 105–135 (every 5th) held no correct
-//!   candidate; now all do, most at |E| ≈ 1 px (`--example demo_truth`). Test frames with a
-//!   correct candidate (full protocol): background 149, 140, 148, 56, 106 (session 6: 142,
-//!   134, 119, 48, 102), random-target 150, 150, 150, 148, 149 (122, 137, 147, 141, 138).
-//! - *Learned Rim is unchanged within its spread.* Full protocol, seed 1: background 0 % on
-//!   all five, random-target 56.0, 58.0, 0, 52.7, 0 % (33.3 %; session 6 2.4 % / 32.3 %; an
-//!   intermediate build of the detector, before its speed-ups, gave 2.0 % / 48.1 %). QUICK,
-//!   seeds 1 / 2 / 3 (intermediate build): background 0 / 10.0, 0 / 1.3, 0 / 24.7 %,
-//!   random-target 56.0 / 56.0, 0 / 57.3, 8.7 / 54.0 % (mean 22.3 %, session 6 28.4 %). Per
-//!   video it is bimodal: ≈ 55 % (right until the contact, wrong after: the demo's top-1
-//!   after the contact is a stylus point 11 px off the rim) or ≈ 0 % (the rim's ellipse with a
-//!   point that is not the tip on 134–142 of 150 frames).
+//!   points on two videos). Rim test frames with a correct candidate (full protocol):
+//!   background 144, 139, 144, 51, 106 (session 6: 142, 134, 119, 48, 102), random-target
+//!   148, 147, 149, 144, 149 (122, 137, 147, 141, 138). Learned Rim (the defaults, seed 1):
+//!   background 0, 10.7, 1.3, 0, 0 % (2.4 %), random-target 41.3, 54.0, 0, 52.0, 14.7 %
+//!   (32.4 %): session 6's figures but for 52.0 against 51.3 % on video 24.
+//! - *The ellipse detector loses the rim under the stylus* (vgs-vision): 150 RANSAC samples
+//!   missed the disc's edge where a cross-hair links it into a long contour, and an arc cut by
+//!   the stylus was fitted alone. [`vgs_vision::EllipseConfig::occlusion_robust`] samples on
+//!   while the inlier share says a clean sample may be missing (≤ 600) and refits ellipses over
+//!   the edges of all contours near them: demo frames 105–135 (every 5th), which held no
+//!   correct candidate, then all do, most at |E| ≈ 1 px (`--example demo_truth`), and the test
+//!   frames with a correct candidate rise to 149, 140, 148, 56, 106 / 150, 150, 150, 148, 149.
+//!   But the kernel learned from them is worse on new target poses, so it is **not the
+//!   default** (`ELLROBUST=1` in the examples):
+//!
+//!   | detector build (all with the new judge) | seed 1 full protocol, background / random-target | QUICK seeds 1 / 2 / 3 (background 11, 12, random-target 21, 22) |
+//!   |---|---|---|
+//!   | session 6 (the default) | 2.4 % / 32.4 % | 0, 10.7, 41.3, 54.0 / 0, 36.0, 42.7, 54.0 / 0, 0, 48.7, 53.3 % (session 6's; mean 28.4 %) |
+//!   | both steps, first build | 2.0 % / 48.1 % | 0, 10.0, 56.0, 56.0 / 0, 1.3, 0, 57.3 / 0, 24.7, 8.7, 54.0 % (mean 22.3 %) |
+//!   | both steps, with the speed-ups | 0 % / 33.3 % | — / 0, 20.7, 2.7, 56.7 % / — |
+//!   | both steps, with the review's fixes (`occlusion_robust`) | 2.1 % / 7.3 % | 0, 1.3, 2.7, 22.0 / 0, 20.0, 3.3, 56.0 / 0, 14.0, 8.0, 50.7 % (mean 14.8 %) |
+//!
+//!   Random-target 21 is the swing video: 41–49 % on every seed with the session-6 detector,
+//!   0–9 % on most seeds with the occlusion steps. There the top-1 is the rim's ellipse with
+//!   a stylus point above the tip (`TOPDUMP=15`: its error falls 69 → 9 px, it never reaches
+//!   the rim). Per video the learned Rim is bimodal: ≈ 55 % (right until the contact, wrong
+//!   after: the demo's top-1 after the contact is a stylus point 11 px off the rim) or ≈ 0 %.
 //! - *Negative results.* β = 0.3 instead of 1 for the chained reward (to keep gradient where
 //!   the tanh saturates: a transition's two frames share one tanh, so a selection that closes
 //!   on the first frame leaves the second almost no gradient): Rim seeds 1 / 2 background

@@ -13,14 +13,15 @@
 //!    and with a bounding box that an allowed ellipse arc could fill;
 //! 3. per contour, RANSAC: five random pixels of the contour, their conic
 //!    ([`vgs_geometry::Conic::fit_five_points_fast`]), its inliers (Sampson distance within
-//!    [`EllipseConfig::inlier_px`]); sampling goes on past [`EllipseConfig::iterations`] while
-//!    the best ellipse's inlier share (if at least a quarter) says a clean sample may still be
-//!    missing, up to [`EllipseConfig::max_iterations`]; the best real ellipse within the size
-//!    bounds is refitted to its inliers ([`vgs_geometry::Conic::fit_least_squares`]) and, if
-//!    edges cover at least `min_coverage − 0.2` of it, to the edge pixels of *all* contours
-//!    within 2 px and then 1.5 px of it (the arcs of a rim that a resting stylus cuts apart pin
-//!    it together); then the same on what is left of the contour, up to
-//!    [`EllipseConfig::per_contour`] ellipses;
+//!    [`EllipseConfig::inlier_px`]); with [`EllipseConfig::max_iterations`] above
+//!    [`EllipseConfig::iterations`], sampling goes on while the best ellipse's inlier share
+//!    (if at least a quarter) says a clean sample may still be missing; the best real ellipse
+//!    within the size bounds is refitted to its inliers
+//!    ([`vgs_geometry::Conic::fit_least_squares`]) and, with
+//!    [`EllipseConfig::refit_over_edges`] and if edges cover at least `min_coverage − 0.2` of
+//!    it, to the edge pixels of *all* contours within 2 px and then 1.5 px of it (the arcs of
+//!    a rim that a resting stylus cuts apart pin it together); then the same on what is left
+//!    of the contour, up to [`EllipseConfig::per_contour`] ellipses;
 //! 4. an ellipse is kept when, of its samples (about one per pixel of perimeter, evenly
 //!    spaced in the ellipse's parameter, so denser at the ends of the major axis), at least
 //!    [`EllipseConfig::min_coverage`] have an edge pixel (of any contour: the stylus crossing
@@ -29,6 +30,10 @@
 //!    rim) keep the longer covered arc; the [`EllipseConfig::max_ellipses`] with the longest
 //!    covered arc (coverage × perimeter) first, so a rim outranks the small closed blobs of a
 //!    print.
+//!
+//! The two occlusion steps are off by default ([`EllipseConfig::occlusion_robust`] turns both
+//! on): measured in session 7, they keep the rim under the stylus on Rim's goal frames but the
+//! p2c kernel learned with them did worse on new target poses.
 //!
 //! Deterministic: the RANSAC samples come from [`EllipseConfig::seed`] and the contour's
 //! rank. Coordinates are pixel centres (`(i + 0.5, j + 0.5)`), no sub-pixel edge refinement:
@@ -69,9 +74,13 @@ pub struct EllipseConfig {
     /// [`EllipseConfig::min_points`] inliers, and a quarter or more of the contour, is found,
     /// sampling goes on past [`EllipseConfig::iterations`] until a sample of five of its
     /// inliers would have been drawn with 99 % confidence (the usual `ln 0.01 / ln(1 − w⁵)`,
-    /// `w` its inlier share), within this cap. A value below `iterations` means no extension
-    /// (settings saved before session 7 lack it and read the default). Default 600.
+    /// `w` its inlier share), within this cap. A value at or below `iterations` means no
+    /// extension. Default 150 (none; [`EllipseConfig::occlusion_robust`] says 600).
     pub max_iterations: usize,
+    /// Refit each contour ellipse that edges nearly cover to the edge pixels of all contours
+    /// near it (module docs, step 3). Default off ([`EllipseConfig::occlusion_robust`] turns
+    /// it on).
+    pub refit_over_edges: bool,
     /// Ellipses fitted per contour at most. Default 2.
     pub per_contour: usize,
     /// Keep at most this many ellipses. Default 8.
@@ -91,7 +100,8 @@ impl Default for EllipseConfig {
             inlier_px: 1.5,
             min_coverage: 0.6,
             iterations: 150,
-            max_iterations: 600,
+            max_iterations: 150,
+            refit_over_edges: false,
             per_contour: 2,
             max_ellipses: 8,
             seed: 0,
@@ -100,6 +110,15 @@ impl Default for EllipseConfig {
 }
 
 impl EllipseConfig {
+    /// The defaults with the two steps that keep a rim under a resting stylus: sampling up to
+    /// 600 times per contour and the refit over all edges. On the Rim demo they put a correct
+    /// candidate on every goal frame (none on frames 105–135 by default), yet the p2c kernel
+    /// learned from them is worse on new target poses (vgs-learn's session-7 notes), so they
+    /// are not the default. 17.3 ms against 12.8 ms on the cluttered bench frame.
+    pub fn occlusion_robust() -> Self {
+        Self { max_iterations: 600, refit_over_edges: true, ..Self::default() }
+    }
+
     /// Checks that every value is in range.
     pub fn validate(&self) -> Result<(), VisionError> {
         let positive = |v: f32| v.is_finite() && v > 0.0;
@@ -223,7 +242,9 @@ impl EllipseDetector {
                 // scanning the box of every junk hypothesis doubled the time on cluttered frames.
                 // The refit is kept only if edges cover it at least as well.
                 let (ellipse, coverage) = match coverage_of(&fitted) {
-                    c if c + REFINE_COVERAGE_SLACK < self.config.min_coverage => (fitted, c),
+                    c if !self.config.refit_over_edges || c + REFINE_COVERAGE_SLACK < self.config.min_coverage => {
+                        (fitted, c)
+                    }
                     c => {
                         let refined = self.refine_over_all_edges(&conic, fitted, inliers.len());
                         match coverage_of(&refined) {

@@ -111,16 +111,17 @@ fn detection_is_deterministic() {
     assert_eq!(detect_ellipses(&image, &config).unwrap(), detect_ellipses(&image, &config).unwrap());
     // A cap below the minimum (settings saved before the cap existed may say so) means no
     // extension, not an error.
-    let uncapped = EllipseConfig { iterations: 800, max_iterations: 600, ..EllipseConfig::default() };
+    let uncapped = EllipseConfig { iterations: 800, ..EllipseConfig::occlusion_robust() };
     assert!(!detect_ellipses(&image, &uncapped).unwrap().is_empty());
 }
 
 /// A rendered-marker look-alike: a white disc in a dark band on a brown table, and a red
 /// cross-hair whose arms touch the band, so the disc's edge, the arms and the red ring link
 /// into one long contour on which the disc's edge is a minority. Both edges of the band are
-/// found to about a pixel, with edges along the whole perimeter (on the Rim demo, 150 RANSAC
-/// samples missed the inner edge of such a contour on about one frame in ten; here they found
-/// it 2.3 px off centre, with coverage 0.75; the arms' ends bias the inner edge by ≈ 1 px).
+/// found to about a pixel, with edges along the whole perimeter, by the occlusion-robust
+/// settings (on the Rim demo, 150 RANSAC samples missed the inner edge of such a contour on
+/// about one frame in ten; the defaults find it here 2.3 px off centre, with coverage 0.75;
+/// the arms' ends bias the inner edge by ≈ 1 px).
 #[test]
 fn a_rim_whose_cross_hair_touches_it_is_found() {
     let (cx, cy, a, b, angle) = (160.4, 120.2, 42.0, 26.0, 0.08f64);
@@ -149,7 +150,7 @@ fn a_rim_whose_cross_hair_touches_it_is_found() {
         }
         Rgb(sum.map(|v| v.round() as u8))
     });
-    let found = detect_ellipses(&image, &EllipseConfig::default()).unwrap();
+    let found = detect_ellipses(&image, &EllipseConfig::occlusion_robust()).unwrap();
     for scale in [1.0, 0.84] {
         let near = found.iter().find(|d| {
             (d.ellipse.centre - Point2::new(cx, cy)).norm() < 1.0
@@ -160,4 +161,8 @@ fn a_rim_whose_cross_hair_touches_it_is_found() {
         });
         assert!(near.is_some(), "no ellipse at {scale} × the rim: {found:#?}");
     }
+    // The defaults (the session-6 detector) do not: the inner edge comes out off centre.
+    let plain = detect_ellipses(&image, &EllipseConfig::default()).unwrap();
+    let inner = plain.iter().find(|d| (d.ellipse.semi_axes.1 - 0.84 * b).abs() < 1.2 && d.coverage > 0.95);
+    assert!(inner.is_none_or(|d| (d.ellipse.centre - Point2::new(cx, cy)).norm() > 1.0), "{plain:#?}");
 }
