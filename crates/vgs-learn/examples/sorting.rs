@@ -299,12 +299,14 @@ fn main() {
                         + 2 * usize::from(o.valid && roles.get(1) == Some(&true));
                     hits[code] += 1;
                     norms.push(o.error.iter().map(|e| e * e).sum::<f64>().sqrt());
-                    // TOPDUMP=n: every n-th test frame's top-1 first node, its error and which
-                    // roles it touches (for p2c and p2l the first node is the point).
+                    // TOPDUMP=n: every n-th test frame's top-1 (its first two nodes: for p2c and
+                    // p2l the point and one line / conic node), its error and the roles touched.
                     if dump_every > 0 && f % dump_every == 0 {
-                        let p = o.points.first().copied().unwrap_or([f64::NAN; 2]);
                         let e = norms.last().copied().unwrap_or(f64::NAN);
-                        println!("    frame {f}: top-1 node 0 ({:.0}, {:.0}) |e| {e:.1} roles {roles:?}", p[0], p[1]);
+                        let nodes: Vec<String> =
+                            o.points.iter().take(2).map(|p| format!("({:.0}, {:.0})", p[0], p[1])).collect();
+                        let ok = correct.last().copied().unwrap_or(false);
+                        println!("    frame {f}: top-1 {} |e| {e:.1} roles {roles:?} correct {ok}", nodes.join(" "));
                     }
                     if !prepared[k].is_empty() {
                         let mut g = vgs_learn::infer::relevance(&inference.model().nets[k], &prepared[k]).unwrap();

@@ -491,7 +491,10 @@
 //!   the tanh saturates: a transition's two frames share one tanh, so a selection that closes
 //!   on the first frame leaves the second almost no gradient): Rim seeds 1 / 2 background
 //!   0 / 16.0, 0 / 20.7 %, random-target 1.3 / 56.0, 43.3 / 57.3 %; Sorting demo 0–23 %
-//!   during training, test 0–6 % (β 0.1: 0–0.7 %). Segment endpoints' patches turned to their
+//!   during training, test 0–6 % (β 0.1: 0–0.7 %). Ellipse kernels closed at 6 px instead
+//!   of 4 ([`objective::FITTED_CLOSED_PX`]; with the occlusion steps on): demo Acc 0 %
+//!   (≈ 60 % at 4 px), Rim seeds 1 / 2 background 0.7 / 19.3, 0 / 1.3 %, random-target
+//!   4.7 / 58.0, 2.7 / 57.3 % (the same build at 4 px, seed 2: 0 / 20.7, 2.7 / 56.7 %). Segment endpoints' patches turned to their
 //!   segment ([`skill::KernelSettings::oriented_segment_patches`], off): Insertion l2l,
 //!   seed 1, background 11 / 12 0 / 0 % with it against 82.7 / 0 % without, random-target
 //!   21 / 22 1.3 / 0.7 % against 8.0 / 91.3 %; p2p unchanged. A Gaussian window on patches
