@@ -504,6 +504,14 @@
 //!   residual mass outside the top-10 is 93.4 / 93.3 % on p2p background (82.4 / 45.4 % with
 //!   it) and 0.00–0.11 % on random-target either way: the regulariser matters where the
 //!   scorer is unsure. p2p random-target Acc is 90.0 / 90.7 % without it (98.0 / 78.7 %).
+//! - *Insertion p2p after the insertion* (`TOPDUMP=10`, seed 1): on random-target 22 the
+//!   top-1 is right on frames 0–110 and wrong from 120 on, where it pairs the point at the
+//!   opening with the cap's far end (61 px away). Once the tip reaches the opening the two
+//!   corners are one detection (the detector's 8 px non-maximum suppression), so the goal
+//!   state offers no tip–opening pair, only that point with a neighbour inside the 3 px
+//!   tolerance; training never sees the goal state directly (still transitions are
+//!   skipped). These ≈ 30 frames are most of what random-target 22 (78.7 %) and 24 (74.7 %)
+//!   miss. The same goal-state gap as Rim's after the contact.
 //! - *Sorting's credit, per frame* (`--example horizon`, H 80, `HINGE=12 LOGR=1 NCC=0.8`):
 //!   the truth's rank quartiles are 2 / 3 / 8, and the pairs above it score within 0.04 of it
 //!   (2.97 against 2.93 at frame 16): hand and block points that end 10–15 px from a tray
