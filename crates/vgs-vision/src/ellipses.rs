@@ -418,11 +418,9 @@ impl EllipseDetector {
     /// The best conic of `points` by RANSAC and its inliers (indices), refitted to them.
     fn ransac(&self, points: &[Point2<f64>], rng: &mut ChaCha8Rng) -> Option<(Conic, Vec<usize>)> {
         let tolerance = f64::from(self.config.inlier_px);
-        let inliers_of = |conic: &Conic| -> Vec<usize> {
-            (0..points.len())
-                .filter(|&i| conic.sampson_distance(&points[i]).is_ok_and(|d| d.abs() <= tolerance))
-                .collect()
-        };
+        let is_inlier = |conic: &Conic, p: &Point2<f64>| conic.sampson_distance(p).is_ok_and(|d| d.abs() <= tolerance);
+        let inliers_of =
+            |conic: &Conic| -> Vec<usize> { (0..points.len()).filter(|&i| is_inlier(conic, &points[i])).collect() };
         let mut best: Option<(Conic, usize)> = None;
         let mut wanted = self.config.iterations;
         let mut drawn = 0;
@@ -444,7 +442,7 @@ impl EllipseDetector {
                 if count + (points.len() - i) < need {
                     break;
                 }
-                count += usize::from(conic.sampson_distance(p).is_ok_and(|d| d.abs() <= tolerance));
+                count += usize::from(is_inlier(&conic, p));
             }
             if count >= need {
                 best = Some((conic, count));

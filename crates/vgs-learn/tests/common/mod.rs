@@ -50,29 +50,11 @@ pub fn render_by(
     for f in 0..frames {
         let r = scene.render(f);
         labels.push(r.label.clone());
-        lines.push(
-            scene
-                .roles
-                .iter()
-                .filter(|role| role.kind == vgs_sim::world::RoleKind::Line)
-                .map(|role| {
-                    let p = scene.role_pixels(role, f64::from(f));
-                    (role.label, [p[0], p[p.len() - 1]])
-                })
-                .collect(),
-        );
-        conics.push(
-            scene
-                .roles
-                .iter()
-                .filter(|role| role.kind == vgs_sim::world::RoleKind::Conic)
-                .filter_map(|role| {
-                    let p = scene.role_pixels(role, f64::from(f));
-                    let five: [Point2<f64>; 5] = p.get(..5)?.try_into().ok()?;
-                    Some((role.label, vgs_geometry::Conic::fit_five_points(&five).ok()?))
-                })
-                .collect(),
-        );
+        // The frame's truth and vgs-eval's readers of it, as `vgs learn` / `vgs infer` do.
+        let truth = vgs_sim::truth::frame_truth(&scene, f, &r);
+        let label_of = |name: &str| scene.roles.iter().find(|role| role.name == name).map(|role| role.label);
+        lines.push(vgs_eval::correct::line_segments(&truth, label_of));
+        conics.push(vgs_eval::correct::role_conics(&truth, label_of));
         images.push(RgbImage::from_raw(r.width, r.height, r.rgb).unwrap());
     }
     let kernels: Vec<(KernelKind, Vec<Vec<u8>>)> = scene
