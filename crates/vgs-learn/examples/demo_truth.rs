@@ -1,6 +1,8 @@
 //! Diagnostic: per 10th demo frame, the number of candidates, how many are correct by the
 //! region test, the smallest correct error and the mean error; saves three frames to /tmp.
-//! `cargo run --release -p vgs-learn --example demo_truth -- [task] [setting]`
+//! `cargo run --release -p vgs-learn --example demo_truth -- [task] [setting]`; knobs `SEED` (the
+//! video's scene seed, default 1), `STEP` (frames between lines), `LIST=n` (each line's first n
+//! correct candidates), `NMS` (the detector's suppression radius), `POINTS=1` (keypoint dump).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
@@ -11,8 +13,13 @@ fn main() {
     let task: Task = args.first().map(|s| s.parse().unwrap()).unwrap_or(Task::Sorting);
     let setting: Setting = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(Setting::Default);
     let skill = Skill::builtin(task.name()).unwrap();
-    let video = common::render(task, setting, 1, 150, 640, 480);
-    let mut front = FrontEnd::new(&FrontEndConfig::default(), &skill).unwrap();
+    let video = common::render(task, setting, common::env("SEED", 1), 150, 640, 480);
+    let mut front_config = FrontEndConfig::default();
+    // NMS=r: the keypoint detector's non-maximum suppression radius (pixels; default 8).
+    if let Some(r) = std::env::var("NMS").ok().and_then(|s| s.parse().ok()) {
+        front_config.detector.nms_radius = r;
+    }
+    let mut front = FrontEnd::new(&front_config, &skill).unwrap();
     let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
     for k in 0..skill.kernels.len() {
         for (t, f) in demo.kernel_frames(k).iter().enumerate().step_by(common::env("STEP", 10)) {
@@ -32,6 +39,13 @@ fn main() {
                 for (r, slot) in touching.iter_mut().enumerate() {
                     *slot += usize::from(hit.get(r) == Some(&true));
                 }
+            }
+            // LIST=n: the first n correct candidates' points and errors.
+            for c in (0..f.len()).filter(|&c| video.correct(t, k, &f.candidate_points(c))).take(common::env("LIST", 0))
+            {
+                let pts: Vec<String> =
+                    f.candidate_points(c).iter().map(|p| format!("({:.0},{:.0})", p.x, p.y)).collect();
+                println!("  correct {c}: {} |E| {:.1}", pts.join(" "), f.norms[c]);
             }
             let mn = correct.iter().cloned().fold(f32::INFINITY, f32::min);
             println!(

@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`,
-//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `TOPDUMP=n` (every n-th test frame's top-1 point).
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean), `TOPDUMP=n` (every n-th test frame's top-1 point).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -29,6 +29,14 @@ fn main() {
     let mut front_config = FrontEndConfig::default();
     if let Some(size) = std::env::var("PATCH").ok().and_then(|s| s.parse().ok()) {
         front_config.patch.size = size;
+    }
+    // NMS=r: the keypoint detector's non-maximum suppression radius (pixels; default 8).
+    if let Some(r) = std::env::var("NMS").ok().and_then(|s| s.parse().ok()) {
+        front_config.detector.nms_radius = r;
+    }
+    // CENTREPATCH=1: each patch's own per-channel mean subtracted (vgs_vision::PatchConfig::centre).
+    if std::env::var("CENTREPATCH").is_ok() {
+        front_config.patch.centre = true;
     }
     // ELLROBUST=1: the ellipse detector's occlusion steps (vgs_vision::EllipseConfig::occlusion_robust).
     if std::env::var("ELLROBUST").is_ok() {

@@ -143,11 +143,13 @@ impl Tracks {
                 .enumerate()
                 .map(|(index, p)| {
                     let fitted = index >= fitted_from;
+                    // A live track has a position at every step since its first (`advance`
+                    // extends it or ends it), so its last position is this frame's.
                     let joined = out
                         .tracks
                         .iter()
                         .enumerate()
-                        .filter(|(_, tr)| tr.alive && tr.fitted == fitted && tr.first + tr.positions.len() == step + 1)
+                        .filter(|(_, tr)| tr.alive && tr.fitted == fitted)
                         .map(|(i, tr)| (nalgebra::distance(&tr.positions[tr.positions.len() - 1], p), i))
                         .filter(|(d, _)| *d <= JOIN_RADIUS_PX)
                         .min_by(|a, b| a.0.total_cmp(&b.0));

@@ -291,15 +291,22 @@ impl Demo {
     {
         let mut demo = Demo::default();
         for (i, image) in images.into_iter().enumerate() {
-            if i == 0 {
-                demo.surface = SurfaceColours::fit(&image, SURFACE_SHARE);
-            }
-            demo.frames.push(front.frame(&image)?);
-            demo.grays.push(vgs_vision::gray::to_gray(&image));
-            demo.source_indices.push(i);
+            demo.push(i, &image, front)?;
             progress(i + 1);
         }
         Ok(demo)
+    }
+
+    /// Appends source frame `index`: its front-end view and grey image (the first frame also
+    /// fits the surface colours).
+    fn push(&mut self, index: usize, image: &RgbImage, front: &mut FrontEnd) -> Result<()> {
+        if self.frames.is_empty() {
+            self.surface = SurfaceColours::fit(image, SURFACE_SHARE);
+        }
+        self.frames.push(front.frame(image)?);
+        self.grays.push(vgs_vision::gray::to_gray(image));
+        self.source_indices.push(index);
+        Ok(())
     }
 
     /// Reads a video file or frame directory and runs the front end on every frame.
@@ -312,12 +319,7 @@ impl Demo {
         let mut demo = Demo::default();
         for frame in vgs_vision::open(path, options)? {
             let frame = frame?;
-            if demo.frames.is_empty() {
-                demo.surface = SurfaceColours::fit(&frame.image, SURFACE_SHARE);
-            }
-            demo.frames.push(front.frame(&frame.image)?);
-            demo.grays.push(vgs_vision::gray::to_gray(&frame.image));
-            demo.source_indices.push(frame.index);
+            demo.push(frame.index, &frame.image, front)?;
             progress(demo.frames.len());
         }
         if demo.frames.len() < 2 {

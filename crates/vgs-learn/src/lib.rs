@@ -517,6 +517,56 @@
 //!   (2.97 against 2.93 at frame 16): hand and block points that end 10–15 px from a tray
 //!   point, inside the 12 px closure. The signal cannot tell them apart on one demo.
 //!
+//! **Session 8: single-seed figures do not carry over between machines, and vary ±20 points
+//! between weights seeds; four changes for Insertion's goal state and new tables are
+//! negative.** (Insertion, `--example sorting -- insertion 400`, full 5 + 5 protocol; p2p
+//! random-target Acc per video and mean; background stayed 0 % in every run below except
+//! where noted.) A run without `SEED` uses weights seed **0**, `TrainConfig`'s default (and
+//! `vgs learn`'s); the sections above call such runs "seed 1", after the demo's scene seed.
+//! - *The same code on another machine.* The default build of session 7 (commit `e5227d8`),
+//!   re-run here (2 cores, AMD EPYC without AVX-512), gives weights seed 0 p2p random-target
+//!   99.3, 77.3, 82.7, 100, 74.0 % (86.7 %), where session 7 measured 98.0, 78.7, 64.0,
+//!   74.7, 54.7 % (74.0 %), and l2l background 36.0, 0, 53.3, 0, 0 %, random-target 7.3,
+//!   30.7, 0, 58.0, 0.7 % (session 7: 82.7, 0, 90.7, 0, 0 / 8.0, 91.3, 2.0, 72.7, 0 %). Each
+//!   run here is deterministic (three runs with the same l2l settings gave identical l2l
+//!   figures, and `--example ensemble` reproduced seeds 2 and 3 exactly), so the difference
+//!   is floating-point rounding, which training amplifies. Compare runs only on one machine
+//!   and over seeds.
+//! - *Seeds.* Weights seeds 1, 2 and 3 give 67.3, 63.3, 29.3, 60.0, 31.3 % (50.2 %), 74.0,
+//!   61.3, 38.0, 53.3, 0 % (45.3 %) and 64.0, 64.7, 2.7, 54.0, 59.3 % (48.9 %): seed 0's
+//!   86.7 % is the outlier. An ensemble of seeds 1–3 (`--example ensemble`: the candidate
+//!   with the largest relevance summed over the three networks) gives 65.3, 63.3, 30.7,
+//!   56.0, 56.7 % (54.4 %; background 0 %), above each member's mean but not near the bar.
+//! - *Where seed 0 misses.* On random-target 22, 23 and 25 its top-1 touches both roles'
+//!   regions on 149, 149 and 146 frames but is correct on 116, 124 and 111: the misses are
+//!   session 7's goal-state pairs (the merged tip-and-opening detection with another point).
+//!   Seed 2 also loses the demo's own goal frames (`demo hits` 1, 1, 9, 5, 8 of 10 on frames
+//!   100–149; seed 0 10 of 10).
+//! - *A smaller non-maximum suppression radius* (`NMS=r` in the examples; 8 px is the
+//!   default). At 5 or 6 px the tip and the opening stay two detections at the goal:
+//!   random-target 22's goal frames then hold correct pairs at 6 px (`--example demo_truth`,
+//!   `SEED=22 LIST=3`; at 8 px one pair, at 15 px), with ≈ 45 % more keypoints per frame.
+//!   Learned:
+//!
+//!   | radius | weights seed 0 | seed 2 | seed 3 | mean |
+//!   |---|---|---|---|---|
+//!   | 8 px (the default) | 86.7 % | 45.3 % | 48.9 % | 60.3 % |
+//!   | 6 px | 92.0, 80.0, 46.0, 98.7, 64.0 (76.1 %) | 75.3, 64.0, 68.0, 52.0, 51.3 (62.1 %) | 77.3, 64.0, 13.3, 60.0, 0 (42.9 %) | 60.4 % |
+//!   | 5 px | 99.3, 77.3, 42.7, 99.3, 25.3 (68.8 %) | — | — | — |
+//!
+//!   No gain. The goal-state misses become a different error: the top-1 touches only the
+//!   opening's role (random-target 22 at 6 px, seed 0: 30 frames), pairing the opening with a
+//!   point that is not the tip. (Background 12 reached 27.3 % once, at 6 px on seed 2.)
+//! - *Longer transitions* (`MAXGAP=80`: gaps 40–80, so more transitions end in the goal
+//!   state): seed 0 65.3, 63.3, 1.3, 58.0, 12.7 % (40.1 %), seed 2 46.7, 58.0, 0.7, 62.0,
+//!   0 % (33.5 %); the demo's goal frames are lost on both (`demo hits` 1, 1, 9, 5, 8 and
+//!   4, 1, 9, 5, 8).
+//! - *The §9 end-only closure term* (γ = 0.1, third argument `1`), seed 0: 97.3, 54.0, 10.7,
+//!   50.7, 41.3 % (50.8 %); background 12 8.0 %.
+//! - *Patches centred on their own mean* ([`vgs_vision::PatchConfig::centre`], off;
+//!   `CENTREPATCH=1`), so that a part on another table differs less, seed 0: background 0 %
+//!   on all five, random-target 65.3, 34.7, 66.7, 1.3, 20.0 % (37.6 %).
+//!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
 //! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test

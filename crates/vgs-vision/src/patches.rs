@@ -6,6 +6,10 @@
 //!   patch index `(S/2, S/2)` (for odd S the exact centre; for even S the lower-right of the four
 //!   central pixels). Sub-pixel offsets are ignored: the patch encoder does not need them.
 //! - Values are `(v / 255 − mean[c]) / std[c]` per channel (ImageNet mean/std by default).
+//! - Optionally ([`PatchConfig::centre`], off by default) each patch's per-channel mean over its
+//!   in-image pixels is subtracted, so the encoder sees colours relative to the patch's own
+//!   average (a part on a wooden or a marble table differs less). Measured in session 8, the
+//!   Insertion kernels learned with it generalise worse (`vgs-learn` docs), hence off.
 //! - Pixels outside the image are **0 in the output** (after normalisation), i.e. "no signal" to
 //!   the encoder, like a convolution's zero padding — not black, which would read as a dark
 //!   object along the image border.
@@ -32,11 +36,14 @@ pub struct PatchConfig {
     pub mean: [f32; 3],
     /// Per-channel standard deviation dividing `v / 255 − mean`. Default [`IMAGENET_STD`].
     pub std: [f32; 3],
+    /// Subtract each patch's own per-channel mean (over its pixels inside the image) after the
+    /// normalisation. Default false.
+    pub centre: bool,
 }
 
 impl Default for PatchConfig {
     fn default() -> Self {
-        PatchConfig { size: 32, mean: IMAGENET_MEAN, std: IMAGENET_STD }
+        PatchConfig { size: 32, mean: IMAGENET_MEAN, std: IMAGENET_STD, centre: false }
     }
 }
 
@@ -173,6 +180,28 @@ impl PatchExtractor {
                     *b = self.lut[2][px[2] as usize];
                 }
             }
+            if self.config.centre {
+                let first_row = (-top).clamp(0, size as i64) as usize;
+                let end_row = (height - top).clamp(0, size as i64) as usize;
+                centre_channels(patch, size, first_row..end_row, first_column..end_column);
+            }
+        }
+    }
+}
+
+/// Subtracts, per channel, the mean over `rows × columns` of one `[3][size][size]` patch from
+/// those pixels (the others, outside the image, stay 0).
+fn centre_channels(patch: &mut [f32], size: usize, rows: std::ops::Range<usize>, columns: std::ops::Range<usize>) {
+    let count = rows.len() * columns.len();
+    if count == 0 {
+        return;
+    }
+    for channel in patch.chunks_exact_mut(size * size) {
+        let inside = |row: usize| row * size + columns.start..row * size + columns.end;
+        let sum: f32 = rows.clone().map(|row| channel[inside(row)].iter().sum::<f32>()).sum();
+        let mean = sum / count as f32;
+        for row in rows.clone() {
+            channel[inside(row)].iter_mut().for_each(|v| *v -= mean);
         }
     }
 }

@@ -77,7 +77,7 @@ fn pixels_outside_the_image_are_zero_after_normalisation() {
 #[test]
 fn odd_sizes_custom_normalisation_and_buffer_reuse() {
     let image = coordinate_image();
-    let config = PatchConfig { size: 5, mean: [0.0; 3], std: [1.0; 3] };
+    let config = PatchConfig { size: 5, mean: [0.0; 3], std: [1.0; 3], centre: false };
     let extractor = PatchExtractor::new(config).unwrap();
     let mut batch = PatchBatch::default();
     extractor.extract_into(&image, &[keypoint(10.5, 20.5)], &mut batch);
@@ -92,4 +92,31 @@ fn odd_sizes_custom_normalisation_and_buffer_reuse() {
     assert!(PatchExtractor::new(PatchConfig { size: 0, ..PatchConfig::default() }).is_err());
     let bad_std = PatchConfig { std: [1.0, 0.0, 1.0], ..PatchConfig::default() };
     assert!(PatchExtractor::new(bad_std).is_err());
+}
+
+/// `centre` subtracts each channel's mean over the patch's pixels inside the image; the pixels
+/// outside stay 0.
+#[test]
+fn centred_patches_have_zero_mean_inside_the_image() {
+    let image = coordinate_image();
+    let config = PatchConfig { size: 5, mean: [0.0; 3], std: [1.0; 3], centre: true };
+    let extractor = PatchExtractor::new(config).unwrap();
+    // Inside: columns 8..=12, rows 18..=22; red is x / 255, green y / 255.
+    let batch = extractor.extract(&image, &[keypoint(10.5, 20.5), keypoint(1.0, 1.0)]);
+    for i in 0..5 {
+        assert!((batch.get(0, 0, 0, i).unwrap() - (i as f32 - 2.0) / 255.0).abs() < 1e-6);
+        assert!((batch.get(0, 1, i, 0).unwrap() - (i as f32 - 2.0) / 255.0).abs() < 1e-6);
+    }
+    // At the corner only columns / rows 0..=3 are inside (mean 1.5); the first column and
+    // row of the patch lie outside.
+    assert_eq!(batch.get(1, 0, 2, 0).unwrap(), 0.0);
+    assert_eq!(batch.get(1, 1, 0, 2).unwrap(), 0.0);
+    assert!((batch.get(1, 0, 2, 1).unwrap() + 1.5 / 255.0).abs() < 1e-6);
+    assert!((batch.get(1, 1, 4, 2).unwrap() - 1.5 / 255.0).abs() < 1e-6);
+    let inside: f32 = (0..3)
+        .map(|c| {
+            (1..5).flat_map(|r| (1..5).map(move |x| (r, x))).map(|(r, x)| batch.get(1, c, r, x).unwrap()).sum::<f32>()
+        })
+        .sum();
+    assert!(inside.abs() < 1e-5, "{inside}");
 }
