@@ -1,7 +1,7 @@
 //! Seed ensemble check: trains kernel 0 of a task's built-in skill once per weights seed (the
 //! defaults otherwise, on the rendered demo of seed 1), then on the test videos prints each
 //! seed's top-1 Acc and the Acc of the ensemble (the candidate with the largest relevance `g`
-//! averaged over the seeds' networks).
+//! summed over the seeds' networks). Ties go to the first candidate, as in `vgs_learn::infer`.
 //! `cargo run --release -p vgs-learn --example ensemble -- [task] [seeds, default 1,2,3]`;
 //! `QUICK=1`: background 11–12 and random-target 21–22 only.
 #[path = "../tests/common/mod.rs"]
@@ -53,9 +53,9 @@ fn main() {
                     continue;
                 }
                 let gs: Vec<Vec<f64>> = models.iter().map(|m| relevance(&m.nets[0], frame).unwrap()).collect();
-                let mean: Vec<f64> = (0..frame.len()).map(|c| gs.iter().map(|g| g[c]).sum::<f64>()).collect();
-                let argmax = |g: &[f64]| (0..g.len()).max_by(|&a, &b| g[a].total_cmp(&g[b])).unwrap_or(0);
-                for (slot, g) in hits.iter_mut().zip(gs.iter().chain(std::iter::once(&mean))) {
+                let sum: Vec<f64> = (0..frame.len()).map(|c| gs.iter().map(|g| g[c]).sum::<f64>()).collect();
+                let argmax = |g: &[f64]| vgs_geometry::select::top_p_indices(g, 1).first().copied().unwrap_or(0);
+                for (slot, g) in hits.iter_mut().zip(gs.iter().chain(std::iter::once(&sum))) {
                     *slot += usize::from(video.correct(f, 0, &frame.candidate_points(argmax(g))));
                 }
             }

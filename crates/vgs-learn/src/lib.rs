@@ -540,12 +540,13 @@
 //! - *Where seed 0 misses.* On random-target 22, 23 and 25 its top-1 touches both roles'
 //!   regions on 149, 149 and 146 frames but is correct on 116, 124 and 111: the misses are
 //!   session 7's goal-state pairs (the merged tip-and-opening detection with another point).
-//!   Seed 2 also loses the demo's own goal frames (`demo hits` 1, 1, 9, 5, 8 of 10 on frames
-//!   100–149; seed 0 10 of 10).
+//!   Seeds 2 and 3 also lose the demo's own goal frames (`demo hits` 1, 1, 9, 5, 8 of 10 on
+//!   frames 100–149 for both; seed 0 10 of 10).
 //! - *A smaller non-maximum suppression radius* (`NMS=r` in the examples; 8 px is the
 //!   default). At 5 or 6 px the tip and the opening stay two detections at the goal:
-//!   random-target 22's goal frames then hold correct pairs at 6 px (`--example demo_truth`,
-//!   `SEED=22 LIST=3`; at 8 px one pair, at 15 px), with ≈ 45 % more keypoints per frame.
+//!   random-target 22's goal frames then hold correct pairs with |E| = 6 px, where at 8 px
+//!   they hold one, with |E| = 15 px (`SEED=22 LIST=3 NMS=6 cargo run --release -p vgs-learn
+//!   --example demo_truth -- insertion random-target`), and a frame has ≈ 45 % more keypoints.
 //!   Learned:
 //!
 //!   | radius | weights seed 0 | seed 2 | seed 3 | mean |

@@ -294,6 +294,13 @@ pub fn train(
     mut options: TrainOptions<'_>,
 ) -> Result<TrainOutcome> {
     config.validate()?;
+    if front.patch.centre && (config.augment.enabled || config.augment.surface) {
+        // Both read a patch's colours back as `v·std + mean`, which centred patches are not.
+        return Err(LearnError::InvalidConfig(
+            "centred patches (patch.centre) cannot be trained with the colour augmentation or the surface randomisation"
+                .into(),
+        ));
+    }
     let config_json = serde_json::to_value(config).map_err(|e| LearnError::InvalidConfig(e.to_string()))?;
     let model = new_skill_model(skill, front, &config.model, config_json.clone(), &options.device)?;
     let kernel_count = skill.kernels.len();

@@ -8,8 +8,10 @@
 //! - Values are `(v / 255 − mean[c]) / std[c]` per channel (ImageNet mean/std by default).
 //! - Optionally ([`PatchConfig::centre`], off by default) each patch's per-channel mean over its
 //!   in-image pixels is subtracted, so the encoder sees colours relative to the patch's own
-//!   average (a part on a wooden or a marble table differs less). Measured in session 8, the
-//!   Insertion kernels learned with it generalise worse (`vgs-learn` docs), hence off.
+//!   average (a part on a wooden or a marble table differs less). Measured in session 8,
+//!   Insertion p2p (weights seed 0) learned with it generalises worse (`vgs-learn` docs),
+//!   hence off. vgs-learn refuses to train centred patches with its colour augmentation or
+//!   surface randomisation, which read patch values back as colours.
 //! - Pixels outside the image are **0 in the output** (after normalisation), i.e. "no signal" to
 //!   the encoder, like a convolution's zero padding — not black, which would read as a dark
 //!   object along the image border.

@@ -113,6 +113,13 @@ fn centred_patches_have_zero_mean_inside_the_image() {
     assert_eq!(batch.get(1, 1, 0, 2).unwrap(), 0.0);
     assert!((batch.get(1, 0, 2, 1).unwrap() + 1.5 / 255.0).abs() < 1e-6);
     assert!((batch.get(1, 1, 4, 2).unwrap() - 1.5 / 255.0).abs() < 1e-6);
+    // At (98, 40) columns 96..=99 are inside (red mean 97.5 / 255) and the last one is out;
+    // all rows are in (green mean 40 / 255).
+    let edge = extractor.extract(&image, &[keypoint(98.0, 40.0)]);
+    assert_eq!(edge.get(0, 0, 2, 4).unwrap(), 0.0);
+    assert!((edge.get(0, 0, 2, 0).unwrap() + 1.5 / 255.0).abs() < 1e-6);
+    assert!((edge.get(0, 1, 0, 1).unwrap() + 2.0 / 255.0).abs() < 1e-6);
+    assert!((edge.get(0, 1, 4, 3).unwrap() - 2.0 / 255.0).abs() < 1e-6);
     let inside: f32 = (0..3)
         .map(|c| {
             (1..5).flat_map(|r| (1..5).map(move |x| (r, x))).map(|(r, x)| batch.get(1, c, r, x).unwrap()).sum::<f32>()
