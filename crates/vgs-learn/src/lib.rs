@@ -532,6 +532,9 @@
 //!   figures, and `--example ensemble` reproduced seeds 2 and 3 exactly), so the difference
 //!   is floating-point rounding, which training amplifies. Compare runs only on one machine
 //!   and over seeds.
+//! - *Rim on this machine* (`-- rim 400`, weights seed 0, the session-7 default): background
+//!   0 % on all five, random-target 55.3, 56.7, 0, 19.3, 0 % (26.3 %; session 7's machine:
+//!   2.4 / 32.4 %).
 //! - *Seeds.* Weights seeds 1, 2 and 3 give 67.3, 63.3, 29.3, 60.0, 31.3 % (50.2 %), 74.0,
 //!   61.3, 38.0, 53.3, 0 % (45.3 %) and 64.0, 64.7, 2.7, 54.0, 59.3 % (48.9 %): seed 0's
 //!   86.7 % is the outlier. An ensemble of seeds 1–3 (`--example ensemble`: the candidate
