@@ -2,10 +2,12 @@
 //! region test, the smallest correct error and the mean error; saves three frames to /tmp.
 //! `cargo run --release -p vgs-learn --example demo_truth -- [task] [setting]`; knobs `SEED` (the
 //! video's scene seed, default 1), `STEP` (frames between lines), `LIST=n` (each line's first n
-//! correct candidates), `NMS` (the detector's suppression radius), `POINTS=1` (keypoint dump).
+//! correct candidates), `POINTS=1` (keypoint dump),
+//! and the front-end knobs of `common::front_end_from_knobs` (`PATCH`, `NMS`, `CENTREPATCH`,
+//! `ELLROBUST`).
 #[path = "../tests/common/mod.rs"]
 mod common;
-use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
+use vgs_learn::data::{Demo, FrontEnd};
 use vgs_learn::skill::Skill;
 use vgs_sim::{Setting, Task};
 fn main() {
@@ -14,12 +16,7 @@ fn main() {
     let setting: Setting = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(Setting::Default);
     let skill = Skill::builtin(task.name()).unwrap();
     let video = common::render(task, setting, common::env("SEED", 1), 150, 640, 480);
-    let mut front_config = FrontEndConfig::default();
-    // NMS=r: the keypoint detector's non-maximum suppression radius (pixels; default 8).
-    if let Some(r) = std::env::var("NMS").ok().and_then(|s| s.parse().ok()) {
-        front_config.detector.nms_radius = r;
-    }
-    let mut front = FrontEnd::new(&front_config, &skill).unwrap();
+    let mut front = FrontEnd::new(&common::front_end_from_knobs(), &skill).unwrap();
     let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
     for k in 0..skill.kernels.len() {
         for (t, f) in demo.kernel_frames(k).iter().enumerate().step_by(common::env("STEP", 10)) {

@@ -10,7 +10,7 @@ mod common;
 
 use std::time::Instant;
 
-use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
+use vgs_learn::data::{Demo, FrontEnd};
 use vgs_learn::infer::Inference;
 use vgs_learn::skill::Skill;
 use vgs_learn::train::{train, TrainConfig, TrainOptions};
@@ -26,22 +26,7 @@ fn main() {
     let closure = args.get(2).is_some_and(|s| s == "1");
     let mut skill = Skill::builtin(task.name()).unwrap();
     common::feature_sources_from_knobs(&mut skill);
-    let mut front_config = FrontEndConfig::default();
-    if let Some(size) = std::env::var("PATCH").ok().and_then(|s| s.parse().ok()) {
-        front_config.patch.size = size;
-    }
-    // NMS=r: the keypoint detector's non-maximum suppression radius (pixels; default 8).
-    if let Some(r) = std::env::var("NMS").ok().and_then(|s| s.parse().ok()) {
-        front_config.detector.nms_radius = r;
-    }
-    // CENTREPATCH=1: each patch's own per-channel mean subtracted (vgs_vision::PatchConfig::centre).
-    if std::env::var("CENTREPATCH").is_ok() {
-        front_config.patch.centre = true;
-    }
-    // ELLROBUST=1: the ellipse detector's occlusion steps (vgs_vision::EllipseConfig::occlusion_robust).
-    if std::env::var("ELLROBUST").is_ok() {
-        front_config.ellipses = vgs_vision::EllipseConfig::occlusion_robust();
-    }
+    let front_config = common::front_end_from_knobs();
     let t0 = Instant::now();
     let demo_video = common::render(task, Setting::Default, 1, 150, 640, 480);
     for t in [40usize, 80, 120] {

@@ -178,6 +178,21 @@ pub fn feature_sources_from_knobs(skill: &mut vgs_learn::Skill) {
     }
 }
 
+/// The examples' front-end knobs on the default settings: `PATCH=S` (patch side), `NMS=r` (the
+/// keypoint detector's non-maximum suppression radius, pixels; default 8), `CENTREPATCH=1`
+/// (each patch's own per-channel mean subtracted, `vgs_vision::PatchConfig::centre`) and
+/// `ELLROBUST=1` (the ellipse detector's occlusion steps, `EllipseConfig::occlusion_robust`).
+pub fn front_end_from_knobs() -> vgs_learn::FrontEndConfig {
+    let mut config = vgs_learn::FrontEndConfig::default();
+    config.patch.size = env("PATCH", config.patch.size);
+    config.detector.nms_radius = env("NMS", config.detector.nms_radius);
+    config.patch.centre = std::env::var("CENTREPATCH").is_ok();
+    if std::env::var("ELLROBUST").is_ok() {
+        config.ellipses = vgs_vision::EllipseConfig::occlusion_robust();
+    }
+    config
+}
+
 /// An environment knob of the examples: `k` parsed, or `d` when unset or unparsable.
 pub fn env<T: std::str::FromStr>(k: &str, d: T) -> T {
     std::env::var(k).ok().and_then(|s| s.parse().ok()).unwrap_or(d)
