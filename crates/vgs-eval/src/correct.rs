@@ -82,7 +82,7 @@ pub fn lines_agree(line: [Point2<f64>; 2], segment: [Point2<f64>; 2]) -> bool {
 /// region's tolerance spans about that much about the curve (it is one-sided; this test is
 /// symmetric, so it is looser outside the rim).
 pub fn conic_node_agrees(conic: &vgs_geometry::Conic, node: &Point2<f64>, tolerance_px: f64) -> bool {
-    conic.sampson_distance(node).is_ok_and(|d| d.abs() <= 2.0 * tolerance_px)
+    conic.is_near(node, 2.0 * tolerance_px)
 }
 
 /// Each line role's label and projected segment (its first and last point) on one frame of
@@ -250,6 +250,8 @@ pub struct KernelJudge {
     /// For each allowed role order of the roles and of every alternative, the label every node
     /// must carry (deduplicated).
     node_labels: Vec<Vec<u8>>,
+    /// Per node, whether it belongs to a conic role (fixed by the kind).
+    conic_nodes: Vec<bool>,
 }
 
 impl KernelJudge {
@@ -285,8 +287,19 @@ impl KernelJudge {
     }
 
     fn named(kind: KernelKind, role_names: Vec<String>, role_labels: &[u8]) -> Result<Self, EvalError> {
-        let mut judge =
-            Self { kind, role_names, role_labels: Vec::new(), alternative_labels: Vec::new(), node_labels: Vec::new() };
+        let spec = kind.spec();
+        let mut conic_nodes = vec![false; spec.node_count()];
+        for role in spec.roles.iter().filter(|r| r.primitive == vgs_geometry::kernel::Primitive::Conic) {
+            role.nodes.iter().for_each(|&n| conic_nodes[n] = true);
+        }
+        let mut judge = Self {
+            kind,
+            role_names,
+            role_labels: Vec::new(),
+            alternative_labels: Vec::new(),
+            node_labels: Vec::new(),
+            conic_nodes,
+        };
         judge.node_labels = judge.orders_of(role_labels)?;
         judge.role_labels = role_labels.to_vec();
         Ok(judge)
@@ -412,13 +425,9 @@ impl KernelJudge {
         self.check_count(points.len())?;
         let sets = regions.label_sets(points);
         let spec = self.kind.spec();
-        let mut on_conic_role = vec![false; points.len()];
-        for role in spec.roles.iter().filter(|r| r.primitive == vgs_geometry::kernel::Primitive::Conic) {
-            role.nodes.iter().for_each(|&n| on_conic_role[n] = true);
-        }
         let node_agrees = |n: usize, label: u8| {
             sets[n].contains(label)
-                || (on_conic_role[n]
+                || (self.conic_nodes[n]
                     && conics
                         .iter()
                         .any(|(l, conic)| *l == label && conic_node_agrees(conic, &points[n], regions.tolerance_px())))

@@ -232,6 +232,13 @@ impl Conic {
         }
         Ok(h.dot(&half_gradient) / (2.0 * gradient_norm))
     }
+
+    /// Whether `p` lies within `tolerance_px` of the curve by the Sampson distance
+    /// ([`Conic::sampson_distance`]); false where that distance is undefined (the centre of
+    /// a circle) or `p` is not finite.
+    pub fn is_near(&self, p: &Point2<f64>, tolerance_px: f64) -> bool {
+        self.sampson_distance(p).is_ok_and(|d| d.abs() <= tolerance_px)
+    }
 }
 
 /// The sign rule: trace of the quadratic part positive; if zero, the first non-zero

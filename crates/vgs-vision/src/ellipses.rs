@@ -407,7 +407,7 @@ impl EllipseDetector {
                     continue;
                 }
                 let p = Point2::new(x as f64 + 0.5, y as f64 + 0.5);
-                if conic.sampson_distance(&p).is_ok_and(|d| d.abs() <= tolerance) {
+                if conic.is_near(&p, tolerance) {
                     near.push(p);
                 }
             }

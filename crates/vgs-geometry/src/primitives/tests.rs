@@ -117,6 +117,20 @@ fn sampson_distance_on_a_circle() {
 }
 
 #[test]
+fn is_near_is_the_sampson_band_on_both_sides() {
+    let (centre, r) = (p(320.0, 240.0), 50.0);
+    let conic = Conic::fit_five_points(&circle_points(centre, r)).unwrap();
+    // Sampson −2·98/96 ≈ −2.04 px two pixels inside, ≈ +1.98 px two outside.
+    assert!(conic.is_near(&p(centre.x + 48.0, centre.y), 2.1));
+    assert!(!conic.is_near(&p(centre.x + 48.0, centre.y), 2.0));
+    assert!(conic.is_near(&p(centre.x + 52.0, centre.y), 2.0));
+    assert!(!conic.is_near(&p(centre.x + 60.0, centre.y), 5.0));
+    // Undefined at the centre and for a non-finite point: not near.
+    assert!(!conic.is_near(&centre, 1e9));
+    assert!(!conic.is_near(&p(f64::NAN, 0.0), 1e9));
+}
+
+#[test]
 fn rotated_ellipse_fit_is_stable_at_pixel_scale() {
     let (centre, ra, rb, tilt) = (p(421.0, 307.0), 210.0, 35.0, 0.4);
     let inputs = [0.2, 1.1, 2.5, 3.3, 4.4].map(|t| ellipse_point(centre, ra, rb, tilt, t));
