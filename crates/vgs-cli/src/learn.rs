@@ -34,6 +34,14 @@ pub struct LearnArgs {
     /// tracks, the default) or `tracked` (the one-step tracked reward, the default before).
     #[arg(long, value_enum, default_value_t = Reward::Chained)]
     pub(crate) reward: Reward,
+    /// Add the credit-fit term: each frame's selection is also fitted to its candidates' own
+    /// tracked credits (`ObjectiveConfig::credit_fit`; off by default, see the vgs-learn docs).
+    #[arg(long)]
+    pub(crate) credit_fit: bool,
+    /// Standardise every patch per channel (`PatchConfig::standardise`; off by default). Stored
+    /// in the model, so `vgs infer` does the same.
+    #[arg(long)]
+    pub(crate) standardise_patches: bool,
 }
 
 /// The training signal `vgs learn --reward` selects.
@@ -47,7 +55,8 @@ pub(crate) enum Reward {
 
 pub fn run(args: LearnArgs) -> Result<()> {
     let skill = Skill::resolve(&args.skill)?;
-    let front_config = FrontEndConfig::default();
+    let mut front_config = FrontEndConfig::default();
+    front_config.patch.standardise = args.standardise_patches;
     let mut front = FrontEnd::new(&front_config, &skill)?;
     let frames = frames_of(&args.demo);
     let truth = DatasetTruth::load(&args.demo)?;
@@ -62,6 +71,7 @@ pub fn run(args: LearnArgs) -> Result<()> {
     };
     let mut config = TrainConfig { seed: args.seed, checkpoint_every: 50, diagnose_every: 25, ..base };
     config.model.seed = args.seed;
+    config.objective.credit_fit = args.credit_fit;
     if let Some(n) = args.iterations {
         config.iterations = n;
     }

@@ -3,8 +3,8 @@
 //! settings `background` (seeds 11–15) and `random-target` (seeds 21–25).
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
-//! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`,
-//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean), `TOPDUMP=n` (every n-th test frame's top-1 point).
+//! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`, `LASTWEIGHTS` (the last weights, not the best by `J`), `CREDITFIT=α` / `ETA=η` (the credit-fit term), `FROMSTART` (transitions from the demo's first frame),
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean), `TOPDUMP=n` (every n-th test frame's top-1 point).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -47,9 +47,7 @@ fn main() {
         config.learning_rate = lr;
     }
     config.objective.closure = closure;
-    if let Some(t) = std::env::var("ROUNDS").ok().and_then(|s| s.parse().ok()) {
-        config.model.rounds = t;
-    }
+    common::model_from_knobs(&mut config.model);
     if std::env::var("PIXELS").is_ok() {
         config.objective.error_scale = vgs_learn::objective::ErrorScale::Pixels;
         config.objective.beta = None;
@@ -115,6 +113,19 @@ fn main() {
         config.objective.consistency = true;
         config.objective.alpha_consistency = a;
     }
+    // CREDITFIT=α: the credit-fit term with weight α (ETA=η, its target's temperature).
+    if let Some(a) = std::env::var("CREDITFIT").ok().and_then(|s| s.parse().ok()) {
+        config.objective.credit_fit = true;
+        config.objective.credit_fit_weight = a;
+        config.objective.credit_fit_temperature = common::env("ETA", config.objective.credit_fit_temperature);
+    }
+    if std::env::var("FROMSTART").is_ok() {
+        config.from_start = true;
+    }
+    // LASTWEIGHTS=1: hand back the last weights, not the best by the running mean of J.
+    if std::env::var("LASTWEIGHTS").is_ok() {
+        config.keep_best = false;
+    }
     if std::env::var("NORSW").is_ok() {
         config.objective.rsw = false;
     }
@@ -143,7 +154,7 @@ fn main() {
                 })
                 .unwrap_or_default();
             println!(
-                "[{}] it {} J {:.3} ℓ {:.3} r {:.3} rsw {:.3} gcr {:.3} cons {:.3} clos {:.3} | {} | {:.0}s eta {:.0}s",
+                "[{}] it {} J {:.3} ℓ {:.3} r {:.3} rsw {:.3} gcr {:.3} cons {:.3} clos {:.3} fit {:.3} | {} | {:.0}s eta {:.0}s",
                 p.kernel_name,
                 p.iteration,
                 p.log.objective,
@@ -153,6 +164,7 @@ fn main() {
                 p.log.gcr,
                 p.log.consistency,
                 p.log.closure_ratio,
+                p.log.credit_fit,
                 d,
                 p.elapsed_s,
                 p.eta_s
@@ -170,9 +182,10 @@ fn main() {
     )
     .unwrap();
     println!(
-        "trained in {:.1} s; betas {:?}",
+        "trained in {:.1} s; betas {:?}; best iterations {:?}",
         t0.elapsed().as_secs_f64(),
-        outcome.kernels.iter().map(|k| k.beta).collect::<Vec<_>>()
+        outcome.kernels.iter().map(|k| k.beta).collect::<Vec<_>>(),
+        outcome.kernels.iter().map(|k| k.best_iteration).collect::<Vec<_>>()
     );
     let inference = Inference::new(outcome.model).unwrap();
     // Per 10-frame bin of the demo: how many top-1 associations are correct.

@@ -1,6 +1,6 @@
 //! Sanity check: can the network represent and generalise the true association when told it?
 //! `cargo run --release -p vgs-learn --example supervised -- [task]` (`NOAUG=1`: no
-//! augmentation; `LCN=1`: every patch standardised per channel; `GRAY=1`: luminance only; `PATCH=S`: patch side; `ROT=deg`: per-patch rotation in ±deg; `SURF=1`: surface randomisation; `SEED`: weights; kernel 0 of the task's skill).
+//! augmentation; `LCN=1`: every patch standardised per channel; `GRAY=1`: luminance only; `PATCH=S`: patch side; `ROT=deg`: per-patch rotation in ±deg; `SURF=1`: surface randomisation; `SEED`: weights; `WIDTH`, `CONV`, `ROUNDS`: network sizes; kernel 0 of the task's skill).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use candle_core::{Tensor, D};
@@ -60,6 +60,7 @@ fn main() {
     }
     // SEED=n: the weights' seed.
     let mut model_config = vgs_model::ModelConfig::default();
+    common::model_from_knobs(&mut model_config);
     if let Some(seed) = std::env::var("SEED").ok().and_then(|s| s.parse().ok()) {
         model_config.seed = seed;
     }

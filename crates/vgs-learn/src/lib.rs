@@ -11,12 +11,12 @@
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
 //! | [`chain`] | chained point tracks for long transitions (shared tracks, covered points end; `RewardForm::Chained`) |
-//! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure switches |
+//! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure and credit-fit switches |
 //! | [`augment`] | augmentation of training patches: a random colour transform per frame (off by default) and a per-patch rotation (±35° by default since session 5, not for segment endpoints), both measured |
 //! | [`surface`] | surface randomisation: the demo's dominant colours (the table) re-textured in training patches |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
 //! | [`best`] | the best weights of a run by the running mean of `J` (handed back at the end) |
-//! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches, checkpoints, snapshots, progress |
+//! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches (optionally also from the first frame), checkpoints, snapshots, progress |
 //! | [`checkpoint`] | atomic checkpoint files; resume continues exactly |
 //! | [`diagnose`] | ground-truth diagnostics: Acc proxy and the rank of the true association (§9) |
 //! | [`infer`](mod@infer) | [`Inference`] / [`infer()`]: per kernel valid flag, top-1 points, error, confidence, top-5; CPU networks on the fused path ([`Backend`]) |
@@ -570,6 +570,64 @@
 //! - *Patches centred on their own mean* ([`vgs_vision::PatchConfig::centre`], off;
 //!   `CENTREPATCH=1`), so that a part on another table differs less, seed 0: background 0 %
 //!   on all five, random-target 65.3, 34.7, 66.7, 1.3, 20.0 % (37.6 %).
+//!
+//! **Session 9: fitting each frame to its own credit, on standardised patches, lifts Insertion
+//! p2p's new target poses over four weights seeds (off by default).** (Insertion, `--example
+//! sorting -- insertion 400`, full 5 + 5 protocol, session 8's machine; p2p random-target Acc,
+//! mean of the five videos, per weights seed.)
+//! - *Why seeds 2 and 3 lose the demo's goal frames.* `--example trainer_credit` prints the
+//!   trainer's own chained credit per demo frame (the transitions, tracks and still filter of
+//!   [`train()`]). On frames 100–114 it ranks the true pair first, by a wide margin (the tip
+//!   with the opening 1.76 against 0.72 for a pen-body point with the opening at frame 110),
+//!   yet those seeds' top-1 there is the pen-body pair, under the default objective and under
+//!   each variant below (`demo hits` 1, 1, 9, 5, 8 of 10 on frames 100–149 every time; the
+//!   best weights are those of iterations 392–396, so not an early snapshot). The reward's
+//!   gradient on a candidate's score is `g_j(Δ_j − Δ̄)/τ`: it vanishes for a candidate the
+//!   network already rates unlikely. On frames 123–149 the credit itself is wrong: pairs of two
+//!   points on the withdrawing arm out-score the truth (its rank 2–17).
+//! - *The credit-fit term* ([`objective::ObjectiveConfig::credit_fit`], off; `CREDITFIT=1`,
+//!   `vgs learn --credit-fit`): `−α·H(softmax(c/η), softmax(b))` per frame of each
+//!   transition, `c` the candidates' own credits, α = 1, η = 0.1. Its gradient on the
+//!   best-credited candidate is `1 − g`. The demo is then learned on all 150 frames (seeds 0
+//!   and 2), but alone it generalises worse, as fitting with labels does
+//!   (`--example supervised`).
+//! - *Standardised patches* ([`vgs_vision::PatchConfig::standardise`], off; `LCNPATCH=1`,
+//!   `vgs learn --standardise-patches`): each channel divided by its standard deviation plus
+//!   0.1 after centring. With labels (`--example supervised`, `ROT=35 NOAUG=1`, 200
+//!   iterations) it takes random-target 21 / 22 from 90.7 / 56.7 % to 100 / 98.0 % (background
+//!   11 / 12 38.0 / 14.0 % → 0 / 3.3 %).
+//! - Learned without labels:
+//!
+//!   | change | seed 0 | seed 1 | seed 2 | seed 3 | mean |
+//!   |---|---|---|---|---|---|
+//!   | none (the default) | 86.7 % | 50.2 % | 45.3 % | 48.9 % | 57.8 % |
+//!   | standardised patches | 57.6 % | 35.7 % | 57.5 % | 67.3 % | 54.5 % |
+//!   | credit fit | 46.1 % | — | 25.9 % | — | — |
+//!   | **credit fit + standardised patches** | 79.5 % | 50.9 % | 55.1 % | **92.9 %** | **69.6 %** |
+//!   | — and transitions from the first frame (`FROMSTART=1`) | 85.3 % | 66.1 % | 48.8 % | 55.1 % | 63.8 % |
+//!   | one reward tanh per frame instead of one per transition (code not kept) | 55.1 % | — | — | — | — |
+//!   | transitions from the first frame alone ([`train::TrainConfig::from_start`], off) | 40.9 % | — | — | — | — |
+//!   | both of the last two | 28.7 % | — | 38.9 % | — | — |
+//!
+//!   Per video, credit fit + standardised patches: seed 0 100, 76.0, 81.3, 54.0, 86.0 %;
+//!   seed 1 52.0, 65.3, 74.7, 2.7, 60.0 %; seed 2 93.3, 57.3, 30.7, 33.3, 60.7 %; seed 3 100,
+//!   96.7, 78.0, 96.0, 94.0 % (the first ≥ 90 % mean on the protocol). Background stays at
+//!   0–6.7 % (seed 2 with the credit fit alone: 41.3 % on background 11).
+//! - *What it costs l2l* (the switches are global): random-target means over seeds 0, 2, 3
+//!   fall from 19.3 / 36.9 / 28.7 % to 12.3 / 42.3 / 3.1 %, background from 17.9 / 43.6 / 0 %
+//!   to 4.8 / 18.0 / 8.4 %. Standardised patches alone raise l2l's random-target
+//!   (30.9 / 47.9 / 32.9 %) and lower its background (2.0 / 2.3 / 1.6 %): the credit fit is what
+//!   hurts l2l, whose credit does not rank its truth first.
+//! - Hence both stay off: the gain is on one kernel, ±20 points per seed, and the credit fit
+//!   fits whatever the credit ranks first, which is wrong for l2l, Sorting (the credit ranks
+//!   rival pairs above the truth) and on Insertion's last goal frames. Transitions from the first frame rank
+//!   the truth first on 38 of the goal frames 100–149 instead of 22 (`FROMSTART=1 STEP=1
+//!   --example trainer_credit`), yet learned no better.
+//! - *Negative results with labels* (`--example supervised -- insertion`, demo / background
+//!   11 / 12 / random-target 21 / 22): a wider network (`WIDTH=64 CONV=16,32,64`) 100 / 12.0 /
+//!   0 / 38.0 / 7.3 % against 100 / 34.7 / 0 / 100 / 6.7 % (both without rotation); a
+//!   narrower one (`WIDTH=16 CONV=4,8,16`, `ROT=35`) 100 / 4.7 / 0 / 90.0 / 36.0 %; luminance
+//!   only 95.3 / 15.3 / 0 / 25.3 / 0.7 %; gradients 100 / 40.0 / 0 / 87.3 / 27.3 %.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

@@ -1,7 +1,7 @@
 //! The VGS-IL objective (ALGORITHM.md §4.5), per mini-batch of transitions `(t, t + gap)`:
 //!
 //! ```text
-//! J = mean_{(t,t')} [ (1 − w)·r*  −  α_gcr·‖b̄_{t'} − b̄_t‖²  (+ α_c·consistency) ]  (+ γ·closure)
+//! J = mean_{(t,t')} [ (1 − w)·r*  −  α_gcr·‖b̄_{t'} − b̄_t‖²  (+ α_c·consistency) (− α_fit·credit fit) ]  (+ γ·closure)
 //! r* = −tanh(β·(‖Ec_{t'}‖ − ‖Ec_t‖)) − λ·½(RSW_t + RSW_{t'})
 //! ‖Ec_t‖ = Σ_{j ∈ top-p} g_j‖E_j‖,   RSW_t = 1 − Σ_{j ∈ top-p} g_j,   b̄_t = Σ_j g_j z_j / ‖·‖
 //! ```
@@ -22,6 +22,12 @@
 //! the same association, candidate `j` of `t` being candidate `k` of `t'` by KLT
 //! ([`TransitionChanges::links`], [`tracked_consistency`]). Only associations that move count
 //! (see the crate docs for why and for what it measured).
+//!
+//! The **credit-fit** term ([`ObjectiveConfig::credit_fit`], off, a deviation) adds
+//! `−α_fit·H(q, softmax(b))` per frame of each transition, `q = softmax(c/η)` from the
+//! candidates' own tracked credits ([`credit_cross_entropy`]): where the reward's gradient has
+//! died on a candidate the network rates unlikely, the cross-entropy still pulls the
+//! best-credited one up (measured in the crate docs, session 9).
 
 use candle_core::{Device, Tensor, D};
 use serde::{Deserialize, Serialize};
@@ -175,6 +181,20 @@ pub struct ObjectiveConfig {
     /// association the tracked reward finds shrinking is also *small* where the demo ends.
     /// Default true.
     pub closure_end_only: bool,
+    /// Add the credit-fit term (a deviation, needs tracked changes): per frame of each
+    /// transition, `−α_fit · H(q, softmax(b))`, the cross-entropy from `q = softmax(c/η)`, `c`
+    /// the candidates' own tracked credits `−Δ_j` (`−Δ'_j` on the second frame), to the
+    /// selection. Why: the reward's gradient on a candidate's score is `g_j(Δ_j − Δ̄)/τ`, which
+    /// vanishes for a candidate the network already rates unlikely; where the selection has
+    /// settled elsewhere (Insertion's goal frames on most weights seeds) the credit ranks the
+    /// truth first and the reward cannot move it there. The cross-entropy's gradient on the
+    /// best-credited candidate is `1 − g`, large exactly then. Default false.
+    pub credit_fit: bool,
+    /// α_fit of the credit-fit term. Default 1.
+    pub credit_fit_weight: f64,
+    /// η of the credit-fit target `softmax(c/η)` (log-error units). Default 0.1: a candidate
+    /// credited 0.3 less than the best gets ≈ 5 % of its weight.
+    pub credit_fit_temperature: f64,
 }
 
 impl Default for ObjectiveConfig {
@@ -201,6 +221,9 @@ impl Default for ObjectiveConfig {
             closure_epsilon: 0.05,
             closure_window: 5,
             closure_end_only: true,
+            credit_fit: false,
+            credit_fit_weight: 1.0,
+            credit_fit_temperature: 0.1,
         }
     }
 }
@@ -245,12 +268,14 @@ impl ObjectiveConfig {
             && finite_pos(self.closure_epsilon)
             && self.closure_window >= 1
             && finite_pos(self.ec_temperature)
+            && finite_nonneg(self.credit_fit_weight)
+            && finite_pos(self.credit_fit_temperature)
             && self.beta.is_none_or(finite_pos);
         if ok {
             Ok(())
         } else {
             Err(LearnError::InvalidConfig(
-                "objective: top_p ≥ 1, closure_window ≥ 1, σ0, β, ε > 0, λ, α, γ ≥ 0 (all finite)".into(),
+                "objective: top_p ≥ 1, closure_window ≥ 1, σ0, β, ε, τ, η > 0, λ, α, γ ≥ 0 (all finite)".into(),
             ))
         }
     }
@@ -437,6 +462,23 @@ pub fn reward_delta(s0: &FrameStats, s1: &FrameStats, changes: Option<&Transitio
     }
 }
 
+/// `H(q, softmax(scores)) = −Σ_j q_j log softmax(scores)_j` with `q = softmax(−changes/η)`
+/// (scalar tensor; [`ObjectiveConfig::credit_fit`]). `changes` are one frame's tracked
+/// changes `Δ_j` (negative: the error shrinks), so the target favours the candidates that
+/// close most; `q` is a constant.
+pub fn credit_cross_entropy(scores: &Tensor, changes: &[f32], eta: f64) -> Result<Tensor> {
+    let inv = (1.0 / eta) as f32;
+    let best = changes.iter().map(|d| -d * inv).fold(f32::NEG_INFINITY, f32::max);
+    let weights: Vec<f32> = changes.iter().map(|d| (-d * inv - best).exp()).collect();
+    let total: f32 = weights.iter().sum();
+    if !(total.is_finite() && total > 0.0) {
+        return Err(LearnError::InvalidConfig("credit fit: no finite credit".into()));
+    }
+    let q = Tensor::from_vec(weights.iter().map(|w| w / total).collect::<Vec<f32>>(), changes.len(), scores.device())?;
+    let log_g = candle_nn::ops::log_softmax(scores, D::Minus1)?;
+    Ok((q * log_g)?.sum_all()?.neg()?)
+}
+
 /// `Σ_{(j,k) ∈ links} g_{t,j}·g_{t',k}` (scalar tensor), `g = softmax(b)` of each frame: the
 /// probability that the two frames select the same, tracked association.
 pub fn tracked_consistency(s0: &FrameStats, s1: &FrameStats, links: &[(u32, u32)]) -> Result<Tensor> {
@@ -468,6 +510,10 @@ pub struct BatchLog {
     /// Closure ratio `‖Ec_end‖ / ‖Ec_start‖`, or the end value with
     /// [`ObjectiveConfig::closure_end_only`] (0 when the term is off).
     pub closure_ratio: f64,
+    /// Mean credit-fit cross-entropy `H(q, softmax(b))` over the frames (0 when the term is
+    /// off).
+    #[serde(default)]
+    pub credit_fit: f64,
     /// The objective `J` that is maximised.
     pub objective: f64,
 }
@@ -512,6 +558,14 @@ pub fn objective(
             log.consistency += f64::from(same.to_scalar::<f32>()?);
             term = (term + (same * config.alpha_consistency)?)?;
         }
+        if let (true, Some(c)) = (config.credit_fit, changes.map(|c| c[i])) {
+            let eta = config.credit_fit_temperature;
+            let fit = ((credit_cross_entropy(&s0.scores, &c.forward, eta)?
+                + credit_cross_entropy(&s1.scores, &c.backward, eta)?)?
+                * 0.5)?;
+            log.credit_fit += f64::from(fit.to_scalar::<f32>()?);
+            term = (term - (fit * config.credit_fit_weight)?)?;
+        }
         terms.push(term);
     }
     if terms.is_empty() {
@@ -519,7 +573,14 @@ pub fn objective(
     }
     let count = terms.len() as f64;
     let mut total = (Tensor::stack(&terms, 0)?.sum_all()? / count)?;
-    for v in [&mut log.log_likelihood, &mut log.reward, &mut log.rsw, &mut log.gcr, &mut log.consistency] {
+    for v in [
+        &mut log.log_likelihood,
+        &mut log.reward,
+        &mut log.rsw,
+        &mut log.gcr,
+        &mut log.consistency,
+        &mut log.credit_fit,
+    ] {
         *v /= count;
     }
     if let (true, Some((start, end))) = (config.closure, closure) {
@@ -644,6 +705,39 @@ pub(crate) mod tests {
         // One set of changes per transition.
         let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
         assert!(objective(&stats, &[(0, 1), (1, 0)], Some(&[&changes]), None, 1.0, &config).is_err());
+    }
+
+    /// The credit-fit cross-entropy is `−Σ q log softmax(b)` with `q = softmax(−Δ/η)`, and
+    /// ascent on it alone selects the best-credited candidate.
+    #[test]
+    fn credit_fit_targets_the_best_credited_candidate() {
+        let scores = Tensor::new(&[0.5f32, -1.0, 2.0], &Device::Cpu).unwrap();
+        let changes = [0.0f32, -0.3, 0.1];
+        let h: f32 = credit_cross_entropy(&scores, &changes, 0.1).unwrap().to_scalar().unwrap();
+        let q: Vec<f64> = {
+            let w: Vec<f64> = changes.iter().map(|&d| (-f64::from(d) / 0.1).exp()).collect();
+            let t: f64 = w.iter().sum();
+            w.iter().map(|x| x / t).collect()
+        };
+        let b = [0.5f64, -1.0, 2.0];
+        let log_z = b.iter().map(|x| x.exp()).sum::<f64>().ln();
+        let want: f64 = -q.iter().zip(&b).map(|(q, b)| q * (b - log_z)).sum::<f64>();
+        assert!((f64::from(h) - want).abs() < 1e-5, "{h} vs {want}");
+        assert!(credit_cross_entropy(&scores, &[f32::NAN; 3], 0.1).is_err());
+        // Ascent with only the credit fit (reward, RSW and GCR weightless) picks candidate 1.
+        let net = small_net();
+        let (a, b) = (frame([50.0, 50.0, 50.0]), frame([50.0, 50.0, 50.0]));
+        let config = ObjectiveConfig { rsw: false, gcr: false, credit_fit: true, ..ObjectiveConfig::default() };
+        let c = TransitionChanges { forward: changes.to_vec(), backward: changes.to_vec(), links: vec![] };
+        let mut adam = Adam::new(net.vars(), 0.02).unwrap();
+        for _ in 0..40 {
+            let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
+            let (j, log) = objective(&stats, &[(0, 1)], Some(&[&c]), None, 1e-6, &config).unwrap();
+            assert!(log.credit_fit > 0.0);
+            adam.step(&j.neg().unwrap().backward().unwrap(), 1.0).unwrap();
+        }
+        let g = crate::infer::relevance(&net, &a).unwrap();
+        assert!(g[1] > 0.9, "{g:?}");
     }
 
     #[test]

@@ -65,6 +65,13 @@ pub struct TrainConfig {
     /// transition (a still frame says nothing about which association is being closed, and
     /// its only gradient, RSW's, sharpens whatever is selected). Default true.
     pub skip_still: bool,
+    /// Also train on one transition from the demo's first frame (with candidates) to every
+    /// later frame beyond `frame_gap`: `(first, t)`. A deviation for the goal state: a demo's
+    /// last frames are still, so no horizon-long transition starts there, and the ones ending
+    /// there credit whatever moved in the 40 frames before (on Insertion, after the contact,
+    /// two points of the withdrawing arm). Credit from the start measures what the whole
+    /// demonstration closed (`--example trainer_credit`). Default false (see the crate docs).
+    pub from_start: bool,
     /// Adam learning rate. Default 1e-3 (3e-3 measured unstable with the tracked reward).
     pub learning_rate: f64,
     /// Global gradient-norm clip (≤ 0: none). Default 1.0.
@@ -98,6 +105,7 @@ impl Default for TrainConfig {
             frame_gap: 40,
             max_frame_gap: 40,
             skip_still: true,
+            from_start: false,
             learning_rate: 1e-3,
             clip_norm: 1.0,
             keep_best: true,
@@ -227,6 +235,15 @@ pub fn transitions(frames: &[&KernelFrame], gaps: std::ops::RangeInclusive<usize
     out
 }
 
+/// `(first, t)` for every frame `t` with candidates more than `gap` frames after `first`, the
+/// first frame with candidates ([`TrainConfig::from_start`]).
+pub fn from_start_transitions(frames: &[&KernelFrame], gap: usize) -> Vec<(usize, usize)> {
+    let Some(first) = frames.iter().position(|f| !f.is_empty()) else {
+        return Vec::new();
+    };
+    (first + gap + 1..frames.len()).filter(|&t| !frames[t].is_empty()).map(|t| (first, t)).collect()
+}
+
 /// β = 1 / median |Δ‖Ec‖| over `pairs` (with their tracked `changes`, if any) with the
 /// network as it is (1 if that is 0).
 pub fn initial_beta(
@@ -294,10 +311,10 @@ pub fn train(
     mut options: TrainOptions<'_>,
 ) -> Result<TrainOutcome> {
     config.validate()?;
-    if front.patch.centre && (config.augment.enabled || config.augment.surface) {
+    if (front.patch.centre || front.patch.standardise) && (config.augment.enabled || config.augment.surface) {
         // Both read a patch's colours back as `v·std + mean`, which centred patches are not.
         return Err(LearnError::InvalidConfig(
-            "centred patches (patch.centre) cannot be trained with the colour augmentation or the surface randomisation"
+            "centred or standardised patches (patch.centre, patch.standardise) cannot be trained with the colour augmentation or the surface randomisation"
                 .into(),
         ));
     }
@@ -347,6 +364,9 @@ pub fn train(
         }
         let used_gap = *gaps.start();
         let mut pairs = transitions(&frames, gaps);
+        if config.from_start {
+            pairs.extend(from_start_transitions(&frames, used_gap));
+        }
         let mut changes = match config.objective.reward_form {
             RewardForm::Independent => None,
             form @ (RewardForm::Tracked | RewardForm::Chained) => {
@@ -566,6 +586,7 @@ fn tail_mean(logs: &[BatchLog]) -> BatchLog {
         out.gcr += l.gcr;
         out.consistency += l.consistency;
         out.closure_ratio += l.closure_ratio;
+        out.credit_fit += l.credit_fit;
         out.objective += l.objective;
     }
     let c = tail.len() as f64;
@@ -576,6 +597,7 @@ fn tail_mean(logs: &[BatchLog]) -> BatchLog {
         &mut out.gcr,
         &mut out.consistency,
         &mut out.closure_ratio,
+        &mut out.credit_fit,
         &mut out.objective,
     ] {
         *v /= c;
@@ -595,5 +617,18 @@ mod tests {
         let changes = vec![moving.clone(), still, moving.clone(), none, moving];
         assert_eq!(moving_transitions(&changes), vec![0, 2, 4]);
         assert!(moving_transitions(&[]).is_empty());
+    }
+
+    /// From the first frame with candidates to every later one beyond the gap that has some.
+    #[test]
+    fn from_start_transitions_skip_empty_frames() {
+        let full = KernelFrame { norms: vec![1.0], ..KernelFrame::default() };
+        let empty = KernelFrame::default();
+        let frames: Vec<KernelFrame> =
+            (0..8).map(|t| if t == 0 || t == 5 { empty.clone() } else { full.clone() }).collect();
+        let refs: Vec<&KernelFrame> = frames.iter().collect();
+        assert_eq!(from_start_transitions(&refs, 2), vec![(1, 4), (1, 6), (1, 7)]);
+        assert!(from_start_transitions(&refs, 7).is_empty());
+        assert!(from_start_transitions(&[&empty, &empty], 0).is_empty());
     }
 }

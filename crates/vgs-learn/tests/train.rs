@@ -201,17 +201,20 @@ fn a_demo_without_candidates_is_an_error() {
 }
 
 /// The colour augmentation and the surface randomisation read patches back as colours, which
-/// centred patches are not: training refuses the combination.
+/// centred or standardised patches are not: training refuses the combination.
 #[test]
 fn centred_patches_refuse_colour_augmentation() {
     let (_, demo) = demo();
-    let mut front = FrontEndConfig::default();
-    front.patch.centre = true;
-    for surface in [false, true] {
-        let mut config = config();
-        config.augment.enabled = !surface;
-        config.augment.surface = surface;
-        let err = train(&skill(), &front, demo, &config, TrainOptions::default()).unwrap_err();
-        assert!(matches!(err, vgs_learn::error::LearnError::InvalidConfig(_)), "{err}");
+    for standardise in [false, true] {
+        let mut front = FrontEndConfig::default();
+        front.patch.centre = !standardise;
+        front.patch.standardise = standardise;
+        for surface in [false, true] {
+            let mut config = config();
+            config.augment.enabled = !surface;
+            config.augment.surface = surface;
+            let err = train(&skill(), &front, demo, &config, TrainOptions::default()).unwrap_err();
+            assert!(matches!(err, vgs_learn::error::LearnError::InvalidConfig(_)), "{err}");
+        }
     }
 }

@@ -48,6 +48,10 @@ fn keypoints_and_patches(c: &mut Criterion) {
     group.bench_function("patches N=60, centred", |b| {
         b.iter(|| centred.extract_into(black_box(&frame), &keypoints, &mut batch))
     });
+    let standardised = PatchExtractor::new(PatchConfig { standardise: true, ..PatchConfig::default() }).unwrap();
+    group.bench_function("patches N=60, standardised", |b| {
+        b.iter(|| standardised.extract_into(black_box(&frame), &keypoints, &mut batch))
+    });
     group.bench_function("imageproc/corners_fast9 t=20", |b| {
         b.iter(|| imageproc::corners::corners_fast9(black_box(&gray), 20))
     });

@@ -12,6 +12,13 @@
 //!   Insertion p2p (weights seed 0) learned with it generalises worse (`vgs-learn` docs),
 //!   hence off. vgs-learn refuses to train centred patches with its colour augmentation or
 //!   surface randomisation, which read patch values back as colours.
+//! - Optionally ([`PatchConfig::standardise`], off by default) each channel is also divided
+//!   by its standard deviation over the in-image pixels plus [`STANDARDISE_FLOOR`] (local
+//!   contrast normalisation: a white pen on a grey table looks like one on a brown table up
+//!   to contrast). With labels (`vgs-learn`'s `--example supervised`, `LCN=1`) it lifted
+//!   Insertion's new target poses to 100 / 98 %; learned without labels it did not beat the
+//!   default over weights seeds (session 9, `vgs-learn` docs), hence off. The same refusal
+//!   applies.
 //! - Pixels outside the image are **0 in the output** (after normalisation), i.e. "no signal" to
 //!   the encoder, like a convolution's zero padding — not black, which would read as a dark
 //!   object along the image border.
@@ -41,11 +48,20 @@ pub struct PatchConfig {
     /// Subtract each patch's own per-channel mean (over its pixels inside the image) after the
     /// normalisation. Default false.
     pub centre: bool,
+    /// Standardise each patch per channel over its pixels inside the image: subtract the
+    /// mean (as [`PatchConfig::centre`]) and divide by the standard deviation plus
+    /// [`STANDARDISE_FLOOR`] (local contrast normalisation). Implies centring. Default false.
+    pub standardise: bool,
 }
+
+/// Added to a patch channel's standard deviation before dividing by it
+/// ([`PatchConfig::standardise`]), in normalised units: a flat patch (a bare table) is not
+/// blown up to unit contrast.
+pub const STANDARDISE_FLOOR: f32 = 0.1;
 
 impl Default for PatchConfig {
     fn default() -> Self {
-        PatchConfig { size: 32, mean: IMAGENET_MEAN, std: IMAGENET_STD, centre: false }
+        PatchConfig { size: 32, mean: IMAGENET_MEAN, std: IMAGENET_STD, centre: false, standardise: false }
     }
 }
 
@@ -182,18 +198,26 @@ impl PatchExtractor {
                     *b = self.lut[2][px[2] as usize];
                 }
             }
-            if self.config.centre {
+            if self.config.centre || self.config.standardise {
                 let first_row = (-top).clamp(0, size as i64) as usize;
                 let end_row = (height - top).clamp(0, size as i64) as usize;
-                centre_channels(patch, size, first_row..end_row, first_column..end_column);
+                let scale = self.config.standardise;
+                centre_channels(patch, size, first_row..end_row, first_column..end_column, scale);
             }
         }
     }
 }
 
 /// Subtracts, per channel, the mean over `rows × columns` of one `[3][size][size]` patch from
-/// those pixels (the others, outside the image, stay 0).
-fn centre_channels(patch: &mut [f32], size: usize, rows: std::ops::Range<usize>, columns: std::ops::Range<usize>) {
+/// those pixels, and with `scale` divides them by their standard deviation plus
+/// [`STANDARDISE_FLOOR`] (the others, outside the image, stay 0).
+fn centre_channels(
+    patch: &mut [f32],
+    size: usize,
+    rows: std::ops::Range<usize>,
+    columns: std::ops::Range<usize>,
+    scale: bool,
+) {
     let count = rows.len() * columns.len();
     if count == 0 {
         return;
@@ -202,8 +226,17 @@ fn centre_channels(patch: &mut [f32], size: usize, rows: std::ops::Range<usize>,
         let inside = |row: usize| row * size + columns.start..row * size + columns.end;
         let sum: f32 = rows.clone().map(|row| channel[inside(row)].iter().sum::<f32>()).sum();
         let mean = sum / count as f32;
+        let factor = if scale {
+            // One pass over the squares; values are a few normalised units, so `E[v²] − mean²`
+            // loses nothing that matters at f32 (clamped at 0 against rounding).
+            let squares: f32 = rows.clone().map(|row| channel[inside(row)].iter().map(|v| v * v).sum::<f32>()).sum();
+            let variance = (squares / count as f32 - mean * mean).max(0.0);
+            1.0 / (variance.sqrt() + STANDARDISE_FLOOR)
+        } else {
+            1.0
+        };
         for row in rows.clone() {
-            channel[inside(row)].iter_mut().for_each(|v| *v -= mean);
+            channel[inside(row)].iter_mut().for_each(|v| *v = (*v - mean) * factor);
         }
     }
 }

@@ -1,5 +1,5 @@
 use image::{Rgb, RgbImage};
-use vgs_vision::patches::{PatchBatch, PatchConfig, PatchExtractor, IMAGENET_MEAN, IMAGENET_STD};
+use vgs_vision::patches::{PatchBatch, PatchConfig, PatchExtractor, IMAGENET_MEAN, IMAGENET_STD, STANDARDISE_FLOOR};
 use vgs_vision::Keypoint;
 
 fn keypoint(x: f32, y: f32) -> Keypoint {
@@ -77,7 +77,7 @@ fn pixels_outside_the_image_are_zero_after_normalisation() {
 #[test]
 fn odd_sizes_custom_normalisation_and_buffer_reuse() {
     let image = coordinate_image();
-    let config = PatchConfig { size: 5, mean: [0.0; 3], std: [1.0; 3], centre: false };
+    let config = PatchConfig { size: 5, mean: [0.0; 3], std: [1.0; 3], centre: false, standardise: false };
     let extractor = PatchExtractor::new(config).unwrap();
     let mut batch = PatchBatch::default();
     extractor.extract_into(&image, &[keypoint(10.5, 20.5)], &mut batch);
@@ -99,7 +99,7 @@ fn odd_sizes_custom_normalisation_and_buffer_reuse() {
 #[test]
 fn centred_patches_have_zero_mean_inside_the_image() {
     let image = coordinate_image();
-    let config = PatchConfig { size: 5, mean: [0.0; 3], std: [1.0; 3], centre: true };
+    let config = PatchConfig { size: 5, mean: [0.0; 3], std: [1.0; 3], centre: true, standardise: false };
     let extractor = PatchExtractor::new(config).unwrap();
     // Inside: columns 8..=12, rows 18..=22; red is x / 255, green y / 255.
     let batch = extractor.extract(&image, &[keypoint(10.5, 20.5), keypoint(1.0, 1.0)]);
@@ -126,4 +126,35 @@ fn centred_patches_have_zero_mean_inside_the_image() {
         })
         .sum();
     assert!(inside.abs() < 1e-5, "{inside}");
+}
+
+/// `standardise` centres each channel and divides it by its standard deviation plus the
+/// floor, over the pixels inside the image.
+#[test]
+fn standardised_patches_have_unit_contrast_up_to_the_floor() {
+    let image = coordinate_image();
+    // std 0.01: one grey level is 0.392 normalised units.
+    let config = PatchConfig { size: 5, mean: [0.0; 3], std: [0.01; 3], centre: false, standardise: true };
+    let extractor = PatchExtractor::new(config).unwrap();
+    let batch = extractor.extract(&image, &[keypoint(10.5, 20.5), keypoint(1.0, 1.0)]);
+    let step = 1.0 / 255.0 / 0.01;
+    // Red steps by one level per column: standard deviation √2 levels over the 5 × 5 patch.
+    let factor = 1.0 / (2f32.sqrt() * step + STANDARDISE_FLOOR);
+    for i in 0..5 {
+        let want = (i as f32 - 2.0) * step * factor;
+        assert!((batch.get(0, 0, 0, i).unwrap() - want).abs() < 1e-5, "column {i}");
+        assert!((batch.get(0, 1, i, 3).unwrap() - want).abs() < 1e-5, "row {i}");
+    }
+    // Each channel's mean is 0 and its standard deviation σ/(σ + floor), here over the 4 × 4
+    // pixels of the corner patch that lie inside the image (σ = √1.25 levels).
+    for c in 0..3 {
+        let values: Vec<f32> =
+            (1..5).flat_map(|r| (1..5).map(move |x| (r, x))).map(|(r, x)| batch.get(1, c, r, x).unwrap()).collect();
+        let mean = values.iter().sum::<f32>() / 16.0;
+        let sd = (values.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / 16.0).sqrt();
+        let sigma = if c == 2 { 2.5f32.sqrt() } else { 1.25f32.sqrt() } * step;
+        assert!(mean.abs() < 1e-5, "channel {c}: mean {mean}");
+        assert!((sd - sigma / (sigma + STANDARDISE_FLOOR)).abs() < 1e-4, "channel {c}: sd {sd}");
+        assert_eq!(batch.get(1, c, 0, 2).unwrap(), 0.0);
+    }
 }

@@ -180,17 +180,33 @@ pub fn feature_sources_from_knobs(skill: &mut vgs_learn::Skill) {
 
 /// The examples' front-end knobs on the default settings: `PATCH=S` (patch side), `NMS=r` (the
 /// keypoint detector's non-maximum suppression radius, pixels; default 8), `CENTREPATCH=1`
-/// (each patch's own per-channel mean subtracted, `vgs_vision::PatchConfig::centre`) and
+/// (each patch's own per-channel mean subtracted, `vgs_vision::PatchConfig::centre`),
+/// `LCNPATCH=1` (each patch standardised per channel, `PatchConfig::standardise`) and
 /// `ELLROBUST=1` (the ellipse detector's occlusion steps, `EllipseConfig::occlusion_robust`).
 pub fn front_end_from_knobs() -> vgs_learn::FrontEndConfig {
     let mut config = vgs_learn::FrontEndConfig::default();
     config.patch.size = env("PATCH", config.patch.size);
     config.detector.nms_radius = env("NMS", config.detector.nms_radius);
     config.patch.centre = std::env::var("CENTREPATCH").is_ok();
+    config.patch.standardise = std::env::var("LCNPATCH").is_ok();
     if std::env::var("ELLROBUST").is_ok() {
         config.ellipses = vgs_vision::EllipseConfig::occlusion_robust();
     }
     config
+}
+
+/// The examples' network-size knobs on `config`: `WIDTH=w` (node state, message, latent and
+/// score-head widths), `CONV=a,b,c` (the encoder's output channels per layer) and `ROUNDS=T`.
+pub fn model_from_knobs(config: &mut vgs_model::ModelConfig) {
+    if let Some(w) = std::env::var("WIDTH").ok().and_then(|s| s.parse().ok()) {
+        (config.hidden, config.message, config.latent, config.score_hidden) = (w, w, w, w);
+    }
+    if let Ok(list) = std::env::var("CONV") {
+        if let Ok(channels) = list.split(',').map(str::parse).collect::<Result<Vec<usize>, _>>() {
+            config.conv_channels = channels;
+        }
+    }
+    config.rounds = env("ROUNDS", config.rounds);
 }
 
 /// An environment knob of the examples: `k` parsed, or `d` when unset or unparsable.

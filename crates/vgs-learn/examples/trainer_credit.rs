@@ -1,0 +1,82 @@
+//! Diagnostic: the trainer's own chained credit, per demo frame and side of a transition.
+//!
+//! Builds the transitions, the chained changes and the still-transition filter exactly as
+//! `vgs_learn::train` does (default [`TrainConfig`]), then for every 10th frame prints, for the
+//! moving transitions that start there (forward credit) and that end there (backward credit),
+//! the rank of the best correct candidate by credit `−Δ_j` and the best-credited candidate's
+//! points. Shows which frames the objective can teach and what it teaches there.
+//! `cargo run --release -p vgs-learn --example trainer_credit -- [task]` (knobs `STEP`, default
+//! 10; `FROMSTART=1`: also a transition from the first frame to every frame beyond the gap,
+//! and the second-frame lines show those).
+#[path = "../tests/common/mod.rs"]
+mod common;
+use vgs_learn::data::{Demo, FrontEnd};
+use vgs_learn::objective::TransitionChanges;
+use vgs_learn::skill::Skill;
+use vgs_learn::train::{moving_transitions, transitions, TrainConfig};
+use vgs_sim::{Setting, Task};
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let task: Task = args.first().map(|s| s.parse().unwrap()).unwrap_or(Task::Insertion);
+    let skill = Skill::builtin(task.name()).unwrap();
+    let video = common::render(task, Setting::Default, 1, 150, 640, 480);
+    let mut front = FrontEnd::new(&common::front_end_from_knobs(), &skill).unwrap();
+    let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
+    let config = TrainConfig::default();
+    let k = 0;
+    let frames = demo.kernel_frames(k);
+    let objective = config.objective.for_source(skill.kernels[k].source);
+    let mut pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap);
+    // FROMSTART=1: also every frame's transition from the demo's first frame.
+    let from_start = std::env::var("FROMSTART").is_ok();
+    if from_start {
+        let usable = |t: usize| !frames[0].is_empty() && !frames[t].is_empty();
+        pairs.extend((config.frame_gap + 1..frames.len()).filter(|&t| usable(t)).map(|t| (0, t)));
+    }
+    let tracked = vgs_learn::chain::chained_norms(
+        skill.kernels[k].kind,
+        &frames,
+        &demo.grays,
+        &pairs,
+        &vgs_vision::KltConfig::default(),
+        objective.still_lost_px,
+    );
+    let changes: Vec<TransitionChanges> = pairs
+        .iter()
+        .zip(&tracked)
+        .map(|(&(a, b), t)| TransitionChanges::new(frames[a], frames[b], t, objective.error_scale))
+        .collect();
+    let moving = moving_transitions(&changes);
+    println!("{} transitions, {} moving", pairs.len(), moving.len());
+    // Rank (1-based) of the best correct candidate by credit −d, and the top candidate.
+    let describe = |t: usize, credit: &[f32]| -> String {
+        let f = frames[t];
+        let mut order: Vec<usize> = (0..credit.len()).collect();
+        order.sort_by(|&x, &y| credit[x].total_cmp(&credit[y]));
+        let rank = order.iter().position(|&c| video.correct(t, k, &f.candidate_points(c)));
+        let top = order[0];
+        let p = f.candidate_points(top);
+        format!(
+            "truth rank {} | top ({:.0},{:.0})-({:.0},{:.0}) credit {:.2} |E| {:.1}",
+            rank.map(|r| (r + 1).to_string()).unwrap_or("-".into()),
+            p[0].x,
+            p[0].y,
+            p[1].x,
+            p[1].y,
+            -credit[top],
+            f.norms[top]
+        )
+    };
+    let step = common::env("STEP", 10);
+    for t in (0..frames.len()).step_by(step) {
+        let ahead = moving.iter().find(|&&i| pairs[i].0 == t);
+        // With FROMSTART the second-frame line shows the transition from the first frame.
+        let wanted_start =
+            |a: usize| if from_start && t > config.frame_gap { a == 0 } else { a + config.frame_gap == t };
+        let behind = moving.iter().find(|&&i| pairs[i].1 == t && wanted_start(pairs[i].0));
+        let a = ahead.map(|&i| describe(t, &changes[i].forward)).unwrap_or("not trained".into());
+        let b = behind.map(|&i| describe(t, &changes[i].backward)).unwrap_or("not trained".into());
+        println!("t{t:3} first frame: {a}\n     second frame: {b}");
+    }
+}
