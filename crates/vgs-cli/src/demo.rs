@@ -140,8 +140,8 @@ fn learn_and_infer(args: &DemoArgs) -> Result<()> {
             iterations: Some(args.learn_iterations),
             resume: false,
             reward: crate::learn::Reward::Chained,
-            credit_fit: false,
-            standardise_patches: false,
+            no_credit_fit: false,
+            plain_patches: false,
         })?;
         let test = args.out.join(format!("test-{task}"));
         let spec = crate::sim::parse_spec(task, "human", setting.name(), args.seed + 100, args.frames, &args.size)?;

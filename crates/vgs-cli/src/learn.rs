@@ -34,14 +34,15 @@ pub struct LearnArgs {
     /// tracks, the default) or `tracked` (the one-step tracked reward, the default before).
     #[arg(long, value_enum, default_value_t = Reward::Chained)]
     pub(crate) reward: Reward,
-    /// Add the credit-fit term: each frame's selection is also fitted to its candidates' own
-    /// tracked credits (`ObjectiveConfig::credit_fit`; off by default, see the vgs-learn docs).
+    /// Leave out the credit-fit term (each frame's selection also fitted to its candidates'
+    /// own tracked credits, `ObjectiveConfig::credit_fit`, on since session 9 for kernels
+    /// without a line role; see the vgs-learn docs).
     #[arg(long)]
-    pub(crate) credit_fit: bool,
-    /// Standardise every patch per channel (`PatchConfig::standardise`; off by default). Stored
-    /// in the model, so `vgs infer` does the same.
+    pub(crate) no_credit_fit: bool,
+    /// Plain patches instead of patches standardised per channel (`PatchConfig::standardise`,
+    /// the default since session 9). Stored in the model, so `vgs infer` does the same.
     #[arg(long)]
-    pub(crate) standardise_patches: bool,
+    pub(crate) plain_patches: bool,
 }
 
 /// The training signal `vgs learn --reward` selects.
@@ -56,7 +57,7 @@ pub(crate) enum Reward {
 pub fn run(args: LearnArgs) -> Result<()> {
     let skill = Skill::resolve(&args.skill)?;
     let mut front_config = FrontEndConfig::default();
-    front_config.patch.standardise = args.standardise_patches;
+    front_config.patch.standardise = !args.plain_patches;
     let mut front = FrontEnd::new(&front_config, &skill)?;
     let frames = frames_of(&args.demo);
     let truth = DatasetTruth::load(&args.demo)?;
@@ -71,7 +72,9 @@ pub fn run(args: LearnArgs) -> Result<()> {
     };
     let mut config = TrainConfig { seed: args.seed, checkpoint_every: 50, diagnose_every: 25, ..base };
     config.model.seed = args.seed;
-    config.objective.credit_fit = args.credit_fit;
+    if args.no_credit_fit {
+        config.objective.credit_fit = false;
+    }
     if let Some(n) = args.iterations {
         config.iterations = n;
     }

@@ -126,19 +126,19 @@ fn learn_then_infer_write_a_model_and_per_frame_errors() {
     }
     refused(&["infer", "/nonexistent/model", d, "--out", o], "nonexistent");
     refused(&["learn", d, "--skill", "juggling", "--out", m], "juggling");
-    assert_eq!(meta["front_end"]["patch"]["standardise"], false);
-    assert_eq!(meta["training"]["objective"]["credit_fit"], false);
-
-    // The session-9 options are stored in the model, and inference runs with them.
-    let fitted = dir.path().join("fitted");
-    let fm = fitted.to_str().unwrap();
-    let args = ["learn", d, "--skill", "sorting", "--out", fm, "--iterations", "2", "--credit-fit"];
-    let res = vgs(&[&args[..], &["--standardise-patches"]].concat());
-    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
-    let meta: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(fitted.with_extension("json")).unwrap()).unwrap();
     assert_eq!(meta["front_end"]["patch"]["standardise"], true);
     assert_eq!(meta["training"]["objective"]["credit_fit"], true);
-    let res = vgs(&["infer", fm, d, "--out", dir.path().join("fitted_out").to_str().unwrap()]);
+
+    // Without the session-9 defaults: stored in the model, and inference runs with them.
+    let plain = dir.path().join("plain");
+    let pm = plain.to_str().unwrap();
+    let args = ["learn", d, "--skill", "sorting", "--out", pm, "--iterations", "2", "--no-credit-fit"];
+    let res = vgs(&[&args[..], &["--plain-patches"]].concat());
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(plain.with_extension("json")).unwrap()).unwrap();
+    assert_eq!(meta["front_end"]["patch"]["standardise"], false);
+    assert_eq!(meta["training"]["objective"]["credit_fit"], false);
+    let res = vgs(&["infer", pm, d, "--out", dir.path().join("plain_out").to_str().unwrap()]);
     assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
 }

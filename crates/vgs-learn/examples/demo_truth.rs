@@ -4,7 +4,7 @@
 //! video's scene seed, default 1), `STEP` (frames between lines), `LIST=n` (each line's first n
 //! correct candidates), `POINTS=1` (keypoint dump),
 //! and the front-end knobs of `common::front_end_from_knobs` (`PATCH`, `NMS`, `CENTREPATCH`,
-//! `ELLROBUST`).
+//! `LCNPATCH`, `ELLROBUST`).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd};

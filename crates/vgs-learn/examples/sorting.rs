@@ -3,8 +3,8 @@
 //! settings `background` (seeds 11–15) and `random-target` (seeds 21–25).
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
-//! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`, `LASTWEIGHTS` (the last weights, not the best by `J`), `CREDITFIT=α` / `ETA=η` (the credit-fit term), `FROMSTART` (transitions from the demo's first frame),
-//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean), `TOPDUMP=n` (every n-th test frame's top-1 point).
+//! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`, `LASTWEIGHTS` (the last weights, not the best by `J`), `CREDITFIT=α` / `ETA=η` / `FITLINES` (the credit-fit term's weight, 0 = off; its temperature; line kernels too), `FROMSTART` (transitions from the demo's first frame),
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 point).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -98,6 +98,7 @@ fn main() {
     }
     if std::env::var("INDEPENDENT").is_ok() {
         config.objective.reward_form = vgs_learn::objective::RewardForm::Independent;
+        config.objective.credit_fit = false;
     }
     if std::env::var("NOAUG").is_ok() {
         config.augment.enabled = false;
@@ -113,12 +114,14 @@ fn main() {
         config.objective.consistency = true;
         config.objective.alpha_consistency = a;
     }
-    // CREDITFIT=α: the credit-fit term with weight α (ETA=η, its target's temperature).
-    if let Some(a) = std::env::var("CREDITFIT").ok().and_then(|s| s.parse().ok()) {
-        config.objective.credit_fit = true;
+    // CREDITFIT=α: the credit-fit term's weight (0: off; ETA=η, its target's temperature;
+    // FITLINES=1: line kernels too).
+    if let Some(a) = std::env::var("CREDITFIT").ok().and_then(|s| s.parse::<f64>().ok()) {
+        config.objective.credit_fit = a > 0.0;
         config.objective.credit_fit_weight = a;
-        config.objective.credit_fit_temperature = common::env("ETA", config.objective.credit_fit_temperature);
     }
+    config.objective.credit_fit_temperature = common::env("ETA", config.objective.credit_fit_temperature);
+    config.objective.credit_fit_lines = std::env::var("FITLINES").is_ok();
     if std::env::var("FROMSTART").is_ok() {
         config.from_start = true;
     }
@@ -223,7 +226,7 @@ fn main() {
     // associations (mean change of the followed correct candidates), (b) the trained top-1.
     {
         let frames = demo.kernel_frames(0);
-        let kernel_objective = config.objective.for_source(skill.kernels[0].source);
+        let kernel_objective = config.objective.for_kernel(skill.kernels[0].kind, skill.kernels[0].source);
         let pairs: Vec<(usize, usize)> = (0..frames.len() - 2).map(|t| (t, t + 2)).collect();
         let tracked = vgs_learn::motion::tracked_norms(
             skill.kernels[0].kind,

@@ -18,6 +18,8 @@ fn main() {
     let task: Task = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(Task::Sorting);
     let skill = Skill::builtin(task.name()).unwrap();
     let mut fc = FrontEndConfig::default();
+    // Plain patches: this example's own knobs (`LCN`, `GRAY`, …) transform them.
+    fc.patch.standardise = false;
     // PATCH=S: patches of S × S pixels instead of the default.
     if let Some(size) = std::env::var("PATCH").ok().and_then(|s| s.parse().ok()) {
         fc.patch.size = size;

@@ -1,13 +1,14 @@
 //! Diagnostic: the trainer's own chained credit, per demo frame and side of a transition.
 //!
-//! Builds the transitions, the chained changes and the still-transition filter exactly as
-//! `vgs_learn::train` does (default [`TrainConfig`]), then for every 10th frame prints, for the
+//! Builds the transitions, the chained changes and the still-transition filter as
+//! `vgs_learn::train` does (default [`TrainConfig`]; kernel 0), then for every 10th frame prints, for the
 //! moving transitions that start there (forward credit) and that end there (backward credit),
 //! the rank of the best correct candidate by credit `−Δ_j` and the best-credited candidate's
 //! points. Shows which frames the objective can teach and what it teaches there.
 //! `cargo run --release -p vgs-learn --example trainer_credit -- [task]` (knobs `STEP`, default
 //! 10; `FROMSTART=1`: also a transition from the first frame to every frame beyond the gap,
-//! and the second-frame lines show those).
+//! and the second-frame lines show those; the front-end knobs of
+//! `common::front_end_from_knobs`).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd};
@@ -26,13 +27,13 @@ fn main() {
     let config = TrainConfig::default();
     let k = 0;
     let frames = demo.kernel_frames(k);
-    let objective = config.objective.for_source(skill.kernels[k].source);
+    let objective = config.objective.for_kernel(skill.kernels[k].kind, skill.kernels[k].source);
     let mut pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap);
     // FROMSTART=1: also every frame's transition from the demo's first frame.
     let from_start = std::env::var("FROMSTART").is_ok();
+    let ordinary = pairs.len();
     if from_start {
-        let usable = |t: usize| !frames[0].is_empty() && !frames[t].is_empty();
-        pairs.extend((config.frame_gap + 1..frames.len()).filter(|&t| usable(t)).map(|t| (0, t)));
+        pairs.extend(vgs_learn::train::from_start_transitions(&frames, config.max_frame_gap));
     }
     let tracked = vgs_learn::chain::chained_norms(
         skill.kernels[k].kind,
@@ -47,7 +48,9 @@ fn main() {
         .zip(&tracked)
         .map(|(&(a, b), t)| TransitionChanges::new(frames[a], frames[b], t, objective.error_scale))
         .collect();
-    let moving = moving_transitions(&changes);
+    // As the trainer: the from-start transitions' still test among themselves.
+    let mut moving = moving_transitions(&changes[..ordinary]);
+    moving.extend(moving_transitions(&changes[ordinary..]).into_iter().map(|i| i + ordinary));
     println!("{} transitions, {} moving", pairs.len(), moving.len());
     // Rank (1-based) of the best correct candidate by credit −d, and the top candidate.
     let describe = |t: usize, credit: &[f32]| -> String {
@@ -72,9 +75,8 @@ fn main() {
     for t in (0..frames.len()).step_by(step) {
         let ahead = moving.iter().find(|&&i| pairs[i].0 == t);
         // With FROMSTART the second-frame line shows the transition from the first frame.
-        let wanted_start =
-            |a: usize| if from_start && t > config.frame_gap { a == 0 } else { a + config.frame_gap == t };
-        let behind = moving.iter().find(|&&i| pairs[i].1 == t && wanted_start(pairs[i].0));
+        let wanted = |i: usize| if from_start && t > config.frame_gap { i >= ordinary } else { i < ordinary };
+        let behind = moving.iter().find(|&&i| pairs[i].1 == t && wanted(i));
         let a = ahead.map(|&i| describe(t, &changes[i].forward)).unwrap_or("not trained".into());
         let b = behind.map(|&i| describe(t, &changes[i].backward)).unwrap_or("not trained".into());
         println!("t{t:3} first frame: {a}\n     second frame: {b}");

@@ -46,6 +46,10 @@ pub struct CheckpointState {
     /// `best.TENSOR` entries of the weights file.
     #[serde(default)]
     pub best: BestState,
+    /// The front-end settings of the run (JSON; `null` in checkpoints written before
+    /// session 9, which then are not checked).
+    #[serde(default)]
+    pub front_end: serde_json::Value,
 }
 
 /// Writes a checkpoint (see the module docs).

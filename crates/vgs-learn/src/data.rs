@@ -30,18 +30,33 @@ use crate::skill::{KernelSettings, PointSource, Skill};
 use crate::surface::{SurfaceColours, SURFACE_SHARE};
 
 /// Detector, patch and line settings shared by a skill's kernels (stored in model files).
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct FrontEndConfig {
     /// Keypoint detector (`max_keypoints` is raised to the largest keypoint kernel's
     /// `max_points`).
     pub detector: DetectorConfig,
-    /// Patches (side, normalisation).
+    /// Patches (side, normalisation). Default: `vgs_vision`'s, but **standardised per
+    /// channel** ([`PatchConfig::standardise`], since session 9: with the credit fit it raised
+    /// Insertion p2p's and Rim's new target poses over weights seeds, crate docs). A model
+    /// file written before then has no `standardise` entry and reads it as false, so it infers
+    /// as it was trained.
     pub patch: PatchConfig,
     /// Line segments (l2l kernels).
     pub lines: LineConfig,
     /// Ellipses (p2c kernels with `source = "keypoints+ellipses"`).
     pub ellipses: EllipseConfig,
+}
+
+impl Default for FrontEndConfig {
+    fn default() -> Self {
+        Self {
+            detector: DetectorConfig::default(),
+            patch: PatchConfig { standardise: true, ..PatchConfig::default() },
+            lines: LineConfig::default(),
+            ellipses: EllipseConfig::default(),
+        }
+    }
 }
 
 /// One kernel's view of one frame.

@@ -227,6 +227,11 @@ impl Inference {
         self.front.skill()
     }
 
+    /// The front-end settings frames go through (the model's own).
+    pub fn front_end(&self) -> &FrontEndConfig {
+        self.front.config()
+    }
+
     /// Every kernel's answer for `image`, in skill order.
     pub fn infer(&mut self, image: &RgbImage) -> Result<Vec<KernelOutput>> {
         let frames = self.front.frame(image)?;

@@ -43,7 +43,7 @@
 //!
 //! ## The objective as implemented, and where it deviates from ALGORITHM.md
 //!
-//! `J = mean[(1 − w)·r* − α_gcr‖b̄' − b̄‖²]`, `r* = −tanh(β·Δ‖Ec‖) − λ·RSW̄`, `w` from the
+//! `J = mean[(1 − w)·r* − α_gcr‖b̄' − b̄‖² − α_fit·H̄]`, `r* = −tanh(β·Δ‖Ec‖) − λ·RSW̄`, `w` from the
 //! closed-form InMaxEnt slope at `r*` (the surrogate `stopgrad(1 − w)·r*`), σ0 = 0.55,
 //! λ = 0.1, p = 10, α_gcr = 0.1, Adam (lr 1e-3), clip 1.0, 2 transitions per batch of 40
 //! frames each. Deviations, each a switch in [`objective::ObjectiveConfig`] /
@@ -95,8 +95,22 @@
 //!   that move. Measured below: it does not change the outcome.
 //! * the §9 closure term exists ([`objective::ObjectiveConfig::closure`], off): with the
 //!   independent reward it was gamed (far pair first, close pair last).
+//! * **the credit fit, the default since session 9 for kernels without a line role**
+//!   ([`objective::ObjectiveConfig::credit_fit`], α_fit = 1, η = 0.1; `vgs learn
+//!   --no-credit-fit` leaves it out): `H̄` is the mean over a transition's two frames of the
+//!   cross-entropy from `softmax(credit/η)` to the selection. Together with **patches
+//!   standardised per channel** ([`vgs_vision::PatchConfig::standardise`], on in
+//!   [`FrontEndConfig`]'s default since session 9; `--plain-patches`) it raised
+//!   random-target Acc over weights seeds 0–3 on Insertion p2p (57.8 → 69.6 % mean) and Rim
+//!   (31.6 → 50.6 %). Measured in the session-9 section below, with what it costs l2l.
+//! * transitions from the demo's first frame exist ([`train::TrainConfig::from_start`],
+//!   off): a goal-state signal that learned no better (session 9).
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
+//!
+//! The speed figures below are from session 5's machine; BENCHMARKS.md's session-9 section
+//! has the budgets re-measured on session 8's (126 fps at N = 60; `vgs learn` on the Sorting
+//! demo in 81 s before the session-9 defaults, the figure with them there too).
 //!
 //! Speed (`cargo bench -p vgs-learn`; p2p, default model `h = 32, T = 2`; training rows at
 //! machine load 1–2, inference rows at load ≈ 4.5 (median of three runs' medians, BENCHMARKS.md);
@@ -571,63 +585,85 @@
 //!   `CENTREPATCH=1`), so that a part on another table differs less, seed 0: background 0 %
 //!   on all five, random-target 65.3, 34.7, 66.7, 1.3, 20.0 % (37.6 %).
 //!
-//! **Session 9: fitting each frame to its own credit, on standardised patches, lifts Insertion
-//! p2p's new target poses over four weights seeds (off by default).** (Insertion, `--example
-//! sorting -- insertion 400`, full 5 + 5 protocol, session 8's machine; p2p random-target Acc,
-//! mean of the five videos, per weights seed.)
-//! - *Why seeds 2 and 3 lose the demo's goal frames.* `--example trainer_credit` prints the
+//! **Session 9: fitting each frame to its own credit, on standardised patches, lifts the new
+//! target poses of Insertion p2p and Rim over four weights seeds; the default since.**
+//! (`--example sorting -- insertion 400` / `-- rim 400`, full 5 + 5 protocol, session 8's
+//! machine; random-target Acc, mean of the five videos, per weights seed. "Before" is the
+//! session-8 default.)
+//! - *Why seeds 2 and 3 lost the demo's goal frames.* `--example trainer_credit` prints the
 //!   trainer's own chained credit per demo frame (the transitions, tracks and still filter of
 //!   [`train()`]). On frames 100–114 it ranks the true pair first, by a wide margin (the tip
 //!   with the opening 1.76 against 0.72 for a pen-body point with the opening at frame 110),
-//!   yet those seeds' top-1 there is the pen-body pair, under the default objective and under
-//!   each variant below (`demo hits` 1, 1, 9, 5, 8 of 10 on frames 100–149 every time; the
-//!   best weights are those of iterations 392–396, so not an early snapshot). The reward's
-//!   gradient on a candidate's score is `g_j(Δ_j − Δ̄)/τ`: it vanishes for a candidate the
-//!   network already rates unlikely. On frames 123–149 the credit itself is wrong: pairs of two
-//!   points on the withdrawing arm out-score the truth (its rank 2–17).
-//! - *The credit-fit term* ([`objective::ObjectiveConfig::credit_fit`], off; `CREDITFIT=1`,
-//!   `vgs learn --credit-fit`): `−α·H(softmax(c/η), softmax(b))` per frame of each
-//!   transition, `c` the candidates' own credits, α = 1, η = 0.1. Its gradient on the
-//!   best-credited candidate is `1 − g`. The demo is then learned on all 150 frames (seeds 0
-//!   and 2), but alone it generalises worse, as fitting with labels does
+//!   yet those seeds' top-1 there was the pen-body pair, under the session-8 objective and
+//!   under each of the reward variants in the table (`demo hits` 1, 1, 9, 5, 8 of 10 on
+//!   frames 100–149 every time; the best weights were those of iterations 392–396, so not an
+//!   early snapshot). The reward's gradient on a candidate's score is `g_j(Δ_j − Δ̄)/τ`: it
+//!   vanishes for a candidate the network already rates unlikely. On frames 123–149 the credit
+//!   itself is wrong: pairs of two points on the withdrawing arm out-score the truth (its rank
+//!   2–17).
+//! - *The credit-fit term* ([`objective::ObjectiveConfig::credit_fit`]; `CREDITFIT=α` in the
+//!   examples, `0` = off; `vgs learn --no-credit-fit`): `−α·½[H(q_t, g_t) + H(q_{t'}, g_{t'})]`
+//!   per transition, `q = softmax(c/η)` from the candidates' own credits `c`, α = 1, η = 0.1.
+//!   Its gradient on a score is `½α(q_j − g_j)`. The demo is then learned on all 150 frames
+//!   (seeds 0 and 2), but alone it generalises worse, as fitting with labels does
 //!   (`--example supervised`).
-//! - *Standardised patches* ([`vgs_vision::PatchConfig::standardise`], off; `LCNPATCH=1`,
-//!   `vgs learn --standardise-patches`): each channel divided by its standard deviation plus
-//!   0.1 after centring. With labels (`--example supervised`, `ROT=35 NOAUG=1`, 200
-//!   iterations) it takes random-target 21 / 22 from 90.7 / 56.7 % to 100 / 98.0 % (background
-//!   11 / 12 38.0 / 14.0 % → 0 / 3.3 %).
-//! - Learned without labels:
+//! - *Standardised patches* ([`vgs_vision::PatchConfig::standardise`]; `LCNPATCH=0/1`,
+//!   `vgs learn --plain-patches`): each channel divided by its standard deviation plus 0.1
+//!   after centring. With labels (`--example supervised`, its own standardisation `LCN=1`
+//!   over the whole plane, `ROT=35 NOAUG=1`, 200 iterations) it takes random-target 21 / 22
+//!   from 90.7 / 56.7 % to 100 / 98.0 %, and background 11 / 12 from 38.0 / 14.0 % to
+//!   0 / 3.3 %.
+//! - Insertion p2p, learned without labels:
 //!
 //!   | change | seed 0 | seed 1 | seed 2 | seed 3 | mean |
 //!   |---|---|---|---|---|---|
-//!   | none (the default) | 86.7 % | 50.2 % | 45.3 % | 48.9 % | 57.8 % |
+//!   | before (session 8) | 86.7 % | 50.2 % | 45.3 % | 48.9 % | 57.8 % |
 //!   | standardised patches | 57.6 % | 35.7 % | 57.5 % | 67.3 % | 54.5 % |
 //!   | credit fit | 46.1 % | — | 25.9 % | — | — |
-//!   | **credit fit + standardised patches** | 79.5 % | 50.9 % | 55.1 % | **92.9 %** | **69.6 %** |
+//!   | **credit fit + standardised patches (the default now)** | 79.5 % | 50.9 % | 55.1 % | **92.9 %** | **69.6 %** |
+//!   | — η = 0.3 | — | — | 52.7 % | — | — |
 //!   | — and transitions from the first frame (`FROMSTART=1`) | 85.3 % | 66.1 % | 48.8 % | 55.1 % | 63.8 % |
 //!   | one reward tanh per frame instead of one per transition (code not kept) | 55.1 % | — | — | — | — |
 //!   | transitions from the first frame alone ([`train::TrainConfig::from_start`], off) | 40.9 % | — | — | — | — |
 //!   | both of the last two | 28.7 % | — | 38.9 % | — | — |
 //!
-//!   Per video, credit fit + standardised patches: seed 0 100, 76.0, 81.3, 54.0, 86.0 %;
-//!   seed 1 52.0, 65.3, 74.7, 2.7, 60.0 %; seed 2 93.3, 57.3, 30.7, 33.3, 60.7 %; seed 3 100,
-//!   96.7, 78.0, 96.0, 94.0 % (the first ≥ 90 % mean on the protocol). Background stays at
-//!   0–6.7 % (seed 2 with the credit fit alone: 41.3 % on background 11).
-//! - *What it costs l2l* (the switches are global): random-target means over seeds 0, 2, 3
-//!   fall from 19.3 / 36.9 / 28.7 % to 12.3 / 42.3 / 3.1 %, background from 17.9 / 43.6 / 0 %
-//!   to 4.8 / 18.0 / 8.4 %. Standardised patches alone raise l2l's random-target
-//!   (30.9 / 47.9 / 32.9 %) and lower its background (2.0 / 2.3 / 1.6 %): the credit fit is what
-//!   hurts l2l, whose credit does not rank its truth first.
-//! - Hence both stay off: the gain is on one kernel, ±20 points per seed, and the credit fit
-//!   fits whatever the credit ranks first, which is wrong for l2l, Sorting (the credit ranks
-//!   rival pairs above the truth) and on Insertion's last goal frames. Transitions from the first frame rank
-//!   the truth first on 38 of the goal frames 100–149 instead of 22 (`FROMSTART=1 STEP=1
-//!   --example trainer_credit`), yet learned no better.
+//!   Per video, the default now: seed 0 100, 76.0, 81.3, 54.0, 86.0 %; seed 1 52.0, 65.3,
+//!   74.7, 2.7, 60.0 %; seed 2 93.3, 57.3, 30.7, 33.3, 60.7 %; seed 3 100, 96.7, 78.0, 96.0,
+//!   94.0 % (the first ≥ 90 % mean on the protocol). Background stays at 0–6.7 % (seed 2 with
+//!   the credit fit alone: 41.3 % on background 11). Three seeds of four gain; seed 0 loses
+//!   7 points.
+//! - Rim (p2c), the same two together:
+//!
+//!   | | seed 0 | seed 1 | seed 2 | seed 3 | mean |
+//!   |---|---|---|---|---|---|
+//!   | before (session 8) | 26.3 % | 26.7 % | 39.5 % | 34.0 % | 31.6 % |
+//!   | **credit fit + standardised patches** | 42.4 % | 48.7 % | 55.5 % | 55.7 % | **50.6 %** |
+//!
+//!   Per video now: seed 0 56.0, 57.3, 24.0, 54.0, 20.7 %; seed 1 52.0, 62.7, 31.3, 53.3,
+//!   44.0 %; seed 2 55.3, 57.3, 54.0, 52.7, 58.0 %; seed 3 56.0, 58.0, 54.0, 52.0, 58.7 %.
+//!   Every seed gains; the ≈ 55 % per video is still "right until the tip touches the rim".
+//!   Background: 0, 0.7, 8.1, 7.3 % (before 0, 0, 8.4, 1.5 %).
+//! - *Why not for l2l.* With both switches on every kernel, Insertion l2l's random-target
+//!   mean over seeds 0, 2, 3 fell from 28.3 % (19.3 / 36.9 / 28.7 %) to 19.2 % (12.3 / 42.3 /
+//!   3.1 %), its background from 20.5 % to 10.4 %. Standardised patches alone raise its
+//!   random-target (30.9 / 47.9 / 32.9 %, mean 37.2 %) and lower its background (2.0 / 2.3 /
+//!   1.6 %); the credit fit alone takes its random-target to 8.4 % (seeds 0, 2). So the
+//!   credit fit skips kernels with a line role ([`objective::ObjectiveConfig::for_kernel`],
+//!   [`objective::ObjectiveConfig::credit_fit_lines`]): l2l's credit does not rank its truth
+//!   first, and the fit learns whatever the credit ranks first. The standardised patches are a
+//!   front-end setting shared by all kernels, so l2l trades background for new target poses.
+//! - Sorting with both (QUICK, seed 0): 0 % on all four videos, as before; its credit ranks
+//!   rival pairs above the truth. Edge (p2l) has no credit fit (a line role).
+//! - Transitions from the first frame rank the truth first on 38 of the goal frames 100–149
+//!   instead of 22 (`FROMSTART=1 STEP=1 --example trainer_credit`), yet learned no better.
 //! - *Negative results with labels* (`--example supervised -- insertion`, demo / background
 //!   11 / 12 / random-target 21 / 22): a wider network (`WIDTH=64 CONV=16,32,64`) 100 / 12.0 /
 //!   0 / 38.0 / 7.3 % against 100 / 34.7 / 0 / 100 / 6.7 % (both without rotation); a
 //!   narrower one (`WIDTH=16 CONV=4,8,16`, `ROT=35`) 100 / 4.7 / 0 / 90.0 / 36.0 %; luminance
 //!   only 95.3 / 15.3 / 0 / 25.3 / 0.7 %; gradients 100 / 40.0 / 0 / 87.3 / 27.3 %.
+//! - The standardised-patch runs of seeds 0 and 2 alone used a first build whose variance
+//!   took a second pass over the deviations (the same value to rounding); every other run
+//!   used the one-pass build of this commit.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

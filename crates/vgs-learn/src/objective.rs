@@ -24,7 +24,7 @@
 //! (see the crate docs for why and for what it measured).
 //!
 //! The **credit-fit** term ([`ObjectiveConfig::credit_fit`], off, a deviation) adds
-//! `−α_fit·H(q, softmax(b))` per frame of each transition, `q = softmax(c/η)` from the
+//! `−α_fit·H(q, softmax(b))` per transition (the mean over its two frames), `q = softmax(c/η)` from the
 //! candidates' own tracked credits ([`credit_cross_entropy`]): where the reward's gradient has
 //! died on a candidate the network rates unlikely, the cross-entropy still pulls the
 //! best-credited one up (measured in the crate docs, session 9).
@@ -181,15 +181,22 @@ pub struct ObjectiveConfig {
     /// association the tracked reward finds shrinking is also *small* where the demo ends.
     /// Default true.
     pub closure_end_only: bool,
-    /// Add the credit-fit term (a deviation, needs tracked changes): per frame of each
-    /// transition, `−α_fit · H(q, softmax(b))`, the cross-entropy from `q = softmax(c/η)`, `c`
-    /// the candidates' own tracked credits `−Δ_j` (`−Δ'_j` on the second frame), to the
-    /// selection. Why: the reward's gradient on a candidate's score is `g_j(Δ_j − Δ̄)/τ`, which
-    /// vanishes for a candidate the network already rates unlikely; where the selection has
-    /// settled elsewhere (Insertion's goal frames on most weights seeds) the credit ranks the
-    /// truth first and the reward cannot move it there. The cross-entropy's gradient on the
-    /// best-credited candidate is `1 − g`, large exactly then. Default false.
+    /// Add the credit-fit term (a deviation; needs [`RewardForm::Tracked`] or
+    /// [`RewardForm::Chained`]): per transition `−α_fit · ½[H(q_t, g_t) + H(q_{t'}, g_{t'})]`,
+    /// the cross-entropy from `q = softmax(c/η)`, `c` the candidates' own tracked credits
+    /// `−Δ_j` (`−Δ'_j` on the second frame), to the selection `g = softmax(b)`. Why: the
+    /// reward's gradient on a candidate's score is `g_j(Δ_j − Δ̄)/τ`, which vanishes for a
+    /// candidate the network already rates unlikely; where the selection has settled elsewhere
+    /// (Insertion's goal frames on weights seeds 2 and 3) the credit ranks the truth first and
+    /// the reward does not move the selection there. The cross-entropy's gradient on a score
+    /// is `½α_fit(q_j − g_j)`: large for the best-credited candidate exactly when it is
+    /// unlikely. Default true since session 9, for kernels without a line role
+    /// ([`ObjectiveConfig::for_kernel`]; measured in the crate docs).
     pub credit_fit: bool,
+    /// Also fit kernels with a line role (l2l, p2l) to their credits. Default false: on
+    /// Insertion l2l, whose credit does not rank its truth first, the fit lowered random-target
+    /// Acc from 28.3 to 8.4 % (mean of weights seeds 0, 2, 3).
+    pub credit_fit_lines: bool,
     /// α_fit of the credit-fit term. Default 1.
     pub credit_fit_weight: f64,
     /// η of the credit-fit target `softmax(c/η)` (log-error units). Default 0.1: a candidate
@@ -221,7 +228,8 @@ impl Default for ObjectiveConfig {
             closure_epsilon: 0.05,
             closure_window: 5,
             closure_end_only: true,
-            credit_fit: false,
+            credit_fit: true,
+            credit_fit_lines: false,
             credit_fit_weight: 1.0,
             credit_fit_temperature: 0.1,
         }
@@ -241,9 +249,21 @@ impl Default for ObjectiveConfig {
 pub const FITTED_CLOSED_PX: f64 = 4.0;
 
 impl ObjectiveConfig {
-    /// The settings a kernel whose nodes come from `source` trains with: for a fitted target
-    /// ([`crate::skill::PointSource::fitted_nodes`]) the closure tolerance is at most
-    /// [`FITTED_CLOSED_PX`].
+    /// The settings a `kind` kernel whose nodes come from `source` trains with: for a fitted
+    /// target ([`crate::skill::PointSource::fitted_nodes`]) the closure tolerance is at most
+    /// [`FITTED_CLOSED_PX`]; a kernel with a line role gets the credit fit only with
+    /// [`ObjectiveConfig::credit_fit_lines`].
+    pub fn for_kernel(&self, kind: vgs_geometry::KernelKind, source: crate::skill::PointSource) -> Self {
+        let mut out = self.for_source(source);
+        let has_line = kind.spec().roles.iter().any(|r| r.primitive == vgs_geometry::kernel::Primitive::Line);
+        if has_line && !self.credit_fit_lines {
+            out.credit_fit = false;
+        }
+        out
+    }
+
+    /// The closure tolerance part of [`ObjectiveConfig::for_kernel`]: for a fitted target at
+    /// most [`FITTED_CLOSED_PX`].
     pub fn for_source(&self, source: crate::skill::PointSource) -> Self {
         let mut out = self.clone();
         if source.fitted_nodes() {
@@ -271,6 +291,11 @@ impl ObjectiveConfig {
             && finite_nonneg(self.credit_fit_weight)
             && finite_pos(self.credit_fit_temperature)
             && self.beta.is_none_or(finite_pos);
+        if self.credit_fit && self.reward_form == RewardForm::Independent {
+            return Err(LearnError::InvalidConfig(
+                "objective: the credit fit needs tracked changes (reward form tracked or chained)".into(),
+            ));
+        }
         if ok {
             Ok(())
         } else {
@@ -467,14 +492,16 @@ pub fn reward_delta(s0: &FrameStats, s1: &FrameStats, changes: Option<&Transitio
 /// changes `Δ_j` (negative: the error shrinks), so the target favours the candidates that
 /// close most; `q` is a constant.
 pub fn credit_cross_entropy(scores: &Tensor, changes: &[f32], eta: f64) -> Result<Tensor> {
-    let inv = (1.0 / eta) as f32;
-    let best = changes.iter().map(|d| -d * inv).fold(f32::NEG_INFINITY, f32::max);
-    let weights: Vec<f32> = changes.iter().map(|d| (-d * inv - best).exp()).collect();
-    let total: f32 = weights.iter().sum();
+    // In f64: a tiny η must not overflow `1/η` into ∞ (and `0·∞` into NaN).
+    let credit = |d: f32| -f64::from(d) / eta;
+    let best = changes.iter().map(|&d| credit(d)).fold(f64::NEG_INFINITY, f64::max);
+    let weights: Vec<f64> = changes.iter().map(|&d| (credit(d) - best).exp()).collect();
+    let total: f64 = weights.iter().sum();
     if !(total.is_finite() && total > 0.0) {
-        return Err(LearnError::InvalidConfig("credit fit: no finite credit".into()));
+        return Err(LearnError::BadDemo("credit fit: a frame without a finite credit".into()));
     }
-    let q = Tensor::from_vec(weights.iter().map(|w| w / total).collect::<Vec<f32>>(), changes.len(), scores.device())?;
+    let q: Vec<f32> = weights.iter().map(|w| (w / total) as f32).collect();
+    let q = Tensor::from_vec(q, changes.len(), scores.device())?;
     let log_g = candle_nn::ops::log_softmax(scores, D::Minus1)?;
     Ok((q * log_g)?.sum_all()?.neg()?)
 }
@@ -662,6 +689,24 @@ pub(crate) mod tests {
         assert_eq!(config.for_source(PointSource::Segments), config);
         let tight = ObjectiveConfig { error_scale: ErrorScale::Log { floor_px: 1.0, closed_px: 2.0 }, ..config };
         assert_eq!(closed(&tight.for_source(PointSource::KeypointsEllipses)), 2.0);
+    }
+
+    /// The credit fit reaches kernels without a line role only, unless asked for lines too.
+    #[test]
+    fn credit_fit_skips_line_kernels_by_default() {
+        use crate::skill::PointSource;
+        let config = ObjectiveConfig::default();
+        assert!(config.credit_fit);
+        let fit = |c: &ObjectiveConfig, kind: KernelKind| c.for_kernel(kind, PointSource::Keypoints).credit_fit;
+        assert!(fit(&config, KernelKind::P2p) && fit(&config, KernelKind::P2c));
+        assert!(!fit(&config, KernelKind::L2l) && !fit(&config, KernelKind::P2l));
+        let lines = ObjectiveConfig { credit_fit_lines: true, ..config.clone() };
+        assert!(fit(&lines, KernelKind::L2l) && fit(&lines, KernelKind::P2l));
+        let off = ObjectiveConfig { credit_fit: false, credit_fit_lines: true, ..config };
+        assert!(!fit(&off, KernelKind::P2p) && !fit(&off, KernelKind::L2l));
+        // The closure tolerance still follows the source.
+        let ellipses = ObjectiveConfig::default().for_kernel(KernelKind::P2c, PointSource::KeypointsEllipses);
+        assert_eq!(ellipses.error_scale, ErrorScale::Log { floor_px: 1.0, closed_px: FITTED_CLOSED_PX });
     }
 
     /// Maximising J raises the relevance of the candidate whose error decreases.

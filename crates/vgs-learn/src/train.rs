@@ -70,7 +70,9 @@ pub struct TrainConfig {
     /// last frames are still, so no horizon-long transition starts there, and the ones ending
     /// there credit whatever moved in the 40 frames before (on Insertion, after the contact,
     /// two points of the withdrawing arm). Credit from the start measures what the whole
-    /// demonstration closed (`--example trainer_credit`). Default false (see the crate docs).
+    /// demonstration closed (`--example trainer_credit`). Needs [`RewardForm::Chained`]; the
+    /// still-transition filter judges these transitions among themselves. Default false (see
+    /// the crate docs).
     pub from_start: bool,
     /// Adam learning rate. Default 1e-3 (3e-3 measured unstable with the tracked reward).
     pub learning_rate: f64,
@@ -121,13 +123,15 @@ impl Default for TrainConfig {
 
 impl TrainConfig {
     /// The defaults before session 4: the one-step tracked reward ([`RewardForm::Tracked`],
-    /// transitions of 2 frames, `Log { floor_px: 10, closed_px: 0 }`, β = 10), everything else
-    /// as [`TrainConfig::default`]. Kept for comparison (`vgs learn --reward tracked`).
+    /// transitions of 2 frames, `Log { floor_px: 10, closed_px: 0 }`, β = 10) and no credit
+    /// fit, everything else as [`TrainConfig::default`]. Kept for comparison (`vgs learn --reward tracked`).
     pub fn one_step_tracked() -> Self {
         let mut config = TrainConfig { frame_gap: 2, max_frame_gap: 2, ..TrainConfig::default() };
         config.objective.reward_form = RewardForm::Tracked;
         config.objective.error_scale = crate::objective::ErrorScale::Log { floor_px: 10.0, closed_px: 0.0 };
         config.objective.beta = Some(10.0);
+        // The credit fit (session 9) was measured with the chained reward only.
+        config.objective.credit_fit = false;
         config
     }
 
@@ -141,6 +145,10 @@ impl TrainConfig {
         }
         if !self.clip_norm.is_finite() {
             return Err(LearnError::InvalidConfig("clip_norm must be finite".into()));
+        }
+        if self.from_start && self.objective.reward_form != RewardForm::Chained {
+            // One KLT step cannot follow the first frame's points to a frame 100 frames on.
+            return Err(LearnError::InvalidConfig("from_start needs the chained reward".into()));
         }
         Ok(())
     }
@@ -236,7 +244,8 @@ pub fn transitions(frames: &[&KernelFrame], gaps: std::ops::RangeInclusive<usize
 }
 
 /// `(first, t)` for every frame `t` with candidates more than `gap` frames after `first`, the
-/// first frame with candidates ([`TrainConfig::from_start`]).
+/// first frame with candidates ([`TrainConfig::from_start`]; the trainer passes the largest
+/// gap, so no transition is drawn twice).
 pub fn from_start_transitions(frames: &[&KernelFrame], gap: usize) -> Vec<(usize, usize)> {
     let Some(first) = frames.iter().position(|f| !f.is_empty()) else {
         return Vec::new();
@@ -330,18 +339,25 @@ pub fn train(
         weights: String::new(),
         config: config_json,
         best: BestState::default(),
+        front_end: serde_json::to_value(front).map_err(|e| LearnError::InvalidConfig(e.to_string()))?,
     };
     let mut restored = None;
     if let (true, Some(dir)) = (options.resume, options.dir) {
         if let Some((saved, tensors)) = read_checkpoint(dir)? {
-            if saved.config != state.config || saved.betas.len() != kernel_count {
+            // Compared as settings, not as JSON text: a checkpoint written before a setting
+            // existed reads it as its default.
+            let same_config = serde_json::from_value::<TrainConfig>(saved.config.clone()).is_ok_and(|c| c == *config);
+            let same_front = saved.front_end.is_null()
+                || serde_json::from_value::<FrontEndConfig>(saved.front_end.clone()).is_ok_and(|f| f == *front);
+            if !same_config || !same_front || saved.betas.len() != kernel_count {
                 return Err(LearnError::Checkpoint {
                     path: dir.join(crate::checkpoint::STATE_FILE),
-                    message: "it was written by a run with another configuration or skill".into(),
+                    message: "it was written by a run with another configuration, front end or skill".into(),
                 });
             }
             model.assign(&model_tensors(&tensors), &dir.join(&saved.weights))?;
-            state = saved;
+            let front_end = std::mem::take(&mut state.front_end);
+            state = CheckpointState { config: state.config.clone(), front_end, ..saved };
             restored = Some(tensors);
         }
     }
@@ -355,7 +371,7 @@ pub fn train(
         let net = &model.nets[k];
         let frames = demo.kernel_frames(k);
         // The kernel's own objective settings (the closure tolerance of ellipse kernels).
-        let objective_config = config.objective.for_source(skill.kernels[k].source);
+        let objective_config = config.objective.for_kernel(skill.kernels[k].kind, skill.kernels[k].source);
         let mut gaps = config.frame_gap..=config.max_frame_gap.max(config.frame_gap);
         if config.objective.reward_form == RewardForm::Chained && frames.len() <= config.frame_gap {
             // A demo shorter than the horizon: one transition over its whole length.
@@ -363,9 +379,10 @@ pub fn train(
             gaps = whole..=whole;
         }
         let used_gap = *gaps.start();
-        let mut pairs = transitions(&frames, gaps);
+        let mut pairs = transitions(&frames, gaps.clone());
+        let ordinary = pairs.len();
         if config.from_start {
-            pairs.extend(from_start_transitions(&frames, used_gap));
+            pairs.extend(from_start_transitions(&frames, *gaps.end()));
         }
         let mut changes = match config.objective.reward_form {
             RewardForm::Independent => None,
@@ -374,7 +391,10 @@ pub fn train(
             }
         };
         if let (Some(all), true) = (&mut changes, config.skip_still) {
-            let keep = moving_transitions(all);
+            // The still test's threshold is relative: the from-start transitions (long, all
+            // moving) are judged among themselves, not raising the bar for the others.
+            let mut keep = moving_transitions(&all[..ordinary]);
+            keep.extend(moving_transitions(&all[ordinary..]).into_iter().map(|i| i + ordinary));
             pairs = keep.iter().map(|&i| pairs[i]).collect();
             *all = keep.iter().map(|&i| all[i].clone()).collect();
         }

@@ -121,6 +121,74 @@ fn resume_gives_the_same_model_as_an_uninterrupted_run() {
     )
     .unwrap_err();
     assert!(err.to_string().contains("another configuration"), "{err}");
+    // So is one of another front end (patches standardised in one, not in the other).
+    let mut standardised = front.clone();
+    standardised.patch.standardise = !front.patch.standardise;
+    let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
+    let err = train(&skill(), &standardised, demo, &config(), options).unwrap_err();
+    assert!(err.to_string().contains("front end"), "{err}");
+    // A checkpoint written before a setting existed (no `from_start` in its configuration, no
+    // front end) still resumes: the missing setting reads as its default.
+    let path = dir.path().join(vgs_learn::checkpoint::STATE_FILE);
+    let mut json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    json["config"].as_object_mut().unwrap().remove("from_start").unwrap();
+    json.as_object_mut().unwrap().remove("front_end").unwrap();
+    std::fs::write(&path, serde_json::to_string(&json).unwrap()).unwrap();
+    let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
+    let old = train(&skill(), &front, demo, &config(), options).unwrap();
+    assert_eq!(weights(&old.model), weights(&full.model));
+}
+
+/// `from_start` adds one transition from the first frame to every frame beyond the largest
+/// gap; it needs the chained reward.
+#[test]
+fn transitions_from_the_first_frame_are_added() {
+    let (_, demo) = demo();
+    let front = FrontEndConfig::default();
+    let short = TrainConfig {
+        frame_gap: 3,
+        max_frame_gap: 4,
+        iterations: 2,
+        checkpoint_every: 0,
+        snapshots: vec![],
+        ..config()
+    };
+    let count = |config: &TrainConfig| {
+        train(&skill(), &front, demo, config, TrainOptions::default()).unwrap().kernels[0].transitions
+    };
+    let without = count(&TrainConfig { skip_still: false, ..short.clone() });
+    let with = count(&TrainConfig { skip_still: false, from_start: true, ..short.clone() });
+    // Gaps 3 and 4 over 12 frames: 9 + 8 transitions; from the first frame to frames 5..=11: 7.
+    assert_eq!((without, with), (17, 24));
+    let mut tracked = TrainConfig { from_start: true, ..short };
+    tracked.objective.reward_form = vgs_learn::objective::RewardForm::Tracked;
+    assert!(train(&skill(), &front, demo, &tracked, TrainOptions::default()).is_err());
+}
+
+/// A model trained on standardised patches infers on standardised patches after loading.
+#[test]
+fn a_loaded_model_keeps_its_patch_standardisation() {
+    let (video, _) = demo();
+    let front = FrontEndConfig::default();
+    assert!(front.patch.standardise, "the default since session 9");
+    let mut fe = FrontEnd::new(&front, &skill()).unwrap();
+    let demo = Demo::from_images(video.images.clone(), &mut fe, &mut |_| {}).unwrap();
+    let config = TrainConfig { iterations: 2, checkpoint_every: 0, snapshots: vec![], ..config() };
+    let out = train(&skill(), &front, &demo, &config, TrainOptions::default()).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("standardised");
+    out.model.save(&path).unwrap();
+    let mut loaded = vgs_learn::infer::Inference::load(&path, &Device::Cpu).unwrap();
+    assert!(loaded.front_end().patch.standardise);
+    // Its answer on a frame is the one for the demo's standardised patches, not the plain ones.
+    let image = &video.images[6];
+    let answer = loaded.infer(image).unwrap();
+    let standardised = loaded.infer_prepared(&demo.frames[6]).unwrap();
+    assert_eq!(answer[0].confidence, standardised[0].confidence);
+    let mut plain_config = FrontEndConfig::default();
+    plain_config.patch.standardise = false;
+    let plain = FrontEnd::new(&plain_config, &skill()).unwrap().frame(image).unwrap();
+    assert_ne!(loaded.infer_prepared(&plain).unwrap()[0].confidence, answer[0].confidence);
 }
 
 #[test]

@@ -12,13 +12,13 @@
 //!   Insertion p2p (weights seed 0) learned with it generalises worse (`vgs-learn` docs),
 //!   hence off. vgs-learn refuses to train centred patches with its colour augmentation or
 //!   surface randomisation, which read patch values back as colours.
-//! - Optionally ([`PatchConfig::standardise`], off by default) each channel is also divided
-//!   by its standard deviation over the in-image pixels plus [`STANDARDISE_FLOOR`] (local
-//!   contrast normalisation: a white pen on a grey table looks like one on a brown table up
-//!   to contrast). With labels (`vgs-learn`'s `--example supervised`, `LCN=1`) it lifted
-//!   Insertion's new target poses to 100 / 98 %; learned without labels it did not beat the
-//!   default over weights seeds (session 9, `vgs-learn` docs), hence off. The same refusal
-//!   applies.
+//! - Optionally ([`PatchConfig::standardise`], off in this crate's default) each channel is
+//!   also divided by its standard deviation over the in-image pixels plus
+//!   [`STANDARDISE_FLOOR`] (local contrast normalisation). vgs-learn's front end turns it on
+//!   by default since session 9: together with its credit-fit term it raised the new target
+//!   poses of Insertion p2p and Rim over four weights seeds; alone it did not, and it did not
+//!   help a new table (with labels it even lowered Insertion's background videos, `vgs-learn`
+//!   docs). The same refusal applies.
 //! - Pixels outside the image are **0 in the output** (after normalisation), i.e. "no signal" to
 //!   the encoder, like a convolution's zero padding — not black, which would read as a dark
 //!   object along the image border.
@@ -46,7 +46,7 @@ pub struct PatchConfig {
     /// Per-channel standard deviation dividing `v / 255 − mean`. Default [`IMAGENET_STD`].
     pub std: [f32; 3],
     /// Subtract each patch's own per-channel mean (over its pixels inside the image) after the
-    /// normalisation. Default false.
+    /// normalisation ([`PatchConfig::standardise`] does it too). Default false.
     pub centre: bool,
     /// Standardise each patch per channel over its pixels inside the image: subtract the
     /// mean (as [`PatchConfig::centre`]) and divide by the standard deviation plus

@@ -120,7 +120,7 @@ fn sampson_distance_on_a_circle() {
 fn is_near_is_the_sampson_band_on_both_sides() {
     let (centre, r) = (p(320.0, 240.0), 50.0);
     let conic = Conic::fit_five_points(&circle_points(centre, r)).unwrap();
-    // Sampson −2·98/96 ≈ −2.04 px two pixels inside, ≈ +1.98 px two outside.
+    // Sampson −2·98/96 ≈ −2.04 px two pixels inside, 2·102/104 ≈ +1.96 px two outside.
     assert!(conic.is_near(&p(centre.x + 48.0, centre.y), 2.1));
     assert!(!conic.is_near(&p(centre.x + 48.0, centre.y), 2.0));
     assert!(conic.is_near(&p(centre.x + 52.0, centre.y), 2.0));

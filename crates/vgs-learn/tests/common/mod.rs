@@ -181,14 +181,20 @@ pub fn feature_sources_from_knobs(skill: &mut vgs_learn::Skill) {
 /// The examples' front-end knobs on the default settings: `PATCH=S` (patch side), `NMS=r` (the
 /// keypoint detector's non-maximum suppression radius, pixels; default 8), `CENTREPATCH=1`
 /// (each patch's own per-channel mean subtracted, `vgs_vision::PatchConfig::centre`),
-/// `LCNPATCH=1` (each patch standardised per channel, `PatchConfig::standardise`) and
+/// `LCNPATCH=0` / `LCNPATCH=1` (patches standardised per channel or not,
+/// `PatchConfig::standardise`; on by default since session 9) and
 /// `ELLROBUST=1` (the ellipse detector's occlusion steps, `EllipseConfig::occlusion_robust`).
 pub fn front_end_from_knobs() -> vgs_learn::FrontEndConfig {
     let mut config = vgs_learn::FrontEndConfig::default();
     config.patch.size = env("PATCH", config.patch.size);
     config.detector.nms_radius = env("NMS", config.detector.nms_radius);
-    config.patch.centre = std::env::var("CENTREPATCH").is_ok();
-    config.patch.standardise = std::env::var("LCNPATCH").is_ok();
+    if std::env::var("CENTREPATCH").is_ok() {
+        // Session 8's mean-only centring, without the standardisation.
+        (config.patch.centre, config.patch.standardise) = (true, false);
+    }
+    if let Some(on) = std::env::var("LCNPATCH").ok().and_then(|s| s.parse::<u8>().ok()) {
+        config.patch.standardise = on == 1;
+    }
     if std::env::var("ELLROBUST").is_ok() {
         config.ellipses = vgs_vision::EllipseConfig::occlusion_robust();
     }
