@@ -620,30 +620,36 @@
 //!   | before (session 8) | 86.7 % | 50.2 % | 45.3 % | 48.9 % | 57.8 % |
 //!   | standardised patches | 57.6 % | 35.7 % | 57.5 % | 67.3 % | 54.5 % |
 //!   | credit fit | 46.1 % | — | 25.9 % | — | — |
-//!   | **credit fit + standardised patches (the default now)** | 79.5 % | 50.9 % | 55.1 % | **92.9 %** | **69.6 %** |
+//!   | credit fit + standardised patches (first build: the fit's target in f32, the fit on l2l too) | 79.5 % | 50.9 % | 55.1 % | **92.9 %** | 69.6 % |
+//!   | **the default now** (this build: the target in f64, no fit on l2l) | 77.9 % | 52.5 % | 60.9 % | 83.1 % | **68.6 %** |
 //!   | — η = 0.3 | — | — | 52.7 % | — | — |
 //!   | — and transitions from the first frame (`FROMSTART=1`) | 85.3 % | 66.1 % | 48.8 % | 55.1 % | 63.8 % |
 //!   | one reward tanh per frame instead of one per transition (code not kept) | 55.1 % | — | — | — | — |
 //!   | transitions from the first frame alone ([`train::TrainConfig::from_start`], off) | 40.9 % | — | — | — | — |
 //!   | both of the last two | 28.7 % | — | 38.9 % | — | — |
 //!
-//!   Per video, the default now: seed 0 100, 76.0, 81.3, 54.0, 86.0 %; seed 1 52.0, 65.3,
-//!   74.7, 2.7, 60.0 %; seed 2 93.3, 57.3, 30.7, 33.3, 60.7 %; seed 3 100, 96.7, 78.0, 96.0,
-//!   94.0 % (the first ≥ 90 % mean on the protocol). Background stays at 0–6.7 % (seed 2 with
-//!   the credit fit alone: 41.3 % on background 11). Three seeds of four gain; seed 0 loses
-//!   7 points.
+//!   Per video, the default now: seed 0 100, 72.7, 78.7, 52.0, 86.0 %; seed 1 65.3, 56.0,
+//!   69.3, 12.7, 59.3 %; seed 2 98.0, 56.0, 30.7, 42.7, 77.3 %; seed 3 94.0, 89.3, 75.3, 76.7,
+//!   80.0 %. Three seeds of four gain; seed 0 loses 9 points. Background: 0.9, 2.7, 3.5, 0 %
+//!   (up to 12.0 % on one video; before 0–0.7 %). The first build's seed 3 gave 100, 96.7,
+//!   78.0, 96.0, 94.0 % (92.9 %, the first ≥ 90 % mean on the protocol); the two builds
+//!   differ only by rounding in the fit's target on p2p, which training amplifies (session
+//!   8's finding), so the spread between them is the noise of one seed's figure. With the
+//!   credit fit alone seed 2 reached 41.3 % on background 11.
 //! - Rim (p2c), the same two together:
 //!
 //!   | | seed 0 | seed 1 | seed 2 | seed 3 | mean |
 //!   |---|---|---|---|---|---|
 //!   | before (session 8) | 26.3 % | 26.7 % | 39.5 % | 34.0 % | 31.6 % |
-//!   | **credit fit + standardised patches** | 42.4 % | 48.7 % | 55.5 % | 55.7 % | **50.6 %** |
+//!   | credit fit + standardised patches (first build) | 42.4 % | 48.7 % | 55.5 % | 55.7 % | 50.6 % |
+//!   | **the default now** | 36.0 % | 58.4 % | 55.3 % | 56.0 % | **51.4 %** |
 //!
-//!   Per video now: seed 0 56.0, 57.3, 24.0, 54.0, 20.7 %; seed 1 52.0, 62.7, 31.3, 53.3,
-//!   44.0 %; seed 2 55.3, 57.3, 54.0, 52.7, 58.0 %; seed 3 56.0, 58.0, 54.0, 52.0, 58.7 %.
+//!   Per video now: seed 0 52.0, 56.0, 8.0, 52.7, 11.3 %; seed 1 55.3, 76.7, 52.0, 52.7,
+//!   55.3 %; seed 2 56.0, 58.0, 54.0, 50.7, 58.0 %; seed 3 56.0, 58.7, 54.0, 53.3, 58.0 %.
 //!   Every seed gains; the ≈ 55 % per video is still "right until the tip touches the rim".
-//!   Background: 0, 0.7, 8.1, 7.3 % (before 0, 0, 8.4, 1.5 %).
-//! - *Why not for l2l.* With both switches on every kernel, Insertion l2l's random-target
+//!   Background: 0, 0.5, 15.1, 8.7 % (before 0, 0, 8.4, 1.5 %; background 13 reaches 40.0 and
+//!   46.7 % on seeds 3 and 2).
+//! - *Why not for l2l.* With both switches on every kernel (the first build), Insertion l2l's random-target
 //!   mean over seeds 0, 2, 3 fell from 28.3 % (19.3 / 36.9 / 28.7 %) to 19.2 % (12.3 / 42.3 /
 //!   3.1 %), its background from 20.5 % to 10.4 %. Standardised patches alone raise its
 //!   random-target (30.9 / 47.9 / 32.9 %, mean 37.2 %) and lower its background (2.0 / 2.3 /
@@ -652,6 +658,10 @@
 //!   [`objective::ObjectiveConfig::credit_fit_lines`]): l2l's credit does not rank its truth
 //!   first, and the fit learns whatever the credit ranks first. The standardised patches are a
 //!   front-end setting shared by all kernels, so l2l trades background for new target poses.
+//!   With this build's defaults (standardised patches, no fit on l2l), seeds 0–3: l2l
+//!   random-target 17.9, 34.0, 33.1, 32.9 % (mean 29.5 %; over seeds 0, 2, 3 28.0 % against
+//!   28.3 % before), background 2.3, 15.9, 0.5, 1.6 % (over seeds 0, 2, 3 1.5 % against
+//!   20.5 % before): new tables are lost for l2l.
 //! - Sorting with both (QUICK, seed 0): 0 % on all four videos, as before; its credit ranks
 //!   rival pairs above the truth. Edge (p2l) has no credit fit (a line role).
 //! - Transitions from the first frame rank the truth first on 38 of the goal frames 100–149
