@@ -604,9 +604,11 @@
 //! - *The credit-fit term* ([`objective::ObjectiveConfig::credit_fit`]; `CREDITFIT=α` in the
 //!   examples, `0` = off; `vgs learn --no-credit-fit`): `−α·½[H(q_t, g_t) + H(q_{t'}, g_{t'})]`
 //!   per transition, `q = softmax(c/η)` from the candidates' own credits `c`, α = 1, η = 0.1.
-//!   Its gradient on a score is `½α(q_j − g_j)`. The demo is then learned on all 150 frames
-//!   (seeds 0 and 2), but alone it generalises worse, as fitting with labels does
-//!   (`--example supervised`).
+//!   Its gradient on a score is `½α(q_j − g_j)`. With plain patches the demo is then learned
+//!   on all 150 frames (seeds 0 and 2), but it generalises worse, as fitting with labels does
+//!   (`--example supervised`). With standardised patches (the default now) the demo's last
+//!   goal frames are partly lost again: `demo hits` on frames 100–149 are 7, 8, 1, 0, 1 /
+//!   6, 5, 3, 1, 5 / 9, 9, 8, 3, 7 / 10, 9, 10, 10, 10 of 10 for seeds 0–3.
 //! - *Standardised patches* ([`vgs_vision::PatchConfig::standardise`]; `LCNPATCH=0/1`,
 //!   `vgs learn --plain-patches`): each channel divided by its standard deviation plus 0.1
 //!   after centring. With labels (`--example supervised`, its own standardisation `LCN=1`
