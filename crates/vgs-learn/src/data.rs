@@ -38,9 +38,10 @@ pub struct FrontEndConfig {
     pub detector: DetectorConfig,
     /// Patches (side, normalisation). Default: `vgs_vision`'s, but **standardised per
     /// channel** ([`PatchConfig::standardise`], since session 9: with the credit fit it raised
-    /// Insertion p2p's and Rim's new target poses over weights seeds, crate docs). A model
-    /// file written before then has no `standardise` entry and reads it as false, so it infers
-    /// as it was trained.
+    /// Insertion p2p's and Rim's new target poses over weights seeds, crate docs), except for
+    /// kernels with [`KernelSettings::plain_patches`] (line kinds by default). A model file
+    /// written before then has no `standardise` entry and reads it as false, so it infers as
+    /// it was trained.
     pub patch: PatchConfig,
     /// Line segments (l2l kernels).
     pub lines: LineConfig,
@@ -117,6 +118,9 @@ pub struct FrontEnd {
     skill: Skill,
     detector: KeypointDetector,
     patches: PatchExtractor,
+    /// Patches without the standardisation, for kernels with
+    /// [`KernelSettings::plain_patches`] (only built when the front end standardises).
+    plain_patches: Option<PatchExtractor>,
     lines: Option<LineDetector>,
     ellipses: Option<EllipseDetector>,
 }
@@ -154,10 +158,15 @@ impl FrontEnd {
             }
             None => None,
         };
+        let plain_patches = match config.patch.standardise && skill.kernels.iter().any(|k| k.plain_patches) {
+            true => Some(PatchExtractor::new(PatchConfig { standardise: false, ..config.patch.clone() })?),
+            false => None,
+        };
         Ok(Self {
             ellipses,
             detector: KeypointDetector::new(config.detector.clone())?,
             patches: PatchExtractor::new(config.patch.clone())?,
+            plain_patches,
             lines,
             skill: skill.clone(),
             config,
@@ -215,7 +224,11 @@ impl FrontEnd {
                 y: p.y as f32,
                 score: 0.0,
             }));
-            let mut patches = self.patches.extract(image, &anchors).data;
+            let extractor = match (&self.plain_patches, settings.plain_patches) {
+                (Some(plain), true) => plain,
+                _ => &self.patches,
+            };
+            let mut patches = extractor.extract(image, &anchors).data;
             if settings.oriented_segment_patches {
                 orient_segment_patches(&mut patches, self.config.patch.size, kept.len(), &ends);
             }

@@ -95,8 +95,9 @@
 //!   that move. Measured below: it does not change the outcome.
 //! * the §9 closure term exists ([`objective::ObjectiveConfig::closure`], off): with the
 //!   independent reward it was gamed (far pair first, close pair last).
-//! * **the credit fit, the default since session 9 for kernels without a line role**
-//!   ([`objective::ObjectiveConfig::credit_fit`], α_fit = 1, η = 0.1; `vgs learn
+//! * **the credit fit and standardised patches, the default since session 9 for kernels
+//!   without a line role** (line kinds keep plain patches, [`skill::KernelSettings::plain_patches`]):
+//!   the credit fit ([`objective::ObjectiveConfig::credit_fit`], α_fit = 1, η = 0.1; `vgs learn
 //!   --no-credit-fit` leaves it out): `H̄` is the mean over a transition's two frames of the
 //!   cross-entropy from `softmax(credit/η)` to the selection. Together with **patches
 //!   standardised per channel** ([`vgs_vision::PatchConfig::standardise`], on in
@@ -658,12 +659,14 @@
 //!   1.6 %); the credit fit alone takes its random-target to 8.4 % (seeds 0, 2). So the
 //!   credit fit skips kernels with a line role ([`objective::ObjectiveConfig::for_kernel`],
 //!   [`objective::ObjectiveConfig::credit_fit_lines`]): l2l's credit does not rank its truth
-//!   first, and the fit learns whatever the credit ranks first. The standardised patches are a
-//!   front-end setting shared by all kernels, so l2l trades background for new target poses.
-//!   With this build's defaults (standardised patches, no fit on l2l), seeds 0–3: l2l
-//!   random-target 17.9, 34.0, 33.1, 32.9 % (mean 29.5 %; over seeds 0, 2, 3 28.0 % against
-//!   28.3 % before), background 2.3, 15.9, 0.5, 1.6 % (over seeds 0, 2, 3 1.5 % against
-//!   20.5 % before): new tables are lost for l2l.
+//!   first, and the fit learns whatever the credit ranks first. With standardised patches and
+//!   no fit, l2l over seeds 0–3 gave random-target 17.9, 34.0, 33.1, 32.9 % (over seeds 0, 2,
+//!   3 28.0 % against 28.3 % before) and background 2.3, 15.9, 0.5, 1.6 % (over seeds 0, 2,
+//!   3 1.5 % against 20.5 % before): new tables were lost. So kernels with a line role also
+//!   keep plain patches ([`skill::KernelSettings::plain_patches`], their default), and l2l
+//!   trains as in session 8: with this commit, weights seed 0 gives l2l background 36.0, 0,
+//!   53.3, 0, 0 % and random-target 7.3, 30.7, 0, 58.0, 0.7 %, session 8's figures to the
+//!   digit, and p2p the per-video figures of the default above.
 //! - Sorting with both (QUICK, seed 0): 0 % on all four videos, as before; its credit ranks
 //!   rival pairs above the truth. Edge (p2l) has no credit fit (a line role).
 //! - Transitions from the first frame rank the truth first on 38 of the goal frames 100–149

@@ -23,6 +23,7 @@
 //! kind = "l2l"
 //! max_points = 30
 //! oriented_segment_patches = false # segment endpoints' patches turned to their segment
+//! plain_patches = true              # skip the patch standardisation (the default for l2l, p2l)
 //! ```
 //! Omitted fields take the kind's defaults ([`KernelSettings::for_kind`]); unknown fields are
 //! errors.
@@ -103,6 +104,14 @@ pub struct KernelSettings {
     /// ([`crate::surface`]) then sees, as if axis-aligned: do not combine the two.
     #[serde(default)]
     pub oriented_segment_patches: bool,
+    /// This kernel's patches skip the front end's per-channel standardisation
+    /// ([`vgs_vision::PatchConfig::standardise`], on by default since session 9). Default:
+    /// on for kinds with a line role (l2l, p2l), off otherwise. Why: on Insertion l2l the
+    /// standardised patches lowered the background videos from 20.5 to 1.5 % (mean of weights
+    /// seeds 0, 2, 3) while new target poses stayed level (28.3 → 28.0 %); p2p and p2c gain
+    /// with them (crate docs). A model file without the field reads false.
+    #[serde(default)]
+    pub plain_patches: bool,
 }
 
 impl KernelSettings {
@@ -130,6 +139,7 @@ impl KernelSettings {
             min_point_separation_px: geometry.min_point_separation_px,
             min_line_length_px: geometry.min_line_length_px,
             oriented_segment_patches: false,
+            plain_patches: kind.spec().roles.iter().any(|r| r.primitive == vgs_geometry::kernel::Primitive::Line),
         }
     }
 
@@ -240,6 +250,7 @@ impl Skill {
                     min_point_separation_px: k.min_point_separation_px.unwrap_or(d.min_point_separation_px),
                     min_line_length_px: k.min_line_length_px.unwrap_or(d.min_line_length_px),
                     oriented_segment_patches: k.oriented_segment_patches.unwrap_or(d.oriented_segment_patches),
+                    plain_patches: k.plain_patches.unwrap_or(d.plain_patches),
                 })
             })
             .collect::<Result<Vec<_>>>()?;
@@ -300,6 +311,7 @@ struct KernelFile {
     min_point_separation_px: Option<f64>,
     min_line_length_px: Option<f64>,
     oriented_segment_patches: Option<bool>,
+    plain_patches: Option<bool>,
 }
 
 /// Serialises a [`KernelKind`] by its short name.

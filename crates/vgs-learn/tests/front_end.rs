@@ -79,3 +79,29 @@ fn p2c_pairs_keypoints_with_ellipses_and_holds_the_truth() {
         assert!(correct > 0, "frame {t}: no keypoint onto the rim's ellipse");
     }
 }
+
+/// Insertion's l2l kernel keeps plain patches (`KernelSettings::plain_patches`, the default
+/// for line kinds) while its p2p kernel's are standardised (the front end's default); a
+/// kernel set to plain in a standardising front end gets the plain front end's patches.
+#[test]
+fn line_kernels_keep_plain_patches() {
+    let skill = Skill::builtin("insertion").unwrap();
+    assert!(!skill.kernels[0].plain_patches && skill.kernels[1].plain_patches);
+    let video = common::render(Task::Insertion, Setting::Default, 1, 2, 320, 240);
+    let standardised_config = FrontEndConfig::default();
+    assert!(standardised_config.patch.standardise);
+    let mut plain_config = FrontEndConfig::default();
+    plain_config.patch.standardise = false;
+    let standardised = FrontEnd::new(&standardised_config, &skill).unwrap().frame(&video.images[1]).unwrap();
+    let plain = FrontEnd::new(&plain_config, &skill).unwrap().frame(&video.images[1]).unwrap();
+    assert!(!standardised[1].patches.is_empty());
+    assert_eq!(standardised[1].patches, plain[1].patches, "l2l: plain patches");
+    assert_eq!(standardised[0].points, plain[0].points);
+    assert_ne!(standardised[0].patches, plain[0].patches, "p2p: standardised patches");
+    // Turned off for l2l, its patches are standardised too.
+    let mut all = skill.clone();
+    all.kernels[1].plain_patches = false;
+    let both = FrontEnd::new(&standardised_config, &all).unwrap().frame(&video.images[1]).unwrap();
+    assert_ne!(both[1].patches, plain[1].patches);
+    assert_eq!(both[0].patches, standardised[0].patches);
+}

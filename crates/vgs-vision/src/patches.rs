@@ -15,7 +15,8 @@
 //! - Optionally ([`PatchConfig::standardise`], off in this crate's default) each channel is
 //!   also divided by its standard deviation over the in-image pixels plus
 //!   [`STANDARDISE_FLOOR`] (local contrast normalisation). vgs-learn's front end turns it on
-//!   by default since session 9: together with its credit-fit term it raised the new target
+//!   by default since session 9 for kernels without a line role: together with its credit-fit
+//!   term it raised the new target
 //!   poses of Insertion p2p and Rim over four weights seeds; alone it did not, and it did not
 //!   help a new table (with labels it even lowered Insertion's background videos, `vgs-learn`
 //!   docs). The same refusal applies.
