@@ -102,8 +102,8 @@
 //!   cross-entropy from `softmax(credit/η)` to the selection. Together with **patches
 //!   standardised per channel** ([`vgs_vision::PatchConfig::standardise`], on in
 //!   [`FrontEndConfig`]'s default since session 9; `--plain-patches`) it raised
-//!   random-target Acc over weights seeds 0–3 on Insertion p2p (57.8 → 69.6 % mean) and Rim
-//!   (31.6 → 50.6 %). Measured in the session-9 section below, with what it costs l2l.
+//!   random-target Acc over weights seeds 0–3 on Insertion p2p (57.8 → 68.6 % mean) and Rim
+//!   (31.6 → 51.4 %). Measured in the session-9 section below, with why l2l gets neither.
 //! * transitions from the demo's first frame exist ([`train::TrainConfig::from_start`],
 //!   off): a goal-state signal that learned no better (session 9).
 //!
