@@ -134,6 +134,11 @@ impl KernelSpec {
         self.node_names.len()
     }
 
+    /// Whether some role of the kernel is a `primitive` (a line: l2l, p2l; a conic: p2c).
+    pub fn has_role(&self, primitive: Primitive) -> bool {
+        self.roles.iter().any(|r| r.primitive == primitive)
+    }
+
     /// The symmetric 0/1 adjacency matrix of the unit graph.
     pub fn adjacency_matrix(&self) -> Vec<Vec<u8>> {
         let n = self.node_count();

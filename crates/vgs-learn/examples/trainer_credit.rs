@@ -14,7 +14,7 @@ mod common;
 use vgs_learn::data::{Demo, FrontEnd};
 use vgs_learn::objective::TransitionChanges;
 use vgs_learn::skill::Skill;
-use vgs_learn::train::{moving_transitions, transitions, TrainConfig};
+use vgs_learn::train::{moving_transitions_in_groups, transitions, TrainConfig};
 use vgs_sim::{Setting, Task};
 
 fn main() {
@@ -49,8 +49,7 @@ fn main() {
         .map(|(&(a, b), t)| TransitionChanges::new(frames[a], frames[b], t, objective.error_scale))
         .collect();
     // As the trainer: the from-start transitions' still test among themselves.
-    let mut moving = moving_transitions(&changes[..ordinary]);
-    moving.extend(moving_transitions(&changes[ordinary..]).into_iter().map(|i| i + ordinary));
+    let moving = moving_transitions_in_groups(&changes, ordinary);
     println!("{} transitions, {} moving", pairs.len(), moving.len());
     // Rank (1-based) of the best correct candidate by credit −d, and the top candidate.
     let describe = |t: usize, credit: &[f32]| -> String {

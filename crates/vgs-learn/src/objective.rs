@@ -255,7 +255,7 @@ impl ObjectiveConfig {
     /// [`ObjectiveConfig::credit_fit_lines`].
     pub fn for_kernel(&self, kind: vgs_geometry::KernelKind, source: crate::skill::PointSource) -> Self {
         let mut out = self.for_source(source);
-        let has_line = kind.spec().roles.iter().any(|r| r.primitive == vgs_geometry::kernel::Primitive::Line);
+        let has_line = kind.spec().has_role(vgs_geometry::kernel::Primitive::Line);
         if has_line && !self.credit_fit_lines {
             out.credit_fit = false;
         }

@@ -139,7 +139,7 @@ impl KernelSettings {
             min_point_separation_px: geometry.min_point_separation_px,
             min_line_length_px: geometry.min_line_length_px,
             oriented_segment_patches: false,
-            plain_patches: kind.spec().roles.iter().any(|r| r.primitive == vgs_geometry::kernel::Primitive::Line),
+            plain_patches: kind.spec().has_role(vgs_geometry::kernel::Primitive::Line),
         }
     }
 

@@ -391,10 +391,7 @@ pub fn train(
             }
         };
         if let (Some(all), true) = (&mut changes, config.skip_still) {
-            // The still test's threshold is relative: the from-start transitions (long, all
-            // moving) are judged among themselves, not raising the bar for the others.
-            let mut keep = moving_transitions(&all[..ordinary]);
-            keep.extend(moving_transitions(&all[ordinary..]).into_iter().map(|i| i + ordinary));
+            let keep = moving_transitions_in_groups(all, ordinary);
             pairs = keep.iter().map(|&i| pairs[i]).collect();
             *all = keep.iter().map(|&i| all[i].clone()).collect();
         }
@@ -575,6 +572,17 @@ pub fn moving_transitions(changes: &[TransitionChanges]) -> Vec<usize> {
     (0..motion.len()).filter(|&i| motion[i] >= 0.1 * p90 && motion[i] > 0.0).collect()
 }
 
+/// [`moving_transitions`] of `changes[..split]` and of `changes[split..]`, each group judged
+/// among itself (indices into `changes`). The still test's threshold is relative: the
+/// from-start transitions ([`TrainConfig::from_start`], long, all moving) must not raise the
+/// bar for the others.
+pub fn moving_transitions_in_groups(changes: &[TransitionChanges], split: usize) -> Vec<usize> {
+    let split = split.min(changes.len());
+    let mut keep = moving_transitions(&changes[..split]);
+    keep.extend(moving_transitions(&changes[split..]).into_iter().map(|i| i + split));
+    keep
+}
+
 /// The closure term's `(start, end)` frames for an iteration, if the term is on.
 fn closure_frames(
     config: &TrainConfig,
@@ -637,6 +645,11 @@ mod tests {
         let changes = vec![moving.clone(), still, moving.clone(), none, moving];
         assert_eq!(moving_transitions(&changes), vec![0, 2, 4]);
         assert!(moving_transitions(&[]).is_empty());
+        // Judged in two groups, the still one at 1 stays out and indices stay global; a
+        // group's own bar is its own 90th percentile.
+        assert_eq!(moving_transitions_in_groups(&changes, 2), vec![0, 2, 4]);
+        assert_eq!(moving_transitions_in_groups(&changes, 5), vec![0, 2, 4]);
+        assert_eq!(moving_transitions_in_groups(&changes, 9), vec![0, 2, 4]);
     }
 
     /// From the first frame with candidates to every later one beyond the gap that has some.

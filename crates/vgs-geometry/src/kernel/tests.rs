@@ -171,3 +171,13 @@ fn canonical_form_removes_the_symmetries() {
         }
     }
 }
+
+#[test]
+fn has_role_names_each_kind_s_primitives() {
+    use KernelKind::*;
+    let has = |kind: KernelKind, p: Primitive| kind.spec().has_role(p);
+    assert!(has(P2p, Primitive::Point) && !has(P2p, Primitive::Line) && !has(P2p, Primitive::Conic));
+    assert!(has(P2l, Primitive::Point) && has(P2l, Primitive::Line));
+    assert!(has(L2l, Primitive::Line) && !has(L2l, Primitive::Point));
+    assert!(has(P2c, Primitive::Conic) && !has(P2c, Primitive::Line));
+}
