@@ -141,6 +141,7 @@ fn learn_and_infer(args: &DemoArgs) -> Result<()> {
             resume: false,
             reward: crate::learn::Reward::Chained,
             no_credit_fit: false,
+            no_cover_reanchor: false,
             plain_patches: false,
         })?;
         let test = args.out.join(format!("test-{task}"));

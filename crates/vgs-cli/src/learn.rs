@@ -39,6 +39,12 @@ pub struct LearnArgs {
     /// without a line role; see the vgs-learn docs).
     #[arg(long)]
     pub(crate) no_credit_fit: bool,
+    /// Check still points for cover against the window where they first rested only, as
+    /// before session 10 (`ObjectiveConfig::cover_reanchor_px` = 0; by default the window is
+    /// taken again once KLT has moved the point 0.5 px). Also what resumes a checkpoint
+    /// written before session 10.
+    #[arg(long)]
+    pub(crate) no_cover_reanchor: bool,
     /// Plain patches instead of patches standardised per channel (`PatchConfig::standardise`,
     /// the default since session 9). Stored in the model, so `vgs infer` does the same.
     #[arg(long)]
@@ -74,6 +80,9 @@ pub fn run(args: LearnArgs) -> Result<()> {
     config.model.seed = args.seed;
     if args.no_credit_fit {
         config.objective.credit_fit = false;
+    }
+    if args.no_cover_reanchor {
+        config.objective.cover_reanchor_px = 0.0;
     }
     if let Some(n) = args.iterations {
         config.iterations = n;

@@ -77,6 +77,10 @@ fn main() {
     if let Some(d) = std::env::var("STILLLOST").ok().and_then(|s| s.parse().ok()) {
         config.objective.still_lost_px = d;
     }
+    // REANCHOR=d: the cover check's window is re-taken once KLT moved a still point d px (0 = off).
+    if let Some(d) = std::env::var("REANCHOR").ok().and_then(|s| s.parse().ok()) {
+        config.objective.cover_reanchor_px = d;
+    }
     if let Some(t) = std::env::var("TAU").ok().and_then(|s| s.parse().ok()) {
         config.objective.ec_temperature = t;
     }

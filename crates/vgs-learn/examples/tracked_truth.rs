@@ -32,7 +32,14 @@ fn main() {
     }
     // CHAINED=1: the chained tracks of `vgs_learn::chain` instead of direct KLT.
     let tracked = if std::env::var("CHAINED").is_ok() {
-        vgs_learn::chain::chained_norms(skill.kernels[0].kind, &frames, &demo.grays, &pairs, &klt, 0.0)
+        vgs_learn::chain::chained_norms(
+            skill.kernels[0].kind,
+            &frames,
+            &demo.grays,
+            &pairs,
+            &klt,
+            &vgs_learn::objective::ObjectiveConfig::default().track_rules(),
+        )
     } else {
         tracked_norms(skill.kernels[0].kind, &frames, &demo.grays, &pairs, &klt)
     };

@@ -8,7 +8,10 @@
 //! `cargo run --release -p vgs-learn --example trainer_credit -- [task]` (knobs `STEP`, default
 //! 10; `FROMSTART=1`: also a transition from the first frame to every frame beyond the gap,
 //! and the second-frame lines show those; the front-end knobs of
-//! `common::front_end_from_knobs`).
+//! `common::front_end_from_knobs`; `PROBE=t`: instead, for up to four correct candidates of
+//! frame `t`, their backward chained `‖E‖` over gaps 1, 5, …, 45 and the frame where each of
+//! their points' backward tracks ends — which point's track stops a goal frame's credit;
+//! `REANCHOR=d`: `ObjectiveConfig::cover_reanchor_px`).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd};
@@ -24,10 +27,17 @@ fn main() {
     let video = common::render(task, Setting::Default, 1, 150, 640, 480);
     let mut front = FrontEnd::new(&common::front_end_from_knobs(), &skill).unwrap();
     let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
-    let config = TrainConfig::default();
+    let mut config = TrainConfig::default();
+    if let Some(d) = std::env::var("REANCHOR").ok().and_then(|s| s.parse().ok()) {
+        config.objective.cover_reanchor_px = d;
+    }
     let k = 0;
     let frames = demo.kernel_frames(k);
     let objective = config.objective.for_kernel(skill.kernels[k].kind, skill.kernels[k].source);
+    if let Some(t) = std::env::var("PROBE").ok().and_then(|s| s.parse::<usize>().ok()) {
+        probe(t.clamp(45, frames.len().saturating_sub(1).max(45)), &frames, &demo, &video, &skill, &objective);
+        return;
+    }
     let mut pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap);
     // FROMSTART=1: also every frame's transition from the demo's first frame.
     let from_start = std::env::var("FROMSTART").is_ok();
@@ -41,7 +51,7 @@ fn main() {
         &demo.grays,
         &pairs,
         &vgs_vision::KltConfig::default(),
-        objective.still_lost_px,
+        &objective.track_rules(),
     );
     let changes: Vec<TransitionChanges> = pairs
         .iter()
@@ -79,5 +89,44 @@ fn main() {
         let a = ahead.map(|&i| describe(t, &changes[i].forward)).unwrap_or("not trained".into());
         let b = behind.map(|&i| describe(t, &changes[i].backward)).unwrap_or("not trained".into());
         println!("t{t:3} first frame: {a}\n     second frame: {b}");
+    }
+}
+
+/// `PROBE=t`: how far back the backward tracks of frame `t`'s correct candidates reach.
+fn probe(
+    t: usize,
+    frames: &[&vgs_learn::data::KernelFrame],
+    demo: &Demo,
+    video: &common::Rendered,
+    skill: &Skill,
+    objective: &vgs_learn::objective::ObjectiveConfig,
+) {
+    let (k, n) = (0, frames.len());
+    if t >= n {
+        return;
+    }
+    let klt = vgs_vision::KltConfig::default();
+    let gaps: Vec<(usize, usize)> = (1..=45).step_by(4).map(|g| (t - g, t)).collect();
+    let rules = objective.track_rules();
+    let norms = vgs_learn::chain::chained_norms(skill.kernels[k].kind, frames, &demo.grays, &gaps, &klt, &rules);
+    let pyramids: Vec<_> = demo.grays[..n].iter().map(|g| vgs_vision::klt::Pyramid::new(g, klt.levels)).collect();
+    let behind: Vec<usize> = (0..n).rev().collect();
+    let back =
+        vgs_learn::chain::Tracks::build(frames, &demo.grays, &pyramids, &behind, 45, &klt, rules.cover_reanchor_px);
+    let f = frames[t];
+    let correct = (0..f.len()).filter(|&c| video.correct(t, k, &f.candidate_points(c)));
+    for c in correct.take(4) {
+        let row: Vec<String> = norms.iter().map(|x| format!("{:.1}", x.backward[c])).collect();
+        println!("candidate {c}, |E| {:.1}: backward |E| over gaps 1, 5, …, 45: {}", f.norms[c], row.join(" "));
+        for &i in f.candidate(c).unwrap_or(&[]) {
+            let p = f.points[i as usize];
+            let end = back.reach(n - 1 - t, i as usize, n - 1 - (t - 45)).map(|(s, _)| n - 1 - s);
+            println!(
+                "  point ({:.0}, {:.0}): followed back to frame {}",
+                p.x,
+                p.y,
+                end.map_or("-".into(), |e| e.to_string())
+            );
+        }
     }
 }

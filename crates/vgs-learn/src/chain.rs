@@ -14,6 +14,16 @@
 //!   (normalised cross-correlation below [`COVERED_NCC`]) something has moved over it, and the
 //!   track ends there instead of following the intruder. Moving points are not checked: the
 //!   background behind a carried part changes by design.
+//! * **A resting point that KLT moves is checked where it is** (session 10,
+//!   [`TrackRules::cover_reanchor_px`], 0.5 px). A point still on its first step may belong to
+//!   a part that rests and then moves on, or that settles slowly against a static edge: a
+//!   stylus tip arriving on the rim, a pen tip entering the cap, the same points followed
+//!   backwards from the demo's goal. Its window then drifts off the first one by ≈ 0.3 px a
+//!   frame, and the first-window check ended such tracks within 4–5 frames (Rim, frames
+//!   100–117: the tip's correlation fell 0.90 → 0.77 while it moved 1.5 px). So once KLT has
+//!   moved a point more than that distance from where its window was taken, the window is
+//!   taken again there; a point KLT leaves in place is still compared with where it rested.
+//!   Measured in training (the crate docs, session 10).
 //! * Errors below a closure tolerance count as closed ([`crate::objective::ErrorScale::Log`]'s
 //!   `closed_px`): detected corners of two parts in contact stay ≈ 10 px apart, and a pair that
 //!   merges onto one detection must not out-score them.
@@ -96,8 +106,12 @@ struct Track {
     /// The pass's frame index of `positions[0]`.
     first: usize,
     positions: Vec<Point2<f64>>,
-    /// The first frame's window (only for still points, filled after the first step).
+    /// The window the cover check compares with (only for points still on their first step):
+    /// the first frame's, re-taken where the point is whenever KLT has moved it more than
+    /// [`TrackRules::cover_reanchor_px`] from where it was taken.
     template: Option<Vec<f64>>,
+    /// Where `template` was taken.
+    anchor: Point2<f64>,
     alive: bool,
     /// Whether it stopped because the point was lost or covered (not for the horizon).
     ended: bool,
@@ -120,6 +134,7 @@ impl Tracks {
     /// Follows the detections of `frames` in the order given by `order` (indices into
     /// `frames`, consecutive in time), sharing tracks between frames. A track is followed at
     /// most `horizon` frames past the last detection that joined it (nothing reads it later).
+    /// `reanchor_px`: [`TrackRules::cover_reanchor_px`].
     pub fn build(
         frames: &[&KernelFrame],
         grays: &[GrayImage],
@@ -127,6 +142,7 @@ impl Tracks {
         order: &[usize],
         horizon: usize,
         config: &KltConfig,
+        reanchor_px: f64,
     ) -> Tracks {
         let mut out = Tracks::default();
         for (step, &t) in order.iter().enumerate() {
@@ -134,7 +150,7 @@ impl Tracks {
                 track.alive = false;
             }
             if step > 0 {
-                out.advance(order[step - 1], t, frames[t], grays, pyramids, config);
+                out.advance(order[step - 1], t, frames[t], grays, pyramids, config, reanchor_px);
             }
             let fitted_from = frames[t].fitted_from();
             let members = frames[t]
@@ -164,6 +180,7 @@ impl Tracks {
                                 first: step,
                                 positions: vec![*p],
                                 template: None,
+                                anchor: *p,
                                 alive: true,
                                 ended: false,
                                 last_member: step,
@@ -180,6 +197,7 @@ impl Tracks {
     }
 
     /// Follows every live track from frame `from` into frame `to` (a step of the pass).
+    #[allow(clippy::too_many_arguments)]
     fn advance(
         &mut self,
         from: usize,
@@ -188,6 +206,7 @@ impl Tracks {
         grays: &[GrayImage],
         pyramids: &[Pyramid],
         config: &KltConfig,
+        reanchor_px: f64,
     ) {
         let fitted_from = frame.fitted_from();
         let fitted_nodes = &frame.points[fitted_from..];
@@ -218,6 +237,13 @@ impl Tracks {
             };
             if track.positions.len() == 1 && nalgebra::distance(&p, &track.positions[0]) < STILL_PX {
                 track.template = Some(window(&grays[from], &track.positions[0]));
+                track.anchor = track.positions[0];
+            }
+            if reanchor_px > 0.0 && track.template.is_some() && nalgebra::distance(&p, &track.anchor) > reanchor_px {
+                // KLT moved it: it is settling or starting to move, not covered where it
+                // rests. Its window is compared from here on (module docs).
+                track.template = Some(window(&grays[to], &p));
+                track.anchor = p;
             }
             if let Some(template) = &track.template {
                 if ncc(template, &window(&grays[to], &p)) < COVERED_NCC {
@@ -232,7 +258,7 @@ impl Tracks {
 
     /// Where detected point `point` of pass frame `step` is at pass frame `later`, if its track
     /// reaches it; else the last frame its track reaches and the position there.
-    fn reach(&self, step: usize, point: usize, later: usize) -> Option<(usize, Point2<f64>)> {
+    pub fn reach(&self, step: usize, point: usize, later: usize) -> Option<(usize, Point2<f64>)> {
         let &(track, offset) = self.members.get(step)?.get(point)?;
         let track = &self.tracks[track];
         let last = (track.first + track.positions.len() - 1).min(later);
@@ -291,6 +317,17 @@ impl Tracks {
     }
 }
 
+/// The rules a chained track follows where KLT alone would mislead it (module docs); built
+/// from the objective's settings by [`crate::objective::ObjectiveConfig::track_rules`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackRules {
+    /// [`crate::objective::ObjectiveConfig::still_lost_px`] (0 = off).
+    pub still_lost_px: f64,
+    /// [`crate::objective::ObjectiveConfig::cover_reanchor_px`] (0 = off: the cover check
+    /// always compares with the first frame's window).
+    pub cover_reanchor_px: f64,
+}
+
 /// The chained norms of every transition `(a, b)`, `a < b`: `forward` per candidate of `a`
 /// at the last frame up to `b` its points all reach, `backward` per candidate of `b` going
 /// back towards `a`. No links (the consistency term uses [`crate::motion::tracked_norms`]).
@@ -300,15 +337,15 @@ pub fn chained_norms(
     grays: &[GrayImage],
     transitions: &[(usize, usize)],
     config: &KltConfig,
-    still_lost_px: f64,
+    rules: &TrackRules,
 ) -> Vec<TrackedNorms> {
     let n = frames.len().min(grays.len());
     let pyramids: Vec<Pyramid> = grays[..n].iter().map(|g| Pyramid::new(g, config.levels)).collect();
     let ahead: Vec<usize> = (0..n).collect();
     let behind: Vec<usize> = (0..n).rev().collect();
     let horizon = transitions.iter().map(|&(a, b)| b.saturating_sub(a)).max().unwrap_or(0);
-    let forward = Tracks::build(frames, grays, &pyramids, &ahead, horizon, config);
-    let backward = Tracks::build(frames, grays, &pyramids, &behind, horizon, config);
+    let forward = Tracks::build(frames, grays, &pyramids, &ahead, horizon, config, rules.cover_reanchor_px);
+    let backward = Tracks::build(frames, grays, &pyramids, &behind, horizon, config, rules.cover_reanchor_px);
     transitions
         .iter()
         .map(|&(a, b)| {
@@ -320,8 +357,8 @@ pub fn chained_norms(
                 };
             }
             TrackedNorms {
-                forward: forward.norms(kind, frames[a], a, b, still_lost_px),
-                backward: backward.norms(kind, frames[b], n - 1 - b, n - 1 - a, still_lost_px),
+                forward: forward.norms(kind, frames[a], a, b, rules.still_lost_px),
+                backward: backward.norms(kind, frames[b], n - 1 - b, n - 1 - a, rules.still_lost_px),
                 links: vec![],
             }
         })
@@ -364,6 +401,12 @@ mod tests {
     use super::*;
     use image::Luma;
 
+    /// The objective's default rules, and their re-anchoring distance.
+    fn rules() -> TrackRules {
+        crate::objective::ObjectiveConfig::default().track_rules()
+    }
+    const REANCHOR: f64 = 0.5;
+
     /// Frame `t` (160 × 130): a 20 × 20 bright square moving 6 px a frame (rows 20–40, from
     /// x 10); a static grey patch (x 60–66, y 100–106) with a static bar just above it that
     /// brightens by 20 a frame from frame 2 on (rows 95–98); a far static grey patch
@@ -400,7 +443,7 @@ mod tests {
         let first = frame(vec![Point2::new(10.0, 20.0), Point2::new(120.0, 60.0), Point2::new(60.0, 100.0)]);
         let empty = frame(vec![]);
         let frames: Vec<&KernelFrame> = std::iter::once(&first).chain(std::iter::repeat_n(&empty, 7)).collect();
-        let norms = chained_norms(KernelKind::P2p, &frames, &grays, &[(0, 4), (0, 7)], &KltConfig::default(), 0.0);
+        let norms = chained_norms(KernelKind::P2p, &frames, &grays, &[(0, 4), (0, 7)], &KltConfig::default(), &rules());
         // Candidate 0 = (moving corner, far corner): at frame 4 the corner is at (34, 20) …
         let expect = (86f32 * 86.0 + 40.0 * 40.0).sqrt();
         assert!((norms[0].forward[0] - expect).abs() < 0.7, "{:?} vs {expect}", norms[0].forward);
@@ -410,7 +453,7 @@ mod tests {
         // The covered track ends at the last frame its window still matched the first, in place.
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
         let order: Vec<usize> = (0..8).collect();
-        let tracks = Tracks::build(&frames, &grays, &pyramids, &order, 7, &KltConfig::default());
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &order, 7, &KltConfig::default(), REANCHOR);
         let (last, at) = tracks.reach(0, 2, 7).unwrap();
         assert!((2..7).contains(&last), "the covered track reached frame {last}");
         assert!(nalgebra::distance(&at, &Point2::new(60.0, 100.0)) < 0.5, "covered point moved to {at:?}");
@@ -423,7 +466,14 @@ mod tests {
         assert!(norms[1].backward.is_empty());
         // With `still_lost_px`, the covered still point gives its candidates no change at all;
         // the followed ones keep theirs.
-        let strict = chained_norms(KernelKind::P2p, &frames, &grays, &[(0, 7)], &KltConfig::default(), 3.0);
+        let strict = chained_norms(
+            KernelKind::P2p,
+            &frames,
+            &grays,
+            &[(0, 7)],
+            &KltConfig::default(),
+            &TrackRules { still_lost_px: 3.0, ..rules() },
+        );
         assert!(strict[0].forward[1].is_nan() && strict[0].forward[2].is_nan(), "{:?}", strict[0].forward);
         assert_eq!(strict[0].forward[0], norms[1].forward[0]);
         assert!(tracks.covered_still(0, 2, 7, 3.0));
@@ -440,12 +490,12 @@ mod tests {
         let c = frame(vec![]);
         let frames = [&a, &b, &c];
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
-        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 2, &KltConfig::default());
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 2, &KltConfig::default(), REANCHOR);
         assert_eq!(tracks.members[1][0].0, tracks.members[0][0].0, "joined the moving corner's track");
         assert!((tracks.members[1][0].1[0] - 0.5).abs() < 0.3);
         assert_ne!(tracks.members[1][1].0, tracks.members[0][1].0, "4 px away: a new track");
         // With a horizon of 0 no track is followed past its own frame: nothing to join.
-        let unfollowed = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 0, &KltConfig::default());
+        let unfollowed = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 0, &KltConfig::default(), REANCHOR);
         assert_ne!(unfollowed.members[1][0].0, unfollowed.members[0][0].0);
         assert_eq!(unfollowed.reach(0, 0, 2).map(|r| r.0), Some(0));
         // The joined detection is followed on with its offset: frame 2's corner is at 22.
@@ -472,7 +522,7 @@ mod tests {
         let d = fitted(vec![], 0);
         let frames = [&a, &b, &c, &d];
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
-        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2, 3], 3, &KltConfig::default());
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2, 3], 3, &KltConfig::default(), REANCHOR);
         // The keypoint rides the square to frame 3 (x 28).
         let (last, at) = tracks.reach(0, 0, 3).unwrap();
         assert_eq!(last, 3);
@@ -505,6 +555,7 @@ mod tests {
                     first: 0,
                     positions: vec![far, far],
                     template: Some(template),
+                    anchor: far,
                     alive: true,
                     ended: false,
                     last_member: 0,
@@ -512,7 +563,7 @@ mod tests {
                 }],
                 members: vec![],
             };
-            tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default());
+            tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), REANCHOR);
             assert_eq!(tracks.tracks[0].alive, alive);
             assert_eq!(tracks.tracks[0].positions.len(), if alive { 3 } else { 2 });
         }
@@ -522,6 +573,7 @@ mod tests {
                 first: 0,
                 positions: vec![far],
                 template: None,
+                anchor: far,
                 alive: true,
                 ended: false,
                 last_member: 0,
@@ -529,8 +581,49 @@ mod tests {
             }],
             members: vec![],
         };
-        tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default());
+        tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), REANCHOR);
         assert_eq!(tracks.tracks[0].template.as_deref(), Some(window(&grays[0], &far).as_slice()));
+    }
+
+    /// Re-anchoring: a track with a template (it rested on its first step) whose window no
+    /// longer matches it, but which KLT moves 6 px (the moving square's corner, frame 1 → 2):
+    /// with `cover_reanchor_px` 0 the cover check ends it; with re-anchoring the window is
+    /// taken again where KLT put it and the track goes on. One that KLT leaves in place is
+    /// still checked against its old window and ends either way.
+    #[test]
+    fn a_track_that_klt_moves_is_checked_where_it_is() {
+        let grays: Vec<GrayImage> = (0..3).map(scene).collect();
+        let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
+        let next = frame(vec![]);
+        let stale = window(&grays[0], &Point2::new(30.0, 40.0));
+        let corner = Point2::new(16.0, 20.0);
+        let far = Point2::new(120.0, 60.0);
+        for (start, reanchor_px, alive) in
+            [(corner, 0.0, false), (corner, REANCHOR, true), (far, 0.0, false), (far, REANCHOR, false)]
+        {
+            let mut tracks = Tracks {
+                tracks: vec![Track {
+                    first: 0,
+                    positions: vec![start, start],
+                    template: Some(stale.clone()),
+                    anchor: start,
+                    alive: true,
+                    ended: false,
+                    last_member: 0,
+                    fitted: false,
+                }],
+                members: vec![],
+            };
+            tracks.advance(1, 2, &next, &grays, &pyramids, &KltConfig::default(), reanchor_px);
+            let track = &tracks.tracks[0];
+            assert_eq!(track.alive, alive, "from {start:?}, re-anchoring {reanchor_px}");
+            if alive {
+                let at = track.positions[2];
+                assert!(nalgebra::distance(&at, &Point2::new(22.0, 20.0)) < 0.7, "{at:?}");
+                assert_eq!(track.anchor, at);
+                assert_eq!(track.template.as_deref(), Some(window(&grays[2], &at).as_slice()));
+            }
+        }
     }
 
     #[test]

@@ -51,7 +51,8 @@
 //! Insertion (numbers below):
 //! * **Chained horizon reward, the default since session 4** ([`objective::RewardForm::Chained`],
 //!   [`chain`]): transitions `(t, t + 40)`, each candidate's points followed frame by frame
-//!   (shared tracks; a still point whose window stops matching is covered and ends), its change
+//!   (shared tracks; a still point whose window stops matching is covered and ends — the
+//!   window re-taken once KLT moves the point, since session 10), its change
 //!   `φ(E_s) − φ(E_t)` at the last frame `s` its points all reach, with `φ(E) = log(1 px +
 //!   max(E, 12 px))` and β = 1. On Insertion p2p it raises random-target Acc on every one of three
 //!   seeds (mean 62.7 % against 50.5 %, numbers below). [`train::TrainConfig::one_step_tracked`]
@@ -106,6 +107,15 @@
 //!   (31.6 → 51.4 %). Measured in the session-9 section below, with why l2l gets neither.
 //! * transitions from the demo's first frame exist ([`train::TrainConfig::from_start`],
 //!   off): a goal-state signal that learned no better (session 9).
+//! * **the cover check re-anchored, the default since session 10 for kernels without a line
+//!   role** ([`objective::ObjectiveConfig::cover_reanchor_px`], 0.5 px; `vgs learn
+//!   --no-cover-reanchor` leaves it out; [`chain`]): a point that rested on its first step is
+//!   compared with the window where KLT has it once KLT moved it, not with the first one. The
+//!   first-window check ended the tracks of parts that come to rest against a static edge —
+//!   the tip entering the cap, the stylus on the rim — so the demo's goal frames had no
+//!   credit for the truth. Over weights seeds 0–3 it raised random-target Acc on Insertion
+//!   p2p from 68.6 to 78.8 % (every seed gains) and on Rim from 51.4 to 55.7 %. Measured in
+//!   the session-10 section below.
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!

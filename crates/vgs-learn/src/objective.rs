@@ -122,6 +122,21 @@ pub struct ObjectiveConfig {
     /// change — they are not measured "closed" at the moment something covers them. 0 = off
     /// (the default; see the crate docs for what it measured).
     pub still_lost_px: f64,
+    /// [`RewardForm::Chained`] only: a point still on its first step is checked for cover
+    /// against the window where it rested; once KLT has moved it more than this many pixels
+    /// from there, the window is taken again where it is (it is settling or starting to
+    /// move, like a tip sliding into contact, not covered). Default 0.5 (session 10); 0 = off:
+    /// always the first frame's window (until session 9), which ended the tracks of parts
+    /// that come to rest against a static edge, and so gave the demo's goal frames no
+    /// credit (see [`crate::chain`]). Missing from a saved configuration it reads as 0: such
+    /// a file was written before the rule existed.
+    #[serde(default)]
+    pub cover_reanchor_px: f64,
+    /// Whether kernels with a line role re-anchor the cover check too
+    /// ([`ObjectiveConfig::for_kernel`]). Default false: measured on Insertion l2l (weights
+    /// seeds 0 and 2) re-anchoring lowered its random-target Acc from 19.3 / 36.9 % to
+    /// 4.5 / 28.1 % and its background from 17.9 % to 0 % on seed 0 (the crate docs).
+    pub cover_reanchor_lines: bool,
     /// How candidate errors enter `‖Ec‖`. Default `Log { floor_px: 1, closed_px: 12 }`
     /// (deviation, see the crate docs and [`crate::chain`]; `Pixels` is the paper's form; the
     /// one-step tracked reward used `Log { floor_px: 10, closed_px: 0 }`).
@@ -191,7 +206,9 @@ pub struct ObjectiveConfig {
     /// the reward does not move the selection there. The cross-entropy's gradient on a score
     /// is `½α_fit(q_j − g_j)`: large for the best-credited candidate exactly when it is
     /// unlikely. Default true since session 9, for kernels without a line role
-    /// ([`ObjectiveConfig::for_kernel`]; measured in the crate docs).
+    /// ([`ObjectiveConfig::for_kernel`]; measured in the crate docs). Missing from a saved
+    /// configuration it reads as false: such a file was written before the term existed.
+    #[serde(default)]
     pub credit_fit: bool,
     /// Also fit kernels with a line role (l2l, p2l) to their credits. Default false: on
     /// Insertion l2l, whose credit does not rank its truth first, the fit lowered random-target
@@ -209,6 +226,8 @@ impl Default for ObjectiveConfig {
         Self {
             reward_form: RewardForm::Chained,
             still_lost_px: 0.0,
+            cover_reanchor_px: 0.5,
+            cover_reanchor_lines: false,
             error_scale: ErrorScale::Log { floor_px: 1.0, closed_px: 12.0 },
             beta: Some(1.0),
             top_p: 10,
@@ -249,15 +268,25 @@ impl Default for ObjectiveConfig {
 pub const FITTED_CLOSED_PX: f64 = 4.0;
 
 impl ObjectiveConfig {
+    /// The rules the chained tracks follow ([`crate::chain::chained_norms`]).
+    pub fn track_rules(&self) -> crate::chain::TrackRules {
+        crate::chain::TrackRules { still_lost_px: self.still_lost_px, cover_reanchor_px: self.cover_reanchor_px }
+    }
+
     /// The settings a `kind` kernel whose nodes come from `source` trains with: for a fitted
     /// target ([`crate::skill::PointSource::fitted_nodes`]) the closure tolerance is at most
     /// [`FITTED_CLOSED_PX`]; a kernel with a line role gets the credit fit only with
-    /// [`ObjectiveConfig::credit_fit_lines`].
+    /// [`ObjectiveConfig::credit_fit_lines`], and re-anchors the cover check
+    /// ([`ObjectiveConfig::cover_reanchor_px`]) only with
+    /// [`ObjectiveConfig::cover_reanchor_lines`].
     pub fn for_kernel(&self, kind: vgs_geometry::KernelKind, source: crate::skill::PointSource) -> Self {
         let mut out = self.for_source(source);
         let has_line = kind.spec().has_role(vgs_geometry::kernel::Primitive::Line);
         if has_line && !self.credit_fit_lines {
             out.credit_fit = false;
+        }
+        if has_line && !self.cover_reanchor_lines {
+            out.cover_reanchor_px = 0.0;
         }
         out
     }
@@ -284,6 +313,7 @@ impl ObjectiveConfig {
             && finite_nonneg(self.alpha_gcr)
             && finite_nonneg(self.alpha_consistency)
             && finite_nonneg(self.still_lost_px)
+            && finite_nonneg(self.cover_reanchor_px)
             && finite_nonneg(self.gamma_closure)
             && finite_pos(self.closure_epsilon)
             && self.closure_window >= 1
@@ -707,6 +737,25 @@ pub(crate) mod tests {
         // The closure tolerance still follows the source.
         let ellipses = ObjectiveConfig::default().for_kernel(KernelKind::P2c, PointSource::KeypointsEllipses);
         assert_eq!(ellipses.error_scale, ErrorScale::Log { floor_px: 1.0, closed_px: FITTED_CLOSED_PX });
+    }
+
+    /// The cover check re-anchors on point kernels only, unless line kernels are asked for;
+    /// the rules handed to the tracks carry both chain settings.
+    #[test]
+    fn cover_reanchoring_skips_line_kernels_by_default() {
+        use crate::skill::PointSource;
+        let config = ObjectiveConfig { still_lost_px: 2.0, ..ObjectiveConfig::default() };
+        let reanchor = |c: &ObjectiveConfig, kind: KernelKind| c.for_kernel(kind, PointSource::Keypoints).track_rules();
+        let point = reanchor(&config, KernelKind::P2p);
+        assert_eq!(point, crate::chain::TrackRules { still_lost_px: 2.0, cover_reanchor_px: 0.5 });
+        assert_eq!(reanchor(&config, KernelKind::P2c).cover_reanchor_px, 0.5);
+        assert_eq!(reanchor(&config, KernelKind::L2l).cover_reanchor_px, 0.0);
+        assert_eq!(reanchor(&config, KernelKind::P2l).cover_reanchor_px, 0.0);
+        let lines = ObjectiveConfig { cover_reanchor_lines: true, ..config.clone() };
+        assert_eq!(reanchor(&lines, KernelKind::L2l).cover_reanchor_px, 0.5);
+        let off = ObjectiveConfig { cover_reanchor_px: 0.0, cover_reanchor_lines: true, ..config };
+        assert_eq!(reanchor(&off, KernelKind::P2p).cover_reanchor_px, 0.0);
+        assert!(ObjectiveConfig { cover_reanchor_px: -1.0, ..ObjectiveConfig::default() }.validate().is_err());
     }
 
     /// Maximising J raises the relevance of the candidate whose error decreases.

@@ -345,14 +345,34 @@ pub fn train(
     if let (true, Some(dir)) = (options.resume, options.dir) {
         if let Some((saved, tensors)) = read_checkpoint(dir)? {
             // Compared as settings, not as JSON text: a checkpoint written before a setting
-            // existed reads it as its default.
-            let same_config = serde_json::from_value::<TrainConfig>(saved.config.clone()).is_ok_and(|c| c == *config);
-            let same_front = saved.front_end.is_null()
-                || serde_json::from_value::<FrontEndConfig>(saved.front_end.clone()).is_ok_and(|f| f == *front);
-            if !same_config || !same_front || saved.betas.len() != kernel_count {
+            // existed reads it as that setting's value for such files (its serde default:
+            // the behaviour before the setting, e.g. no credit fit).
+            let saved_config = serde_json::from_value::<TrainConfig>(saved.config.clone());
+            let saved_front = serde_json::from_value::<FrontEndConfig>(saved.front_end.clone());
+            let mut differing = match &saved_config {
+                Ok(c) if c == config => vec![],
+                Ok(c) => differing_settings("", &settings_json(c)?, &settings_json(config)?),
+                Err(e) => vec![format!("its configuration does not read ({e})")],
+            };
+            if !saved.front_end.is_null() {
+                match &saved_front {
+                    Ok(f) if f == front => {}
+                    Ok(f) => {
+                        differing.extend(differing_settings("front end ", &settings_json(f)?, &settings_json(front)?))
+                    }
+                    Err(e) => differing.push(format!("its front end does not read ({e})")),
+                }
+            }
+            if saved.betas.len() != kernel_count {
+                differing.push(format!("{} kernels, this skill has {kernel_count}", saved.betas.len()));
+            }
+            if !differing.is_empty() {
                 return Err(LearnError::Checkpoint {
                     path: dir.join(crate::checkpoint::STATE_FILE),
-                    message: "it was written by a run with another configuration, front end or skill".into(),
+                    message: format!(
+                        "it was written by a run with another configuration, front end or skill: {}",
+                        differing.join("; ")
+                    ),
                 });
             }
             model.assign(&model_tensors(&tensors), &dir.join(&saved.weights))?;
@@ -526,6 +546,35 @@ pub fn train(
     Ok(TrainOutcome { model, kernels: reports, stopped })
 }
 
+/// `value` as JSON, for [`differing_settings`].
+fn settings_json(value: &impl serde::Serialize) -> Result<serde_json::Value> {
+    serde_json::to_value(value).map_err(|e| LearnError::InvalidConfig(e.to_string()))
+}
+
+/// The settings that differ between a checkpoint's (`saved`) and this run's (`asked`) JSON,
+/// as `path (checkpoint X, this run Y)`, objects compared key by key (`prefix` names the side).
+fn differing_settings(prefix: &str, saved: &serde_json::Value, asked: &serde_json::Value) -> Vec<String> {
+    fn walk(path: &str, saved: &serde_json::Value, asked: &serde_json::Value, out: &mut Vec<String>) {
+        match (saved, asked) {
+            (serde_json::Value::Object(a), serde_json::Value::Object(b)) => {
+                let mut keys: Vec<&String> = a.keys().chain(b.keys()).collect();
+                keys.sort();
+                keys.dedup();
+                let null = serde_json::Value::Null;
+                for key in keys {
+                    let inner = if path.is_empty() { key.clone() } else { format!("{path}.{key}") };
+                    walk(&inner, a.get(key).unwrap_or(&null), b.get(key).unwrap_or(&null), out);
+                }
+            }
+            (a, b) if a != b => out.push(format!("{path} (checkpoint {a}, this run {b})")),
+            _ => {}
+        }
+    }
+    let mut out = vec![];
+    walk("", saved, asked, &mut out);
+    out.into_iter().map(|d| format!("{prefix}{d}")).collect()
+}
+
 /// Per transition of a `kind` kernel, the tracked per-candidate changes ([`crate::motion`],
 /// or [`crate::chain`] for [`RewardForm::Chained`]).
 fn tracked_changes(
@@ -546,7 +595,7 @@ fn tracked_changes(
     let klt = vgs_vision::KltConfig::default();
     let norms = match form {
         RewardForm::Chained => {
-            crate::chain::chained_norms(kind, frames, &demo.grays, pairs, &klt, config.still_lost_px)
+            crate::chain::chained_norms(kind, frames, &demo.grays, pairs, &klt, &config.track_rules())
         }
         _ => crate::motion::tracked_norms(kind, frames, &demo.grays, pairs, &klt),
     };

@@ -121,21 +121,35 @@ fn resume_gives_the_same_model_as_an_uninterrupted_run() {
     )
     .unwrap_err();
     assert!(err.to_string().contains("another configuration"), "{err}");
+    assert!(err.to_string().contains("learning_rate (checkpoint 0.001, this run 0.5)"), "{err}");
     // So is one of another front end (patches standardised in one, not in the other).
     let mut standardised = front.clone();
     standardised.patch.standardise = !front.patch.standardise;
     let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
     let err = train(&skill(), &standardised, demo, &config(), options).unwrap_err();
     assert!(err.to_string().contains("front end"), "{err}");
-    // A checkpoint written before a setting existed (no `from_start` in its configuration, no
-    // front end) still resumes: the missing setting reads as its default.
+    // A checkpoint written before a setting existed (no `from_start`, credit fit or cover
+    // re-anchoring in its configuration, no front end) reads each as it was then: the
+    // default for `from_start` (off), off for the other two. So a run with today's defaults
+    // is refused, naming the two settings, and one that turns both off resumes.
     let path = dir.path().join(vgs_learn::checkpoint::STATE_FILE);
     let mut json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     json["config"].as_object_mut().unwrap().remove("from_start").unwrap();
+    let objective = json["config"]["objective"].as_object_mut().unwrap();
+    objective.remove("credit_fit").unwrap();
+    objective.remove("cover_reanchor_px").unwrap();
     json.as_object_mut().unwrap().remove("front_end").unwrap();
     std::fs::write(&path, serde_json::to_string(&json).unwrap()).unwrap();
     let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
-    let old = train(&skill(), &front, demo, &config(), options).unwrap();
+    let err = train(&skill(), &front, demo, &config(), options).unwrap_err().to_string();
+    assert!(err.contains("objective.credit_fit (checkpoint false, this run true)"), "{err}");
+    assert!(err.contains("objective.cover_reanchor_px (checkpoint 0.0, this run 0.5)"), "{err}");
+    assert!(!err.contains("from_start") && !err.contains("front end learning"), "{err}");
+    let mut then = config();
+    then.objective.credit_fit = false;
+    then.objective.cover_reanchor_px = 0.0;
+    let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
+    let old = train(&skill(), &front, demo, &then, options).unwrap();
     assert_eq!(weights(&old.model), weights(&full.model));
 }
 
