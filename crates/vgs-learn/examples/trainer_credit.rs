@@ -120,13 +120,9 @@ fn probe(
         println!("candidate {c}, |E| {:.1}: backward |E| over gaps 1, 5, …, 45: {}", f.norms[c], row.join(" "));
         for &i in f.candidate(c).unwrap_or(&[]) {
             let p = f.points[i as usize];
-            let end = back.reach(n - 1 - t, i as usize, n - 1 - (t - 45)).map(|(s, _)| n - 1 - s);
-            println!(
-                "  point ({:.0}, {:.0}): followed back to frame {}",
-                p.x,
-                p.y,
-                end.map_or("-".into(), |e| e.to_string())
-            );
+            let end = back.reach(n - 1 - t, i as usize, n - 1 - (t - 45));
+            let end = end.map_or("-".into(), |(s, q)| format!("{}, at ({:.0}, {:.0})", n - 1 - s, q.x, q.y));
+            println!("  point ({:.0}, {:.0}): followed back to frame {end}", p.x, p.y);
         }
     }
 }

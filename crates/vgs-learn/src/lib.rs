@@ -690,6 +690,73 @@
 //!   took a second pass over the deviations (the same value to rounding); every other run
 //!   used the one-pass build of this commit.
 //!
+//! **Session 10: a resting point is checked for cover where KLT has it; Insertion p2p learns
+//! its demo's goal frames on every seed.** (`--example sorting -- insertion 400` / `-- rim
+//! 400`, full 5 + 5 protocol, session 8's machine; random-target Acc, mean of the five
+//! videos, per weights seed; "before" is the session-9 default, re-run here where marked.)
+//! - *Why goal frames had no credit for the truth* (`PROBE=t --example trainer_credit`: for
+//!   frame `t`'s correct candidates, their backward `‖E‖` over growing gaps and where each
+//!   point's backward track ends). On Rim frame 120 the stylus tip's track ended 3 frames
+//!   back: it rested on its first step, so the cover check compared its window with that
+//!   first one, and while the tip settled along the rim (≈ 0.3 px a frame) the correlation
+//!   fell 0.90 → 0.77 in 5 frames. Every goal-frame track of a part at rest against a
+//!   static edge ended so, and the truth's backward credit there was 0. Re-anchoring
+//!   ([`objective::ObjectiveConfig::cover_reanchor_px`], [`chain`]) takes the tip back to
+//!   frame 97.
+//! - Learned, over four weights seeds:
+//!
+//!   | | seed 0 | seed 1 | seed 2 | seed 3 | mean |
+//!   |---|---|---|---|---|---|
+//!   | Insertion p2p, before | 77.9 % | 52.5 % | 60.9 % | 83.1 % | 68.6 % |
+//!   | Insertion p2p, **re-anchored at 0.5 px (the default now)** | 80.3 % | 76.9 % | 68.9 % | 89.1 % | **78.8 %** |
+//!   | Rim, before (seed 0 re-run here: the same 36.0 %) | 36.0 % | 58.4 % | 55.3 % | 56.0 % | 51.4 % |
+//!   | Rim, **the default now** | 56.8 % | 56.5 % | 55.7 % | 53.9 % | **55.7 %** |
+//!
+//!   Per video, Insertion p2p: seed 0 100, 84.0, 57.3, 77.3, 82.7 %; seed 1 86.7, 98.0, 63.3,
+//!   39.3, 97.3 %; seed 2 100, 42.7, 32.0, 74.0, 96.0 %; seed 3 100, 79.3, 98.7, 81.3,
+//!   86.0 %. Every seed gains (by 2.4–24.4 points), and the demo is learned on all 150 frames
+//!   on every seed (`demo hits` 10 of 10 per 10 frames; before, frames 100–149 were partly
+//!   lost on seeds 0–2). Background: 5.3, 3.7, 4.4, 8.4 % (before 0.9, 2.7, 3.5, 0 %; 38.7 %
+//!   on background 12 with seed 3). The misses left: on random-target 23 (seed 2) 102 of 150
+//!   top-1s touch the tip's region but not the opening's; on 22 (seed 2) 29 touch both
+//!   regions without being correct.
+//!   Rim per video: seed 0 56.0, 62.7, 54.0, 53.3, 58.0 %; seed 1 56.0, 77.3, 54.0, 53.3,
+//!   42.0 %; seed 2 56.7, 58.0, 54.7, 50.7, 58.7 %; seed 3 56.0, 58.0, 48.0, 50.0, 57.3 %:
+//!   no video falls to the ≈ 0–11 % mode any more, but none passes ≈ 60 % except one, and the
+//!   demo's frames 90–149 are still lost (`demo hits` 0). Background 0.1, 4.0, 8.8, 14.9 %
+//!   (before 0, 0.5, 15.1, 8.7 %).
+//! - *Why Rim still stops at the contact.* After re-anchoring the tip's backward track from
+//!   frame 120 ends at frame 97, where the tip crosses the rim's dark edge: KLT reports it
+//!   untracked there whatever the forward–backward tolerance (1–3 px), the detection rescue
+//!   radius (3 px) or the residual limit (0.15); a 9 × 9 window follows it to frame 75 but
+//!   to the wrong place. The ellipse's nodes stop at frames 114–119: the re-fitted ellipse's
+//!   nodes slide along it while the stylus covers the rim, and the 3 px snap fails. Moving a
+//!   node onto the next frame's nearest conic instead (tried, not kept) took three of the
+//!   five back 45 frames, not the tip. Stitching a backward track that ends to a forward one
+//!   that ends beside it would join the tip to the rim points it covers (the forward tracks
+//!   ending there began at frames 0–1), so it was not tried.
+//! - *l2l keeps the first-window check* ([`objective::ObjectiveConfig::cover_reanchor_lines`],
+//!   off): re-anchored, its random-target fell from 19.3 to 4.5 % (seed 0) and from 36.9 to
+//!   28.1 % (seed 2), its background from 17.9 to 0 % (seed 0). With this commit weights
+//!   seed 0 gives session 8's l2l figures to the digit (background 36.0, 0, 53.3, 0, 0 %,
+//!   random-target 7.3, 30.7, 0, 58.0, 0.7 %) and the p2p figures of the table. Edge (p2l, a
+//!   line role: plain patches, no credit fit, no re-anchoring) is still 0 % on all four
+//!   QUICK videos (seed 0; demo 0 %, conAcc 0.46 / 0.87).
+//! - *Sorting* (QUICK, seed 0): 0, 0, 0, 3.3 % (before 0, 0, 0.7, 0 %). Its own training
+//!   credit (`STEP=5 --example trainer_credit -- sorting`) ranks the truth 9th–38th on the
+//!   first frames of transitions 0–75 and 2nd only on 80–85; the truth's credit there is at
+//!   most 2.0 against 2.1–2.6 for its rivals: points on the table's far edge where the arm
+//!   crosses it (they slide along the edge as the arm moves), the tray's far corner with hand
+//!   or block points arriving beside it, and slot corners with block points that pass them.
+//!   Keeping a covered still point in place instead of ending its track (tried, not kept)
+//!   moved no rank by more than a few places.
+//! - *Resuming a checkpoint written before a setting existed* now reads the setting as it
+//!   was then (credit fit and re-anchoring off; their serde defaults), not as today's
+//!   default, and a refused resume names each differing setting (`objective.credit_fit
+//!   (checkpoint false, this run true)`). `vgs learn --no-cover-reanchor --resume` continues
+//!   a checkpoint from session 9; one from before needs `--no-credit-fit --plain-patches`
+//!   too (its front end was not recorded, so the patches cannot be checked).
+//!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
 //! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test
