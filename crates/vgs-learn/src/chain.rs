@@ -401,11 +401,15 @@ mod tests {
     use super::*;
     use image::Luma;
 
-    /// The objective's default rules, and their re-anchoring distance.
+    /// The objective's default rules.
     fn rules() -> TrackRules {
         crate::objective::ObjectiveConfig::default().track_rules()
     }
-    const REANCHOR: f64 = 0.5;
+
+    /// Their re-anchoring distance.
+    fn reanchor() -> f64 {
+        rules().cover_reanchor_px
+    }
 
     /// Frame `t` (160 × 130): a 20 × 20 bright square moving 6 px a frame (rows 20–40, from
     /// x 10); a static grey patch (x 60–66, y 100–106) with a static bar just above it that
@@ -453,7 +457,7 @@ mod tests {
         // The covered track ends at the last frame its window still matched the first, in place.
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
         let order: Vec<usize> = (0..8).collect();
-        let tracks = Tracks::build(&frames, &grays, &pyramids, &order, 7, &KltConfig::default(), REANCHOR);
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &order, 7, &KltConfig::default(), reanchor());
         let (last, at) = tracks.reach(0, 2, 7).unwrap();
         assert!((2..7).contains(&last), "the covered track reached frame {last}");
         assert!(nalgebra::distance(&at, &Point2::new(60.0, 100.0)) < 0.5, "covered point moved to {at:?}");
@@ -490,12 +494,12 @@ mod tests {
         let c = frame(vec![]);
         let frames = [&a, &b, &c];
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
-        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 2, &KltConfig::default(), REANCHOR);
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 2, &KltConfig::default(), reanchor());
         assert_eq!(tracks.members[1][0].0, tracks.members[0][0].0, "joined the moving corner's track");
         assert!((tracks.members[1][0].1[0] - 0.5).abs() < 0.3);
         assert_ne!(tracks.members[1][1].0, tracks.members[0][1].0, "4 px away: a new track");
         // With a horizon of 0 no track is followed past its own frame: nothing to join.
-        let unfollowed = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 0, &KltConfig::default(), REANCHOR);
+        let unfollowed = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 0, &KltConfig::default(), reanchor());
         assert_ne!(unfollowed.members[1][0].0, unfollowed.members[0][0].0);
         assert_eq!(unfollowed.reach(0, 0, 2).map(|r| r.0), Some(0));
         // The joined detection is followed on with its offset: frame 2's corner is at 22.
@@ -522,7 +526,7 @@ mod tests {
         let d = fitted(vec![], 0);
         let frames = [&a, &b, &c, &d];
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
-        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2, 3], 3, &KltConfig::default(), REANCHOR);
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2, 3], 3, &KltConfig::default(), reanchor());
         // The keypoint rides the square to frame 3 (x 28).
         let (last, at) = tracks.reach(0, 0, 3).unwrap();
         assert_eq!(last, 3);
@@ -563,7 +567,7 @@ mod tests {
                 }],
                 members: vec![],
             };
-            tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), REANCHOR);
+            tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), reanchor());
             assert_eq!(tracks.tracks[0].alive, alive);
             assert_eq!(tracks.tracks[0].positions.len(), if alive { 3 } else { 2 });
         }
@@ -581,7 +585,7 @@ mod tests {
             }],
             members: vec![],
         };
-        tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), REANCHOR);
+        tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), reanchor());
         assert_eq!(tracks.tracks[0].template.as_deref(), Some(window(&grays[0], &far).as_slice()));
     }
 
@@ -599,7 +603,7 @@ mod tests {
         let corner = Point2::new(16.0, 20.0);
         let far = Point2::new(120.0, 60.0);
         for (start, reanchor_px, alive) in
-            [(corner, 0.0, false), (corner, REANCHOR, true), (far, 0.0, false), (far, REANCHOR, false)]
+            [(corner, 0.0, false), (corner, reanchor(), true), (far, 0.0, false), (far, reanchor(), false)]
         {
             let mut tracks = Tracks {
                 tracks: vec![Track {

@@ -725,6 +725,18 @@
 //!   no video falls to the ≈ 0–11 % mode any more, but none passes ≈ 60 % except one, and the
 //!   demo's frames 90–149 are still lost (`demo hits` 0). Background 0.1, 4.0, 8.8, 14.9 %
 //!   (before 0, 0.5, 15.1, 8.7 %).
+//! - *Re-anchoring at 0.25 px* (`REANCHOR=0.25`): Insertion p2p 67.9, 78.1, 73.9, 99.3 %
+//!   (79.8 % mean; seed 3 100, 99.3, 98.7, 99.3, 99.3 %), background 8.4, 5.7, 3.2, 5.7 %:
+//!   level with 0.5 px within the seed noise, so 0.5 px stays. A single seed can now pass the
+//!   bar; the spread between seeds (68–99 %) is what keeps the mean below it. Neither the
+//!   `oracle` line (Σ r of the trained top-1 on the demo, 5.55–5.95) nor the final objective
+//!   (`J` −2.5 to −5.0) orders these eight runs by their test Acc, so neither can choose
+//!   among restarts without labels.
+//! - *A heavier credit fit* (`CREDITFIT=α`, with re-anchoring): Insertion p2p α = 3 92.8,
+//!   85.2, 54.4, 99.5 % (83.0 %), α = 5 78.4, 82.3, 55.2, 98.9 % (78.7 %), against α = 1's
+//!   78.8 %; Rim at α = 3 55.7, 56.5, 56.0, 50.0 % (54.6 %, background 1.2, 4.1, 18.0,
+//!   6.9 %). The paired change at α = 3 (+12.5, +8.3, −14.5, +10.4 points) is well inside
+//!   the seed noise, so α stays 1.
 //! - *Why Rim still stops at the contact.* After re-anchoring the tip's backward track from
 //!   frame 120 ends at frame 97, where the tip crosses the rim's dark edge: KLT reports it
 //!   untracked there whatever the forward–backward tolerance (1–3 px), the detection rescue
