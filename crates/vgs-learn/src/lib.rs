@@ -731,7 +731,13 @@
 //!   bar; the spread between seeds (68–99 %) is what keeps the mean below it. Neither the
 //!   `oracle` line (Σ r of the trained top-1 on the demo, 5.55–5.95) nor the final objective
 //!   (`J` −2.5 to −5.0) orders these eight runs by their test Acc, so neither can choose
-//!   among restarts without labels.
+//!   among restarts without labels. *An ensemble needs no choice:* `--example ensemble --
+//!   insertion 0,1,2,3` (each seed's network reproduces its figures above to the digit; the
+//!   candidate with the largest relevance summed over the four) gives random-target 100,
+//!   99.3, 81.3, 68.0, 96.0 % (**88.9 %**, against 78.8 % for the members' mean and 89.1 %
+//!   for the best member), background 0, 20.0, 2.7, 0, 3.3 %. Each member trained in ≈ 44 s
+//!   there (2 threads, p2p only). Four networks would cost ≈ 4 × 3.9 ms of inference per
+//!   frame (≈ 51 fps with the front end's 4.0 ms, under the 60 fps budget); three, ≈ 64 fps.
 //! - *A heavier credit fit* (`CREDITFIT=α`, with re-anchoring): Insertion p2p α = 3 92.8,
 //!   85.2, 54.4, 99.5 % (83.0 %), α = 5 78.4, 82.3, 55.2, 98.9 % (78.7 %), against α = 1's
 //!   78.8 %; Rim at α = 3 55.7, 56.5, 56.0, 50.0 % (54.6 %, background 1.2, 4.1, 18.0,
