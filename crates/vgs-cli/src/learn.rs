@@ -40,9 +40,9 @@ pub struct LearnArgs {
     #[arg(long)]
     pub(crate) no_credit_fit: bool,
     /// Check still points for cover against the window where they first rested only, as
-    /// before session 10 (`ObjectiveConfig::cover_reanchor_px` = 0; by default the window is
-    /// taken again once KLT has moved the point 0.5 px). Also what resumes a checkpoint
-    /// written before session 10.
+    /// before session 10 (`ObjectiveConfig::cover_reanchor_px` = 0; by default, once KLT has
+    /// moved such a point 0.5 px and its window still matches, that window is checked next).
+    /// Also what resumes a checkpoint written before session 10.
     #[arg(long)]
     pub(crate) no_cover_reanchor: bool,
     /// Plain patches instead of patches standardised per channel (`PatchConfig::standardise`,

@@ -38,7 +38,9 @@ fn main() {
             &demo.grays,
             &pairs,
             &klt,
-            &vgs_learn::objective::ObjectiveConfig::default().track_rules(),
+            &vgs_learn::objective::ObjectiveConfig::default()
+                .for_kernel(skill.kernels[0].kind, skill.kernels[0].source)
+                .track_rules(),
         )
     } else {
         tracked_norms(skill.kernels[0].kind, &frames, &demo.grays, &pairs, &klt)

@@ -11,7 +11,8 @@
 //! `common::front_end_from_knobs`; `PROBE=t`: instead, for up to four correct candidates of
 //! frame `t`, their backward chained `‖E‖` over gaps 1, 5, …, 45 and the frame where each of
 //! their points' backward tracks ends — which point's track stops a goal frame's credit;
-//! `REANCHOR=d`: `ObjectiveConfig::cover_reanchor_px`).
+//! `REANCHOR=d`: `ObjectiveConfig::cover_reanchor_px`, which kernels with a line role
+//! ignore, as in training).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd};

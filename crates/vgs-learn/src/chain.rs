@@ -14,15 +14,21 @@
 //!   (normalised cross-correlation below [`COVERED_NCC`]) something has moved over it, and the
 //!   track ends there instead of following the intruder. Moving points are not checked: the
 //!   background behind a carried part changes by design.
-//! * **A resting point that KLT moves is checked where it is** (session 10,
-//!   [`TrackRules::cover_reanchor_px`], 0.5 px). A point still on its first step may belong to
+//! * **A resting point that KLT moves is re-anchored** (session 10,
+//!   [`TrackRules::cover_reanchor_px`], 0.5 px). A point that was still on its first step may belong to
 //!   a part that rests and then moves on, or that settles slowly against a static edge: a
 //!   stylus tip arriving on the rim, a pen tip entering the cap, the same points followed
 //!   backwards from the demo's goal. Its window then drifts off the first one by ≈ 0.3 px a
 //!   frame, and the first-window check ended such tracks within 4–5 frames (Rim, frames
 //!   100–117: the tip's correlation fell 0.90 → 0.77 while it moved 1.5 px). So once KLT has
-//!   moved a point more than that distance from where its window was taken, the window is
-//!   taken again there; a point KLT leaves in place is still compared with where it rested.
+//!   moved a point more than that distance from where its window was taken, and its window
+//!   there still matches, the window is taken again there: a slow drift is followed in
+//!   half-pixel steps, each checked. Every step is still checked against the last window
+//!   taken, so a part that slides over a static point and starts to drag it ends the track
+//!   at the first step whose window no longer matches where the point rested, and a point
+//!   KLT leaves in place is compared with where it rested. (A first build took the window
+//!   again *before* the check, so a step that moved the point was never checked; found in
+//!   review, measured in the crate docs.)
 //!   Measured in training (the crate docs, session 10).
 //! * Errors below a closure tolerance count as closed ([`crate::objective::ErrorScale::Log`]'s
 //!   `closed_px`): detected corners of two parts in contact stay ≈ 10 px apart, and a pair that
@@ -106,9 +112,10 @@ struct Track {
     /// The pass's frame index of `positions[0]`.
     first: usize,
     positions: Vec<Point2<f64>>,
-    /// The window the cover check compares with (only for points still on their first step):
-    /// the first frame's, re-taken where the point is whenever KLT has moved it more than
-    /// [`TrackRules::cover_reanchor_px`] from where it was taken.
+    /// The window the cover check compares with (only for points that were still on their
+    /// first step): the first frame's, taken again where the point is whenever KLT has moved
+    /// it more than [`TrackRules::cover_reanchor_px`] from where it was taken and the check
+    /// there passed.
     template: Option<Vec<f64>>,
     /// Where `template` was taken.
     anchor: Point2<f64>,
@@ -239,18 +246,19 @@ impl Tracks {
                 track.template = Some(window(&grays[from], &track.positions[0]));
                 track.anchor = track.positions[0];
             }
-            if reanchor_px > 0.0 && track.template.is_some() && nalgebra::distance(&p, &track.anchor) > reanchor_px {
-                // KLT moved it: it is settling or starting to move, not covered where it
-                // rests. Its window is compared from here on (module docs).
-                track.template = Some(window(&grays[to], &p));
-                track.anchor = p;
-            }
             if let Some(template) = &track.template {
                 if ncc(template, &window(&grays[to], &p)) < COVERED_NCC {
                     track.alive = false;
                     track.ended = true;
                     continue;
                 }
+            }
+            if reanchor_px > 0.0 && track.template.is_some() && nalgebra::distance(&p, &track.anchor) > reanchor_px {
+                // KLT moved it and its window still matches: it is settling or starting to
+                // move, not covered where it rested. Its window here is what later steps must
+                // match (module docs).
+                track.template = Some(window(&grays[to], &p));
+                track.anchor = p;
             }
             track.positions.push(p);
         }
@@ -589,43 +597,80 @@ mod tests {
         assert_eq!(tracks.tracks[0].template.as_deref(), Some(window(&grays[0], &far).as_slice()));
     }
 
-    /// Re-anchoring: a track with a template (it rested on its first step) whose window no
-    /// longer matches it, but which KLT moves 6 px (the moving square's corner, frame 1 → 2):
-    /// with `cover_reanchor_px` 0 the cover check ends it; with re-anchoring the window is
-    /// taken again where KLT put it and the track goes on. One that KLT leaves in place is
-    /// still checked against its old window and ends either way.
+    /// A templated track (it rested on its first step) at `start`, its template `template`.
+    fn resting(start: Point2<f64>, template: Vec<f64>) -> Tracks {
+        Tracks {
+            tracks: vec![Track {
+                first: 0,
+                positions: vec![start, start],
+                template: Some(template),
+                anchor: start,
+                alive: true,
+                ended: false,
+                last_member: 0,
+                fitted: false,
+            }],
+            members: vec![],
+        }
+    }
+
+    /// Re-anchoring: the moving square's corner, resting until frame 1 (its template is its
+    /// window there), which KLT moves 6 px into frame 2. Its window there matches, so it goes
+    /// on; with re-anchoring that window becomes its template, without it the first one
+    /// stays. A track whose window no longer matches its template ends either way, whether
+    /// KLT moves it (a stale template on the corner) or leaves it in place.
     #[test]
-    fn a_track_that_klt_moves_is_checked_where_it_is() {
+    fn a_track_that_klt_moves_is_checked_and_then_re_anchored() {
         let grays: Vec<GrayImage> = (0..3).map(scene).collect();
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
         let next = frame(vec![]);
-        let stale = window(&grays[0], &Point2::new(30.0, 40.0));
         let corner = Point2::new(16.0, 20.0);
-        let far = Point2::new(120.0, 60.0);
-        for (start, reanchor_px, alive) in
-            [(corner, 0.0, false), (corner, reanchor(), true), (far, 0.0, false), (far, reanchor(), false)]
-        {
-            let mut tracks = Tracks {
-                tracks: vec![Track {
-                    first: 0,
-                    positions: vec![start, start],
-                    template: Some(stale.clone()),
-                    anchor: start,
-                    alive: true,
-                    ended: false,
-                    last_member: 0,
-                    fitted: false,
-                }],
-                members: vec![],
-            };
+        let rested = window(&grays[1], &corner);
+        for reanchor_px in [0.0, reanchor()] {
+            let mut tracks = resting(corner, rested.clone());
             tracks.advance(1, 2, &next, &grays, &pyramids, &KltConfig::default(), reanchor_px);
             let track = &tracks.tracks[0];
-            assert_eq!(track.alive, alive, "from {start:?}, re-anchoring {reanchor_px}");
-            if alive {
-                let at = track.positions[2];
-                assert!(nalgebra::distance(&at, &Point2::new(22.0, 20.0)) < 0.7, "{at:?}");
-                assert_eq!(track.anchor, at);
-                assert_eq!(track.template.as_deref(), Some(window(&grays[2], &at).as_slice()));
+            assert!(track.alive, "re-anchoring {reanchor_px}");
+            let at = track.positions[2];
+            assert!(nalgebra::distance(&at, &Point2::new(22.0, 20.0)) < 0.7, "{at:?}");
+            let (anchor, template) =
+                if reanchor_px > 0.0 { (at, window(&grays[2], &at)) } else { (corner, rested.clone()) };
+            assert_eq!(track.anchor, anchor);
+            assert_eq!(track.template.as_deref(), Some(template.as_slice()));
+        }
+        let stale = window(&grays[0], &Point2::new(30.0, 40.0));
+        for start in [corner, Point2::new(120.0, 60.0)] {
+            let mut tracks = resting(start, stale.clone());
+            tracks.advance(1, 2, &next, &grays, &pyramids, &KltConfig::default(), reanchor());
+            assert!(!tracks.tracks[0].alive, "from {start:?}");
+        }
+    }
+
+    /// A moved step is still a cover check: the same corner, KLT following the square into
+    /// frame 2 (its pyramids are the plain scene's), but in the frame the cover check reads a
+    /// bright bar lies across the top of its window, as an arriving part would: the window no
+    /// longer matches the one where it rested, and the track ends there, re-anchored or not.
+    #[test]
+    fn a_moved_track_whose_window_changes_ends() {
+        let plain: Vec<GrayImage> = (0..3).map(scene).collect();
+        let pyramids: Vec<Pyramid> = plain.iter().map(|g| Pyramid::new(g, 3)).collect();
+        let mut grays = plain.clone();
+        for x in 10..40 {
+            for y in 14..19 {
+                grays[2].put_pixel(x, y, Luma([220]));
+            }
+        }
+        let corner = Point2::new(16.0, 20.0);
+        let followed = crate::motion::follow(&[corner], &[], &pyramids[1], &pyramids[2], &KltConfig::default());
+        let moved = followed[0].map(|p| nalgebra::distance(&p, &corner));
+        assert!(moved.is_some_and(|d| d > reanchor()), "KLT must move it for this test: {moved:?}");
+        let rested = window(&plain[1], &corner);
+        for (frames, alive) in [(&plain, true), (&grays, false)] {
+            for reanchor_px in [0.0, reanchor()] {
+                let mut tracks = resting(corner, rested.clone());
+                tracks.advance(1, 2, &frame(vec![]), frames, &pyramids, &KltConfig::default(), reanchor_px);
+                assert_eq!(tracks.tracks[0].alive, alive);
+                assert_eq!(tracks.tracks[0].positions.len(), if alive { 3 } else { 2 });
             }
         }
     }

@@ -109,8 +109,9 @@
 //!   off): a goal-state signal that learned no better (session 9).
 //! * **the cover check re-anchored, the default since session 10 for kernels without a line
 //!   role** ([`objective::ObjectiveConfig::cover_reanchor_px`], 0.5 px; `vgs learn
-//!   --no-cover-reanchor` leaves it out; [`chain`]): a point that rested on its first step is
-//!   compared with the window where KLT has it once KLT moved it, not with the first one. The
+//!   --no-cover-reanchor` leaves it out; [`chain`]): once KLT has moved a point that rested
+//!   on its first step more than 0.5 px and the cover check there passed, its window there
+//!   replaces the first one. The
 //!   first-window check ended the tracks of parts that come to rest against a static edge —
 //!   the tip entering the cap, the stylus on the rim — so the demo's goal frames had no
 //!   credit for the truth. Over weights seeds 0–3 it raised random-target Acc on Insertion
@@ -690,7 +691,7 @@
 //!   took a second pass over the deviations (the same value to rounding); every other run
 //!   used the one-pass build of this commit.
 //!
-//! **Session 10: a resting point is checked for cover where KLT has it; Insertion p2p learns
+//! **Session 10: a resting point that moves is re-anchored for the cover check; Insertion p2p learns
 //! its demo's goal frames on every seed.** (`--example sorting -- insertion 400` / `-- rim
 //! 400`, full 5 + 5 protocol, session 8's machine; random-target Acc, mean of the five
 //! videos, per weights seed; "before" is the session-9 default, re-run here where marked.)

@@ -122,10 +122,11 @@ pub struct ObjectiveConfig {
     /// change — they are not measured "closed" at the moment something covers them. 0 = off
     /// (the default; see the crate docs for what it measured).
     pub still_lost_px: f64,
-    /// [`RewardForm::Chained`] only: a point still on its first step is checked for cover
-    /// against the window where it rested; once KLT has moved it more than this many pixels
-    /// from there, the window is taken again where it is (it is settling or starting to
-    /// move, like a tip sliding into contact, not covered). Default 0.5 (session 10); 0 = off:
+    /// [`RewardForm::Chained`] only: a point that was still on its first step is checked for
+    /// cover against the window where it rested; once KLT has moved it more than this many
+    /// pixels from there and that check passed, its window there is what later steps are
+    /// checked against (it is settling or starting to move, like a tip sliding into contact,
+    /// not covered). Default 0.5 (session 10); 0 = off:
     /// always the first frame's window (until session 9), which ended the tracks of parts
     /// that come to rest against a static edge, and so gave the demo's goal frames no
     /// credit (see [`crate::chain`]). Missing from a saved configuration it reads as 0: such

@@ -346,12 +346,22 @@ pub fn train(
         if let Some((saved, tensors)) = read_checkpoint(dir)? {
             // Compared as settings, not as JSON text: a checkpoint written before a setting
             // existed reads it as that setting's value for such files (its serde default:
-            // the behaviour before the setting, e.g. no credit fit).
+            // the behaviour before the setting, e.g. no credit fit). A checkpoint without a
+            // whole section (no `objective`) would read that section's current defaults;
+            // every checkpoint written so far has them all.
             let saved_config = serde_json::from_value::<TrainConfig>(saved.config.clone());
             let saved_front = serde_json::from_value::<FrontEndConfig>(saved.front_end.clone());
             let mut differing = match &saved_config {
                 Ok(c) if c == config => vec![],
-                Ok(c) => differing_settings("", &settings_json(c)?, &settings_json(config)?),
+                Ok(c) => {
+                    let named = differing_settings("", &settings_json(c)?, &settings_json(config)?);
+                    // Settings that differ yet serialise alike would name nothing: say so.
+                    if named.is_empty() {
+                        vec!["the configuration".to_string()]
+                    } else {
+                        named
+                    }
+                }
                 Err(e) => vec![format!("its configuration does not read ({e})")],
             };
             if !saved.front_end.is_null() {

@@ -127,7 +127,7 @@ fn resume_gives_the_same_model_as_an_uninterrupted_run() {
     standardised.patch.standardise = !front.patch.standardise;
     let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
     let err = train(&skill(), &standardised, demo, &config(), options).unwrap_err();
-    assert!(err.to_string().contains("front end"), "{err}");
+    assert!(err.to_string().contains("front end patch.standardise (checkpoint"), "{err}");
     // A checkpoint written before a setting existed (no `from_start`, credit fit or cover
     // re-anchoring in its configuration, no front end) reads each as it was then: the
     // default for `from_start` (off), off for the other two. So a run with today's defaults
@@ -144,7 +144,9 @@ fn resume_gives_the_same_model_as_an_uninterrupted_run() {
     let err = train(&skill(), &front, demo, &config(), options).unwrap_err().to_string();
     assert!(err.contains("objective.credit_fit (checkpoint false, this run true)"), "{err}");
     assert!(err.contains("objective.cover_reanchor_px (checkpoint 0.0, this run 0.5)"), "{err}");
-    assert!(!err.contains("from_start") && !err.contains("front end learning"), "{err}");
+    // Those two and nothing else (not `from_start`, not the missing front end).
+    let named = err.split("skill: ").nth(1).unwrap_or_default();
+    assert_eq!(named.split("; ").count(), 2, "{err}");
     let mut then = config();
     then.objective.credit_fit = false;
     then.objective.cover_reanchor_px = 0.0;
