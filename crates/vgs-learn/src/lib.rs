@@ -115,7 +115,7 @@
 //!   first-window check ended the tracks of parts that come to rest against a static edge —
 //!   the tip entering the cap, the stylus on the rim — so the demo's goal frames had no
 //!   credit for the truth. Over weights seeds 0–3 it raised random-target Acc on Insertion
-//!   p2p from 68.6 to 78.8 % (every seed gains) and on Rim from 51.4 to 55.7 %. Measured in
+//!   p2p from 68.6 to 78.8 % (every seed gains) and on Rim from 51.4 to 56.4 %. Measured in
 //!   the session-10 section below.
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
@@ -704,29 +704,41 @@
 //!   static edge ended so, and the truth's backward credit there was 0. Re-anchoring
 //!   ([`objective::ObjectiveConfig::cover_reanchor_px`], [`chain`]) takes the tip back to
 //!   frame 97.
-//! - Learned, over four weights seeds:
+//! - Learned, over four weights seeds. Three builds of the rule: the *first* took the window
+//!   again where KLT put the point *before* checking it, so a step that moved the point was
+//!   never checked (a static point dragged by a passing part would not end; found in
+//!   review); the second compared each moved step with the frame before (not kept); the
+//!   default now checks a moved step against the last window taken and re-anchors only if
+//!   it matched ([`chain`]).
 //!
 //!   | | seed 0 | seed 1 | seed 2 | seed 3 | mean |
 //!   |---|---|---|---|---|---|
 //!   | Insertion p2p, before | 77.9 % | 52.5 % | 60.9 % | 83.1 % | 68.6 % |
-//!   | Insertion p2p, **re-anchored at 0.5 px (the default now)** | 80.3 % | 76.9 % | 68.9 % | 89.1 % | **78.8 %** |
+//!   | — first build | 80.3 % | 76.9 % | 68.9 % | 89.1 % | 78.8 % |
+//!   | — compared with the frame before | 72.5 % | 70.7 % | 67.7 % | 93.1 % | 76.0 % |
+//!   | — **the default now** | 82.5 % | 81.4 % | 61.3 % | 89.9 % | **78.8 %** |
 //!   | Rim, before (seed 0 re-run here: the same 36.0 %) | 36.0 % | 58.4 % | 55.3 % | 56.0 % | 51.4 % |
-//!   | Rim, **the default now** | 56.8 % | 56.5 % | 55.7 % | 53.9 % | **55.7 %** |
+//!   | — first build | 56.8 % | 56.5 % | 55.7 % | 53.9 % | 55.7 % |
+//!   | — **the default now** | 55.6 % | 58.9 % | 56.9 % | 54.3 % | **56.4 %** |
 //!
-//!   Per video, Insertion p2p: seed 0 100, 84.0, 57.3, 77.3, 82.7 %; seed 1 86.7, 98.0, 63.3,
-//!   39.3, 97.3 %; seed 2 100, 42.7, 32.0, 74.0, 96.0 %; seed 3 100, 79.3, 98.7, 81.3,
-//!   86.0 %. Every seed gains (by 2.4–24.4 points), and the demo is learned on all 150 frames
-//!   on every seed (`demo hits` 10 of 10 per 10 frames; before, frames 100–149 were partly
-//!   lost on seeds 0–2). Background: 5.3, 3.7, 4.4, 8.4 % (before 0.9, 2.7, 3.5, 0 %; 38.7 %
-//!   on background 12 with seed 3). The misses left: on random-target 23 (seed 2) 102 of 150
-//!   top-1s touch the tip's region but not the opening's; on 22 (seed 2) 29 touch both
-//!   regions without being correct.
-//!   Rim per video: seed 0 56.0, 62.7, 54.0, 53.3, 58.0 %; seed 1 56.0, 77.3, 54.0, 53.3,
-//!   42.0 %; seed 2 56.7, 58.0, 54.7, 50.7, 58.7 %; seed 3 56.0, 58.0, 48.0, 50.0, 57.3 %:
-//!   no video falls to the ≈ 0–11 % mode any more, but none passes ≈ 60 % except one, and the
-//!   demo's frames 90–149 are still lost (`demo hits` 0). Background 0.1, 4.0, 8.8, 14.9 %
-//!   (before 0, 0.5, 15.1, 8.7 %).
-//! - *Re-anchoring at 0.25 px* (`REANCHOR=0.25`): Insertion p2p 67.9, 78.1, 73.9, 99.3 %
+//!   Per video, Insertion p2p now: seed 0 100, 77.3, 62.7, 92.0, 80.7 %; seed 1 100, 77.3,
+//!   89.3, 57.3, 83.3 %; seed 2 100, 57.3, 32.0, 56.0, 61.3 %; seed 3 100, 78.0, 98.0, 87.3,
+//!   86.0 %. Every seed gains (by 0.4–28.9 points), and the demo is learned on all 150 frames
+//!   on every seed (`demo hits` 10 of 10 per 10 frames but two 9s on seed 2; before, frames
+//!   100–149 were partly lost on seeds 0–2). Background: 0, 5.2, 4.3, 0 % (before 0.9, 2.7,
+//!   3.5, 0 %; the first build 5.3, 3.7, 4.4, 8.4 %). The misses left (first build, seed 2):
+//!   on random-target 23, 102 of 150 top-1s touch the tip's region but not the opening's; on
+//!   22, 29 touch both regions without being correct.
+//!   Rim per video now: seed 0 56.0, 57.3, 54.0, 53.3, 57.3 %; seed 1 56.7, 72.7, 54.0, 53.3,
+//!   58.0 %; seed 2 57.3, 60.0, 56.0, 53.3, 58.0 %; seed 3 56.0, 58.0, 53.3, 51.3, 52.7 %;
+//!   background 1.5, 14.3, 9.5, 6.3 % (56.7 % on background 13 with seed 1). The first
+//!   build's: seed 0 56.0, 62.7, 54.0, 53.3, 58.0 %;
+//!   seed 1 56.0, 77.3, 54.0, 53.3, 42.0 %; seed 2 56.7, 58.0, 54.7, 50.7, 58.7 %; seed 3
+//!   56.0, 58.0, 48.0, 50.0, 57.3 % (background 0.1, 4.0, 8.8, 14.9 %). No video falls to the
+//!   ≈ 0–11 % mode any more, but only one passes 60 %: the demo's frames 90–149 are still
+//!   lost (`demo hits` 0–1).
+//!   The variants below were measured with the first build.
+//! - *Re-anchoring at 0.25 px* (`REANCHOR=0.25`, first build): Insertion p2p 67.9, 78.1, 73.9, 99.3 %
 //!   (79.8 % mean; seed 3 100, 99.3, 98.7, 99.3, 99.3 %), background 8.4, 5.7, 3.2, 5.7 %:
 //!   level with 0.5 px within the seed noise, so 0.5 px stays. A single seed can now pass the
 //!   bar; the spread between seeds (68–99 %) is what keeps the mean below it. Neither the
@@ -756,9 +768,9 @@
 //!   ending there began at frames 0–1), so it was not tried.
 //! - *l2l keeps the first-window check* ([`objective::ObjectiveConfig::cover_reanchor_lines`],
 //!   off): re-anchored, its random-target fell from 19.3 to 4.5 % (seed 0) and from 36.9 to
-//!   28.1 % (seed 2), its background from 17.9 to 0 % (seed 0). With this commit weights
-//!   seed 0 gives session 8's l2l figures to the digit (background 36.0, 0, 53.3, 0, 0 %,
-//!   random-target 7.3, 30.7, 0, 58.0, 0.7 %) and the p2p figures of the table. Edge (p2l, a
+//!   28.1 % (seed 2), its background from 17.9 to 0 % (seed 0; first build). With the
+//!   default now weights seed 0 gives session 8's l2l figures to the digit (background 36.0,
+//!   0, 53.3, 0, 0 %, random-target 7.3, 30.7, 0, 58.0, 0.7 %). Edge (p2l, a
 //!   line role: plain patches, no credit fit, no re-anchoring) is still 0 % on all four
 //!   QUICK videos (seed 0; demo 0 %, conAcc 0.46 / 0.87).
 //! - *Sorting* (QUICK, seed 0): 0, 0, 0, 3.3 % (before 0, 0, 0.7, 0 %). Its own training
