@@ -748,7 +748,9 @@
 //!   insertion 0,1,2,3` (each seed's network reproduces its figures above to the digit; the
 //!   candidate with the largest relevance summed over the four) gives random-target 100,
 //!   99.3, 81.3, 68.0, 96.0 % (**88.9 %**, against 78.8 % for the members' mean and 89.1 %
-//!   for the best member), background 0, 20.0, 2.7, 0, 3.3 %. Each member trained in ≈ 44 s
+//!   for the best member), background 0, 20.0, 2.7, 0, 3.3 %. With the default now the same
+//!   ensemble gives 100, 80.0, 55.3, 92.0, 100 % (**85.5 %**; members 78.8 % mean, best
+//!   89.9 %), background 0 % on all five. Each member trained in ≈ 44 s
 //!   there (2 threads, p2p only). Four networks would cost ≈ 4 × 3.9 ms of inference per
 //!   frame (≈ 51 fps with the front end's 4.0 ms, under the 60 fps budget); three, ≈ 64 fps.
 //! - *A heavier credit fit* (`CREDITFIT=α`, with re-anchoring): Insertion p2p α = 3 92.8,
