@@ -26,10 +26,9 @@
 //!   half-pixel steps, each checked. Every step is still checked against the last window
 //!   taken, so a part that slides over a static point and starts to drag it ends the track
 //!   at the first step whose window no longer matches where the point rested, and a point
-//!   KLT leaves in place is compared with where it rested. (A first build took the window
-//!   again *before* the check, so a step that moved the point was never checked; found in
-//!   review, measured in the crate docs.)
-//!   Measured in training (the crate docs, session 10).
+//!   KLT leaves in place is compared with where it rested. Measured in training (the crate
+//!   docs, session 10, with a first build that took the window again *before* the check, so
+//!   that a step that moved the point was never checked; found in review).
 //! * Errors below a closure tolerance count as closed ([`crate::objective::ErrorScale::Log`]'s
 //!   `closed_px`): detected corners of two parts in contact stay ≈ 10 px apart, and a pair that
 //!   merges onto one detection must not out-score them.
@@ -116,9 +115,7 @@ struct Track {
     /// first step): the first frame's, taken again where the point is whenever KLT has moved
     /// it more than [`TrackRules::cover_reanchor_px`] from where it was taken and the check
     /// there passed.
-    template: Option<Vec<f64>>,
-    /// Where `template` was taken.
-    anchor: Point2<f64>,
+    template: Option<CoverWindow>,
     alive: bool,
     /// Whether it stopped because the point was lost or covered (not for the horizon).
     ended: bool,
@@ -127,6 +124,19 @@ struct Track {
     /// A node of a fitted feature (a point on a detected ellipse): snapped to the next frame's
     /// detections (module docs).
     fitted: bool,
+}
+
+/// A still track's cover-check window ([`window`]) and where it was taken.
+#[derive(Debug, Clone)]
+struct CoverWindow {
+    pixels: Vec<f64>,
+    at: Point2<f64>,
+}
+
+impl CoverWindow {
+    fn take(gray: &GrayImage, at: Point2<f64>) -> Self {
+        Self { pixels: window(gray, &at), at }
+    }
 }
 
 /// One pass of shared tracks (frame order of the pass).
@@ -187,7 +197,6 @@ impl Tracks {
                                 first: step,
                                 positions: vec![*p],
                                 template: None,
-                                anchor: *p,
                                 alive: true,
                                 ended: false,
                                 last_member: step,
@@ -243,22 +252,20 @@ impl Tracks {
                 continue;
             };
             if track.positions.len() == 1 && nalgebra::distance(&p, &track.positions[0]) < STILL_PX {
-                track.template = Some(window(&grays[from], &track.positions[0]));
-                track.anchor = track.positions[0];
+                track.template = Some(CoverWindow::take(&grays[from], track.positions[0]));
             }
             if let Some(template) = &track.template {
-                if ncc(template, &window(&grays[to], &p)) < COVERED_NCC {
+                if ncc(&template.pixels, &window(&grays[to], &p)) < COVERED_NCC {
                     track.alive = false;
                     track.ended = true;
                     continue;
                 }
-            }
-            if reanchor_px > 0.0 && track.template.is_some() && nalgebra::distance(&p, &track.anchor) > reanchor_px {
-                // KLT moved it and its window still matches: it is settling or starting to
-                // move, not covered where it rested. Its window here is what later steps must
-                // match (module docs).
-                track.template = Some(window(&grays[to], &p));
-                track.anchor = p;
+                if reanchor_px > 0.0 && nalgebra::distance(&p, &template.at) > reanchor_px {
+                    // KLT moved it and its window still matches: it is settling or starting
+                    // to move, not covered where it rested. Its window here is what later
+                    // steps must match (module docs).
+                    track.template = Some(CoverWindow::take(&grays[to], p));
+                }
             }
             track.positions.push(p);
         }
@@ -566,8 +573,7 @@ mod tests {
                 tracks: vec![Track {
                     first: 0,
                     positions: vec![far, far],
-                    template: Some(template),
-                    anchor: far,
+                    template: Some(CoverWindow { pixels: template, at: far }),
                     alive: true,
                     ended: false,
                     last_member: 0,
@@ -585,7 +591,6 @@ mod tests {
                 first: 0,
                 positions: vec![far],
                 template: None,
-                anchor: far,
                 alive: true,
                 ended: false,
                 last_member: 0,
@@ -594,7 +599,9 @@ mod tests {
             members: vec![],
         };
         tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), reanchor());
-        assert_eq!(tracks.tracks[0].template.as_deref(), Some(window(&grays[0], &far).as_slice()));
+        let template = tracks.tracks[0].template.as_ref();
+        assert_eq!(template.map(|w| w.pixels.as_slice()), Some(window(&grays[0], &far).as_slice()));
+        assert_eq!(template.map(|w| w.at), Some(far));
     }
 
     /// A templated track (it rested on its first step) at `start`, its template `template`.
@@ -603,8 +610,7 @@ mod tests {
             tracks: vec![Track {
                 first: 0,
                 positions: vec![start, start],
-                template: Some(template),
-                anchor: start,
+                template: Some(CoverWindow { pixels: template, at: start }),
                 alive: true,
                 ended: false,
                 last_member: 0,
@@ -635,8 +641,9 @@ mod tests {
             assert!(nalgebra::distance(&at, &Point2::new(22.0, 20.0)) < 0.7, "{at:?}");
             let (anchor, template) =
                 if reanchor_px > 0.0 { (at, window(&grays[2], &at)) } else { (corner, rested.clone()) };
-            assert_eq!(track.anchor, anchor);
-            assert_eq!(track.template.as_deref(), Some(template.as_slice()));
+            let taken = track.template.as_ref();
+            assert_eq!(taken.map(|w| w.at), Some(anchor));
+            assert_eq!(taken.map(|w| w.pixels.as_slice()), Some(template.as_slice()));
         }
         let stale = window(&grays[0], &Point2::new(30.0, 40.0));
         for start in [corner, Point2::new(120.0, 60.0)] {

@@ -23,7 +23,8 @@
 //! ([`TransitionChanges::links`], [`tracked_consistency`]). Only associations that move count
 //! (see the crate docs for why and for what it measured).
 //!
-//! The **credit-fit** term ([`ObjectiveConfig::credit_fit`], off, a deviation) adds
+//! The **credit-fit** term ([`ObjectiveConfig::credit_fit`], a deviation, on by default since
+//! session 9 for kernels without a line role) adds
 //! `−α_fit·H(q, softmax(b))` per transition (the mean over its two frames), `q = softmax(c/η)` from the
 //! candidates' own tracked credits ([`credit_cross_entropy`]): where the reward's gradient has
 //! died on a candidate the network rates unlikely, the cross-entropy still pulls the
