@@ -327,7 +327,7 @@ pub fn train(
                 .into(),
         ));
     }
-    let config_json = serde_json::to_value(config).map_err(|e| LearnError::InvalidConfig(e.to_string()))?;
+    let config_json = settings_json(config)?;
     let model = new_skill_model(skill, front, &config.model, config_json.clone(), &options.device)?;
     let kernel_count = skill.kernels.len();
     let mut state = CheckpointState {
@@ -339,43 +339,12 @@ pub fn train(
         weights: String::new(),
         config: config_json,
         best: BestState::default(),
-        front_end: serde_json::to_value(front).map_err(|e| LearnError::InvalidConfig(e.to_string()))?,
+        front_end: settings_json(front)?,
     };
     let mut restored = None;
     if let (true, Some(dir)) = (options.resume, options.dir) {
         if let Some((saved, tensors)) = read_checkpoint(dir)? {
-            // Compared as settings, not as JSON text: a checkpoint written before a setting
-            // existed reads it as that setting's value for such files (its serde default:
-            // the behaviour before the setting, e.g. no credit fit). A checkpoint without a
-            // whole section (no `objective`) would read that section's current defaults;
-            // every checkpoint written so far has them all.
-            let saved_config = serde_json::from_value::<TrainConfig>(saved.config.clone());
-            let saved_front = serde_json::from_value::<FrontEndConfig>(saved.front_end.clone());
-            let mut differing = match &saved_config {
-                Ok(c) if c == config => vec![],
-                Ok(c) => {
-                    let named = differing_settings("", &settings_json(c)?, &settings_json(config)?);
-                    // Settings that differ yet serialise alike would name nothing: say so.
-                    if named.is_empty() {
-                        vec!["the configuration".to_string()]
-                    } else {
-                        named
-                    }
-                }
-                Err(e) => vec![format!("its configuration does not read ({e})")],
-            };
-            if !saved.front_end.is_null() {
-                match &saved_front {
-                    Ok(f) if f == front => {}
-                    Ok(f) => {
-                        differing.extend(differing_settings("front end ", &settings_json(f)?, &settings_json(front)?))
-                    }
-                    Err(e) => differing.push(format!("its front end does not read ({e})")),
-                }
-            }
-            if saved.betas.len() != kernel_count {
-                differing.push(format!("{} kernels, this skill has {kernel_count}", saved.betas.len()));
-            }
+            let differing = checkpoint_differences(&saved, config, front, kernel_count)?;
             if !differing.is_empty() {
                 return Err(LearnError::Checkpoint {
                     path: dir.join(crate::checkpoint::STATE_FILE),
@@ -556,7 +525,46 @@ pub fn train(
     Ok(TrainOutcome { model, kernels: reports, stopped })
 }
 
-/// `value` as JSON, for [`differing_settings`].
+/// What keeps `saved` from resuming this run (empty: nothing): each setting of the
+/// configuration or the recorded front end that differs, named, and a different kernel count.
+/// Compared as settings, not as JSON text: a checkpoint written before a setting existed reads
+/// it as that setting's value for such files (its serde default: the behaviour before the
+/// setting, e.g. no credit fit). A checkpoint without a whole section (no `objective`) would
+/// read that section's current defaults; every checkpoint written so far has them all. One
+/// that recorded no front end (before session 9) is not checked there.
+fn checkpoint_differences(
+    saved: &CheckpointState,
+    config: &TrainConfig,
+    front: &FrontEndConfig,
+    kernel_count: usize,
+) -> Result<Vec<String>> {
+    let mut differing = match serde_json::from_value::<TrainConfig>(saved.config.clone()) {
+        Ok(c) if c == *config => vec![],
+        Ok(c) => {
+            let named = differing_settings("", &settings_json(&c)?, &settings_json(config)?);
+            // Settings that differ yet serialise alike would name nothing: say so.
+            if named.is_empty() {
+                vec!["the configuration".to_string()]
+            } else {
+                named
+            }
+        }
+        Err(e) => vec![format!("its configuration does not read ({e})")],
+    };
+    if !saved.front_end.is_null() {
+        match serde_json::from_value::<FrontEndConfig>(saved.front_end.clone()) {
+            Ok(f) if f == *front => {}
+            Ok(f) => differing.extend(differing_settings("front end ", &settings_json(&f)?, &settings_json(front)?)),
+            Err(e) => differing.push(format!("its front end does not read ({e})")),
+        }
+    }
+    if saved.betas.len() != kernel_count {
+        differing.push(format!("{} kernels, this skill has {kernel_count}", saved.betas.len()));
+    }
+    Ok(differing)
+}
+
+/// `value` as JSON (settings written into checkpoints and compared on resume).
 fn settings_json(value: &impl serde::Serialize) -> Result<serde_json::Value> {
     serde_json::to_value(value).map_err(|e| LearnError::InvalidConfig(e.to_string()))
 }
