@@ -143,6 +143,7 @@ fn learn_and_infer(args: &DemoArgs) -> Result<()> {
             no_credit_fit: false,
             no_cover_reanchor: false,
             plain_patches: false,
+            members: None,
         })?;
         let test = args.out.join(format!("test-{task}"));
         let spec = crate::sim::parse_spec(task, "human", setting.name(), args.seed + 100, args.frames, &args.size)?;

@@ -49,6 +49,11 @@ pub struct LearnArgs {
     /// the default since session 9). Stored in the model, so `vgs infer` does the same.
     #[arg(long)]
     pub(crate) plain_patches: bool,
+    /// Networks trained per kernel, an ensemble whose scores inference averages (member r
+    /// is the network `--seed S+r` trains alone; time grows with the count). Default: the
+    /// skill's (`members` in a skill TOML; 1 for the built-ins).
+    #[arg(long)]
+    pub(crate) members: Option<usize>,
 }
 
 /// The training signal `vgs learn --reward` selects.
@@ -61,7 +66,11 @@ pub(crate) enum Reward {
 }
 
 pub fn run(args: LearnArgs) -> Result<()> {
-    let skill = Skill::resolve(&args.skill)?;
+    let mut skill = Skill::resolve(&args.skill)?;
+    if let Some(members) = args.members {
+        skill.kernels.iter_mut().for_each(|k| k.members = members);
+        skill.validate()?;
+    }
     let mut front_config = FrontEndConfig::default();
     front_config.patch.standardise = !args.plain_patches;
     let mut front = FrontEnd::new(&front_config, &skill)?;
@@ -95,12 +104,14 @@ pub fn run(args: LearnArgs) -> Result<()> {
             }
             _ => false,
         };
-    let total = (config.iterations * skill.kernels.len()) as u64;
+    let units: usize = skill.kernels.iter().map(|k| k.members).sum();
+    let total = (config.iterations * units) as u64;
     let bar = crate::progress::bar(total, "learning");
     let mut report = |p: &vgs_learn::train::Progress<'_>| {
-        bar.set_position((p.kernel * p.iterations + p.iteration) as u64);
+        bar.set_position((p.unit * p.iterations + p.iteration) as u64);
         let acc = p.diagnosis.map_or(String::new(), |d| format!(" acc≈{:.0}%", d.acc));
-        bar.set_message(format!("{} J {:.3}{acc}", p.kernel_name, p.log.objective));
+        let member = if p.members > 1 { format!(" {}/{}", p.member + 1, p.members) } else { String::new() };
+        bar.set_message(format!("{}{member} J {:.3}{acc}", p.kernel_name, p.log.objective));
         true
     };
     let checkpoints = args.out.with_extension("ckpt");
@@ -117,7 +128,8 @@ pub fn run(args: LearnArgs) -> Result<()> {
     for k in &outcome.kernels {
         let acc = k.diagnosis.as_ref().map_or(String::new(), |d| format!(", Acc on the demo {:.1} %", d.acc));
         let best = k.best_iteration.map_or(String::new(), |i| format!(", weights of iteration {i} (best running J)"));
-        println!("{}: {} iterations in {:.1} s, β {:.3}{best}{acc}", k.name, k.iterations, k.seconds, k.beta);
+        let name = vgs_model::member_prefix(&k.name, k.member);
+        println!("{name}: {} iterations in {:.1} s, β {:.3}{best}{acc}", k.iterations, k.seconds, k.beta);
     }
     println!("wrote {}.safetensors and {}.json", args.out.display(), args.out.display());
     Ok(())

@@ -143,4 +143,20 @@ fn learn_then_infer_write_a_model_and_per_frame_errors() {
     assert_eq!(meta["training"]["objective"]["cover_reanchor_px"], 0.0);
     let res = vgs(&["infer", pm, d, "--out", dir.path().join("plain_out").to_str().unwrap()]);
     assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+
+    // An ensemble of two: both members trained and stored, and inference runs on it.
+    let pair = dir.path().join("pair");
+    let em = pair.to_str().unwrap();
+    let res = vgs(&["learn", d, "--skill", "sorting", "--out", em, "--iterations", "2", "--members", "2"]);
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    let stdout = String::from_utf8_lossy(&res.stdout);
+    assert!(stdout.contains("p2p: 2 iterations") && stdout.contains("p2p.member1: 2 iterations"), "{stdout}");
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(pair.with_extension("json")).unwrap()).unwrap();
+    assert_eq!(meta["kernels"][0]["members"], 2);
+    let res = vgs(&["infer", em, d, "--out", dir.path().join("pair_out").to_str().unwrap()]);
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    let res = vgs(&["learn", d, "--skill", "sorting", "--out", em, "--members", "0"]);
+    assert!(!res.status.success());
+    assert!(String::from_utf8_lossy(&res.stderr).contains("members must be in 1..=16"));
 }

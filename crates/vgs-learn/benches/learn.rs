@@ -1,6 +1,7 @@
 //! `cargo bench -p vgs-learn`: a training step and inference per 640×480 frame at N = 60 and
 //! N = 200 (p2p, default model), on a rendered Sorting demo; inference on the fused path (the
-//! default) and on candle (`_candle`), and the parts of a frame: front end, network alone.
+//! default) and on candle (`_candle`), and the parts of a frame: front end, network alone;
+//! inference with an ensemble of four members at N = 60 (`_4_members`).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -63,7 +64,7 @@ fn benches(c: &mut Criterion) {
         let model = new_skill_model(&skill, &front, &config.model, serde_json::Value::Null, &Device::Cpu).unwrap();
         let frames: Vec<&KernelFrame> = demo.kernel_frames(0);
         let candidates = frames[0].len();
-        let net = &model.nets[0];
+        let net = &model.nets[0][0];
         let mut adam = Adam::new(net.vars(), 1e-3).unwrap();
         c.bench_function(&format!("train_step_2_transitions_n{n}_{candidates}_candidates"), |b| {
             b.iter(|| {
@@ -96,6 +97,17 @@ fn benches(c: &mut Criterion) {
                 });
             }
             c.bench_function(&format!("infer_textured_frame_640x480_n{n}_{count}_points{suffix}"), |b| {
+                b.iter(|| inference.infer(&textured).unwrap())
+            });
+        }
+        if n == 60 {
+            // An ensemble of four members (fused path): four networks on one front end.
+            let mut ensemble = skill.clone();
+            ensemble.kernels[0].members = 4;
+            let model =
+                new_skill_model(&ensemble, &front, &config.model, serde_json::Value::Null, &Device::Cpu).unwrap();
+            let mut inference = Inference::new(model).unwrap();
+            c.bench_function(&format!("infer_textured_frame_640x480_n60_{count}_points_4_members"), |b| {
                 b.iter(|| inference.infer(&textured).unwrap())
             });
         }

@@ -32,7 +32,7 @@ fn main() {
     let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
     let model =
         new_skill_model(&skill, &fc, &Default::default(), serde_json::Value::Null, &candle_core::Device::Cpu).unwrap();
-    let net = &model.nets[0];
+    let net = &model.nets[0][0];
     let frames = demo.kernel_frames(0);
     let beta: f32 = env("BETA", 3.0);
     let floor: f64 = env("LOGR", 3.0);

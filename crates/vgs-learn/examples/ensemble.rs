@@ -1,8 +1,17 @@
-//! Seed ensemble check: trains kernel 0 of a task's built-in skill once per weights seed (the
-//! defaults otherwise, on the rendered demo of seed 1), then on the test videos prints each
-//! seed's top-1 Acc and the Acc of the ensemble (the candidate with the largest relevance `g`
-//! summed over the seeds' networks). Ties go to the first candidate, as in `vgs_learn::infer`.
-//! `cargo run --release -p vgs-learn --example ensemble -- [task] [seeds, default 1,2,3]`;
+//! Ensemble check: trains kernel 0 of a task's built-in skill as an ensemble of `R` members
+//! (`KernelSettings::members`; member `r` is what `--seed S + r` trains alone; the defaults
+//! otherwise, on the rendered demo of seed 1), then on the test videos prints each member's
+//! top-1 Acc and the ensemble's under three ways of combining the members:
+//! - `mean g`: the mean of the members' relevances (what `vgs_learn::infer` did first);
+//! - `geo`: the sum of their log-relevances (a product of experts; the argmax of `Σ_r b_r`
+//!   minus each member's log-normaliser, so the same top-1 as the softmax of the mean
+//!   scores that `vgs_learn::infer` takes);
+//! - `vote`: the candidate most members put first (ties to the highest mean `g`);
+//!
+//! and `geo` over the first `1, 2, …, R` members (the ensembles of fewer members).
+//!
+//! `cargo run --release -p vgs-learn --example ensemble -- [task] [members, default 4] [seed, default 0] [kernel, default 0]`
+//! (the kernel is trained alone, as the skill's only kernel: its draws are those of kernel 0);
 //! `QUICK=1`: background 11–12 and random-target 21–22 only.
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -15,57 +24,89 @@ use vgs_sim::{Setting, Task};
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
+fn argmax(g: &[f64]) -> usize {
+    vgs_geometry::select::top_p_indices(g, 1).first().copied().unwrap_or(0)
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let task: Task = args.first().map(|s| s.parse().unwrap()).unwrap_or(Task::Insertion);
-    let seeds: Vec<u64> =
-        args.get(1).map(|s| s.split(',').map(|x| x.parse().unwrap()).collect()).unwrap_or_else(|| vec![1, 2, 3]);
+    let members: usize = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(4);
+    let seed: u64 = args.get(2).map(|s| s.parse().unwrap()).unwrap_or(0);
+    let kernel: usize = args.get(3).map(|s| s.parse().unwrap()).unwrap_or(0);
     let mut skill = Skill::builtin(task.name()).unwrap();
-    // Kernel 0 only: its weights and batches are drawn from (seed, kernel 0), as in the full skill.
-    skill.kernels.truncate(1);
+    // One kernel only: its weights and batches are drawn from (seed + r, kernel 0), as for the
+    // first kernel of the full skill.
+    skill.kernels = vec![skill.kernels[kernel].clone()];
+    skill.kernels[0].members = members;
     let front_config = FrontEndConfig::default();
     let demo_video = common::render(task, Setting::Default, 1, 150, 640, 480);
     let mut front = FrontEnd::new(&front_config, &skill).unwrap();
     let demo = Demo::from_images(demo_video.images.clone(), &mut front, &mut |_| {}).unwrap();
-    let models: Vec<_> = seeds
-        .iter()
-        .map(|&seed| {
-            let mut config = TrainConfig { seed, ..TrainConfig::default() };
-            config.model.seed = seed;
-            let started = std::time::Instant::now();
-            let outcome = train(&skill, &front_config, &demo, &config, TrainOptions::default()).unwrap();
-            println!("seed {seed} trained in {:.0} s", started.elapsed().as_secs_f64());
-            outcome.model
-        })
-        .collect();
+    let mut config = TrainConfig { seed, ..TrainConfig::default() };
+    config.model.seed = seed;
+    let started = std::time::Instant::now();
+    let outcome = train(&skill, &front_config, &demo, &config, TrainOptions::default()).unwrap();
+    println!("{members} members trained in {:.0} s", started.elapsed().as_secs_f64());
+    let nets = &outcome.model.nets[0];
     let quick = std::env::var("QUICK").is_ok();
     let runs = [(Setting::Background, [11u64, 12, 13, 14, 15]), (Setting::RandomTarget, [21, 22, 23, 24, 25])];
     for (setting, videos) in runs {
+        let mut means = [0.0f64; 3];
+        let mut prefix_means = vec![0.0f64; nets.len()];
         for &video_seed in &videos[..if quick { 2 } else { 5 }] {
             let video = common::render(task, setting, video_seed, 150, 640, 480);
             let mut test_front = FrontEnd::new(&front_config, &skill).unwrap();
-            // Correct frames per seed, then the ensemble's.
-            let mut hits = vec![0usize; models.len() + 1];
+            // Correct frames per member, then mean g, geo, vote.
+            let mut hits = vec![0usize; nets.len() + 3];
+            // Correct frames of `geo` over the first 1, 2, …, R members.
+            let mut prefix_hits = vec![0usize; nets.len()];
             for (f, image) in video.images.iter().enumerate() {
                 let prepared = test_front.frame(image).unwrap();
                 let frame = &prepared[0];
                 if frame.is_empty() {
                     continue;
                 }
-                let gs: Vec<Vec<f64>> = models.iter().map(|m| relevance(&m.nets[0], frame).unwrap()).collect();
-                let sum: Vec<f64> = (0..frame.len()).map(|c| gs.iter().map(|g| g[c]).sum::<f64>()).collect();
-                let argmax = |g: &[f64]| vgs_geometry::select::top_p_indices(g, 1).first().copied().unwrap_or(0);
-                for (slot, g) in hits.iter_mut().zip(gs.iter().chain(std::iter::once(&sum))) {
-                    *slot += usize::from(video.correct(f, 0, &frame.candidate_points(argmax(g))));
+                let gs: Vec<Vec<f64>> = nets.iter().map(|net| relevance(net, frame).unwrap()).collect();
+                let mean: Vec<f64> =
+                    (0..frame.len()).map(|c| gs.iter().map(|g| g[c]).sum::<f64>() / gs.len() as f64).collect();
+                let geo: Vec<f64> =
+                    (0..frame.len()).map(|c| gs.iter().map(|g| g[c].max(1e-300).ln()).sum::<f64>()).collect();
+                let mut votes = vec![0.0f64; frame.len()];
+                for g in &gs {
+                    votes[argmax(g)] += 1.0;
+                }
+                let vote: Vec<f64> = votes.iter().zip(&mean).map(|(v, m)| v + m).collect();
+                let mut partial = vec![0.0f64; frame.len()];
+                for (g, slot) in gs.iter().zip(prefix_hits.iter_mut()) {
+                    partial.iter_mut().zip(g).for_each(|(p, x)| *p += x.max(1e-300).ln());
+                    *slot += usize::from(video.correct(f, kernel, &frame.candidate_points(argmax(&partial))));
+                }
+                let picks = gs.iter().map(|g| argmax(g)).chain([argmax(&mean), argmax(&geo), argmax(&vote)]);
+                for (slot, c) in hits.iter_mut().zip(picks) {
+                    *slot += usize::from(video.correct(f, kernel, &frame.candidate_points(c)));
                 }
             }
-            let percent: Vec<String> =
-                hits.iter().map(|&h| format!("{:.1}", 100.0 * h as f64 / video.images.len() as f64)).collect();
+            let percent: Vec<f64> = hits.iter().map(|&h| 100.0 * h as f64 / video.images.len() as f64).collect();
+            let prefix: Vec<f64> = prefix_hits.iter().map(|&h| 100.0 * h as f64 / video.images.len() as f64).collect();
+            let shown = |v: &[f64]| v.iter().map(|p| format!("{p:.1}")).collect::<Vec<_>>().join(" / ");
             println!(
-                "{setting} {video_seed}: seeds {seeds:?} {} %, ensemble {} %",
-                percent[..models.len()].join(" / "),
-                percent[models.len()]
+                "{setting} {video_seed}: members {} %, mean g {:.1} %, geo {:.1} %, vote {:.1} %",
+                shown(&percent[..nets.len()]),
+                percent[nets.len()],
+                percent[nets.len() + 1],
+                percent[nets.len() + 2]
             );
+            println!("    geo over the first 1..{} members: {} %", nets.len(), shown(&prefix));
+            for (m, p) in prefix_means.iter_mut().zip(&prefix) {
+                *m += p / if quick { 2.0 } else { 5.0 };
+            }
+            for (m, p) in means.iter_mut().zip(&percent[nets.len()..]) {
+                *m += p / if quick { 2.0 } else { 5.0 };
+            }
         }
+        println!("{setting} mean: mean g {:.1} %, geo {:.1} %, vote {:.1} %", means[0], means[1], means[2]);
+        let shown: Vec<String> = prefix_means.iter().map(|p| format!("{p:.1}")).collect();
+        println!("{setting} mean of geo over the first 1..{} members: {} %", nets.len(), shown.join(" / "));
     }
 }

@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`, `LASTWEIGHTS` (the last weights, not the best by `J`), `CREDITFIT=α` / `ETA=η` / `FITLINES` (the credit-fit term's weight, 0 = off; its temperature; line kernels too), `FROMSTART` (transitions from the demo's first frame),
-//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 point).
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 point), `MEMBERS=R` (every kernel an ensemble of R; the built-in Insertion p2p has 4 since session 11, `MEMBERS=1` gives the single networks measured before).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -26,6 +26,9 @@ fn main() {
     let closure = args.get(2).is_some_and(|s| s == "1");
     let mut skill = Skill::builtin(task.name()).unwrap();
     common::feature_sources_from_knobs(&mut skill);
+    if let Some(r) = std::env::var("MEMBERS").ok().and_then(|s| s.parse().ok()) {
+        skill.kernels.iter_mut().for_each(|k| k.members = r);
+    }
     let front_config = common::front_end_from_knobs();
     let t0 = Instant::now();
     let demo_video = common::render(task, Setting::Default, 1, 150, 640, 480);
@@ -260,7 +263,7 @@ fn main() {
                 r_true += (-beta * d).tanh();
                 n_true += 1;
             }
-            let g = vgs_learn::infer::relevance(&inference.model().nets[0], f).unwrap();
+            let g = vgs_learn::infer::ensemble_relevance(&inference.model().nets[0], f).unwrap();
             let top = (0..g.len()).max_by(|&x, &y| g[x].total_cmp(&g[y])).unwrap_or(0);
             r_top += (-beta * changes[i].forward[top]).tanh();
         }
@@ -322,7 +325,8 @@ fn main() {
                         println!("    frame {f}: top-1 {} |e| {e:.1} roles {roles:?} correct {ok}", nodes.join(" "));
                     }
                     if !prepared[k].is_empty() {
-                        let mut g = vgs_learn::infer::relevance(&inference.model().nets[k], &prepared[k]).unwrap();
+                        let mut g =
+                            vgs_learn::infer::ensemble_relevance(&inference.model().nets[k], &prepared[k]).unwrap();
                         g.sort_by(|a, b| b.total_cmp(a));
                         residual.push(1.0 - g.iter().take(10).sum::<f64>());
                     }

@@ -68,7 +68,7 @@ fn main() {
     }
     let model =
         new_skill_model(&skill, &fc, &model_config, serde_json::Value::Null, &candle_core::Device::Cpu).unwrap();
-    let net = &model.nets[0];
+    let net = &model.nets[0][0];
     let frames = demo.kernel_frames(0);
     let masks: Vec<Vec<f32>> = frames
         .iter()

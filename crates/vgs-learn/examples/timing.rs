@@ -34,7 +34,7 @@ fn main() {
     let mut front = FrontEnd::new(&fc, &skill).unwrap();
     let model =
         new_skill_model(&skill, &fc, &Default::default(), serde_json::Value::Null, &candle_core::Device::Cpu).unwrap();
-    let net = &model.nets[0];
+    let net = &model.nets[0][0];
     let k = kind.spec().node_count();
     let fused = net.fused().unwrap();
     let mut t: [Vec<f64>; 8] = Default::default();

@@ -30,19 +30,21 @@ pub const STATE_FILE: &str = "checkpoint.json";
 pub struct CheckpointState {
     /// [`CHECKPOINT_VERSION`].
     pub version: u32,
-    /// Kernel being trained (skill order); the skill's kernel count when all are done.
+    /// Training unit being trained: one member of one kernel, kernel then member order
+    /// ([`crate::train`](mod@crate::train); the kernel index when every kernel has one member, as before
+    /// session 11); the unit count when all are done.
     pub kernel: usize,
-    /// Iterations of that kernel already done.
+    /// Iterations of that unit already done.
     pub iteration: usize,
-    /// Frozen β per kernel (`None` before the kernel started).
+    /// Frozen β per unit (`None` before the unit started).
     pub betas: Vec<Option<f64>>,
-    /// Adam's step count for the current kernel.
+    /// Adam's step count for the current unit.
     pub adam_step: u64,
     /// Weights file name, inside the directory.
     pub weights: String,
     /// The training configuration of the run (must match on resume).
     pub config: serde_json::Value,
-    /// The current kernel's best-weights tracker ([`crate::best`]); its weights are the
+    /// The current unit's best-weights tracker ([`crate::best`]); its weights are the
     /// `best.TENSOR` entries of the weights file.
     #[serde(default)]
     pub best: BestState,
@@ -50,6 +52,10 @@ pub struct CheckpointState {
     /// session 9, which then are not checked).
     #[serde(default)]
     pub front_end: serde_json::Value,
+    /// Ensemble members per kernel (empty in checkpoints written before session 11: one
+    /// each).
+    #[serde(default)]
+    pub members: Vec<usize>,
 }
 
 /// Writes a checkpoint (see the module docs).

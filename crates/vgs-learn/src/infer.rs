@@ -5,6 +5,13 @@
 //! and every kernel on one image. A kernel whose frame has no usable candidate returns
 //! `valid = false` with empty points and error (the caller holds its last error, gap G18).
 //!
+//! A kernel with several ensemble members ([`KernelSettings::members`]) averages their
+//! scores before the softmax: `g = softmax((1/R) Σ_r b_r)`, the normalised geometric mean of
+//! the members' relevances (a product of experts: a candidate must be ranked well by all of
+//! them); the top-1, the confidence and the top-5 come from it. Measured on Insertion p2p
+//! (four members; crate docs, session 11) against the arithmetic mean of the `g_r` and a
+//! majority vote.
+//!
 //! Networks on the CPU run on the fused plain-Rust path ([`vgs_model::FusedNet`], a weight
 //! snapshot taken when the [`Inference`] is built, ≈ 4× faster than candle at N = 60); others
 //! run on candle ([`Backend`]).
@@ -58,32 +65,71 @@ pub struct KernelOutput {
     pub top: Vec<Ranked>,
 }
 
-/// Relevance `g` of every candidate of `frame` (softmax of the scores), empty when the frame
-/// has no candidate.
-pub fn relevance(net: &KernelNet, frame: &KernelFrame) -> Result<Vec<f64>> {
+/// Score `b` of every candidate of `frame`, empty when the frame has no candidate.
+pub fn scores(net: &KernelNet, frame: &KernelFrame) -> Result<Vec<f64>> {
     if frame.is_empty() {
         return Ok(Vec::new());
     }
     let described = FrameCandidates { indices: &frame.candidates, node_offset: 0, node_count: frame.points.len() };
     let batch = CandidateBatch::new(net.kind().spec().node_count(), &[described], net.device())?;
     let scores: Vec<f32> = net.score_frame(&frame.patches, frame.points.len(), &batch)?.scores.to_vec1()?;
-    let scores: Vec<f64> = scores.into_iter().map(f64::from).collect();
-    Ok(vgs_geometry::select::softmax(&scores)?)
+    Ok(scores.into_iter().map(f64::from).collect())
 }
 
-/// [`relevance`] on the fused path.
-pub fn fused_relevance(net: &FusedNet, frame: &KernelFrame) -> Result<Vec<f64>> {
+/// [`scores`] on the fused path.
+pub fn fused_scores(net: &FusedNet, frame: &KernelFrame) -> Result<Vec<f64>> {
     if frame.is_empty() {
         return Ok(Vec::new());
     }
     let scores = net.score_frame(&frame.patches, frame.points.len(), &frame.candidates)?.scores;
-    let scores: Vec<f64> = scores.into_iter().map(f64::from).collect();
-    Ok(vgs_geometry::select::softmax(&scores)?)
+    Ok(scores.into_iter().map(f64::from).collect())
 }
 
-/// The answer of one kernel for a prepared frame.
-pub fn kernel_output(net: &KernelNet, settings: &KernelSettings, frame: &KernelFrame) -> Result<KernelOutput> {
-    Ok(ranked_output(relevance(net, frame)?, settings, frame))
+/// Relevance `g` of every candidate of `frame` (softmax of the scores), empty when the frame
+/// has no candidate.
+pub fn relevance(net: &KernelNet, frame: &KernelFrame) -> Result<Vec<f64>> {
+    Ok(vgs_geometry::select::softmax(&scores(net, frame)?)?)
+}
+
+/// [`relevance`] on the fused path.
+pub fn fused_relevance(net: &FusedNet, frame: &KernelFrame) -> Result<Vec<f64>> {
+    Ok(vgs_geometry::select::softmax(&fused_scores(net, frame)?)?)
+}
+
+/// The members' relevance: the softmax of their mean scores (empty when the frame has no
+/// candidate or there is no member). With one member it is that member's [`relevance`].
+pub fn combined_relevance(member_scores: impl IntoIterator<Item = Result<Vec<f64>>>) -> Result<Vec<f64>> {
+    let mut sum: Vec<f64> = Vec::new();
+    let mut count = 0usize;
+    for b in member_scores {
+        let b = b?;
+        if count == 0 {
+            sum = b;
+        } else if b.len() != sum.len() {
+            return Err(LearnError::InvalidConfig(format!(
+                "ensemble members scored {} and {} candidates",
+                sum.len(),
+                b.len()
+            )));
+        } else {
+            sum.iter_mut().zip(&b).for_each(|(s, x)| *s += x);
+        }
+        count += 1;
+    }
+    let scale = 1.0 / count.max(1) as f64;
+    sum.iter_mut().for_each(|s| *s *= scale);
+    Ok(vgs_geometry::select::softmax(&sum)?)
+}
+
+/// Relevance `g` of every candidate of `frame` under a kernel's members
+/// ([`combined_relevance`]).
+pub fn ensemble_relevance(members: &[KernelNet], frame: &KernelFrame) -> Result<Vec<f64>> {
+    combined_relevance(members.iter().map(|net| scores(net, frame)))
+}
+
+/// The answer of one kernel (its members' networks) for a prepared frame.
+pub fn kernel_output(members: &[KernelNet], settings: &KernelSettings, frame: &KernelFrame) -> Result<KernelOutput> {
+    Ok(ranked_output(ensemble_relevance(members, frame)?, settings, frame))
 }
 
 /// Top-1 and top-[`TOP_K`] of a frame from its relevances `g`.
@@ -109,8 +155,9 @@ fn ranked_output(g: Vec<f64>, settings: &KernelSettings, frame: &KernelFrame) ->
     }
 }
 
-/// A fresh model for `skill`: one network per kernel, kernel `i` initialised from
-/// `config.seed + i`; the skill, front end and `training` stored in the metadata.
+/// A fresh model for `skill`: per kernel its members' networks, member `r` of kernel `i`
+/// initialised from `config.seed + i + r`; the skill, front end and `training` stored in
+/// the metadata.
 pub fn new_skill_model(
     skill: &Skill,
     front: &FrontEndConfig,
@@ -130,6 +177,7 @@ pub fn new_skill_model(
             kind: settings.kind.name().into(),
             config,
             settings: settings_json,
+            members: settings.members,
         });
     }
     let front_json =
@@ -154,7 +202,7 @@ pub fn skill_of(meta: &ModelMeta) -> Result<(Skill, FrontEndConfig)> {
             let settings: KernelSettings = serde_json::from_value(entry.settings.clone())
                 .map_err(|e| LearnError::InvalidConfig(format!("kernel {}: settings: {e}", entry.name)))?;
             let kind: KernelKind = entry.kind.parse()?;
-            if settings.kind != kind || settings.name != entry.name {
+            if settings.kind != kind || settings.name != entry.name || settings.members != entry.members {
                 return Err(LearnError::InvalidConfig(format!(
                     "kernel {}: settings disagree with the entry",
                     entry.name
@@ -179,9 +227,20 @@ pub enum Backend {
     Candle,
 }
 
-/// Fused snapshots of the networks that live on the CPU (`None`: candle runs it).
-fn fused_nets(model: &SkillModel) -> Result<Vec<Option<FusedNet>>> {
-    model.nets.iter().map(|net| Ok(if net.device().is_cpu() { Some(net.fused()?) } else { None })).collect()
+/// Per kernel, fused snapshots of its members when they live on the CPU (`None`: candle
+/// runs them).
+fn fused_nets(model: &SkillModel) -> Result<Vec<Option<Vec<FusedNet>>>> {
+    model
+        .nets
+        .iter()
+        .map(|members| {
+            if members.iter().all(|net| net.device().is_cpu()) {
+                Ok(Some(members.iter().map(KernelNet::fused).collect::<vgs_model::Result<Vec<_>>>()?))
+            } else {
+                Ok(None)
+            }
+        })
+        .collect()
 }
 
 /// A trained skill ready to run on frames.
@@ -189,7 +248,7 @@ fn fused_nets(model: &SkillModel) -> Result<Vec<Option<FusedNet>>> {
 pub struct Inference {
     model: SkillModel,
     front: FrontEnd,
-    fused: Vec<Option<FusedNet>>,
+    fused: Vec<Option<Vec<FusedNet>>>,
 }
 
 impl Inference {
@@ -254,7 +313,7 @@ pub fn infer(model: &SkillModel, image: &RgbImage) -> Result<Vec<KernelOutput>> 
 
 fn outputs(
     model: &SkillModel,
-    fused: &[Option<FusedNet>],
+    fused: &[Option<Vec<FusedNet>>],
     skill: &Skill,
     frames: &[KernelFrame],
 ) -> Result<Vec<KernelOutput>> {
@@ -274,9 +333,38 @@ fn outputs(
         .iter()
         .zip(model.nets.iter().zip(fused))
         .zip(frames)
-        .map(|((settings, (net, fused)), frame)| match fused {
-            Some(fused) => Ok(ranked_output(fused_relevance(fused, frame)?, settings, frame)),
-            None => kernel_output(net, settings, frame),
+        .map(|((settings, (members, fused)), frame)| match fused {
+            Some(fused) => {
+                let g = combined_relevance(fused.iter().map(|net| fused_scores(net, frame)))?;
+                Ok(ranked_output(g, settings, frame))
+            }
+            None => kernel_output(members, settings, frame),
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn members_are_combined_by_their_mean_scores() {
+        let softmax = |b: &[f64]| vgs_geometry::select::softmax(b).unwrap();
+        // One member: its own relevance.
+        let one = combined_relevance([Ok(vec![1.0, 2.0, 0.5])]).unwrap();
+        assert_eq!(one, softmax(&[1.0, 2.0, 0.5]));
+        // Two members that disagree: the softmax of their mean scores, [1, 1, −2].
+        let two = combined_relevance([Ok(vec![3.0, -1.0, -2.0]), Ok(vec![-1.0, 3.0, -2.0])]).unwrap();
+        let expected = softmax(&[1.0, 1.0, -2.0]);
+        assert!(two.iter().zip(&expected).all(|(a, b)| (a - b).abs() < 1e-12), "{two:?}");
+        // A candidate one member rules out stays out: mean score far below the others.
+        let veto = combined_relevance([Ok(vec![5.0, 4.0]), Ok(vec![-20.0, 4.0])]).unwrap();
+        assert!(veto[1] > 0.99, "{veto:?}");
+        let arithmetic = (softmax(&[5.0, 4.0])[0] + softmax(&[-20.0, 4.0])[0]) / 2.0;
+        assert!(arithmetic > 0.35, "the arithmetic mean would keep it at {arithmetic}");
+        // Members that scored different frames, no member, an error: refused or empty.
+        assert!(combined_relevance([Ok(vec![1.0]), Ok(vec![1.0, 2.0])]).is_err());
+        assert!(combined_relevance(std::iter::empty()).unwrap().is_empty());
+        assert!(combined_relevance([Err(LearnError::InvalidConfig("x".into()))]).is_err());
+    }
 }

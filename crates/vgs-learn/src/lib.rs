@@ -6,7 +6,7 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p + l2l, folding, screw, edge = p2l, rim = p2c from ellipses) and the TOML format |
+//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p as an ensemble of four + l2l, folding, screw, edge = p2l, rim = p2c from ellipses) and the TOML format |
 //! | [`data`] | [`FrontEnd`] and [`Demo`]: per frame and kernel the node points, patches, valid candidates and their errors `E_j`, computed once |
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
@@ -16,10 +16,10 @@
 //! | [`surface`] | surface randomisation: the demo's dominant colours (the table) re-textured in training patches |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
 //! | [`best`] | the best weights of a run by the running mean of `J` (handed back at the end) |
-//! | [`train`](mod@train) | [`train()`]: per kernel, shuffled transition mini-batches (optionally also from the first frame), checkpoints, snapshots, progress |
+//! | [`train`](mod@train) | [`train()`]: per kernel (and per ensemble member), shuffled transition mini-batches (optionally also from the first frame), checkpoints, snapshots, progress |
 //! | [`checkpoint`] | atomic checkpoint files; resume continues exactly |
 //! | [`diagnose`] | ground-truth diagnostics: Acc proxy and the rank of the true association (§9) |
-//! | [`infer`](mod@infer) | [`Inference`] / [`infer()`]: per kernel valid flag, top-1 points, error, confidence, top-5; CPU networks on the fused path ([`Backend`]) |
+//! | [`infer`](mod@infer) | [`Inference`] / [`infer()`]: per kernel valid flag, top-1 points, error, confidence, top-5 (an ensemble's members combined by their mean scores); CPU networks on the fused path ([`Backend`]) |
 //! | [`error`] | [`LearnError`] |
 //!
 //! ## Public API in one screen
@@ -117,6 +117,14 @@
 //!   credit for the truth. Over weights seeds 0–3 it raised random-target Acc on Insertion
 //!   p2p from 68.6 to 78.8 % (every seed gains) and on Rim from 51.4 to 56.4 %. Measured in
 //!   the session-10 section below.
+//! * **an ensemble for Insertion's p2p kernel, the default since session 11**
+//!   ([`skill::KernelSettings::members`], [`skill::INSERTION_P2P_MEMBERS`] = 4; `vgs learn
+//!   --members R` for any skill): member `r` is the network that `--seed S + r` trains alone,
+//!   and inference takes the softmax of the members' mean scores ([`infer`](mod@infer)). No
+//!   label-free way was found to choose among restarts (session 10), and the seeds' networks
+//!   disagree where they fail. On two ensembles of four (weights seeds 0–3, 4–7) random-target
+//!   Acc is 91.6 and 97.9 %, against 78.8 and 90.5 % for their members' mean. Measured in the
+//!   session-11 section below, with why the other kernels keep one network.
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -789,6 +797,40 @@
 //!   (checkpoint false, this run true)`). `vgs learn --no-cover-reanchor --resume` continues
 //!   a checkpoint from session 9; one from before needs `--no-credit-fit --plain-patches`
 //!   too (its front end was not recorded, so the patches cannot be checked).
+//!
+//! **Session 11: ensembles of networks from consecutive seeds; Insertion p2p passes 90 % on
+//! new target poses.** (`--example ensemble -- TASK R SEED [KERNEL]`: one kernel trained as
+//! an ensemble of `R` members from weights seeds `SEED … SEED + R − 1`, the full 5 + 5
+//! protocol; session 8's machine, one thread per run.)
+//! - *The members are the single runs.* Member `r` draws everything a single network draws
+//!   from `seed` from `seed + r` ([`train`](mod@train)); trained in one run, the four members
+//!   of seed 0 reproduce session 10's per-seed figures to the digit (seed 0: random-target
+//!   100, 77.3, 62.7, 92.0, 80.7 %; seed 1: 100, 77.3, 89.3, 57.3, 83.3 %, …), and so does
+//!   the arithmetic mean of their `g` (session 10's `ensemble` example: 85.5 %). A test
+//!   checks that member `r` equals the run of `seed + r`.
+//! - *How to combine them* (random-target Acc per video; background below):
+//!
+//!   | ensemble (weights seeds) | members (mean of each) | mean of `g` | **softmax of the mean scores** | majority vote |
+//!   |---|---|---|---|---|
+//!   | Insertion p2p, 0–3 | 82.5, 81.4, 61.3, 89.9 % | 100, 80.0, 55.3, 92.0, 100 % (85.5 %) | **100, 80.0, 98.7, 93.3, 86.0 % (91.6 %)** | 89.6 % |
+//!   | Insertion p2p, 4–7 | 92.5, 94.9, 78.8, 95.9 % | 100, 98.7, 93.3, 88.7, 100 % (96.1 %) | **100, 98.7, 94.0, 96.7, 100 % (97.9 %)** | 96.4 % |
+//!   | Insertion l2l alone, 0–3 | 33.9, 28.9, 11.7, 20.9 % | 32.9 % | 28.4 % | 32.8 % |
+//!   | Rim, 0–3 (session 10 build, arithmetic mean only) | 55.6, 58.9, 56.9, 54.3 % | 56.8 % | — | — |
+//!
+//!   The mean scores are a product of experts: a candidate must be ranked well by every
+//!   member, where the arithmetic mean follows whichever member is most confident (on video
+//!   23 of seeds 0–3 one member's 32 % pulled it to 55.3 %; the mean scores give 98.7 %).
+//!   That is what [`infer`](mod@infer) does. Background for p2p stays low: 0, 0, 0, 0, 0 %
+//!   (mean of `g`) and 0, 12.7, 0, 0, 0 % (mean scores) for seeds 0–3, 7.1 and 5.2 % mean
+//!   for seeds 4–7 (the members 0–40.7 % per video).
+//! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
+//!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
+//!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
+//!   gains them little at four times the training time; they keep one network, as does
+//!   Sorting (0 % with any seed; its 120 s budget).
+//! - *Cost.* Training four p2p members of the Insertion demo took 198–214 s (one thread,
+//!   two runs sharing the two cores), ≈ 4 × a single network, the chained precompute shared.
+//!   Inference runs four networks on one front end (BENCHMARKS.md, session 11).
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

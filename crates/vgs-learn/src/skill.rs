@@ -2,7 +2,8 @@
 //! skill is trained on the same demo, independently.
 //!
 //! Built in ([`Skill::builtin`]): `sorting`, `folding`, `screw` (p2p), `insertion`
-//! (p2p + l2l), `edge` (p2l), `rim` (p2c). A skill file is TOML:
+//! (p2p as an ensemble of [`INSERTION_P2P_MEMBERS`] networks + l2l), `edge` (p2l), `rim`
+//! (p2c). A skill file is TOML:
 //!
 //! ```toml
 //! name = "insertion"
@@ -24,6 +25,7 @@
 //! max_points = 30
 //! oriented_segment_patches = false # segment endpoints' patches turned to their segment
 //! plain_patches = true              # skip the patch standardisation (the default for l2l, p2l)
+//! members = 1                       # networks trained, their scores averaged (an ensemble; default 1)
 //! ```
 //! Omitted fields take the kind's defaults ([`KernelSettings::for_kind`]); unknown fields are
 //! errors.
@@ -73,6 +75,20 @@ fn default_max_segments() -> usize {
     30
 }
 
+fn one_member() -> usize {
+    1
+}
+
+/// The most ensemble members a kernel may have ([`KernelSettings::members`]).
+pub const MAX_MEMBERS: usize = 16;
+
+/// Ensemble members of the built-in Insertion skill's p2p kernel (since session 11; the
+/// other built-in kernels have one). Over two ensembles of four (weights seeds 0–3 and
+/// 4–7) its random-target Acc is 91.6 and 97.9 %, against 78.8 and 90.5 % for their
+/// members alone (crate docs, session 11). Its cost: four times the p2p training time,
+/// and four networks per frame at inference.
+pub const INSERTION_P2P_MEMBERS: usize = 4;
+
 /// One kernel of a skill and its front-end settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct KernelSettings {
@@ -112,6 +128,13 @@ pub struct KernelSettings {
     /// with them (crate docs). A model file without the field reads false.
     #[serde(default)]
     pub plain_patches: bool,
+    /// Networks trained for this kernel, an ensemble (since session 11): member `r` is the
+    /// network a run with `seed + r` (weights and mini-batches) would train alone, and
+    /// inference takes the softmax of the members' mean scores `b` ([`crate::infer`](mod@crate::infer)). Training and inference time grow with
+    /// the count. Default 1 (and what a model file without the field reads); at most
+    /// [`MAX_MEMBERS`].
+    #[serde(default = "one_member")]
+    pub members: usize,
 }
 
 impl KernelSettings {
@@ -140,6 +163,7 @@ impl KernelSettings {
             min_line_length_px: geometry.min_line_length_px,
             oriented_segment_patches: false,
             plain_patches: kind.spec().has_role(vgs_geometry::kernel::Primitive::Line),
+            members: 1,
         }
     }
 
@@ -177,6 +201,9 @@ impl KernelSettings {
         if self.name.is_empty() || self.name.contains(['.', '/']) {
             return bad("name must be non-empty without '.' or '/'".into());
         }
+        if self.members == 0 || self.members > MAX_MEMBERS {
+            return bad(format!("members must be in 1..={MAX_MEMBERS}"));
+        }
         self.candidate_config().validate()?;
         Ok(())
     }
@@ -206,7 +233,10 @@ impl Skill {
             "sorting" | "folding" | "screw" => Self::single(name, KernelKind::P2p),
             "insertion" => Self {
                 name: name.into(),
-                kernels: vec![KernelSettings::for_kind(KernelKind::P2p), KernelSettings::for_kind(KernelKind::L2l)],
+                kernels: vec![
+                    KernelSettings { members: INSERTION_P2P_MEMBERS, ..KernelSettings::for_kind(KernelKind::P2p) },
+                    KernelSettings::for_kind(KernelKind::L2l),
+                ],
             },
             "edge" => Self::single(name, KernelKind::P2l),
             "rim" => Self::single(name, KernelKind::P2c),
@@ -251,6 +281,7 @@ impl Skill {
                     min_line_length_px: k.min_line_length_px.unwrap_or(d.min_line_length_px),
                     oriented_segment_patches: k.oriented_segment_patches.unwrap_or(d.oriented_segment_patches),
                     plain_patches: k.plain_patches.unwrap_or(d.plain_patches),
+                    members: k.members.unwrap_or(d.members),
                 })
             })
             .collect::<Result<Vec<_>>>()?;
@@ -312,6 +343,7 @@ struct KernelFile {
     min_line_length_px: Option<f64>,
     oriented_segment_patches: Option<bool>,
     plain_patches: Option<bool>,
+    members: Option<usize>,
 }
 
 /// Serialises a [`KernelKind`] by its short name.
@@ -341,6 +373,9 @@ mod tests {
         }
         let kinds: Vec<_> = Skill::builtin("insertion").unwrap().kernels.iter().map(|k| k.kind).collect();
         assert_eq!(kinds, [KernelKind::P2p, KernelKind::L2l]);
+        let members: Vec<_> = Skill::builtin("insertion").unwrap().kernels.iter().map(|k| k.members).collect();
+        assert_eq!(members, [INSERTION_P2P_MEMBERS, 1]);
+        assert_eq!(Skill::builtin("sorting").unwrap().kernels[0].members, 1);
         assert_eq!(Skill::builtin("rim").unwrap().kernels[0].kind, KernelKind::P2c);
         assert!(Skill::builtin("juggling").is_none());
     }
@@ -387,10 +422,14 @@ mod tests {
 
     #[test]
     fn toml_round_trip_and_errors() {
-        let text =
-            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 30\n[[kernel]]\nkind = \"l2l\"\nname = \"axis\"\n";
+        let text = "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 30\nmembers = 3\n[[kernel]]\nkind = \"l2l\"\nname = \"axis\"\n";
         let skill = Skill::from_toml(text, Path::new("x.toml")).unwrap();
         assert_eq!(skill.kernels[0].max_points, 30);
+        assert_eq!((skill.kernels[0].members, skill.kernels[1].members), (3, 1));
+        // Settings JSON of a model file written before ensembles reads one member.
+        let mut old = serde_json::to_value(&skill.kernels[1]).unwrap();
+        old.as_object_mut().unwrap().remove("members");
+        assert_eq!(serde_json::from_value::<KernelSettings>(old).unwrap().members, 1);
         assert_eq!(skill.kernels[1].name, "axis");
         assert_eq!(skill.kernels[1].source, PointSource::Segments);
         let json = serde_json::to_string(&skill).unwrap();
@@ -404,6 +443,8 @@ mod tests {
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\ncolour = 3\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\n[[kernel]]\nkind = \"p2p\"\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 0\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 0\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 17\n",
             "[[kernel",
         ] {
             let err = Skill::from_toml(bad, Path::new("bad.toml")).unwrap_err();

@@ -10,6 +10,14 @@
 //! each permutation drawn from `(seed, k, epoch)`; closure frames come from
 //! `(seed, k, i)`. A run resumed from a checkpoint therefore computes exactly what the
 //! uninterrupted run computes (same thread count: candle's CPU reductions are not reordered).
+//!
+//! **Ensembles** ([`crate::skill::KernelSettings::members`], since session 11): a kernel with
+//! `R` members trains `R` networks one after the other on the same precomputed transitions.
+//! Member `r` uses `seed + r` wherever a single network uses `seed` (its weights start from
+//! `model.seed + kernel + r`), so member `r` is exactly the network that a run with
+//! `--seed S + r` trains alone; β is frozen per member. A training *unit* is one member of one
+//! kernel, in kernel then member order; progress, reports and checkpoints count units (one
+//! per kernel when no kernel has more than one member, as before).
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -161,9 +169,18 @@ pub struct Progress<'a> {
     pub kernel: usize,
     /// Kernel name.
     pub kernel_name: &'a str,
-    /// Iterations of this kernel done.
+    /// Ensemble member of that kernel being trained (0-based).
+    pub member: usize,
+    /// That kernel's member count.
+    pub members: usize,
+    /// Training unit (a member of a kernel, kernel then member order) and the unit count:
+    /// the run's progress is `(unit · iterations + iteration) / (units · iterations)`.
+    pub unit: usize,
+    /// Units in the run.
+    pub units: usize,
+    /// Iterations of this member done.
     pub iteration: usize,
-    /// Iterations per kernel.
+    /// Iterations per member.
     pub iterations: usize,
     /// Monitoring values of the last batch.
     pub log: BatchLog,
@@ -196,11 +213,14 @@ impl Default for TrainOptions<'_> {
     }
 }
 
-/// Per-kernel summary of a run.
+/// Per-unit summary of a run: one kernel's network, or one member of its ensemble.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct KernelReport {
     /// Kernel name.
     pub name: String,
+    /// Ensemble member (0 for a kernel with one network).
+    #[serde(default)]
+    pub member: usize,
     /// The frozen β.
     pub beta: f64,
     /// Valid transitions in the demo.
@@ -215,7 +235,8 @@ pub struct KernelReport {
     pub final_log: BatchLog,
     /// Last ground-truth diagnosis, if truth was supplied.
     pub diagnosis: Option<Diagnosis>,
-    /// Seconds spent on this kernel (this session).
+    /// Seconds spent on this unit (this session; the kernel's shared precompute counts to its
+    /// first member).
     pub seconds: f64,
 }
 
@@ -224,7 +245,8 @@ pub struct KernelReport {
 pub struct TrainOutcome {
     /// The trained model (metadata: skill, front end, training config, metrics).
     pub model: SkillModel,
-    /// Per-kernel summaries (kernels finished before a resume are absent).
+    /// Per-unit summaries, kernel then member order (units finished before a resume are
+    /// absent).
     pub kernels: Vec<KernelReport>,
     /// Whether the progress callback stopped the run.
     pub stopped: bool,
@@ -329,22 +351,26 @@ pub fn train(
     }
     let config_json = settings_json(config)?;
     let model = new_skill_model(skill, front, &config.model, config_json.clone(), &options.device)?;
-    let kernel_count = skill.kernels.len();
+    // Training units: (kernel, member), kernel then member order.
+    let units: Vec<(usize, usize)> =
+        skill.kernels.iter().enumerate().flat_map(|(k, settings)| (0..settings.members).map(move |r| (k, r))).collect();
+    let members: Vec<usize> = skill.kernels.iter().map(|k| k.members).collect();
     let mut state = CheckpointState {
         version: CHECKPOINT_VERSION,
         kernel: 0,
         iteration: 0,
-        betas: vec![None; kernel_count],
+        betas: vec![None; units.len()],
         adam_step: 0,
         weights: String::new(),
         config: config_json,
         best: BestState::default(),
         front_end: settings_json(front)?,
+        members: members.clone(),
     };
     let mut restored = None;
     if let (true, Some(dir)) = (options.resume, options.dir) {
         if let Some((saved, tensors)) = read_checkpoint(dir)? {
-            let differing = checkpoint_differences(&saved, config, front, kernel_count)?;
+            let differing = checkpoint_differences(&saved, config, front, &members)?;
             if !differing.is_empty() {
                 return Err(LearnError::Checkpoint {
                     path: dir.join(crate::checkpoint::STATE_FILE),
@@ -356,57 +382,39 @@ pub fn train(
             }
             model.assign(&model_tensors(&tensors), &dir.join(&saved.weights))?;
             let front_end = std::mem::take(&mut state.front_end);
-            state = CheckpointState { config: state.config.clone(), front_end, ..saved };
+            state = CheckpointState { config: state.config.clone(), front_end, members: members.clone(), ..saved };
             restored = Some(tensors);
         }
     }
     let started = Instant::now();
-    let total_iterations = (kernel_count * config.iterations).max(1);
+    let total_iterations = (units.len() * config.iterations).max(1);
     let done_before = state.kernel * config.iterations + state.iteration;
     let mut reports = Vec::new();
     let mut stopped = false;
-    for k in state.kernel..kernel_count {
-        let kernel_started = Instant::now();
-        let net = &model.nets[k];
+    // The current kernel's precomputed transitions, shared by its members.
+    let mut prepared: Option<KernelTransitions> = None;
+    for u in state.kernel..units.len() {
+        let unit_started = Instant::now();
+        let (k, r) = units[u];
+        let net = &model.nets[k][r];
+        // Member r draws everything a single network draws from `seed` from `seed + r`.
+        let seed = config.seed.wrapping_add(r as u64);
         let frames = demo.kernel_frames(k);
         // The kernel's own objective settings (the closure tolerance of ellipse kernels).
         let objective_config = config.objective.for_kernel(skill.kernels[k].kind, skill.kernels[k].source);
-        let mut gaps = config.frame_gap..=config.max_frame_gap.max(config.frame_gap);
-        if config.objective.reward_form == RewardForm::Chained && frames.len() <= config.frame_gap {
-            // A demo shorter than the horizon: one transition over its whole length.
-            let whole = frames.len().saturating_sub(1).max(1);
-            gaps = whole..=whole;
+        if prepared.as_ref().is_none_or(|p| p.kernel != k) {
+            prepared = Some(kernel_transitions(demo, skill, k, &frames, config, &objective_config)?);
         }
-        let used_gap = *gaps.start();
-        let mut pairs = transitions(&frames, gaps.clone());
-        let ordinary = pairs.len();
-        if config.from_start {
-            pairs.extend(from_start_transitions(&frames, *gaps.end()));
-        }
-        let mut changes = match config.objective.reward_form {
-            RewardForm::Independent => None,
-            form @ (RewardForm::Tracked | RewardForm::Chained) => {
-                Some(tracked_changes(demo, skill.kernels[k].kind, &frames, &pairs, &objective_config, form)?)
-            }
+        let Some(KernelTransitions { pairs, changes, .. }) = prepared.as_ref() else {
+            return Err(LearnError::InvalidConfig("no transitions prepared".into()));
         };
-        if let (Some(all), true) = (&mut changes, config.skip_still) {
-            let keep = moving_transitions_in_groups(all, ordinary);
-            pairs = keep.iter().map(|&i| pairs[i]).collect();
-            *all = keep.iter().map(|&i| all[i].clone()).collect();
-        }
-        if pairs.is_empty() {
-            return Err(LearnError::BadDemo(format!(
-                "kernel {}: no two frames {} apart both have candidates",
-                skill.kernels[k].name, used_gap
-            )));
-        }
-        let beta = match (state.betas[k], config.objective.beta) {
+        let beta = match (state.betas[u], config.objective.beta) {
             (Some(b), _) | (None, Some(b)) => b,
-            (None, None) => initial_beta(net, &frames, &pairs, changes.as_deref(), &objective_config)?,
+            (None, None) => initial_beta(net, &frames, pairs, changes.as_deref(), &objective_config)?,
         };
-        state.betas[k] = Some(beta);
+        state.betas[u] = Some(beta);
         let mut adam = Adam::new(net.vars(), config.learning_rate)?;
-        let first = if k == state.kernel { state.iteration } else { 0 };
+        let first = if u == state.kernel { state.iteration } else { 0 };
         let mut best = BestWeights::new(config.best_window, config.iterations);
         if let (Some(tensors), true) = (restored.take(), first > 0) {
             adam.restore(&tensors, state.adam_step)?;
@@ -417,8 +425,8 @@ pub fn train(
         let mut logs: Vec<BatchLog> = Vec::new();
         let mut diagnosis: Option<Diagnosis> = None;
         for it in first..config.iterations {
-            let chosen = batch_indices(config.seed, k, it, config.batch, pairs.len());
-            let closure = closure_frames(config, k, it, &non_empty);
+            let chosen = batch_indices(seed, k, it, config.batch, pairs.len());
+            let closure = closure_frames(config, seed, k, it, &non_empty);
             let mut wanted: Vec<usize> = chosen.iter().flat_map(|&i| [pairs[i].0, pairs[i].1]).collect();
             if let Some((a, b)) = closure {
                 // The end-only closure term never reads its start frame: don't run the net on it.
@@ -434,7 +442,7 @@ pub fn train(
             let augment = kernel_augment.any().then(|| FrameAugment {
                 patch: &front.patch,
                 config: &kernel_augment,
-                seeds: wanted.iter().map(|&t| mix(config.seed, k as u64, (it * frames.len() + t) as u64, 3)).collect(),
+                seeds: wanted.iter().map(|&t| mix(seed, k as u64, (it * frames.len() + t) as u64, 3)).collect(),
                 surface: Some(&demo.surface),
             });
             let stats = frame_stats_with(net, &subset, &objective_config, augment.as_ref())?;
@@ -454,16 +462,17 @@ pub fn train(
             }
             if let Some(dir) = options.dir {
                 if config.checkpoint_every > 0 && done % config.checkpoint_every == 0 {
-                    state.kernel = k;
+                    state.kernel = u;
                     state.iteration = done;
                     state.adam_step = adam.step_count();
-                    state.weights = format!("ckpt-{k}-{done:06}.safetensors");
+                    state.weights = format!("ckpt-{u}-{done:06}.safetensors");
                     let (best_state, best_tensors) = best.to_checkpoint();
                     state.best = best_state;
                     write_checkpoint(dir, &model, Some(&adam), best_tensors, &state)?;
                 }
                 if config.snapshots.contains(&done) {
-                    model.save(dir.join(format!("snapshot-{}-{done:06}", skill.kernels[k].name)))?;
+                    let name = vgs_model::member_prefix(&skill.kernels[k].name, r);
+                    model.save(dir.join(format!("snapshot-{name}-{done:06}")))?;
                 }
             }
             if let Some(truth) = options.truth {
@@ -474,11 +483,15 @@ pub fn train(
             }
             if let Some(callback) = options.progress.as_mut() {
                 let elapsed = started.elapsed().as_secs_f64();
-                let finished = k * config.iterations + done - done_before;
-                let left = total_iterations.saturating_sub(k * config.iterations + done);
+                let finished = u * config.iterations + done - done_before;
+                let left = total_iterations.saturating_sub(u * config.iterations + done);
                 let progress = Progress {
                     kernel: k,
                     kernel_name: &skill.kernels[k].name,
+                    member: r,
+                    members: members[k],
+                    unit: u,
+                    units: units.len(),
                     iteration: done,
                     iterations: config.iterations,
                     log,
@@ -500,22 +513,23 @@ pub fn train(
         }
         reports.push(KernelReport {
             name: skill.kernels[k].name.clone(),
+            member: r,
             best_iteration: (config.keep_best && !stopped).then(|| best.best_iteration()).filter(|&i| i > 0),
             beta,
             transitions: pairs.len(),
             iterations: first + logs.len(),
             final_log: tail_mean(&logs),
             diagnosis,
-            seconds: kernel_started.elapsed().as_secs_f64(),
+            seconds: unit_started.elapsed().as_secs_f64(),
         });
         if stopped {
             break;
         }
         if let (Some(dir), true) = (options.dir, config.checkpoint_every > 0) {
-            state.kernel = k + 1;
+            state.kernel = u + 1;
             state.iteration = 0;
             state.adam_step = 0;
-            state.weights = format!("ckpt-{}-{:06}.safetensors", k + 1, 0);
+            state.weights = format!("ckpt-{}-{:06}.safetensors", u + 1, 0);
             state.best = BestState::default();
             write_checkpoint(dir, &model, None, HashMap::new(), &state)?;
         }
@@ -523,6 +537,60 @@ pub fn train(
     let mut model = model;
     model.meta.metrics = serde_json::to_value(&reports).unwrap_or(serde_json::Value::Null);
     Ok(TrainOutcome { model, kernels: reports, stopped })
+}
+
+/// A kernel's training transitions and their tracked changes, computed once and shared by
+/// its ensemble members.
+struct KernelTransitions {
+    /// The kernel they belong to.
+    kernel: usize,
+    /// The transitions `(t, t')` trained on.
+    pairs: Vec<(usize, usize)>,
+    /// Their tracked per-candidate changes (`None` for the independent reward).
+    changes: Option<Vec<TransitionChanges>>,
+}
+
+/// The transitions kernel `k` trains on: every gap of the configuration (or the whole demo
+/// when it is shorter than the horizon), the transitions from the start if asked, tracked,
+/// still ones dropped.
+fn kernel_transitions(
+    demo: &Demo,
+    skill: &Skill,
+    k: usize,
+    frames: &[&KernelFrame],
+    config: &TrainConfig,
+    objective_config: &crate::objective::ObjectiveConfig,
+) -> Result<KernelTransitions> {
+    let mut gaps = config.frame_gap..=config.max_frame_gap.max(config.frame_gap);
+    if config.objective.reward_form == RewardForm::Chained && frames.len() <= config.frame_gap {
+        // A demo shorter than the horizon: one transition over its whole length.
+        let whole = frames.len().saturating_sub(1).max(1);
+        gaps = whole..=whole;
+    }
+    let used_gap = *gaps.start();
+    let mut pairs = transitions(frames, gaps.clone());
+    let ordinary = pairs.len();
+    if config.from_start {
+        pairs.extend(from_start_transitions(frames, *gaps.end()));
+    }
+    let mut changes = match config.objective.reward_form {
+        RewardForm::Independent => None,
+        form @ (RewardForm::Tracked | RewardForm::Chained) => {
+            Some(tracked_changes(demo, skill.kernels[k].kind, frames, &pairs, objective_config, form)?)
+        }
+    };
+    if let (Some(all), true) = (&mut changes, config.skip_still) {
+        let keep = moving_transitions_in_groups(all, ordinary);
+        pairs = keep.iter().map(|&i| pairs[i]).collect();
+        *all = keep.iter().map(|&i| all[i].clone()).collect();
+    }
+    if pairs.is_empty() {
+        return Err(LearnError::BadDemo(format!(
+            "kernel {}: no two frames {} apart both have candidates",
+            skill.kernels[k].name, used_gap
+        )));
+    }
+    Ok(KernelTransitions { kernel: k, pairs, changes })
 }
 
 /// What keeps `saved` from resuming this run (empty: nothing): each setting of the
@@ -536,7 +604,7 @@ fn checkpoint_differences(
     saved: &CheckpointState,
     config: &TrainConfig,
     front: &FrontEndConfig,
-    kernel_count: usize,
+    members: &[usize],
 ) -> Result<Vec<String>> {
     let mut differing = match serde_json::from_value::<TrainConfig>(saved.config.clone()) {
         Ok(c) if c == *config => vec![],
@@ -558,8 +626,10 @@ fn checkpoint_differences(
             Err(e) => differing.push(format!("its front end does not read ({e})")),
         }
     }
-    if saved.betas.len() != kernel_count {
-        differing.push(format!("{} kernels, this skill has {kernel_count}", saved.betas.len()));
+    // Before ensembles a checkpoint recorded no members: one per kernel, a β each.
+    let saved_members = if saved.members.is_empty() { vec![1; saved.betas.len()] } else { saved.members.clone() };
+    if saved_members != members {
+        differing.push(format!("members per kernel (checkpoint {saved_members:?}, this skill {members:?})"));
     }
     Ok(differing)
 }
@@ -653,6 +723,7 @@ pub fn moving_transitions_in_groups(changes: &[TransitionChanges], split: usize)
 /// The closure term's `(start, end)` frames for an iteration, if the term is on.
 fn closure_frames(
     config: &TrainConfig,
+    seed: u64,
     kernel: usize,
     iteration: usize,
     non_empty: &[usize],
@@ -661,7 +732,7 @@ fn closure_frames(
         return None;
     }
     let window = config.objective.closure_window.min(non_empty.len() / 2).max(1);
-    let mut rng = ChaCha8Rng::seed_from_u64(mix(config.seed, kernel as u64, iteration as u64, 2));
+    let mut rng = ChaCha8Rng::seed_from_u64(mix(seed, kernel as u64, iteration as u64, 2));
     let start = non_empty[rng.random_range(0..window)];
     let end = non_empty[non_empty.len() - 1 - rng.random_range(0..window)];
     Some((start, end))

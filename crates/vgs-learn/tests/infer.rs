@@ -78,7 +78,7 @@ fn a_fresh_snapshot_follows_changed_weights() {
         &Device::Cpu,
     )
     .unwrap();
-    inference.model().nets[0].copy_from(&other.nets[0]).unwrap();
+    inference.model().nets[0][0].copy_from(&other.nets[0][0]).unwrap();
     // The snapshot is still the old network until it is refreshed.
     assert_eq!(inference.infer(&image).unwrap(), before);
     inference.set_fused(true).unwrap();

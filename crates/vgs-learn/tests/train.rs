@@ -139,6 +139,7 @@ fn resume_gives_the_same_model_as_an_uninterrupted_run() {
     objective.remove("credit_fit").unwrap();
     objective.remove("cover_reanchor_px").unwrap();
     json.as_object_mut().unwrap().remove("front_end").unwrap();
+    json.as_object_mut().unwrap().remove("members").unwrap();
     std::fs::write(&path, serde_json::to_string(&json).unwrap()).unwrap();
     let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
     let err = train(&skill(), &front, demo, &config(), options).unwrap_err().to_string();
@@ -153,6 +154,75 @@ fn resume_gives_the_same_model_as_an_uninterrupted_run() {
     let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
     let old = train(&skill(), &front, demo, &then, options).unwrap();
     assert_eq!(weights(&old.model), weights(&full.model));
+}
+
+/// The weights of one network, by tensor name.
+fn net_weights(net: &vgs_model::KernelNet) -> Vec<(String, Vec<f32>)> {
+    let mut out: Vec<(String, Vec<f32>)> =
+        net.vars().iter().map(|(n, v)| (n.clone(), v.flatten_all().unwrap().to_vec1().unwrap())).collect();
+    out.sort_by(|a, b| a.0.cmp(&b.0));
+    out
+}
+
+/// An ensemble kernel trains its members one after the other: member `r` is the network a
+/// single run with `seed + r` trains; a run stopped inside member 1 resumes to the same
+/// ensemble; a checkpoint of another member count is refused; inference averages the
+/// members' relevances, and the model file keeps them.
+#[test]
+fn ensemble_members_are_the_single_runs_of_consecutive_seeds() {
+    let (video, demo) = demo();
+    let front = FrontEndConfig::default();
+    let mut ensemble = skill();
+    ensemble.kernels[0].members = 2;
+    let config = TrainConfig { snapshots: vec![], iterations: 4, ..config() };
+    let full = train(&ensemble, &front, demo, &config, TrainOptions::default()).unwrap();
+    assert_eq!(full.kernels.iter().map(|k| (k.name.as_str(), k.member)).collect::<Vec<_>>(), [("p2p", 0), ("p2p", 1)]);
+    assert_eq!(full.model.nets[0].len(), 2);
+    for r in 0..2u64 {
+        let mut single = config.clone();
+        single.seed += r;
+        single.model.seed += r;
+        let alone = train(&skill(), &front, demo, &single, TrainOptions::default()).unwrap();
+        assert_eq!(net_weights(&alone.model.nets[0][0]), net_weights(&full.model.nets[0][r as usize]), "member {r}");
+    }
+    assert_ne!(net_weights(&full.model.nets[0][0]), net_weights(&full.model.nets[0][1]));
+
+    // Stop inside member 1 (its last checkpoint at iteration 2), then resume.
+    let dir = tempfile::tempdir().unwrap();
+    let mut stop = |p: &vgs_learn::train::Progress<'_>| {
+        assert_eq!((p.units, p.members), (2, 2));
+        !(p.member == 1 && p.iteration == 3)
+    };
+    let options = TrainOptions { dir: Some(dir.path()), progress: Some(&mut stop), ..Default::default() };
+    assert!(train(&ensemble, &front, demo, &config, options).unwrap().stopped);
+    let state = vgs_learn::checkpoint::read_state(dir.path()).unwrap();
+    assert_eq!((state.kernel, state.iteration, state.members.clone()), (1, 2, vec![2]));
+    let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
+    let resumed = train(&ensemble, &front, demo, &config, options).unwrap();
+    assert_eq!(weights(&resumed.model), weights(&full.model));
+    let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
+    let err = train(&skill(), &front, demo, &config, options).unwrap_err().to_string();
+    assert!(err.contains("members per kernel (checkpoint [2], this skill [1])"), "{err}");
+
+    // Inference: the softmax of the members' mean scores, on the fused path and on candle,
+    // also after a round trip through the files.
+    let frame = &demo.frames[5][0];
+    let b: Vec<Vec<f64>> = full.model.nets[0].iter().map(|net| vgs_learn::infer::scores(net, frame).unwrap()).collect();
+    let mean_b: Vec<f64> = (0..frame.len()).map(|c| (b[0][c] + b[1][c]) / 2.0).collect();
+    let mean = vgs_geometry::select::softmax(&mean_b).unwrap();
+    let best = (0..mean.len()).max_by(|&a, &b| mean[a].total_cmp(&mean[b])).unwrap();
+    let path = dir.path().join("ensemble");
+    full.model.save(&path).unwrap();
+    let mut loaded = Inference::load(&path, &Device::Cpu).unwrap();
+    assert_eq!(loaded.model().meta.kernels[0].members, 2);
+    for fused in [true, false] {
+        loaded.set_fused(fused).unwrap();
+        let out = &loaded.infer_prepared(&demo.frames[5]).unwrap()[0];
+        assert_eq!(out.top[0].candidate, best, "fused {fused}");
+        assert!((out.confidence - mean[best]).abs() < 1e-5, "fused {fused}: {} vs {}", out.confidence, mean[best]);
+    }
+    let direct = infer(&full.model, &video.images[5]).unwrap();
+    assert_eq!(loaded.infer(&video.images[5]).unwrap()[0].top[0].candidate, direct[0].top[0].candidate);
 }
 
 /// `from_start` adds one transition from the first frame to every frame beyond the largest

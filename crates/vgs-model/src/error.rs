@@ -31,13 +31,17 @@ pub enum ModelError {
         message: String,
     },
     /// The model files were written by another, incompatible format version.
-    #[error("{path}: model format version {found} is not supported (this build reads version {supported})")]
+    #[error(
+        "{path}: model format version {found} is not supported (this build reads versions {oldest} to {supported})"
+    )]
     UnsupportedVersion {
         /// The file.
         path: PathBuf,
         /// Version found in the file.
         found: u32,
-        /// Version this build reads and writes.
+        /// The oldest version this build reads.
+        oldest: u32,
+        /// The version this build writes (the newest it reads).
         supported: u32,
     },
     /// The weights file is not a readable safetensors file (truncated, corrupt, wrong type).

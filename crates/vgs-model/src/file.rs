@@ -2,9 +2,11 @@
 //! atomically (temporary file, then rename; the JSON last, so a reader that finds the JSON
 //! finds matching weights).
 //!
-//! Tensor `T` of kernel entry `K` is stored as `K.T` (e.g. `p2p.gnn.gru.weight_ih`); the names
-//! and shapes are listed in the crate docs. Loading checks, in this order: the JSON parses and
-//! its `format_version` is [`FORMAT_VERSION`]; every kernel's kind and sizes are valid; the
+//! Tensor `T` of kernel entry `K` is stored as `K.T` (e.g. `p2p.gnn.gru.weight_ih`); an
+//! entry with several ensemble members ([`KernelEntry::members`]) stores member 0 that way and
+//! member `r ≥ 1` as `K.member{r}.T`. The names and shapes are listed in the crate docs.
+//! Loading checks, in this order: the JSON parses and its `format_version` is between
+//! [`OLDEST_READABLE_VERSION`] and [`FORMAT_VERSION`]; every kernel's kind and sizes are valid; the
 //! weights file is a readable safetensors file; every tensor the sizes imply is present with
 //! exactly that shape and finite values. Each failure is its own [`ModelError`] variant.
 
@@ -19,8 +21,16 @@ use crate::config::ModelConfig;
 use crate::error::{ModelError, Result};
 use crate::net::KernelNet;
 
-/// Version of the model format this build reads and writes.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version of the model format this build writes. Version 2 (session 11) added
+/// [`KernelEntry::members`]; a version-1 file reads as one member per kernel.
+pub const FORMAT_VERSION: u32 = 2;
+
+/// The oldest model format version this build reads.
+pub const OLDEST_READABLE_VERSION: u32 = 1;
+
+fn one_member() -> usize {
+    1
+}
 
 /// One kernel of a model file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -34,6 +44,11 @@ pub struct KernelEntry {
     /// Front-end and candidate settings of this kernel (owned by the training crate).
     #[serde(default)]
     pub settings: serde_json::Value,
+    /// Networks of this kernel: an ensemble combined at inference (the
+    /// training crate decides how they differ). Member `r` starts from `config.seed + r`.
+    /// Default 1 (and what a version-1 file reads).
+    #[serde(default = "one_member")]
+    pub members: usize,
 }
 
 /// `NAME.json`.
@@ -62,8 +77,9 @@ pub struct ModelMeta {
 pub struct SkillModel {
     /// The metadata (its `kernels` match `nets` one to one).
     pub meta: ModelMeta,
-    /// One network per kernel entry.
-    pub nets: Vec<KernelNet>,
+    /// Per kernel entry, its members' networks (member 0 first; one unless the entry is an
+    /// ensemble).
+    pub nets: Vec<Vec<KernelNet>>,
 }
 
 /// `(NAME.json, NAME.safetensors)` for a path given with or without either extension.
@@ -96,17 +112,34 @@ impl SkillModel {
                 )));
             }
             let kind: KernelKind = entry.kind.parse().map_err(|e| ModelError::InvalidConfig(format!("{e}")))?;
-            nets.push(KernelNet::new(kind, &entry.config, device)?);
+            if entry.members == 0 {
+                return Err(ModelError::InvalidConfig(format!("kernel {:?} has no members", entry.name)));
+            }
+            let members = (0..entry.members)
+                .map(|r| {
+                    let config = ModelConfig { seed: entry.config.seed.wrapping_add(r as u64), ..entry.config.clone() };
+                    KernelNet::new(kind, &config, device)
+                })
+                .collect::<Result<Vec<_>>>()?;
+            nets.push(members);
         }
         Ok(Self { meta, nets })
     }
 
-    /// Every tensor with its file name (`KERNEL.TENSOR`).
+    /// Every network with the prefix of its tensors' file names (`KERNEL` for member 0,
+    /// `KERNEL.member{r}` for the others), in entry and member order.
+    pub fn prefixed_nets(&self) -> impl Iterator<Item = (String, &KernelNet)> {
+        self.meta.kernels.iter().zip(&self.nets).flat_map(|(entry, members)| {
+            members.iter().enumerate().map(move |(r, net)| (member_prefix(&entry.name, r), net))
+        })
+    }
+
+    /// Every tensor with its file name (`KERNEL.TENSOR`, `KERNEL.member{r}.TENSOR`).
     pub fn named_tensors(&self) -> HashMap<String, Tensor> {
         let mut out = HashMap::new();
-        for (entry, net) in self.meta.kernels.iter().zip(&self.nets) {
+        for (prefix, net) in self.prefixed_nets() {
             for (name, var) in net.vars() {
-                out.insert(format!("{}.{name}", entry.name), var.as_tensor().clone());
+                out.insert(format!("{prefix}.{name}"), var.as_tensor().clone());
             }
         }
         out
@@ -146,9 +179,9 @@ impl SkillModel {
 
     /// Copies `tensors` (file names) into the networks after checking names, shapes, values.
     pub fn assign(&self, tensors: &HashMap<String, Tensor>, path: &Path) -> Result<()> {
-        for (entry, net) in self.meta.kernels.iter().zip(&self.nets) {
+        for (prefix, net) in self.prefixed_nets() {
             for (name, var) in net.vars() {
-                let full = format!("{}.{name}", entry.name);
+                let full = format!("{prefix}.{name}");
                 let tensor = tensors
                     .get(&full)
                     .ok_or_else(|| ModelError::MissingTensor { path: path.to_path_buf(), name: full.clone() })?;
@@ -170,9 +203,18 @@ impl SkillModel {
         Ok(())
     }
 
-    /// The network of the kernel entry named `name`.
-    pub fn net(&self, name: &str) -> Option<&KernelNet> {
-        self.meta.kernels.iter().position(|e| e.name == name).map(|i| &self.nets[i])
+    /// The networks (ensemble members) of the kernel entry named `name`.
+    pub fn kernel_nets(&self, name: &str) -> Option<&[KernelNet]> {
+        self.meta.kernels.iter().position(|e| e.name == name).map(|i| self.nets[i].as_slice())
+    }
+}
+
+/// The tensor-name prefix of member `member` of kernel entry `kernel`.
+pub fn member_prefix(kernel: &str, member: usize) -> String {
+    if member == 0 {
+        kernel.to_string()
+    } else {
+        format!("{kernel}.member{member}")
     }
 }
 
@@ -185,10 +227,11 @@ pub fn read_meta(json_path: &Path) -> Result<ModelMeta> {
         path: json_path.to_path_buf(),
         message: "no numeric format_version".into(),
     })?;
-    if found != FORMAT_VERSION as u64 {
+    if !(OLDEST_READABLE_VERSION as u64..=FORMAT_VERSION as u64).contains(&found) {
         return Err(ModelError::UnsupportedVersion {
             path: json_path.to_path_buf(),
             found: u32::try_from(found).unwrap_or(u32::MAX),
+            oldest: OLDEST_READABLE_VERSION,
             supported: FORMAT_VERSION,
         });
     }

@@ -42,7 +42,9 @@
 //!
 //! ## Tensors of a weights file
 //!
-//! Every name is prefixed by the kernel entry's name, e.g. `p2p.gnn.gru.weight_ih`. `c_i` are
+//! Every name is prefixed by the kernel entry's name, e.g. `p2p.gnn.gru.weight_ih`; an entry
+//! with several ensemble members ([`KernelEntry::members`], format version 2) stores member
+//! `r ≥ 1` under `NAME.member{r}.` (`p2p.member1.gnn.gru.weight_ih`), member 0 as before. `c_i` are
 //! `conv_channels` (`c_{-1} = 3`), `L` their count, `h` = `hidden`, `msg` = `message`,
 //! `B` = the readout's blocks (groups when concatenating — p2p 1, p2l 2, p2c 2 — and 1 for
 //! l2l's shared sum). All `f32`.
@@ -113,7 +115,7 @@ pub mod params;
 pub use candle_core::{Device, Tensor};
 pub use config::ModelConfig;
 pub use error::{ModelError, Result};
-pub use file::{KernelEntry, ModelMeta, SkillModel, FORMAT_VERSION};
+pub use file::{member_prefix, KernelEntry, ModelMeta, SkillModel, FORMAT_VERSION, OLDEST_READABLE_VERSION};
 pub use fused::{FusedNet, FusedOutput};
 pub use gnn::{CandidateBatch, FrameCandidates, Gnn, GnnOutput};
 pub use net::KernelNet;

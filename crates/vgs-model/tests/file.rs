@@ -9,6 +9,7 @@ fn meta() -> ModelMeta {
         kind: kind.into(),
         config: ModelConfig { seed, ..ModelConfig::default() },
         settings: serde_json::json!({"max_points": 60}),
+        members: 1,
     };
     ModelMeta {
         format_version: FORMAT_VERSION,
@@ -34,7 +35,8 @@ fn round_trip_keeps_every_weight() {
     assert!(path.with_extension("json").exists() && path.with_extension("safetensors").exists());
     let loaded = SkillModel::load(path.with_extension("json"), &Device::Cpu).unwrap();
     assert_eq!(loaded.meta, model.meta);
-    for (a, b) in model.nets.iter().zip(&loaded.nets) {
+    assert_eq!(loaded.nets.iter().map(Vec::len).collect::<Vec<_>>(), [1, 1]);
+    for (a, b) in model.nets.iter().flatten().zip(loaded.nets.iter().flatten()) {
         assert_eq!(a.tensor_shapes(), b.tensor_shapes());
         for (name, var) in a.vars() {
             let x: Vec<f32> = var.flatten_all().unwrap().to_vec1().unwrap();
@@ -50,10 +52,79 @@ fn round_trip_keeps_every_weight() {
 fn another_version_is_refused() {
     let (_dir, path, _) = saved();
     let json = path.with_extension("json");
-    let text = std::fs::read_to_string(&json).unwrap().replace("\"format_version\": 1", "\"format_version\": 7");
-    std::fs::write(&json, text).unwrap();
+    let text = std::fs::read_to_string(&json).unwrap();
+    assert!(text.contains("\"format_version\": 2"), "{text}");
+    std::fs::write(&json, text.replace("\"format_version\": 2", "\"format_version\": 7")).unwrap();
     let err = SkillModel::load(&path, &Device::Cpu).unwrap_err();
-    assert!(matches!(err, ModelError::UnsupportedVersion { found: 7, supported: 1, .. }), "{err}");
+    assert!(matches!(err, ModelError::UnsupportedVersion { found: 7, oldest: 1, supported: 2, .. }), "{err}");
+    std::fs::write(&json, text.replace("\"format_version\": 2", "\"format_version\": 0")).unwrap();
+    let err = SkillModel::load(&path, &Device::Cpu).unwrap_err();
+    assert!(matches!(err, ModelError::UnsupportedVersion { found: 0, .. }), "{err}");
+}
+
+/// A version-1 file (no `members`, one network per kernel) still loads, as one member each.
+#[test]
+fn a_version_1_file_reads_as_one_member_per_kernel() {
+    let (_dir, path, model) = saved();
+    let json = path.with_extension("json");
+    let mut value: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    value["format_version"] = 1.into();
+    for entry in value["kernels"].as_array_mut().unwrap() {
+        entry.as_object_mut().unwrap().remove("members");
+    }
+    std::fs::write(&json, serde_json::to_string(&value).unwrap()).unwrap();
+    let loaded = SkillModel::load(&path, &Device::Cpu).unwrap();
+    assert_eq!(loaded.meta.kernels.iter().map(|k| k.members).collect::<Vec<_>>(), [1, 1]);
+    let head = |m: &SkillModel| -> Vec<f32> {
+        m.nets[0][0].vars()["head.out.weight"].flatten_all().unwrap().to_vec1().unwrap()
+    };
+    assert_eq!(head(&loaded), head(&model));
+}
+
+/// An ensemble entry: members start from consecutive seeds, are stored under
+/// `NAME.member{r}.`, round-trip, and each must be present.
+#[test]
+fn ensemble_members_round_trip_under_their_own_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("e");
+    let mut m = meta();
+    m.kernels[0].members = 3;
+    let model = SkillModel::new(m, &Device::Cpu).unwrap();
+    assert_eq!(model.nets.iter().map(Vec::len).collect::<Vec<_>>(), [3, 1]);
+    let names = model.named_tensors();
+    assert!(names.contains_key("p2p.head.out.weight") && names.contains_key("p2p.member2.head.out.weight"));
+    assert!(!names.contains_key("p2p.member3.head.out.weight") && !names.contains_key("l2l.member1.head.out.weight"));
+    let head = |net: &vgs_model::KernelNet| -> Vec<f32> {
+        net.vars()["head.out.weight"].flatten_all().unwrap().to_vec1().unwrap()
+    };
+    assert_ne!(head(&model.nets[0][0]), head(&model.nets[0][1]));
+    // Member r starts as a single network of seed + r would.
+    let single = SkillModel::new(
+        ModelMeta {
+            kernels: vec![KernelEntry {
+                config: ModelConfig { seed: 2, ..ModelConfig::default() },
+                ..meta().kernels[0].clone()
+            }],
+            ..meta()
+        },
+        &Device::Cpu,
+    )
+    .unwrap();
+    assert_eq!(head(&model.nets[0][1]), head(&single.nets[0][0]));
+    model.save(&path).unwrap();
+    let loaded = SkillModel::load(&path, &Device::Cpu).unwrap();
+    for (a, b) in model.nets.iter().flatten().zip(loaded.nets.iter().flatten()) {
+        assert_eq!(head(a), head(b));
+    }
+    assert_eq!(loaded.kernel_nets("p2p").map(<[_]>::len), Some(3));
+    rewrite(&path, |t| {
+        t.remove("p2p.member2.gnn.gru.bias_hh");
+    });
+    let err = SkillModel::load(&path, &Device::Cpu).unwrap_err();
+    assert!(matches!(&err, ModelError::MissingTensor { name, .. } if name == "p2p.member2.gnn.gru.bias_hh"), "{err}");
+    let mut none = meta();
+    none.kernels[1].members = 0;
+    assert!(matches!(SkillModel::new(none, &Device::Cpu).unwrap_err(), ModelError::InvalidConfig(_)));
 }
 
 #[test]
