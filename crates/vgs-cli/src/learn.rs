@@ -51,7 +51,7 @@ pub struct LearnArgs {
     pub(crate) plain_patches: bool,
     /// Networks trained per kernel, an ensemble whose scores inference averages (member r
     /// is the network `--seed S+r` trains alone; time grows with the count). Default: the
-    /// skill's (`members` in a skill TOML; 1 for the built-ins).
+    /// skill's (`members` in a skill TOML; built-ins: 4 for Insertion's p2p, 1 otherwise).
     #[arg(long)]
     pub(crate) members: Option<usize>,
 }
@@ -104,8 +104,7 @@ pub fn run(args: LearnArgs) -> Result<()> {
             }
             _ => false,
         };
-    let units: usize = skill.kernels.iter().map(|k| k.members).sum();
-    let total = (config.iterations * units) as u64;
+    let total = (config.iterations * skill.units().len()) as u64;
     let bar = crate::progress::bar(total, "learning");
     let mut report = |p: &vgs_learn::train::Progress<'_>| {
         bar.set_position((p.unit * p.iterations + p.iteration) as u64);

@@ -3,9 +3,9 @@
 //! otherwise, on the rendered demo of seed 1), then on the test videos prints each member's
 //! top-1 Acc and the ensemble's under three ways of combining the members:
 //! - `mean g`: the mean of the members' relevances (what `vgs_learn::infer` did first);
-//! - `geo`: the sum of their log-relevances (a product of experts; the argmax of `Σ_r b_r`
-//!   minus each member's log-normaliser, so the same top-1 as the softmax of the mean
-//!   scores that `vgs_learn::infer` takes);
+//! - `geo`: the softmax of their mean scores, `vgs_learn::infer::combined_relevance`, what
+//!   inference does (the normalised geometric mean of their relevances, a product of
+//!   experts);
 //! - `vote`: the candidate most members put first (ties to the highest mean `g`);
 //!
 //! and `geo` over the first `1, 2, …, R` members (the ensembles of fewer members).
@@ -16,7 +16,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
-use vgs_learn::infer::relevance;
+use vgs_learn::infer::{combined_relevance, scores};
 use vgs_learn::skill::Skill;
 use vgs_learn::train::{train, TrainConfig, TrainOptions};
 use vgs_sim::{Setting, Task};
@@ -67,19 +67,18 @@ fn main() {
                 if frame.is_empty() {
                     continue;
                 }
-                let gs: Vec<Vec<f64>> = nets.iter().map(|net| relevance(net, frame).unwrap()).collect();
+                let bs: Vec<Vec<f64>> = nets.iter().map(|net| scores(net, frame).unwrap()).collect();
+                let gs: Vec<Vec<f64>> = bs.iter().map(|b| vgs_geometry::select::softmax(b).unwrap()).collect();
                 let mean: Vec<f64> =
                     (0..frame.len()).map(|c| gs.iter().map(|g| g[c]).sum::<f64>() / gs.len() as f64).collect();
-                let geo: Vec<f64> =
-                    (0..frame.len()).map(|c| gs.iter().map(|g| g[c].max(1e-300).ln()).sum::<f64>()).collect();
+                let geo = combined_relevance(bs.iter().cloned().map(Ok)).unwrap();
                 let mut votes = vec![0.0f64; frame.len()];
                 for g in &gs {
                     votes[argmax(g)] += 1.0;
                 }
                 let vote: Vec<f64> = votes.iter().zip(&mean).map(|(v, m)| v + m).collect();
-                let mut partial = vec![0.0f64; frame.len()];
-                for (g, slot) in gs.iter().zip(prefix_hits.iter_mut()) {
-                    partial.iter_mut().zip(g).for_each(|(p, x)| *p += x.max(1e-300).ln());
+                for (count, slot) in prefix_hits.iter_mut().enumerate() {
+                    let partial = combined_relevance(bs[..=count].iter().cloned().map(Ok)).unwrap();
                     *slot += usize::from(video.correct(f, kernel, &frame.candidate_points(argmax(&partial))));
                 }
                 let picks = gs.iter().map(|g| argmax(g)).chain([argmax(&mean), argmax(&geo), argmax(&vote)]);

@@ -165,7 +165,7 @@ fn main() {
                 .unwrap_or_default();
             println!(
                 "[{}] it {} J {:.3} ℓ {:.3} r {:.3} rsw {:.3} gcr {:.3} cons {:.3} clos {:.3} fit {:.3} | {} | {:.0}s eta {:.0}s",
-                p.kernel_name,
+                vgs_model::member_prefix(p.kernel_name, p.member),
                 p.iteration,
                 p.log.objective,
                 p.log.log_likelihood,

@@ -1,12 +1,13 @@
 //! Training checkpoints in a directory, written atomically:
-//! `ckpt-K-IIIIII.safetensors` (every kernel's weights as `model.KERNEL.TENSOR`, the current
-//! kernel's Adam moments as `adam.m.TENSOR` / `adam.v.TENSOR`, its best weights so far as
-//! `best.TENSOR`), then `checkpoint.json`
-//! ([`CheckpointState`]: which kernel, how many of its iterations are done, the frozen β of
-//! every kernel, Adam's step count, the weights file and the run's configuration). The JSON is
-//! renamed into place last, so it always names a complete weights file; the previous weights
-//! file is removed after. Mini-batches depend only on `(seed, kernel, iteration)`, so nothing
-//! else is needed to continue exactly.
+//! `ckpt-U-IIIIII.safetensors` (every network's weights as `model.` + its model-file name,
+//! e.g. `model.p2p.TENSOR`, `model.p2p.member1.TENSOR`; the current unit's Adam moments as
+//! `adam.m.TENSOR` / `adam.v.TENSOR`, its best weights so far as `best.TENSOR`), then
+//! `checkpoint.json` ([`CheckpointState`]: which training unit — one member of one kernel,
+//! [`crate::train`](mod@crate::train) — how many of its iterations are done, the frozen β of
+//! every unit, Adam's step count, the weights file, the run's configuration and members per
+//! kernel). The JSON is renamed into place last, so it always names a complete weights file;
+//! the previous weights file is removed after. Mini-batches depend only on `(seed + member,
+//! kernel, iteration)`, so nothing else is needed to continue exactly.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};

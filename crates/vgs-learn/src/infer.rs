@@ -20,6 +20,7 @@ use std::path::Path;
 
 use candle_core::Device;
 use image::RgbImage;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use vgs_geometry::KernelKind;
 use vgs_model::{
@@ -317,6 +318,9 @@ fn outputs(
     skill: &Skill,
     frames: &[KernelFrame],
 ) -> Result<Vec<KernelOutput>> {
+    if let Some((entry, _)) = model.meta.kernels.iter().zip(&model.nets).find(|(_, members)| members.is_empty()) {
+        return Err(LearnError::InvalidConfig(format!("kernel {} has no network", entry.name)));
+    }
     if frames.len() != skill.kernels.len()
         || model.nets.len() != skill.kernels.len()
         || fused.len() != skill.kernels.len()
@@ -335,8 +339,14 @@ fn outputs(
         .zip(frames)
         .map(|((settings, (members, fused)), frame)| match fused {
             Some(fused) => {
-                let g = combined_relevance(fused.iter().map(|net| fused_scores(net, frame)))?;
-                Ok(ranked_output(g, settings, frame))
+                // Members score in parallel (the fused path is one thread per network): four
+                // members at N = 60 take 18.6 ms one after the other (BENCHMARKS.md, session 11).
+                let member_scores: Vec<Result<Vec<f64>>> = if fused.len() > 1 {
+                    fused.par_iter().map(|net| fused_scores(net, frame)).collect()
+                } else {
+                    fused.iter().map(|net| fused_scores(net, frame)).collect()
+                };
+                Ok(ranked_output(combined_relevance(member_scores)?, settings, frame))
             }
             None => kernel_output(members, settings, frame),
         })

@@ -823,6 +823,11 @@
 //!   That is what [`infer`](mod@infer) does. Background for p2p stays low: 0, 0, 0, 0, 0 %
 //!   (mean of `g`) and 0, 12.7, 0, 0, 0 % (mean scores) for seeds 0–3, 7.1 and 5.2 % mean
 //!   for seeds 4–7 (the members 0–40.7 % per video).
+//! - *How many.* One run of eight members (seeds 0–7) gives, for the mean scores over its
+//!   first 1, 2, …, 8 members, random-target 82.5, 89.1, 90.5, 91.6, 96.3, 96.1, 96.4,
+//!   96.7 % (background 0, 2.4, 2.9, 2.5, 4.7, 5.7, 5.9, 5.9 %; the mean of `g` over all eight
+//!   97.6 %). Three members pass 90 % with seed 0; four is the default, a margin at 4× the
+//!   training time (five would jump to 96 %, but through member 4, the best of the eight).
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
@@ -830,7 +835,12 @@
 //!   Sorting (0 % with any seed; its 120 s budget).
 //! - *Cost.* Training four p2p members of the Insertion demo took 198–214 s (one thread,
 //!   two runs sharing the two cores), ≈ 4 × a single network, the chained precompute shared.
-//!   Inference runs four networks on one front end (BENCHMARKS.md, session 11).
+//!   Inference runs the members on one front end, in parallel (rayon; each fused network is
+//!   one thread): a textured 640×480 frame at N = 60 takes 12.1 ms with four members (83 fps;
+//!   18.6 ms one after the other) against 7.5 ms with one (BENCHMARKS.md, session 11).
+//! - *Resuming* a checkpoint of the built-in Insertion skill written before session 11 (one
+//!   p2p network) is refused, naming `members per kernel (checkpoint [1, 1], this skill
+//!   [4, 1])`; `vgs learn --members 1 --resume` continues it.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

@@ -75,12 +75,9 @@ fn default_max_segments() -> usize {
     30
 }
 
-fn one_member() -> usize {
-    1
-}
-
-/// The most ensemble members a kernel may have ([`KernelSettings::members`]).
-pub const MAX_MEMBERS: usize = 16;
+/// The most ensemble members a kernel may have ([`KernelSettings::members`]; the model
+/// file's cap).
+pub const MAX_MEMBERS: usize = vgs_model::MAX_MEMBERS;
 
 /// Ensemble members of the built-in Insertion skill's p2p kernel (since session 11; the
 /// other built-in kernels have one). Over two ensembles of four (weights seeds 0–3 and
@@ -133,7 +130,7 @@ pub struct KernelSettings {
     /// inference takes the softmax of the members' mean scores `b` ([`crate::infer`](mod@crate::infer)). Training and inference time grow with
     /// the count. Default 1 (and what a model file without the field reads); at most
     /// [`MAX_MEMBERS`].
-    #[serde(default = "one_member")]
+    #[serde(default = "vgs_model::default_members")]
     pub members: usize,
 }
 
@@ -304,6 +301,12 @@ impl Skill {
             Some(skill) => Ok(skill),
             None => Self::from_file(name_or_path),
         }
+    }
+
+    /// The training units: `(kernel, member)` for every member of every kernel, kernel then
+    /// member order (what [`crate::train()`] trains one after the other).
+    pub fn units(&self) -> Vec<(usize, usize)> {
+        self.kernels.iter().enumerate().flat_map(|(k, settings)| (0..settings.members).map(move |r| (k, r))).collect()
     }
 
     /// Checks every kernel and that names are unique.

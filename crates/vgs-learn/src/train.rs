@@ -54,7 +54,7 @@ pub struct TrainConfig {
     pub objective: ObjectiveConfig,
     /// Photometric augmentation of the training patches ([`crate::augment`]).
     pub augment: AugmentConfig,
-    /// Iterations per kernel. Default 400.
+    /// Iterations per kernel (per member of an ensemble kernel). Default 400.
     pub iterations: usize,
     /// Transitions per mini-batch. Default 2.
     pub batch: usize,
@@ -95,7 +95,10 @@ pub struct TrainConfig {
     pub seed: u64,
     /// Write a checkpoint every this many iterations (0: never; needs a directory).
     pub checkpoint_every: usize,
-    /// Iterations (1-based counts) after which a snapshot model is saved (needs a directory).
+    /// Iterations (1-based counts) after which a snapshot model is saved (needs a directory),
+    /// per unit, as `snapshot-KERNEL-IIIIII` (`snapshot-KERNEL.member{r}-IIIIII` for members
+    /// r ≥ 1). A snapshot is the whole model at that moment: in an ensemble, the members after
+    /// the current one are still untrained there, and inference averages them in.
     pub snapshots: Vec<usize>,
     /// Run the ground-truth diagnostics every this many iterations (0: only at the end; needs
     /// a truth predicate).
@@ -351,9 +354,7 @@ pub fn train(
     }
     let config_json = settings_json(config)?;
     let model = new_skill_model(skill, front, &config.model, config_json.clone(), &options.device)?;
-    // Training units: (kernel, member), kernel then member order.
-    let units: Vec<(usize, usize)> =
-        skill.kernels.iter().enumerate().flat_map(|(k, settings)| (0..settings.members).map(move |r| (k, r))).collect();
+    let units = skill.units();
     let members: Vec<usize> = skill.kernels.iter().map(|k| k.members).collect();
     let mut state = CheckpointState {
         version: CHECKPOINT_VERSION,
@@ -370,7 +371,7 @@ pub fn train(
     let mut restored = None;
     if let (true, Some(dir)) = (options.resume, options.dir) {
         if let Some((saved, tensors)) = read_checkpoint(dir)? {
-            let differing = checkpoint_differences(&saved, config, front, &members)?;
+            let differing = checkpoint_differences(&saved, config, front, &members, units.len())?;
             if !differing.is_empty() {
                 return Err(LearnError::Checkpoint {
                     path: dir.join(crate::checkpoint::STATE_FILE),
@@ -402,12 +403,11 @@ pub fn train(
         let frames = demo.kernel_frames(k);
         // The kernel's own objective settings (the closure tolerance of ellipse kernels).
         let objective_config = config.objective.for_kernel(skill.kernels[k].kind, skill.kernels[k].source);
-        if prepared.as_ref().is_none_or(|p| p.kernel != k) {
-            prepared = Some(kernel_transitions(demo, skill, k, &frames, config, &objective_config)?);
-        }
-        let Some(KernelTransitions { pairs, changes, .. }) = prepared.as_ref() else {
-            return Err(LearnError::InvalidConfig("no transitions prepared".into()));
+        let current = match prepared.take() {
+            Some(p) if p.kernel == k => p,
+            _ => kernel_transitions(demo, skill, k, &frames, config, &objective_config)?,
         };
+        let KernelTransitions { pairs, changes, .. } = prepared.insert(current);
         let beta = match (state.betas[u], config.objective.beta) {
             (Some(b), _) | (None, Some(b)) => b,
             (None, None) => initial_beta(net, &frames, pairs, changes.as_deref(), &objective_config)?,
@@ -594,7 +594,8 @@ fn kernel_transitions(
 }
 
 /// What keeps `saved` from resuming this run (empty: nothing): each setting of the
-/// configuration or the recorded front end that differs, named, and a different kernel count.
+/// configuration or the recorded front end that differs, named; other members per kernel
+/// (or another kernel count); a state that does not fit this run's units and iterations.
 /// Compared as settings, not as JSON text: a checkpoint written before a setting existed reads
 /// it as that setting's value for such files (its serde default: the behaviour before the
 /// setting, e.g. no credit fit). A checkpoint without a whole section (no `objective`) would
@@ -605,6 +606,7 @@ fn checkpoint_differences(
     config: &TrainConfig,
     front: &FrontEndConfig,
     members: &[usize],
+    unit_count: usize,
 ) -> Result<Vec<String>> {
     let mut differing = match serde_json::from_value::<TrainConfig>(saved.config.clone()) {
         Ok(c) if c == *config => vec![],
@@ -628,8 +630,19 @@ fn checkpoint_differences(
     }
     // Before ensembles a checkpoint recorded no members: one per kernel, a β each.
     let saved_members = if saved.members.is_empty() { vec![1; saved.betas.len()] } else { saved.members.clone() };
-    if saved_members != members {
+    if saved_members.len() != members.len() {
+        differing.push(format!("{} kernels, this skill has {}", saved_members.len(), members.len()));
+    } else if saved_members != members {
         differing.push(format!("members per kernel (checkpoint {saved_members:?}, this skill {members:?})"));
+    } else if saved.betas.len() != unit_count || saved.kernel > unit_count || saved.iteration > config.iterations {
+        differing.push(format!(
+            "its state (unit {} of {}, iteration {}, {} β) does not fit {unit_count} units of {} iterations",
+            saved.kernel,
+            saved_members.iter().sum::<usize>(),
+            saved.iteration,
+            saved.betas.len(),
+            config.iterations
+        ));
     }
     Ok(differing)
 }

@@ -87,3 +87,16 @@ fn a_fresh_snapshot_follows_changed_weights() {
     inference.set_fused(false).unwrap();
     same_answers(&after, &inference.infer(&image).unwrap());
 }
+
+/// A model whose kernel holds no network (its `nets` are public) is an error, not an invalid
+/// frame.
+#[test]
+fn a_kernel_without_networks_is_an_error() {
+    let skill = Skill::single("pairs", KernelKind::P2p);
+    let front = FrontEndConfig::default();
+    let mut model =
+        new_skill_model(&skill, &front, &Default::default(), serde_json::Value::Null, &Device::Cpu).unwrap();
+    model.nets[0].clear();
+    let err = vgs_learn::infer(&model, &blocks()).unwrap_err();
+    assert!(err.to_string().contains("kernel p2p has no network"), "{err}");
+}

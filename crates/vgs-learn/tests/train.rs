@@ -225,6 +225,53 @@ fn ensemble_members_are_the_single_runs_of_consecutive_seeds() {
     assert_eq!(loaded.infer(&video.images[5]).unwrap()[0].top[0].candidate, direct[0].top[0].candidate);
 }
 
+/// An ensemble kernel followed by a single one: the second kernel trains on its own
+/// transitions, exactly as without the ensemble before it, and a run stopped between units
+/// (its last checkpoint at the start of kernel 1) resumes to the same model.
+#[test]
+fn a_kernel_after_an_ensemble_trains_as_it_would_alone() {
+    let (video, _) = demo();
+    let front = FrontEndConfig::default();
+    let two = |members: usize| {
+        let mut skill = skill();
+        let mut second = skill.kernels[0].clone();
+        second.name = "second".into();
+        second.max_points = 12;
+        skill.kernels[0].members = members;
+        skill.kernels.push(second);
+        skill
+    };
+    let mut fe = FrontEnd::new(&front, &two(1)).unwrap();
+    let demo = &Demo::from_images(video.images.clone(), &mut fe, &mut |_| {}).unwrap();
+    let config = TrainConfig { snapshots: vec![], iterations: 2, ..config() };
+    let ensemble = train(&two(2), &front, demo, &config, TrainOptions::default()).unwrap();
+    let single = train(&two(1), &front, demo, &config, TrainOptions::default()).unwrap();
+    assert_eq!(ensemble.model.nets.iter().map(Vec::len).collect::<Vec<_>>(), [2, 1]);
+    assert_eq!(net_weights(&ensemble.model.nets[1][0]), net_weights(&single.model.nets[1][0]));
+    assert_eq!(net_weights(&ensemble.model.nets[0][0]), net_weights(&single.model.nets[0][0]));
+    // Its own transitions: the second kernel's candidates differ (12 keypoints, not 16).
+    assert_eq!(ensemble.kernels[2].transitions, single.kernels[1].transitions);
+    assert_eq!(ensemble.kernels.iter().map(|k| k.name.as_str()).collect::<Vec<_>>(), ["p2p", "p2p", "second"]);
+
+    let dir = tempfile::tempdir().unwrap();
+    let mut stop = |p: &vgs_learn::train::Progress<'_>| !(p.unit == 2 && p.iteration == 1);
+    let options = TrainOptions { dir: Some(dir.path()), progress: Some(&mut stop), ..Default::default() };
+    assert!(train(&two(2), &front, demo, &config, options).unwrap().stopped);
+    let state = vgs_learn::checkpoint::read_state(dir.path()).unwrap();
+    assert_eq!((state.kernel, state.iteration, state.betas.len()), (2, 0, 3));
+    let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
+    let resumed = train(&two(2), &front, demo, &config, options).unwrap();
+    assert_eq!(weights(&resumed.model), weights(&ensemble.model));
+    // A checkpoint whose state does not fit the run is refused, not followed.
+    let path = dir.path().join(vgs_learn::checkpoint::STATE_FILE);
+    let mut json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    json["betas"].as_array_mut().unwrap().pop();
+    std::fs::write(&path, serde_json::to_string(&json).unwrap()).unwrap();
+    let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
+    let err = train(&two(2), &front, demo, &config, options).unwrap_err().to_string();
+    assert!(err.contains("does not fit 3 units"), "{err}");
+}
+
 /// `from_start` adds one transition from the first frame to every frame beyond the largest
 /// gap; it needs the chained reward.
 #[test]

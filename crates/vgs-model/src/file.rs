@@ -28,7 +28,11 @@ pub const FORMAT_VERSION: u32 = 2;
 /// The oldest model format version this build reads.
 pub const OLDEST_READABLE_VERSION: u32 = 1;
 
-fn one_member() -> usize {
+/// The most ensemble members a kernel entry may have ([`KernelEntry::members`]).
+pub const MAX_MEMBERS: usize = 16;
+
+/// The member count of an entry that names none (a version-1 file): 1.
+pub fn default_members() -> usize {
     1
 }
 
@@ -47,7 +51,7 @@ pub struct KernelEntry {
     /// Networks of this kernel: an ensemble combined at inference (the
     /// training crate decides how they differ). Member `r` starts from `config.seed + r`.
     /// Default 1 (and what a version-1 file reads).
-    #[serde(default = "one_member")]
+    #[serde(default = "default_members")]
     pub members: usize,
 }
 
@@ -112,8 +116,11 @@ impl SkillModel {
                 )));
             }
             let kind: KernelKind = entry.kind.parse().map_err(|e| ModelError::InvalidConfig(format!("{e}")))?;
-            if entry.members == 0 {
-                return Err(ModelError::InvalidConfig(format!("kernel {:?} has no members", entry.name)));
+            if entry.members == 0 || entry.members > MAX_MEMBERS {
+                return Err(ModelError::InvalidConfig(format!(
+                    "kernel {:?} has {} members (1 to {MAX_MEMBERS})",
+                    entry.name, entry.members
+                )));
             }
             let members = (0..entry.members)
                 .map(|r| {
@@ -156,7 +163,9 @@ impl SkillModel {
         candle_core::safetensors::save(&self.named_tensors(), &tmp)
             .map_err(|e| ModelError::BadWeights { path: tmp.clone(), message: e.to_string() })?;
         std::fs::rename(&tmp, &weights_path).map_err(|source| ModelError::Io { path: weights_path.clone(), source })?;
-        let json = serde_json::to_vec_pretty(&self.meta)
+        // Always this build's version: the file holds this build's tensor layout.
+        let meta = ModelMeta { format_version: FORMAT_VERSION, ..self.meta.clone() };
+        let json = serde_json::to_vec_pretty(&meta)
             .map_err(|e| ModelError::BadMetadata { path: json_path.clone(), message: e.to_string() })?;
         atomic_write(&json_path, &json)
     }

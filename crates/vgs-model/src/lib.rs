@@ -1,6 +1,6 @@
 //! # vgs-model — the learned VGS kernel
 //!
-//! One network per kernel ([`KernelNet`]): a small patch CNN turns every keypoint's patch into
+//! One network per kernel, or an ensemble of several ([`KernelEntry::members`]) ([`KernelNet`]): a small patch CNN turns every keypoint's patch into
 //! a node embedding (once per keypoint per frame), candidates gather those embeddings, and a
 //! message-passing GRU graph network with a grouped symmetric readout scores every candidate of
 //! every frame in one batched computation (ALGORITHM.md §3.2–3.4). A skill's networks and their
@@ -115,7 +115,10 @@ pub mod params;
 pub use candle_core::{Device, Tensor};
 pub use config::ModelConfig;
 pub use error::{ModelError, Result};
-pub use file::{member_prefix, KernelEntry, ModelMeta, SkillModel, FORMAT_VERSION, OLDEST_READABLE_VERSION};
+pub use file::{
+    default_members, member_prefix, KernelEntry, ModelMeta, SkillModel, FORMAT_VERSION, MAX_MEMBERS,
+    OLDEST_READABLE_VERSION,
+};
 pub use fused::{FusedNet, FusedOutput};
 pub use gnn::{CandidateBatch, FrameCandidates, Gnn, GnnOutput};
 pub use net::KernelNet;

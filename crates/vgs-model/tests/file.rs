@@ -125,6 +125,26 @@ fn ensemble_members_round_trip_under_their_own_names() {
     let mut none = meta();
     none.kernels[1].members = 0;
     assert!(matches!(SkillModel::new(none, &Device::Cpu).unwrap_err(), ModelError::InvalidConfig(_)));
+    // A file asking for more members than the cap is refused before anything is built.
+    let json = path.with_extension("json");
+    let text = std::fs::read_to_string(&json).unwrap().replace("\"members\": 3", "\"members\": 100000000");
+    std::fs::write(&json, text).unwrap();
+    let err = SkillModel::load(&path, &Device::Cpu).unwrap_err();
+    assert!(matches!(&err, ModelError::BadMetadata { message, .. } if message.contains("1 to 16")), "{err}");
+}
+
+/// A model is saved as this build's format version, whatever its metadata says: the file
+/// holds this build's tensor layout.
+#[test]
+fn save_writes_this_builds_version() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("v");
+    let mut m = meta();
+    m.format_version = 1;
+    m.kernels[0].members = 2;
+    SkillModel::new(m, &Device::Cpu).unwrap().save(&path).unwrap();
+    let loaded = SkillModel::load(&path, &Device::Cpu).unwrap();
+    assert_eq!((loaded.meta.format_version, loaded.meta.kernels[0].members), (FORMAT_VERSION, 2));
 }
 
 #[test]
