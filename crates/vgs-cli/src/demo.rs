@@ -37,7 +37,8 @@ pub struct DemoArgs {
     /// Seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Learning iterations for each learned skill, Sorting and Rim (0 skips learning).
+    /// Learning iterations for each network of each learned skill, Sorting, Insertion and Rim
+    /// (0 skips learning).
     #[arg(long, default_value_t = 100)]
     learn_iterations: usize,
     /// Overwrite a non-empty directory that `vgs demo` did not write.
@@ -116,15 +117,19 @@ pub fn run(args: DemoArgs) -> Result<()> {
     if args.learn_iterations > 0 {
         learn_and_infer(&args)?;
     }
-    println!("wrote {} (one folder per task, contact_sheet.png, model/, test-sorting/, test-rim/)", args.out.display());
+    println!(
+        "wrote {} (one folder per task, contact_sheet.png, model/, test-sorting/, test-insertion/, test-rim/)",
+        args.out.display()
+    );
     Ok(())
 }
 
 /// The skills `vgs demo` learns, each from its task's rendered human demonstration, and the
 /// setting of the fresh test video it infers on: Sorting (p2p) on another table, as the seed's
-/// Table I; Rim (p2c from detected ellipses, the kernel that learns on new target poses) on a
-/// random target.
-const LEARNED: [(&str, Setting); 2] = [("sorting", Setting::Background), ("rim", Setting::RandomTarget)];
+/// Table I; Insertion (p2p as an ensemble of four, the kernel that passes 90 % on new target
+/// poses, and l2l) and Rim (p2c from detected ellipses) on a random target.
+const LEARNED: [(&str, Setting); 3] =
+    [("sorting", Setting::Background), ("insertion", Setting::RandomTarget), ("rim", Setting::RandomTarget)];
 
 /// Learns each skill of [`LEARNED`] from its task's demonstration and infers on a fresh human
 /// test video.

@@ -838,6 +838,11 @@
 //!   Inference runs the members on one front end, in parallel (rayon; each fused network is
 //!   one thread): a textured 640×480 frame at N = 60 takes 12.1 ms with four members (83 fps;
 //!   18.6 ms one after the other) against 7.5 ms with one (BENCHMARKS.md, session 11).
+//! - *Through the CLI.* `vgs learn --skill insertion` on `vgs sim --task insertion --seed 1`
+//!   (261 s: four p2p members of 44–48 s, l2l 79 s) and `vgs infer` on `vgs sim --setting
+//!   random-target --seed 23` give p2p Acc 98.7 % (conAcc 0.945), the example's figure for
+//!   that video. `vgs demo` now learns Insertion too (90 frames, 100 iterations per network):
+//!   p2p 71.1 % on its random-target test video.
 //! - *Resuming* a checkpoint of the built-in Insertion skill written before session 11 (one
 //!   p2p network) is refused, naming `members per kernel (checkpoint [1, 1], this skill
 //!   [4, 1])`; `vgs learn --members 1 --resume` continues it.
