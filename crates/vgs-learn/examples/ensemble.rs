@@ -10,7 +10,7 @@
 //!
 //! and `geo` over the first `1, 2, …, R` members (the ensembles of fewer members).
 //!
-//! `cargo run --release -p vgs-learn --example ensemble -- [task] [members, default 4] [seed, default 0] [kernel, default 0]`
+//! `cargo run --release -p vgs-learn --example ensemble -- [task] [members, default 4] [seed, default 0] [kernel, default 0] [iterations, default the trainer's]`
 //! (the kernel is trained alone, as the skill's only kernel: its draws are those of kernel 0);
 //! `QUICK=1`: background 11–12 and random-target 21–22 only.
 #[path = "../tests/common/mod.rs"]
@@ -34,6 +34,7 @@ fn main() {
     let members: usize = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(4);
     let seed: u64 = args.get(2).map(|s| s.parse().unwrap()).unwrap_or(0);
     let kernel: usize = args.get(3).map(|s| s.parse().unwrap()).unwrap_or(0);
+    let iterations: Option<usize> = args.get(4).map(|s| s.parse().unwrap());
     let mut skill = Skill::builtin(task.name()).unwrap();
     // One kernel only: its weights and batches are drawn from (seed + r, kernel 0), as for the
     // first kernel of the full skill.
@@ -44,6 +45,9 @@ fn main() {
     let mut front = FrontEnd::new(&front_config, &skill).unwrap();
     let demo = Demo::from_images(demo_video.images.clone(), &mut front, &mut |_| {}).unwrap();
     let mut config = TrainConfig { seed, ..TrainConfig::default() };
+    if let Some(n) = iterations {
+        config.iterations = n;
+    }
     config.model.seed = seed;
     let started = std::time::Instant::now();
     let outcome = train(&skill, &front_config, &demo, &config, TrainOptions::default()).unwrap();

@@ -828,6 +828,16 @@
 //!   96.7 % (background 0, 2.4, 2.9, 2.5, 4.7, 5.7, 5.9, 5.9 %; the mean of `g` over all eight
 //!   97.6 %). Three members pass 90 % with seed 0; four is the default, a margin at 4× the
 //!   training time (five would jump to 96 %, but through member 4, the best of the eight).
+//! - *Half the iterations* (200 per member, the fifth argument; not the default): the
+//!   members alone average 83.1 % (seeds 0–3; 78.8 % at 400) and 86.3 % (seeds 4–7; 90.5 %),
+//!   the same 84.7 % over the eight. Ensembled, the mean scores give 92.0 and 90.3 % (one
+//!   member's confident miss pulls video 23 to 60.7 and 54.7 %), the vote 96.9 and 95.5 %,
+//!   the mean of `g` 90.9 and 82.5 %. Over the four ensembles (400 and 200 iterations) the
+//!   mean scores average 93.0 %, the vote 94.6 %, the mean of `g` 88.8 %: the choice between
+//!   the first two is inside the noise, and at the default 400 iterations the mean scores
+//!   win on both ensembles, so they stay. Training took 80 s for four members at 200
+//!   iterations: a lever for Insertion's 261 s (`TrainConfig::iterations` is one count for
+//!   every kernel today).
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
