@@ -12,7 +12,8 @@
 //!
 //! `cargo run --release -p vgs-learn --example ensemble -- [task] [members, default 4] [seed, default 0] [kernel, default 0] [iterations, default the trainer's]`
 //! (the kernel is trained alone, as the skill's only kernel: its draws are those of kernel 0);
-//! `QUICK=1`: background 11–12 and random-target 21–22 only.
+//! `QUICK=1`: background 11–12 and random-target 21–22 only; `GCR=α` (α_gcr), `NORSW` (RSW
+//! off) for the regulariser ablations.
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
@@ -47,6 +48,12 @@ fn main() {
     let mut config = TrainConfig { seed, ..TrainConfig::default() };
     if let Some(n) = iterations {
         config.iterations = n;
+    }
+    if let Some(a) = std::env::var("GCR").ok().and_then(|s| s.parse().ok()) {
+        config.objective.alpha_gcr = a;
+    }
+    if std::env::var("NORSW").is_ok() {
+        config.objective.rsw = false;
     }
     config.model.seed = seed;
     let started = std::time::Instant::now();

@@ -838,6 +838,25 @@
 //!   win on both ensembles, so they stay. Training took 80 s for four members at 200
 //!   iterations: a lever for Insertion's 261 s (`TrainConfig::iterations` is one count for
 //!   every kernel today).
+//! - *The regularisers on Insertion p2p, where learning works* (issue 4's two figures; one
+//!   network, seed 0, `MEMBERS=1 --example sorting -- insertion 400`, means over the five
+//!   videos of each setting):
+//!
+//!   | run | random-target Acc / conAcc / residual outside the top-10 | background Acc / conAcc / residual |
+//!   |---|---|---|
+//!   | the defaults (session 10's run) | 82.5 % / 0.870 / 75.4 % | 0 % / 0.330 / 89.9 % |
+//!   | RSW off (`NORSW=1`) | 86.7 % / 0.875 / **53.2 %** | 3.3 % / **0.163** / 81.9 % |
+//!   | GCR off (`GCR=0`) | 93.5 % / **0.911** / 34.8 % | 0.1 % / 0.355 / 72.0 % |
+//!
+//!   Neither of the paper's figures is reproduced here. With RSW off the residual mass is
+//!   *smaller* (the paper: ≈ 75 % against < 0.1 %), because the credit fit (session 9)
+//!   spreads the selection over the candidates its soft target `softmax(credit/η)` favours,
+//!   which RSW sharpens, while the other terms do not. With GCR off conAcc does not drop on new target poses.
+//!   On a new table, RSW off halves conAcc (0.33 → 0.16). GCR off's 93.5 % is one seed:
+//!   over eight (`GCR=0 --example ensemble -- insertion 4 0` and `… 4 4`) the members
+//!   average 81.0 and 89.9 % (the default's 78.8 and 90.5 %), level, and the ensembles
+//!   give 97.3 and 95.6 % (the default's 91.6 and 97.9 %), background 0 and 3.6 %. So
+//!   α_gcr stays 0.1.
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
