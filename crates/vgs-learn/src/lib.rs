@@ -849,9 +849,10 @@
 //!   | GCR off (`GCR=0`) | 93.5 % / **0.911** / 34.8 % | 0.1 % / 0.355 / 72.0 % |
 //!
 //!   Neither of the paper's figures is reproduced here. With RSW off the residual mass is
-//!   *smaller* (the paper: ≈ 75 % against < 0.1 %), because the credit fit (session 9)
-//!   spreads the selection over the candidates its soft target `softmax(credit/η)` favours,
-//!   which RSW sharpens, while the other terms do not. With GCR off conAcc does not drop on new target poses.
+//!   *smaller* (the paper: ≈ 75 % against < 0.1 %). A guess, not measured apart: the credit
+//!   fit (session 9) pulls the selection towards its soft target `softmax(credit/η)`, which
+//!   spreads mass over many candidates, and without RSW the reward alone sharpens it more.
+//!   With GCR off conAcc does not drop on new target poses.
 //!   On a new table, RSW off halves conAcc (0.33 → 0.16). GCR off's 93.5 % is one seed:
 //!   over eight (`GCR=0 --example ensemble -- insertion 4 0` and `… 4 4`) the members
 //!   average 81.0 and 89.9 % (the default's 78.8 and 90.5 %), level, and the ensembles
