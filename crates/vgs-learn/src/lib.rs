@@ -856,8 +856,11 @@
 //!   On a new table, RSW off halves conAcc (0.33 → 0.16). GCR off's 93.5 % is one seed:
 //!   over eight (`GCR=0 --example ensemble -- insertion 4 0` and `… 4 4`) the members
 //!   average 81.0 and 89.9 % (the default's 78.8 and 90.5 %), level, and the ensembles
-//!   give 97.3 and 95.6 % (the default's 91.6 and 97.9 %), background 0 and 3.6 %. So
-//!   α_gcr stays 0.1.
+//!   give 97.3 and 95.6 % (the default's 91.6 and 97.9 %), background 0 and 3.6 %. l2l
+//!   alone (seeds 0–3): members 40.5, 28.1, 24.3, 26.4 % (mean 29.8 %, the default's
+//!   23.9 %; paired +6.6, −0.8, +12.6, +5.5 points), still far below the bar; Rim (seeds 0,
+//!   1): 55.6 and 59.5 % (the default's 55.6 and 58.9 %). So α_gcr stays 0.1; for l2l a
+//!   lever to measure again.
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
