@@ -876,6 +876,19 @@
 //!   random-target --seed 23` give p2p Acc 98.7 % (conAcc 0.945), the example's figure for
 //!   that video. `vgs demo` now learns Insertion too (90 frames, 100 iterations per network):
 //!   p2p 71.1 % on its random-target test video.
+//! - *The same model on the other settings* (that CLI model, `vgs sim --task insertion
+//!   --demonstrator WHO --setting S --seed 31 / 32`, then `vgs infer`; p2p Acc):
+//!
+//!   | setting | human | robot |
+//!   |---|---|---|
+//!   | random-target | 96.7, 99.3 % | 60.0, 34.0 % |
+//!   | camera | 98.7, 100 % | 69.3, 100 % |
+//!   | occlusion | 86.7, 86.7 % | 78.0, 86.7 % |
+//!   | illumination | 2.7, 27.3 % | 8.7, 4.7 % |
+//!
+//!   A moved camera and occluders are taken in stride; new lighting fails like a new table
+//!   (the patches' appearance changes), and a robot holding the pen costs 10–60 points on new
+//!   target poses.
 //! - *Resuming* a checkpoint of the built-in Insertion skill written before session 11 (one
 //!   p2p network) is refused, naming `members per kernel (checkpoint [1, 1], this skill
 //!   [4, 1])`; `vgs learn --members 1 --resume` continues it.
