@@ -847,13 +847,18 @@
 //!   | the defaults (session 10's run) | 82.5 % / 0.870 / 75.4 % | 0 % / 0.330 / 89.9 % |
 //!   | RSW off (`NORSW=1`) | 86.7 % / 0.875 / **53.2 %** | 3.3 % / **0.163** / 81.9 % |
 //!   | GCR off (`GCR=0`) | 93.5 % / **0.911** / 34.8 % | 0.1 % / 0.355 / 72.0 % |
+//!   | l2l (the same runs), the defaults | 19.3 % / 0.189 / 6.7 % | 17.9 % / 0.321 / 34.8 % |
+//!   | — RSW off | **4.3 %** / 0.149 / 2.2 % | **0 %** / 0.192 / 21.0 % |
+//!   | — GCR off | 33.7 % / 0.250 / 0.8 % | 0.1 % / 0.267 / 35.0 % |
 //!
 //!   Neither of the paper's figures is reproduced here. With RSW off the residual mass is
 //!   *smaller* (the paper: ≈ 75 % against < 0.1 %). A guess, not measured apart: the credit
 //!   fit (session 9) pulls the selection towards its soft target `softmax(credit/η)`, which
 //!   spreads mass over many candidates, and without RSW the reward alone sharpens it more.
 //!   With GCR off conAcc does not drop on new target poses.
-//!   On a new table, RSW off halves conAcc (0.33 → 0.16). GCR off's 93.5 % is one seed:
+//!   On a new table, RSW off halves p2p's conAcc (0.33 → 0.16). RSW does matter for l2l's
+//!   accuracy: without it random-target falls from 19.3 to 4.3 % and background from 17.9
+//!   to 0 %. GCR off's 93.5 % is one seed:
 //!   over eight (`GCR=0 --example ensemble -- insertion 4 0` and `… 4 4`) the members
 //!   average 81.0 and 89.9 % (the default's 78.8 and 90.5 %), level, and the ensembles
 //!   give 97.3 and 95.6 % (the default's 91.6 and 97.9 %), background 0 and 3.6 %. l2l
