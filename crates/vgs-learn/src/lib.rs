@@ -849,7 +849,7 @@
 //!   | GCR off (`GCR=0`) | 93.5 % / **0.911** / 34.8 % | 0.1 % / 0.355 / 72.0 % |
 //!   | l2l (the same runs), the defaults | 19.3 % / 0.189 / 6.7 % | 17.9 % / 0.321 / 34.8 % |
 //!   | — RSW off | **4.3 %** / 0.149 / 2.2 % | **0 %** / 0.192 / 21.0 % |
-//!   | — GCR off | 33.7 % / 0.250 / 0.8 % | 0.1 % / 0.267 / 35.0 % |
+//!   | — GCR off | 33.7 % / 0.251 / 0.8 % | 0.1 % / 0.267 / 35.0 % |
 //!
 //!   Neither of the paper's figures is reproduced here. With RSW off the residual mass is
 //!   *smaller* (the paper: ≈ 75 % against < 0.1 %). A guess, not measured apart: the credit
