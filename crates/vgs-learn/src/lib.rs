@@ -866,6 +866,15 @@
 //!   23.9 %; paired +6.6, −0.8, +12.6, +5.5 points), still far below the bar; Rim (seeds 0,
 //!   1): 55.6 and 59.5 % (the default's 55.6 and 58.9 %). So α_gcr stays 0.1; for l2l a
 //!   lever to measure again.
+//! - *Rim's contact frames, one more try* (not kept). Those frames of the demo (90–149) pick
+//!   a stylus point 13–16 px above the tip: the tip's backward track ends at frame 97, just
+//!   before it closes, so its credit there is no better than that point's. Re-acquiring a
+//!   track that KLT lost from a later frame's unclaimed detection (gap closing; `PROBE=120
+//!   --example trainer_credit -- rim` with a build that tried it): within 3–5 px of the
+//!   position its last velocity predicts, over up to 8 frames, the tip is never regained —
+//!   no keypoint is detected on its path while it descends ≈ 4.6 px a frame; within 10 px
+//!   of its last position it joins a detection 25 px from where the tip is at frame 75.
+//!   The tip needs a tracker that does not rely on keypoints there.
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
