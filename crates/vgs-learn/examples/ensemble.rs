@@ -13,7 +13,8 @@
 //! `cargo run --release -p vgs-learn --example ensemble -- [task] [members, default 4] [seed, default 0] [kernel, default 0] [iterations, default the trainer's]`
 //! (the kernel is trained alone, as the skill's only kernel: its draws are those of kernel 0);
 //! `QUICK=1`: background 11–12 and random-target 21–22 only; `GCR=α` (α_gcr), `NORSW` (RSW
-//! off) for the regulariser ablations.
+//! off) for the regulariser ablations; `DEMO=s` trains on the demo of render seed `s`
+//! (default 1, the protocol's).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
@@ -42,7 +43,8 @@ fn main() {
     skill.kernels = vec![skill.kernels[kernel].clone()];
     skill.kernels[0].members = members;
     let front_config = FrontEndConfig::default();
-    let demo_video = common::render(task, Setting::Default, 1, 150, 640, 480);
+    let demo_seed: u64 = std::env::var("DEMO").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
+    let demo_video = common::render(task, Setting::Default, demo_seed, 150, 640, 480);
     let mut front = FrontEnd::new(&front_config, &skill).unwrap();
     let demo = Demo::from_images(demo_video.images.clone(), &mut front, &mut |_| {}).unwrap();
     let mut config = TrainConfig { seed, ..TrainConfig::default() };
