@@ -10,7 +10,8 @@
 //! the members' relevances (a product of experts: a candidate must be ranked well by all of
 //! them); the top-1, the confidence and the top-5 come from it. Measured on Insertion p2p
 //! (four members; crate docs, session 11) against the arithmetic mean of the `g_r` and a
-//! majority vote.
+//! majority vote: best on the protocol's demo, level with them over other demos, and
+//! fragile where one member is confidently wrong (it can veto the truth).
 //!
 //! Networks on the CPU run on the fused plain-Rust path ([`vgs_model::FusedNet`], a weight
 //! snapshot taken when the [`Inference`] is built, ≈ 4× faster than candle at N = 60); others

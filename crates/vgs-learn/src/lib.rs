@@ -799,7 +799,7 @@
 //!   too (its front end was not recorded, so the patches cannot be checked).
 //!
 //! **Session 11: ensembles of networks from consecutive seeds; Insertion p2p passes 90 % on
-//! new target poses.** (`--example ensemble -- TASK R SEED [KERNEL]`: one kernel trained as
+//! new target poses with the protocol's demo (not with two others).** (`--example ensemble -- TASK R SEED [KERNEL]`: one kernel trained as
 //! an ensemble of `R` members from weights seeds `SEED … SEED + R − 1`, the full 5 + 5
 //! protocol; session 8's machine, one thread per run.)
 //! - *The members are the single runs.* Member `r` draws everything a single network draws
@@ -875,6 +875,19 @@
 //!   no keypoint is detected on its path while it descends ≈ 4.6 px a frame; within 10 px
 //!   of its last position it joins a detection 25 px from where the tip is at frame 75.
 //!   The tip needs a tracker that does not rely on keypoints there.
+//! - ***Another demo is another result*** (`DEMO=2` / `DEMO=3 --example ensemble --
+//!   insertion 4 0`: the same protocol, trained on the demo of render seed 2 or 3 instead of
+//!   1). The members alone give random-target 47.1, 17.7, 16.4, 63.7 % (demo 2) and 80.9,
+//!   79.9, 59.1, 79.9 % (demo 3); the ensemble's mean scores 31.2 and 62.9 %, the mean of
+//!   `g` 34.8 and 83.9 %, the vote 28.1 and 82.5 %; background 8.1 and 11.5 % (mean
+//!   scores). So the 90 % holds for the protocol's demo only, and the demo moves the result
+//!   more than the weights seed does. And the mean scores were chosen on the protocol's own
+//!   test videos (seeds 0–3, confirmed with 4–7 on the same videos): on demo 3 one member's
+//!   confident miss on video 23 (3.3 %) pulls them to 18.0 % there, where the mean of `g`
+//!   keeps 88.7 %. Over the four 400-iteration ensembles the rules average 70.9 % (mean
+//!   scores), 75.1 % (mean of `g`) and 74.2 % (vote): level within the spread, and the mean
+//!   scores stay the default only because they are the best on the protocol's demo. Which
+//!   demo gives a learnable signal, and why demo 2 does not, is open.
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble

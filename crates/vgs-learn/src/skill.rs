@@ -81,9 +81,10 @@ pub const MAX_MEMBERS: usize = vgs_model::MAX_MEMBERS;
 
 /// Ensemble members of the built-in Insertion skill's p2p kernel (since session 11; the
 /// other built-in kernels have one). Over two ensembles of four (weights seeds 0–3 and
-/// 4–7) its random-target Acc is 91.6 and 97.9 %, against 78.8 and 90.5 % for their
-/// members alone (crate docs, session 11). Its cost: four times the p2p training time,
-/// and four networks per frame at inference.
+/// 4–7) trained on the protocol's demo its random-target Acc is 91.6 and 97.9 %, against
+/// 78.8 and 90.5 % for their members alone; on two other demos 31.2 and 62.9 % (members
+/// 36 and 75 %; crate docs, session 11). Its cost: four times the p2p training time, and
+/// four networks per frame at inference.
 pub const INSERTION_P2P_MEMBERS: usize = 4;
 
 /// One kernel of a skill and its front-end settings.
