@@ -887,7 +887,12 @@
 //!   keeps 88.7 %. Over the four 400-iteration ensembles the rules average 70.9 % (mean
 //!   scores), 75.1 % (mean of `g`) and 74.2 % (vote): level within the spread, and the mean
 //!   scores stay the default only because they are the best on the protocol's demo. Which
-//!   demo gives a learnable signal, and why demo 2 does not, is open.
+//!   demo gives a learnable signal, and why demo 2 does not, is open. What the renders
+//!   change with the seed (seen, not measured apart): the demonstrator's skin and sleeve and
+//!   the cap's shade — demo 1 a tan hand, a pink sleeve and a dark blue cap; demo 2 a brown
+//!   hand close to the table's colour, a *blue* sleeve and a lighter blue cap; demo 3 a
+//!   light hand and a purple sleeve; random-target 22 a brown hand, an olive sleeve, a dark
+//!   blue cap.
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
