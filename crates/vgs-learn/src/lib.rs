@@ -892,7 +892,13 @@
 //!   the cap's shade — demo 1 a tan hand, a pink sleeve and a dark blue cap; demo 2 a brown
 //!   hand close to the table's colour, a *blue* sleeve and a lighter blue cap; demo 3 a
 //!   light hand and a purple sleeve; random-target 22 a brown hand, an olive sleeve, a dark
-//!   blue cap.
+//!   blue cap. And the goal frames are lost again on those demos (`DEMO=2` / `DEMO=3
+//!   MEMBERS=1 QUICK=1 --example sorting -- insertion 400`, seed 0): `demo hits` per 10
+//!   frames 10 × 9, then 5, 2, 2, 10, 10, 10 (demo 2) and 6, 0, 1, 3, 1, 1 (demo 3), where
+//!   demo 1 keeps all 150 since session 10. At demo 3's frame 100 the top-1 pairs the tip
+//!   with a point 40 px away (the truth 9 px). The oracle still puts the truth above the
+//!   trained top-1 (Σ r 5.35 against 4.78, 5.44 against 5.37). The next place to look is
+//!   `PROBE` on those demos' goal frames: which track ends there now.
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
