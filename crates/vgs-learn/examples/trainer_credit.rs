@@ -12,7 +12,7 @@
 //! frame `t`, their backward chained `‖E‖` over gaps 1, 5, …, 45 and the frame where each of
 //! their points' backward tracks ends — which point's track stops a goal frame's credit;
 //! `REANCHOR=d`: `ObjectiveConfig::cover_reanchor_px`, which kernels with a line role
-//! ignore, as in training).
+//! ignore, as in training; `DEMO=s`: the demo of render seed `s`, default 1).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd};
@@ -25,7 +25,8 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let task: Task = args.first().map(|s| s.parse().unwrap()).unwrap_or(Task::Insertion);
     let skill = Skill::builtin(task.name()).unwrap();
-    let video = common::render(task, Setting::Default, 1, 150, 640, 480);
+    let demo_seed: u64 = std::env::var("DEMO").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
+    let video = common::render(task, Setting::Default, demo_seed, 150, 640, 480);
     let mut front = FrontEnd::new(&common::front_end_from_knobs(), &skill).unwrap();
     let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();
     let mut config = TrainConfig::default();

@@ -897,8 +897,13 @@
 //!   frames 10 × 9, then 5, 2, 2, 10, 10, 10 (demo 2) and 6, 0, 1, 3, 1, 1 (demo 3), where
 //!   demo 1 keeps all 150 since session 10. At demo 3's frame 100 the top-1 pairs the tip
 //!   with a point 40 px away (the truth 9 px). The oracle still puts the truth above the
-//!   trained top-1 (Σ r 5.35 against 4.78, 5.44 against 5.37). The next place to look is
-//!   `PROBE` on those demos' goal frames: which track ends there now.
+//!   trained top-1 (Σ r 5.35 against 4.78, 5.44 against 5.37). `DEMO=3 PROBE=120
+//!   --example trainer_credit -- insertion` shows why there: the one correct candidate's
+//!   cap point is detected 5 px further along at frame 120 than at 99 (the opening's corner
+//!   slides as the tip covers it), so the truth's error *grows* towards the goal (7.8 px at
+//!   frames ≤ 99, 14.7 px at 120) and, past the 12 px closure floor, its backward credit is
+//!   negative; its tip's track also ends at 94. On demo 1 the same probe finds five correct
+//!   candidates at frame 120, tips followed back to frame 75, error constant at 8.3 px.
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
