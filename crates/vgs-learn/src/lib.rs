@@ -902,8 +902,10 @@
 //!   cap point is detected 5 px further along at frame 120 than at 99 (the opening's corner
 //!   slides as the tip covers it), so the truth's error *grows* towards the goal (7.8 px at
 //!   frames ≤ 99, 14.7 px at 120) and, past the 12 px closure floor, its backward credit is
-//!   negative; its tip's track also ends at 94. On demo 1 the same probe finds five correct
-//!   candidates at frame 120, tips followed back to frame 75, error constant at 8.3 px.
+//!   negative; its tip's track also ends at 94. On demo 1 the same probe finds four correct
+//!   candidates at frame 120, their tips followed back to frame 75; going back, three of
+//!   their errors grow (11.5 → 75.9 px over 45 frames: positive credit) and one stays at
+//!   8.3 px.
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
