@@ -905,7 +905,9 @@
 //!   negative; its tip's track also ends at 94. On demo 1 the same probe finds four correct
 //!   candidates at frame 120, their tips followed back to frame 75; going back, three of
 //!   their errors grow (11.5 → 75.9 px over 45 frames: positive credit) and one stays at
-//!   8.3 px.
+//!   8.3 px. A 16 px closure floor (`CLOSED=16`, tried, QUICK, seed 0) does not bring demo
+//!   3's goal frames back (`demo hits` 6, 0, 0, 3, 1, 1; random-target 66.7 / 66.0 %); on
+//!   demo 1 it keeps all 150 (random-target 100 / 98.7 %, one seed).
 //! - *Which kernels get one.* Insertion p2p by default ([`skill::INSERTION_P2P_MEMBERS`]):
 //!   its failures differ from seed to seed. l2l's and Rim's do not (every member misses the
 //!   same videos: l2l random-target 21, 23 and 25, Rim the contact frames), so an ensemble
