@@ -67,7 +67,8 @@ fn main() {
     for (setting, videos) in runs {
         let mut means = [0.0f64; 3];
         let mut prefix_means = vec![0.0f64; nets.len()];
-        for &video_seed in &videos[..if quick { 2 } else { 5 }] {
+        let used = &videos[..if quick { 2 } else { 5 }];
+        for &video_seed in used {
             let video = common::render(task, setting, video_seed, 150, 640, 480);
             let mut test_front = FrontEnd::new(&front_config, &skill).unwrap();
             // Correct frames per member, then mean g, geo, vote.
@@ -84,17 +85,20 @@ fn main() {
                 let gs: Vec<Vec<f64>> = bs.iter().map(|b| vgs_geometry::select::softmax(b).unwrap()).collect();
                 let mean: Vec<f64> =
                     (0..frame.len()).map(|c| gs.iter().map(|g| g[c]).sum::<f64>() / gs.len() as f64).collect();
-                let geo = combined_relevance(bs.iter().cloned().map(Ok)).unwrap();
+                // `geo` over the first 1, 2, …, R members; over all R it is `geo` itself.
+                let partials: Vec<Vec<f64>> = (1..=bs.len())
+                    .map(|count| combined_relevance(bs[..count].iter().cloned().map(Ok)).unwrap())
+                    .collect();
+                for (partial, slot) in partials.iter().zip(prefix_hits.iter_mut()) {
+                    *slot += usize::from(video.correct(f, kernel, &frame.candidate_points(argmax(partial))));
+                }
+                let geo = &partials[partials.len() - 1];
                 let mut votes = vec![0.0f64; frame.len()];
                 for g in &gs {
                     votes[argmax(g)] += 1.0;
                 }
                 let vote: Vec<f64> = votes.iter().zip(&mean).map(|(v, m)| v + m).collect();
-                for (count, slot) in prefix_hits.iter_mut().enumerate() {
-                    let partial = combined_relevance(bs[..=count].iter().cloned().map(Ok)).unwrap();
-                    *slot += usize::from(video.correct(f, kernel, &frame.candidate_points(argmax(&partial))));
-                }
-                let picks = gs.iter().map(|g| argmax(g)).chain([argmax(&mean), argmax(&geo), argmax(&vote)]);
+                let picks = gs.iter().map(|g| argmax(g)).chain([argmax(&mean), argmax(geo), argmax(&vote)]);
                 for (slot, c) in hits.iter_mut().zip(picks) {
                     *slot += usize::from(video.correct(f, kernel, &frame.candidate_points(c)));
                 }
@@ -110,11 +114,9 @@ fn main() {
                 percent[nets.len() + 2]
             );
             println!("    geo over the first 1..{} members: {} %", nets.len(), shown(&prefix));
-            for (m, p) in prefix_means.iter_mut().zip(&prefix) {
-                *m += p / if quick { 2.0 } else { 5.0 };
-            }
-            for (m, p) in means.iter_mut().zip(&percent[nets.len()..]) {
-                *m += p / if quick { 2.0 } else { 5.0 };
+            let videos_used = used.len() as f64;
+            for (m, p) in prefix_means.iter_mut().zip(&prefix).chain(means.iter_mut().zip(&percent[nets.len()..])) {
+                *m += p / videos_used;
             }
         }
         println!("{setting} mean: mean g {:.1} %, geo {:.1} %, vote {:.1} %", means[0], means[1], means[2]);

@@ -569,48 +569,26 @@ mod tests {
         let next = frame(vec![]);
         for (template, alive) in [(window(&grays[0], &far), true), (window(&grays[0], &Point2::new(30.0, 40.0)), false)]
         {
-            let mut tracks = Tracks {
-                tracks: vec![Track {
-                    first: 0,
-                    positions: vec![far, far],
-                    template: Some(CoverWindow { pixels: template, at: far }),
-                    alive: true,
-                    ended: false,
-                    last_member: 0,
-                    fitted: false,
-                }],
-                members: vec![],
-            };
+            let mut tracks = resting(far, template);
             tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), reanchor());
             assert_eq!(tracks.tracks[0].alive, alive);
             assert_eq!(tracks.tracks[0].positions.len(), if alive { 3 } else { 2 });
         }
         // A point still on its first step gets its template then.
-        let mut tracks = Tracks {
-            tracks: vec![Track {
-                first: 0,
-                positions: vec![far],
-                template: None,
-                alive: true,
-                ended: false,
-                last_member: 0,
-                fitted: false,
-            }],
-            members: vec![],
-        };
+        let mut tracks = one_track(vec![far], None);
         tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), reanchor());
         let template = tracks.tracks[0].template.as_ref();
         assert_eq!(template.map(|w| w.pixels.as_slice()), Some(window(&grays[0], &far).as_slice()));
         assert_eq!(template.map(|w| w.at), Some(far));
     }
 
-    /// A templated track (it rested on its first step) at `start`, its template `template`.
-    fn resting(start: Point2<f64>, template: Vec<f64>) -> Tracks {
+    /// One live keypoint track from frame 0 through `positions`, with `template`.
+    fn one_track(positions: Vec<Point2<f64>>, template: Option<CoverWindow>) -> Tracks {
         Tracks {
             tracks: vec![Track {
                 first: 0,
-                positions: vec![start, start],
-                template: Some(CoverWindow { pixels: template, at: start }),
+                positions,
+                template,
                 alive: true,
                 ended: false,
                 last_member: 0,
@@ -618,6 +596,11 @@ mod tests {
             }],
             members: vec![],
         }
+    }
+
+    /// A templated track (it rested on its first step) at `start`, its template `template`.
+    fn resting(start: Point2<f64>, template: Vec<f64>) -> Tracks {
+        one_track(vec![start, start], Some(CoverWindow { pixels: template, at: start }))
     }
 
     /// Re-anchoring: the moving square's corner, resting until frame 1 (its template is its

@@ -50,11 +50,17 @@ fn config() -> TrainConfig {
     }
 }
 
-fn weights(model: &vgs_model::SkillModel) -> Vec<(String, Vec<f32>)> {
+/// Named tensors as `(name, values)`, sorted by name.
+fn sorted_values(tensors: impl IntoIterator<Item = (String, candle_core::Tensor)>) -> Vec<(String, Vec<f32>)> {
     let mut out: Vec<(String, Vec<f32>)> =
-        model.named_tensors().into_iter().map(|(n, t)| (n, t.flatten_all().unwrap().to_vec1().unwrap())).collect();
+        tensors.into_iter().map(|(n, t)| (n, t.flatten_all().unwrap().to_vec1().unwrap())).collect();
     out.sort_by(|a, b| a.0.cmp(&b.0));
     out
+}
+
+/// Every weight of a model, by file name.
+fn weights(model: &vgs_model::SkillModel) -> Vec<(String, Vec<f32>)> {
+    sorted_values(model.named_tensors())
 }
 
 #[test]
@@ -158,10 +164,7 @@ fn resume_gives_the_same_model_as_an_uninterrupted_run() {
 
 /// The weights of one network, by tensor name.
 fn net_weights(net: &vgs_model::KernelNet) -> Vec<(String, Vec<f32>)> {
-    let mut out: Vec<(String, Vec<f32>)> =
-        net.vars().iter().map(|(n, v)| (n.clone(), v.flatten_all().unwrap().to_vec1().unwrap())).collect();
-    out.sort_by(|a, b| a.0.cmp(&b.0));
-    out
+    sorted_values(net.vars().iter().map(|(n, v)| (n.clone(), v.as_tensor().clone())))
 }
 
 /// An ensemble kernel trains its members one after the other: member `r` is the network a
