@@ -101,6 +101,14 @@ fn benches(c: &mut Criterion) {
             });
         }
         if n == 60 {
+            // The same frame without surface masking (the default before session 12).
+            let unmasked = FrontEndConfig { surface_mask: vgs_learn::mask::SurfaceMask::off(), ..front.clone() };
+            let model =
+                new_skill_model(&skill, &unmasked, &config.model, serde_json::Value::Null, &Device::Cpu).unwrap();
+            let mut plain = Inference::new(model).unwrap();
+            c.bench_function("infer_rendered_frame_640x480_n60_unmasked", |b| {
+                b.iter(|| plain.infer(&video.images[60]).unwrap())
+            });
             // An ensemble of four members (fused path): four networks on one front end.
             let mut ensemble = skill.clone();
             ensemble.kernels[0].members = 4;

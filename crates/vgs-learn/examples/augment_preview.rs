@@ -3,6 +3,8 @@
 //! `cargo run --release -p vgs-learn --example augment_preview -- [task] [frame] [out.png]`
 //! (`SURF=1`: surface on, `ROT=deg`, `AUG=1`: colour on). Row 0 is the stored patches, rows
 //! 1–5 five augmentation seeds; one column per node point (at most 24).
+//! `MASKED=setting:seed`: instead, the frame of that video as surface masking
+//! (`vgs_learn::mask::SurfaceMask`, distance `SURFMASK`, default 0.12) hands it to the patches.
 #[path = "../tests/common/mod.rs"]
 mod common;
 use image::{Rgb, RgbImage};
@@ -18,6 +20,17 @@ fn main() {
     let out = args.next().unwrap_or_else(|| "augment_preview.png".into());
     let skill = Skill::builtin(task.name()).unwrap();
     let fc = FrontEndConfig::default();
+    if let Ok(which) = std::env::var("MASKED") {
+        let (setting, seed) = which.split_once(':').unwrap_or((which.as_str(), "1"));
+        let setting: Setting = setting.parse().unwrap();
+        let video = common::render(task, setting, seed.parse().unwrap(), (frame + 1) as u32, 640, 480);
+        let colours = vgs_learn::surface::SurfaceColours::fit(&video.images[0], vgs_learn::surface::SURFACE_SHARE);
+        println!("surface colours: {:?}", colours.centres);
+        let distance = common::env("SURFMASK", 0.12);
+        vgs_learn::mask::mask_surface(&video.images[frame], &colours, distance).save(&out).unwrap();
+        println!("wrote {out}");
+        return;
+    }
     let video = common::render(task, Setting::Default, 1, (frame + 1) as u32, 640, 480);
     let mut front = FrontEnd::new(&fc, &skill).unwrap();
     let demo = Demo::from_images(video.images.clone(), &mut front, &mut |_| {}).unwrap();

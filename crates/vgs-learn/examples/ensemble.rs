@@ -14,10 +14,11 @@
 //! (the kernel is trained alone, as the skill's only kernel: its draws are those of kernel 0);
 //! `QUICK=1`: background 11–12 and random-target 21–22 only; `GCR=α` (α_gcr), `NORSW` (RSW
 //! off) for the regulariser ablations; `DEMO=s` trains on the demo of render seed `s`
-//! (default 1, the protocol's).
+//! (default 1, the protocol's); the front-end knobs of `common::front_end_from_knobs`
+//! (`SURFMASK=d`, …).
 #[path = "../tests/common/mod.rs"]
 mod common;
-use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
+use vgs_learn::data::{Demo, FrontEnd};
 use vgs_learn::infer::{combined_relevance, scores};
 use vgs_learn::skill::Skill;
 use vgs_learn::train::{train, TrainConfig, TrainOptions};
@@ -42,7 +43,7 @@ fn main() {
     // first kernel of the full skill.
     skill.kernels = vec![skill.kernels[kernel].clone()];
     skill.kernels[0].members = members;
-    let front_config = FrontEndConfig::default();
+    let front_config = common::front_end_from_knobs();
     let demo_seed: u64 = std::env::var("DEMO").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
     let demo_video = common::render(task, Setting::Default, demo_seed, 150, 640, 480);
     let mut front = FrontEnd::new(&front_config, &skill).unwrap();

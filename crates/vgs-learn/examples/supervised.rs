@@ -7,7 +7,7 @@ use candle_core::{Tensor, D};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use vgs_learn::adam::Adam;
-use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig, KernelFrame};
+use vgs_learn::data::{Demo, FrontEnd, KernelFrame};
 use vgs_learn::infer::{new_skill_model, Inference};
 use vgs_learn::objective::{frame_stats_with, FrameAugment, ObjectiveConfig};
 use vgs_learn::skill::Skill;
@@ -17,7 +17,8 @@ static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 fn main() {
     let task: Task = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(Task::Sorting);
     let skill = Skill::builtin(task.name()).unwrap();
-    let mut fc = FrontEndConfig::default();
+    // The front-end knobs of `common::front_end_from_knobs` (`SURFMASK=d`, `NMS`, …).
+    let mut fc = common::front_end_from_knobs();
     // Plain patches: this example's own knobs (`LCN`, `GRAY`, …) transform them.
     fc.patch.standardise = false;
     // PATCH=S: patches of S × S pixels instead of the default.

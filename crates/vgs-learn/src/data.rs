@@ -26,6 +26,8 @@ use vgs_vision::{
 };
 
 use crate::error::{LearnError, Result};
+pub use crate::mask::SurfaceMask;
+use crate::mask::{mask_surface, mask_surface_windows};
 use crate::skill::{KernelSettings, PointSource, Skill};
 use crate::surface::{SurfaceColours, SURFACE_SHARE};
 
@@ -47,6 +49,10 @@ pub struct FrontEndConfig {
     pub lines: LineConfig,
     /// Ellipses (p2c kernels with `source = "keypoints+ellipses"`).
     pub ellipses: EllipseConfig,
+    /// Surface masking of the patches ([`SurfaceMask`]). A model file or checkpoint written
+    /// before session 12 has no entry and reads it as off, so it infers as it was trained.
+    #[serde(default = "SurfaceMask::off")]
+    pub surface_mask: SurfaceMask,
 }
 
 impl Default for FrontEndConfig {
@@ -56,6 +62,7 @@ impl Default for FrontEndConfig {
             patch: PatchConfig { standardise: true, ..PatchConfig::default() },
             lines: LineConfig::default(),
             ellipses: EllipseConfig::default(),
+            surface_mask: SurfaceMask::default(),
         }
     }
 }
@@ -123,6 +130,8 @@ pub struct FrontEnd {
     plain_patches: Option<PatchExtractor>,
     lines: Option<LineDetector>,
     ellipses: Option<EllipseDetector>,
+    /// The current video's dominant colours, when masking (fitted on its first frame).
+    surface: Option<SurfaceColours>,
 }
 
 impl FrontEnd {
@@ -170,7 +179,13 @@ impl FrontEnd {
             lines,
             skill: skill.clone(),
             config,
+            surface: None,
         })
+    }
+
+    /// The next frame starts a new video: surface masking fits its colours again.
+    pub fn new_video(&mut self) {
+        self.surface = None;
     }
 
     /// The settings in use (after raising the counts).
@@ -185,15 +200,27 @@ impl FrontEnd {
 
     /// Every kernel's view of `image`, in skill order.
     pub fn frame(&mut self, image: &RgbImage) -> Result<Vec<KernelFrame>> {
-        let keypoints = self.detector.detect(image);
+        let mask_config = self.config.surface_mask.clone();
+        if mask_config.enabled && self.surface.is_none() {
+            self.surface = Some(SurfaceColours::fit(image, SURFACE_SHARE));
+        }
+        let mask = self.surface.as_ref().filter(|_| mask_config.enabled);
+        // With `detect_on_masked` the whole frame is masked once; otherwise only the pixels
+        // patches are cropped from (idempotent, so windows shared by kernels may be masked twice).
+        let whole = mask
+            .filter(|_| mask_config.detect_on_masked)
+            .map(|colours| mask_surface(image, colours, mask_config.distance));
+        let detected_on = whole.as_ref().unwrap_or(image);
+        let keypoints = self.detector.detect(detected_on);
         let segments = match &mut self.lines {
-            Some(detector) => detector.detect(image),
+            Some(detector) => detector.detect(detected_on),
             None => Vec::new(),
         };
         let ellipses = match &mut self.ellipses {
-            Some(detector) => detector.detect(image),
+            Some(detector) => detector.detect(detected_on),
             None => Vec::new(),
         };
+        let mut windows = mask.filter(|_| whole.is_none()).map(|_| image.clone());
         let mut out = Vec::with_capacity(self.skill.kernels.len());
         for settings in &self.skill.kernels {
             // The kernel's keypoints, then its segments, then its ellipses: the point list is
@@ -228,7 +255,16 @@ impl FrontEnd {
                 (Some(plain), true) => plain,
                 _ => &self.patches,
             };
-            let mut patches = extractor.extract(image, &anchors).data;
+            let patch_image = match (&whole, &mut windows, mask) {
+                (Some(whole), _, _) => whole,
+                (None, Some(windows), Some(colours)) => {
+                    let size = self.config.patch.size;
+                    mask_surface_windows(windows, colours, mask_config.distance, &anchors, size);
+                    &*windows
+                }
+                _ => image,
+            };
+            let mut patches = extractor.extract(patch_image, &anchors).data;
             if settings.oriented_segment_patches {
                 orient_segment_patches(&mut patches, self.config.patch.size, kept.len(), &ends);
             }
@@ -318,6 +354,7 @@ impl Demo {
         I: IntoIterator<Item = RgbImage>,
     {
         let mut demo = Demo::default();
+        front.new_video();
         for (i, image) in images.into_iter().enumerate() {
             demo.push(i, &image, front)?;
             progress(i + 1);
@@ -345,6 +382,7 @@ impl Demo {
         progress: &mut dyn FnMut(usize),
     ) -> Result<Self> {
         let mut demo = Demo::default();
+        front.new_video();
         for frame in vgs_vision::open(path, options)? {
             let frame = frame?;
             demo.push(frame.index, &frame.image, front)?;
@@ -375,6 +413,19 @@ impl Demo {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Surface masking is on by default, and a front end written before it (no entry) reads
+    /// it as off, so such a model infers as it was trained.
+    #[test]
+    fn surface_masking_is_the_default_and_old_files_read_it_off() {
+        assert!(FrontEndConfig::default().surface_mask.enabled);
+        let mut old = serde_json::to_value(FrontEndConfig::default()).unwrap();
+        old.as_object_mut().unwrap().remove("surface_mask");
+        let read: FrontEndConfig = serde_json::from_value(old).unwrap();
+        assert_eq!(read.surface_mask, SurfaceMask::off());
+        assert!(!read.surface_mask.enabled);
+        assert_eq!(read.patch, FrontEndConfig::default().patch);
+    }
 
     /// A vertical segment's endpoint patches, turned: what lay down the segment (increasing
     /// rows) lies along +x for the top endpoint, and along −x for the bottom one.

@@ -288,6 +288,12 @@ impl Inference {
         self.front.skill()
     }
 
+    /// The next frame starts a new video (the front end's surface masking, if on, fits the
+    /// new video's colours; [`crate::mask::SurfaceMask`]).
+    pub fn new_video(&mut self) {
+        self.front.new_video();
+    }
+
     /// The front-end settings frames go through (the model's own).
     pub fn front_end(&self) -> &FrontEndConfig {
         self.front.config()

@@ -13,6 +13,7 @@
 //! | [`chain`] | chained point tracks for long transitions (shared tracks, covered points end; `RewardForm::Chained`) |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure and credit-fit switches |
 //! | [`augment`] | augmentation of training patches: a random colour transform per frame (off by default) and a per-patch rotation (±35° by default since session 5, not for segment endpoints), both measured |
+//! | [`mask`] | surface masking: each video's dominant colours (the table) set to grey in the patches, in training and at inference (the default since session 12) |
 //! | [`surface`] | surface randomisation: the demo's dominant colours (the table) re-textured in training patches |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
 //! | [`best`] | the best weights of a run by the running mean of `J` (handed back at the end) |
@@ -125,6 +126,14 @@
 //!   disagree where they fail. On two ensembles of four (weights seeds 0–3, 4–7) random-target
 //!   Acc is 91.6 and 97.9 %, against 78.8 and 90.5 % for their members' mean. Measured in the
 //!   session-11 section below, with why the other kernels keep one network.
+//! * **surface masking, the default since session 12** ([`mask::SurfaceMask`], in
+//!   [`FrontEndConfig`]; `vgs learn --no-surface-mask` leaves it out): each video's dominant
+//!   colours (the table, the wall; fitted on its first frame) are set to grey in the patches,
+//!   in training and at inference, so the scorer sees the parts and not the table under
+//!   them. Insertion p2p on a new table rose from 2.5 / 5.2 % to 76.4 / 77.7 % (two
+//!   ensembles of four), and fell on new target poses from 91.6 / 97.9 % to 74.4 / 79.3 %:
+//!   over the ten protocol videos 47.0 / 51.6 → 75.4 / 78.5 %. Measured in the session-12
+//!   section below.
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -940,6 +949,63 @@
 //!   p2p network) is refused, naming `members per kernel (checkpoint [1, 1], this skill
 //!   [4, 1])`; `vgs learn --members 1 --resume` continues it.
 //!
+//! **Session 12: the table masked out; a new table is learned.** For eleven sessions
+//! Insertion p2p scored 0–12 % on every `background` video although nearly every frame held
+//! a correct candidate: the scorer learned the demo's wood as part of what a pen tip and a
+//! cap look like. Re-colouring the table in training ([`surface`]) and colour augmentation
+//! ([`augment`]) had not helped. [`mask`] now takes the table out of the input: every
+//! video's dominant colours are set to grey in the patches, in training and at inference.
+//! (All runs on this session's machine, one thread each, two runs sharing the two cores;
+//! weights seed 0 unless named; full 5 + 5 protocol; background 11–15, random-target 21–25.)
+//! - *With labels* (`--example supervised -- insertion`, `LCN=1 ROT=35 NOAUG=1`, demo /
+//!   background 11, 12 / random-target 21, 22): weights seed 1 100 / 0, 3.3 / 100, 98.0 %
+//!   without the mask, 100 / **74.7, 57.3** / 100, 55.3 % with it (`SURFMASK=0.12`); seed 2
+//!   100 / 0, 32.7 / 100, 76.0 % against 100 / **69.3, 69.3** / 100, 20.7 %. The mask hides
+//!   the blue cap on blue fabric (11) and the white pen on marble (12) in part, and still
+//!   the parts are found there.
+//! - *Learned, one network* (`MEMBERS=1 --example sorting -- insertion 400`):
+//!
+//!   | front end | p2p background 11–15 | p2p random-target 21–25 | l2l background | l2l random-target |
+//!   |---|---|---|---|---|
+//!   | as before (`SURFMASK=0`) | 0, 0, 0, 0, 0 % | 100, 77.3, 62.7, 92.0, 80.7 % (82.5) | 36.0, 0, 53.3, 0, 0 % (17.9) | 7.3, 30.7, 0, 58.0, 0.7 % (19.3) |
+//!   | **masked** (the default) | 83.3, 79.3, 93.3, 0, 99.3 % (71.0) | 99.3, 64.7, 15.3, 76.0, 86.0 % (68.3) | 46.7, 0, 72.0, 0, 0 % (23.7) | 8.0, 68.7, 0, 71.3, 0 % (29.6) |
+//!   | masked, detectors on the masked frame (`SURFDETECT=1`) | 98.7, 60.0, 96.0, 79.3, 95.3 % (85.9) | 100, 91.3, 65.3, 20.0, 89.3 % (73.2) | 58.7, 46.7, 62.0, 0, 2.0 % (33.9) | 9.3, 82.7, 0, 4.7, 0.7 % (19.5) |
+//!
+//! - *Learned, the built-in ensemble of four* (`--example ensemble -- insertion 4 S`, the
+//!   mean scores):
+//!
+//!   | front end | weights seeds | background 11–15 | random-target 21–25 | all ten |
+//!   |---|---|---|---|---|
+//!   | as before | 0–3 | 2.5 % (session 11) | 91.6 % | 47.0 % |
+//!   | as before | 4–7 | 5.2 % | 97.9 % | 51.6 % |
+//!   | **masked** | 0–3 | 95.3, 92.0, 94.7, 0, 100 % (76.4) | 100, 79.3, 8.7, 98.0, 86.0 % (74.4) | **75.4 %** |
+//!   | **masked** | 4–7 | 99.3, 89.3, 100, 0, 100 % (77.7) | 100, 99.3, 16.7, 95.3, 85.3 % (79.3) | **78.5 %** |
+//!   | detectors on the masked frame | 0–3 | 66.0, 93.3, 98.0, 80.0, 98.7 % (87.2) | 100, 78.7, 9.3, 20.0, 82.7 % (58.1) | 72.7 % |
+//!   | detectors on the masked frame | 4–7 | 92.7, 96.0, 96.0, 79.3, 98.7 % (**92.5**) | 99.3, 76.7, 8.0, 20.0, 82.0 % (57.2) | 74.9 % |
+//!
+//!   So the new table is learned (four of five tables ≥ 89 % with either ensemble), and new
+//!   target poses lose 17–19 points on average, almost all on video 23. Detecting on the
+//!   masked frame also learns the tiles (background 14) but loses video 24 (20 % on every
+//!   member): the ragged edge of a half-masked hand gives the strongest corners there, and the
+//!   pen tip loses its keypoint (`--example demo_truth -- insertion random-target`, `SEED=24`:
+//!   a correct candidate on 0–3 of the frames sampled, against 2–8 without). Neither reaches
+//!   the 90 % bar on both halves; masking the patches alone is the default, detecting on
+//!   the masked frame an option ([`mask::SurfaceMask::detect_on_masked`]).
+//! - *Where it fails.* Background 14 (grey tiles): its grout corners are the frame's
+//!   strongest, and no frame holds a correct candidate (masked or not, the detectors see the
+//!   frame as it is). Random-target 23: its cap lies turned so that the opening shows as a
+//!   dark hole, which the demo never shows; without the mask the wood around it still carried
+//!   the networks (62.7 % one network), with it every member misses (0–45 %). And the demo's
+//!   tan hand has the wood's colour, so it is masked in training, while lighter or darker
+//!   hands in the test videos are not. Showing half of the training frames unmasked (tried,
+//!   code not kept: seeds 0–3, masked 76.1 / 70.5 %, on the masked frame 86.3 / 60.4 %)
+//!   does not help.
+//! - *Rim* (`QUICK=1 --example sorting -- rim 400`, background 11, 12 / random-target 21,
+//!   22): 0, 0 / 56.0, 57.3 % without the mask, **52.7, 22.0 / 57.3, 61.3 %** with it (demo
+//!   hits alike: frames 0–89 right, the contact frames wrong).
+//! - *Sorting* (QUICK, seed 0): 0.7, 0, 0, 0 % masked and 0 % on the masked frame (before 0,
+//!   0, 0, 3.3 %): its failure is the training signal, not appearance.
+//!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
 //! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test
@@ -956,6 +1022,7 @@ pub mod diagnose;
 pub mod error;
 pub mod infer;
 pub mod inmaxent;
+pub mod mask;
 pub mod motion;
 pub mod objective;
 pub mod skill;

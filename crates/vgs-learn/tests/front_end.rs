@@ -105,3 +105,54 @@ fn line_kernels_keep_plain_patches() {
     assert_ne!(both[1].patches, plain[1].patches);
     assert_eq!(both[0].patches, standardised[0].patches);
 }
+
+/// Surface masking: the patches show the parts on mid grey, not the table, with the
+/// detectors' points unchanged; a new video's table is fitted again (`FrontEnd::new_video`),
+/// and a front end that is not told keeps the old table's colours and leaves the new one in.
+#[test]
+fn surface_masking_hides_the_table_from_the_patches() {
+    use vgs_learn::mask::{SurfaceMask, MASKED_GREY};
+    use vgs_learn::surface::{SurfaceColours, SURFACE_SHARE};
+    let skill = Skill::builtin("insertion").unwrap();
+    let mut fc = FrontEndConfig::default();
+    fc.patch.standardise = false;
+    assert_eq!(fc.surface_mask, SurfaceMask { enabled: true, distance: 0.12, detect_on_masked: false });
+    let plain = FrontEndConfig { surface_mask: SurfaceMask::off(), ..fc.clone() };
+    let wood = common::render(Task::Insertion, Setting::Default, 1, 2, 640, 480);
+    let fabric = common::render(Task::Insertion, Setting::Background, 11, 2, 640, 480);
+    // Per frame: (patch pixels within 0.12 of `colours`, pixels at the masked grey, pixels).
+    let count = |frame: &vgs_learn::data::KernelFrame, colours: &SurfaceColours| {
+        let plane = fc.patch.size * fc.patch.size;
+        let (mut surface, mut grey, mut all) = (0, 0, 0);
+        for patch in frame.patches.chunks_exact(3 * plane) {
+            for p in 0..plane {
+                let raw: [f32; 3] = std::array::from_fn(|c| patch[c * plane + p] * fc.patch.std[c] + fc.patch.mean[c]);
+                // 0.119: a pixel right at the 0.12 edge may round either way through the normalisation.
+                surface += usize::from(colours.matching(raw, 0.119).is_some());
+                grey += usize::from(raw.iter().zip(MASKED_GREY).all(|(v, g)| (v - g as f32 / 255.0).abs() < 1e-3));
+                all += 1;
+            }
+        }
+        (surface, grey, all)
+    };
+    let wood_colours = SurfaceColours::fit(&wood.images[0], SURFACE_SHARE);
+    let fabric_colours = SurfaceColours::fit(&fabric.images[0], SURFACE_SHARE);
+    let mut front = FrontEnd::new(&fc, &skill).unwrap();
+    front.frame(&wood.images[0]).unwrap(); // fits the colours
+    let masked = front.frame(&wood.images[1]).unwrap().remove(0);
+    let unmasked = FrontEnd::new(&plain, &skill).unwrap().frame(&wood.images[1]).unwrap().remove(0);
+    assert_eq!(masked.points, unmasked.points);
+    assert_eq!(masked.candidates, unmasked.candidates);
+    let (surface, grey, all) = count(&masked, &wood_colours);
+    assert_eq!(surface, 0, "table pixels left in the patches");
+    assert!(grey > all / 5 && grey < all * 19 / 20, "{grey} of {all} masked");
+    let (surface_before, _, _) = count(&unmasked, &wood_colours);
+    assert!(surface_before > all / 5, "{surface_before} of {all}: the table filled the patches");
+    // The same front end on a new video, not told: the fabric stays.
+    let stale = front.frame(&fabric.images[1]).unwrap().remove(0);
+    assert!(count(&stale, &fabric_colours).0 > all / 10);
+    front.new_video();
+    front.frame(&fabric.images[0]).unwrap();
+    let fresh = front.frame(&fabric.images[1]).unwrap().remove(0);
+    assert_eq!(count(&fresh, &fabric_colours).0, 0);
+}

@@ -316,7 +316,10 @@ fn a_loaded_model_keeps_its_patch_standardisation() {
     out.model.save(&path).unwrap();
     let mut loaded = vgs_learn::infer::Inference::load(&path, &Device::Cpu).unwrap();
     assert!(loaded.front_end().patch.standardise);
-    // Its answer on a frame is the one for the demo's standardised patches, not the plain ones.
+    // Its answer on a frame is the one for the demo's standardised patches, not the plain ones
+    // (the video's first frame seen first: surface masking fits its colours there, as the
+    // demo's front end did).
+    loaded.infer(&video.images[0]).unwrap();
     let image = &video.images[6];
     let answer = loaded.infer(image).unwrap();
     let standardised = loaded.infer_prepared(&demo.frames[6]).unwrap();

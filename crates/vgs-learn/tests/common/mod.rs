@@ -183,7 +183,9 @@ pub fn feature_sources_from_knobs(skill: &mut vgs_learn::Skill) {
 /// (each patch's own per-channel mean subtracted, `vgs_vision::PatchConfig::centre`),
 /// `LCNPATCH=0` / `LCNPATCH=1` (patches standardised per channel or not,
 /// `PatchConfig::standardise`; on by default since session 9) and
-/// `ELLROBUST=1` (the ellipse detector's occlusion steps, `EllipseConfig::occlusion_robust`).
+/// `ELLROBUST=1` (the ellipse detector's occlusion steps, `EllipseConfig::occlusion_robust`) and
+/// `SURFMASK=d` / `SURFDETECT=1` (surface masking at colour distance `d`, `0` = off;
+/// detectors on the masked frame; `vgs_learn::mask`).
 pub fn front_end_from_knobs() -> vgs_learn::FrontEndConfig {
     let mut config = vgs_learn::FrontEndConfig::default();
     config.patch.size = env("PATCH", config.patch.size);
@@ -197,6 +199,17 @@ pub fn front_end_from_knobs() -> vgs_learn::FrontEndConfig {
     }
     if std::env::var("ELLROBUST").is_ok() {
         config.ellipses = vgs_vision::EllipseConfig::occlusion_robust();
+    }
+    // SURFMASK=d: surface masking at colour distance d; SURFMASK=0: off; SURFDETECT=1: the
+    // detectors run on the masked frame (`vgs_learn::mask`).
+    if let Some(distance) = std::env::var("SURFMASK").ok().and_then(|s| s.parse::<f32>().ok()) {
+        config.surface_mask = match distance > 0.0 {
+            true => vgs_learn::mask::SurfaceMask { distance, ..config.surface_mask },
+            false => vgs_learn::mask::SurfaceMask::off(),
+        };
+    }
+    if std::env::var("SURFDETECT").is_ok_and(|v| v == "1") {
+        config.surface_mask.detect_on_masked = true;
     }
     config
 }
