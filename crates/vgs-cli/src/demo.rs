@@ -148,7 +148,7 @@ fn learn_and_infer(args: &DemoArgs) -> Result<()> {
             no_credit_fit: false,
             no_cover_reanchor: false,
             plain_patches: false,
-            no_surface_mask: false,
+            surface_mask: false,
             members: None,
         })?;
         let test = args.out.join(format!("test-{task}"));

@@ -49,12 +49,12 @@ pub struct LearnArgs {
     /// the default since session 9). Stored in the model, so `vgs infer` does the same.
     #[arg(long)]
     pub(crate) plain_patches: bool,
-    /// Patches of the frame as it is, without surface masking (`SurfaceMask`, the default
-    /// since session 12: the table's colours, fitted on each video's first frame, are set to
-    /// grey before patches are cropped). Stored in the model, so `vgs infer` does the same.
-    /// Also what resumes a checkpoint written before session 12.
+    /// Surface masking (`SurfaceMask`, off by default): the table's colours, fitted on each
+    /// video's first frame, are set to grey before patches are cropped. Stored in the model,
+    /// so `vgs infer` does the same. It learned the protocol's new tables and failed on other
+    /// scenes (vgs-learn docs, session 12).
     #[arg(long)]
-    pub(crate) no_surface_mask: bool,
+    pub(crate) surface_mask: bool,
     /// Networks trained per kernel, an ensemble whose scores inference averages (member r
     /// is the network `--seed S+r` trains alone; time grows with the count). Default: the
     /// skill's (`members` in a skill TOML; built-ins: 4 for Insertion's p2p, 1 otherwise).
@@ -79,8 +79,8 @@ pub fn run(args: LearnArgs) -> Result<()> {
     }
     let mut front_config = FrontEndConfig::default();
     front_config.patch.standardise = !args.plain_patches;
-    if args.no_surface_mask {
-        front_config.surface_mask = vgs_learn::mask::SurfaceMask::off();
+    if args.surface_mask {
+        front_config.surface_mask = vgs_learn::mask::SurfaceMask::on();
     }
     let mut front = FrontEnd::new(&front_config, &skill)?;
     let frames = frames_of(&args.demo);

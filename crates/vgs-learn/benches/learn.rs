@@ -101,13 +101,13 @@ fn benches(c: &mut Criterion) {
             });
         }
         if n == 60 {
-            // The same frame without surface masking (the default before session 12).
-            let unmasked = FrontEndConfig { surface_mask: vgs_learn::mask::SurfaceMask::off(), ..front.clone() };
+            // The same frame with surface masking (`vgs_learn::mask`, off by default).
+            let masking = FrontEndConfig { surface_mask: vgs_learn::mask::SurfaceMask::on(), ..front.clone() };
             let model =
-                new_skill_model(&skill, &unmasked, &config.model, serde_json::Value::Null, &Device::Cpu).unwrap();
-            let mut plain = Inference::new(model).unwrap();
-            c.bench_function("infer_rendered_frame_640x480_n60_unmasked", |b| {
-                b.iter(|| plain.infer(&video.images[60]).unwrap())
+                new_skill_model(&skill, &masking, &config.model, serde_json::Value::Null, &Device::Cpu).unwrap();
+            let mut masked = Inference::new(model).unwrap();
+            c.bench_function("infer_rendered_frame_640x480_n60_masked", |b| {
+                b.iter(|| masked.infer(&video.images[60]).unwrap())
             });
             // An ensemble of four members (fused path): four networks on one front end.
             let mut ensemble = skill.clone();

@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`, `LASTWEIGHTS` (the last weights, not the best by `J`), `CREDITFIT=α` / `ETA=η` / `FITLINES` (the credit-fit term's weight, 0 = off; its temperature; line kernels too), `FROMSTART` (transitions from the demo's first frame),
-//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 point), `DEMO=s` (train on the demo of render seed s, default 1), `MEMBERS=R` (every kernel an ensemble of R; the built-in Insertion p2p has 4 since session 11, `MEMBERS=1` gives the single networks measured before).
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 point), `DEMO=s` (train on the demo of render seed s, default 1), `HELDOUT=1` (human seeds 31, 32 on random-target, background and camera instead of the protocol's videos), `MEMBERS=R` (every kernel an ensemble of R; the built-in Insertion p2p has 4 since session 11, `MEMBERS=1` gives the single networks measured before).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -113,6 +113,19 @@ fn main() {
     }
     if std::env::var("AUG").is_ok() {
         config.augment.enabled = true;
+    }
+    // HUE=rad: the colour augmentation on, a hue rotation within ±rad only (no saturation,
+    // gain, offset or noise: a masked table's grey stays grey).
+    if let Some(hue) = std::env::var("HUE").ok().and_then(|s| s.parse().ok()) {
+        config.augment = vgs_learn::augment::AugmentConfig {
+            enabled: true,
+            hue,
+            saturation: 0.0,
+            gain: 0.0,
+            offset: 0.0,
+            noise: 0.0,
+            ..config.augment
+        };
     }
     // SURF=0 / SURF=1: surface randomisation off / on (vgs_learn::surface).
     if let Some(on) = std::env::var("SURF").ok().and_then(|s| s.parse::<u8>().ok()) {
@@ -281,6 +294,14 @@ fn main() {
         (Demonstrator::Human, Setting::Background, vec![11, 12, 13, 14, 15]),
         (Demonstrator::Human, Setting::RandomTarget, vec![21, 22, 23, 24, 25]),
     ];
+    // HELDOUT=1: instead, human videos of scene seeds 31 and 32 (the CLI checks' seeds:
+    // other hands, sleeves and caps than the protocol's) on random-target, background, camera.
+    if std::env::var("HELDOUT").is_ok() {
+        runs = [Setting::RandomTarget, Setting::Background, Setting::Camera]
+            .into_iter()
+            .map(|setting| (Demonstrator::Human, setting, vec![31, 32]))
+            .collect();
+    }
     if std::env::var("ROBOT").is_ok() {
         for (setting, seed) in [(Setting::RandomTarget, 31u64), (Setting::Camera, 41), (Setting::Occlusion, 51)] {
             runs.push((Demonstrator::Robot, setting, vec![seed, seed + 1]));

@@ -27,7 +27,7 @@ use vgs_vision::{
 
 use crate::error::{LearnError, Result};
 pub use crate::mask::SurfaceMask;
-use crate::mask::{mask_surface, mask_surface_windows};
+use crate::mask::{mask_surface, mask_surface_for_detection, mask_surface_windows};
 use crate::skill::{KernelSettings, PointSource, Skill};
 use crate::surface::{SurfaceColours, SURFACE_SHARE};
 
@@ -49,8 +49,8 @@ pub struct FrontEndConfig {
     pub lines: LineConfig,
     /// Ellipses (p2c kernels with `source = "keypoints+ellipses"`).
     pub ellipses: EllipseConfig,
-    /// Surface masking of the patches ([`SurfaceMask`]). A model file or checkpoint written
-    /// before session 12 has no entry and reads it as off, so it infers as it was trained.
+    /// Surface masking of the patches ([`SurfaceMask`], off by default). A model file or
+    /// checkpoint written before session 12 has no entry and reads it as off.
     #[serde(default = "SurfaceMask::off")]
     pub surface_mask: SurfaceMask,
 }
@@ -207,10 +207,13 @@ impl FrontEnd {
         let mask = self.surface.as_ref().filter(|_| mask_config.enabled);
         // With `detect_on_masked` the whole frame is masked once; otherwise only the pixels
         // patches are cropped from (idempotent, so windows shared by kernels may be masked twice).
+        let for_detection = mask
+            .filter(|_| mask_config.detect_on_masked)
+            .map(|colours| mask_surface_for_detection(image, colours, mask_config.distance));
         let whole = mask
             .filter(|_| mask_config.detect_on_masked)
             .map(|colours| mask_surface(image, colours, mask_config.distance));
-        let detected_on = whole.as_ref().unwrap_or(image);
+        let detected_on = for_detection.as_ref().unwrap_or(image);
         let keypoints = self.detector.detect(detected_on);
         let segments = match &mut self.lines {
             Some(detector) => detector.detect(detected_on),
@@ -414,12 +417,15 @@ impl Demo {
 mod tests {
     use super::*;
 
-    /// Surface masking is on by default, and a front end written before it (no entry) reads
-    /// it as off, so such a model infers as it was trained.
+    /// Surface masking is off by default, a front end written before it (no entry) reads it
+    /// as off, and one written with it on reads it on.
     #[test]
-    fn surface_masking_is_the_default_and_old_files_read_it_off() {
-        assert!(FrontEndConfig::default().surface_mask.enabled);
-        let mut old = serde_json::to_value(FrontEndConfig::default()).unwrap();
+    fn surface_masking_reads_as_written_and_old_files_read_it_off() {
+        assert!(!FrontEndConfig::default().surface_mask.enabled);
+        let masked = FrontEndConfig { surface_mask: SurfaceMask::on(), ..FrontEndConfig::default() };
+        let read: FrontEndConfig = serde_json::from_value(serde_json::to_value(&masked).unwrap()).unwrap();
+        assert_eq!(read, masked);
+        let mut old = serde_json::to_value(masked).unwrap();
         old.as_object_mut().unwrap().remove("surface_mask");
         let read: FrontEndConfig = serde_json::from_value(old).unwrap();
         assert_eq!(read.surface_mask, SurfaceMask::off());

@@ -126,14 +126,13 @@
 //!   disagree where they fail. On two ensembles of four (weights seeds 0–3, 4–7) random-target
 //!   Acc is 91.6 and 97.9 %, against 78.8 and 90.5 % for their members' mean. Measured in the
 //!   session-11 section below, with why the other kernels keep one network.
-//! * **surface masking, the default since session 12** ([`mask::SurfaceMask`], in
-//!   [`FrontEndConfig`]; `vgs learn --no-surface-mask` leaves it out): each video's dominant
-//!   colours (the table, the wall; fitted on its first frame) are set to grey in the patches,
-//!   in training and at inference, so the scorer sees the parts and not the table under
-//!   them. Insertion p2p on a new table rose from 2.5 / 5.2 % to 76.4 / 77.7 % (two
-//!   ensembles of four), and fell on new target poses from 91.6 / 97.9 % to 74.4 / 79.3 %:
-//!   over the ten protocol videos 47.0 / 51.6 → 75.4 / 78.5 %. Measured in the session-12
-//!   section below.
+//! * surface masking exists ([`mask::SurfaceMask`], in [`FrontEndConfig`], off; `vgs learn
+//!   --surface-mask`): each video's dominant colours (the table, the wall; fitted on its
+//!   first frame) set to grey in the patches, in training and at inference. On the protocol's
+//!   videos it learns a new table (Insertion p2p ensembles 2.5 / 5.2 → 76.4 / 77.7 %) at a
+//!   cost on new target poses (91.6 / 97.9 → 74.4 / 79.3 %), but on the scenes of seeds 31
+//!   and 32 one masked network scores 6.9 % where an unmasked one scores 46.6 %. Measured
+//!   in the session-12 section below.
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -949,12 +948,13 @@
 //!   p2p network) is refused, naming `members per kernel (checkpoint [1, 1], this skill
 //!   [4, 1])`; `vgs learn --members 1 --resume` continues it.
 //!
-//! **Session 12: the table masked out; a new table is learned.** For eleven sessions
+//! **Session 12: the table masked out — a new table learned on the protocol, not beyond.** For eleven sessions
 //! Insertion p2p scored 0–12 % on every `background` video although nearly every frame held
 //! a correct candidate: the scorer learned the demo's wood as part of what a pen tip and a
 //! cap look like. Re-colouring the table in training ([`surface`]) and colour augmentation
-//! ([`augment`]) had not helped. [`mask`] now takes the table out of the input: every
-//! video's dominant colours are set to grey in the patches, in training and at inference.
+//! ([`augment`]) had not helped. [`mask`] takes the table out of the input (`SURFMASK=0.12`
+//! in the examples, `vgs learn --surface-mask`; off by default): every video's dominant
+//! colours are set to grey in the patches, in training and at inference.
 //! (All runs on this session's machine, one thread each, two runs sharing the two cores;
 //! weights seed 0 unless named; full 5 + 5 protocol; background 11–15, random-target 21–25.)
 //! - *With labels* (`--example supervised -- insertion`, `LCN=1 ROT=35 NOAUG=1`, demo /
@@ -967,30 +967,29 @@
 //!
 //!   | front end | p2p background 11–15 | p2p random-target 21–25 | l2l background | l2l random-target |
 //!   |---|---|---|---|---|
-//!   | as before (`SURFMASK=0`) | 0, 0, 0, 0, 0 % | 100, 77.3, 62.7, 92.0, 80.7 % (82.5) | 36.0, 0, 53.3, 0, 0 % (17.9) | 7.3, 30.7, 0, 58.0, 0.7 % (19.3) |
-//!   | **masked** (the default) | 83.3, 79.3, 93.3, 0, 99.3 % (71.0) | 99.3, 64.7, 15.3, 76.0, 86.0 % (68.3) | 46.7, 0, 72.0, 0, 0 % (23.7) | 8.0, 68.7, 0, 71.3, 0 % (29.6) |
-//!   | masked, detectors on the masked frame (`SURFDETECT=1`) | 98.7, 60.0, 96.0, 79.3, 95.3 % (85.9) | 100, 91.3, 65.3, 20.0, 89.3 % (73.2) | 58.7, 46.7, 62.0, 0, 2.0 % (33.9) | 9.3, 82.7, 0, 4.7, 0.7 % (19.5) |
+//!   | unmasked (the default) | 0, 0, 0, 0, 0 % | 100, 77.3, 62.7, 92.0, 80.7 % (82.5) | 36.0, 0, 53.3, 0, 0 % (17.9) | 7.3, 30.7, 0, 58.0, 0.7 % (19.3) |
+//!   | masked (`SURFMASK=0.12`) | 83.3, 79.3, 93.3, 0, 99.3 % (71.0) | 99.3, 64.7, 15.3, 76.0, 86.0 % (68.3) | 46.7, 0, 72.0, 0, 0 % (23.7) | 8.0, 68.7, 0, 71.3, 0 % (29.6) |
+//!   | masked, detectors on the masked frame (`SURFDETECT=1`, first build) | 98.7, 60.0, 96.0, 79.3, 95.3 % (85.9) | 100, 91.3, 65.3, 20.0, 89.3 % (73.2) | 58.7, 46.7, 62.0, 0, 2.0 % (33.9) | 9.3, 82.7, 0, 4.7, 0.7 % (19.5) |
 //!
 //! - *Learned, the built-in ensemble of four* (`--example ensemble -- insertion 4 S`, the
 //!   mean scores):
 //!
 //!   | front end | weights seeds | background 11–15 | random-target 21–25 | all ten |
 //!   |---|---|---|---|---|
-//!   | as before | 0–3 | 2.5 % (session 11) | 91.6 % | 47.0 % |
-//!   | as before | 4–7 | 5.2 % | 97.9 % | 51.6 % |
-//!   | **masked** | 0–3 | 95.3, 92.0, 94.7, 0, 100 % (76.4) | 100, 79.3, 8.7, 98.0, 86.0 % (74.4) | **75.4 %** |
-//!   | **masked** | 4–7 | 99.3, 89.3, 100, 0, 100 % (77.7) | 100, 99.3, 16.7, 95.3, 85.3 % (79.3) | **78.5 %** |
-//!   | detectors on the masked frame | 0–3 | 66.0, 93.3, 98.0, 80.0, 98.7 % (87.2) | 100, 78.7, 9.3, 20.0, 82.7 % (58.1) | 72.7 % |
-//!   | detectors on the masked frame | 4–7 | 92.7, 96.0, 96.0, 79.3, 98.7 % (**92.5**) | 99.3, 76.7, 8.0, 20.0, 82.0 % (57.2) | 74.9 % |
+//!   | unmasked (the default) | 0–3 | 2.5 % (session 11) | 91.6 % | 47.0 % |
+//!   | unmasked (the default) | 4–7 | 5.2 % | 97.9 % | 51.6 % |
+//!   | masked | 0–3 | 95.3, 92.0, 94.7, 0, 100 % (76.4) | 100, 79.3, 8.7, 98.0, 86.0 % (74.4) | **75.4 %** |
+//!   | masked | 4–7 | 99.3, 89.3, 100, 0, 100 % (77.7) | 100, 99.3, 16.7, 95.3, 85.3 % (79.3) | **78.5 %** |
+//!   | detectors on the masked frame (first build) | 0–3 | 66.0, 93.3, 98.0, 80.0, 98.7 % (87.2) | 100, 78.7, 9.3, 20.0, 82.7 % (58.1) | 72.7 % |
+//!   | detectors on the masked frame (first build) | 4–7 | 92.7, 96.0, 96.0, 79.3, 98.7 % (**92.5**) | 99.3, 76.7, 8.0, 20.0, 82.0 % (57.2) | 74.9 % |
 //!
-//!   So the new table is learned (four of five tables ≥ 89 % with either ensemble), and new
-//!   target poses lose 17–19 points on average, almost all on video 23. Detecting on the
+//!   So the protocol's new tables are learned (four of five ≥ 89 % with either ensemble),
+//!   and new target poses lose 17–19 points on average, almost all on video 23. Detecting on the
 //!   masked frame also learns the tiles (background 14) but loses video 24 (20 % on every
 //!   member): the ragged edge of a half-masked hand gives the strongest corners there, and the
 //!   pen tip loses its keypoint (`--example demo_truth -- insertion random-target`, `SEED=24`:
 //!   a correct candidate on 0–3 of the frames sampled, against 2–8 without). Neither reaches
-//!   the 90 % bar on both halves; masking the patches alone is the default, detecting on
-//!   the masked frame an option ([`mask::SurfaceMask::detect_on_masked`]).
+//!   the 90 % bar on both halves (and see below: neither holds beyond these scenes).
 //! - *Where it fails.* Background 14 (grey tiles): its grout corners are the frame's
 //!   strongest, and no frame holds a correct candidate (masked or not, the detectors see the
 //!   frame as it is). Random-target 23: its cap lies turned so that the opening shows as a
@@ -1000,6 +999,27 @@
 //!   hands in the test videos are not. Showing half of the training frames unmasked (tried,
 //!   code not kept: seeds 0–3, masked 76.1 / 70.5 %, on the masked frame 86.3 / 60.4 %)
 //!   does not help.
+//! - *Beyond the protocol's scenes, it fails* (`MEMBERS=1 HELDOUT=1 --example sorting --
+//!   insertion 400`: human videos of scene seeds 31 and 32, the CLI checks' seeds, on
+//!   random-target / background / camera; one network, weights seed 0): unmasked 33.3, 70.7
+//!   / 0, 0 / 86.7, 88.7 % (mean 46.6), masked **0, 5.3 / 0, 0 / 0, 36.0 %** (6.9). The
+//!   masked top-1s hold the pen tip and miss the cap on most frames: those scenes' cap is
+//!   teal where the demo's is dark blue, and with the table gone its colour is what the
+//!   masked scorer relies on. Through the CLI (`vgs learn --skill insertion` with the mask
+//!   on, the built-in ensemble, `vgs infer`) the same: random-target 31 / 32 0 / 16.7 %,
+//!   camera 0 / 84.0 %, occlusion 1.3 / 73.3 %, illumination 2.7 / 19.3 %, background
+//!   0 / 0.7 % (unmasked, session 11: 96.7 / 99.3, 98.7 / 100, 86.7 / 86.7, 2.7 / 27.3 %).
+//!   So the mask is **off by default**: the protocol's gain came with a dependence on the
+//!   parts' exact colours that other scenes break, or on something else of the demo's
+//!   scene: a hue rotation of ±1 rad in training (`HUE=1.0`, on plain patches, `LCNPATCH=0`:
+//!   the trainer refuses colour augmentation on standardised ones) leaves random-target
+//!   31 / 32 at 0 / 0 % (plain patches without it: 0 / 0 %).
+//! - *Detectors on the masked frame, refined* (first build, then changed): surface pixels
+//!   taken as dominant colours or blends of two (tile seams) and a 3 × 3 majority vote
+//!   ([`mask::mask_surface_for_detection`]) give the tiles a correct candidate on some
+//!   frames and random-target 24 its tip back (`--example demo_truth`); trained (ensemble,
+//!   seeds 0–3) background 97.3, 98.7, 98.0, 61.3, 97.3 % (**90.5**), random-target 82.0,
+//!   70.7, 10.0, 38.0, 78.7 % (55.9).
 //! - *Rim* (`QUICK=1 --example sorting -- rim 400`, background 11, 12 / random-target 21,
 //!   22): 0, 0 / 56.0, 57.3 % without the mask, **52.7, 22.0 / 57.3, 61.3 %** with it (demo
 //!   hits alike: frames 0–89 right, the contact frames wrong).

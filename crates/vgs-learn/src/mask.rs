@@ -1,5 +1,7 @@
 //! Surface masking: the table hidden from the scorer, in training and at inference alike
-//! ([`SurfaceMask`], on in [`crate::FrontEndConfig`]'s default since session 12).
+//! ([`SurfaceMask`], in [`crate::FrontEndConfig`]; off by default: measured in the crate
+//! docs, session 12 — it learns the protocol's new tables, and fails on the held-out scenes
+//! of seeds 31 and 32).
 //!
 //! **Why.** One demo shows one table, and a patch around a pen tip or a block corner is mostly
 //! table. The scorer learned the table as part of what a part looks like: Insertion p2p
@@ -20,14 +22,17 @@
 //! **Detecting on the masked frame** ([`SurfaceMask::detect_on_masked`], off): a textured
 //! table (tiles) gives the strongest corners of the frame, and the parts then get no keypoint
 //! at all (Insertion `background` 14: no frame with a correct candidate, masked or not).
-//! Running the detectors on the masked frame fixes that video, but the ragged edge of a
-//! half-masked hand then gives the strongest corners, and on random-target 24 the pen tip
-//! loses its keypoint (measured in the crate docs, session 12). So the detectors see the
-//! frame as it is by default.
+//! Running the detectors on the masked frame fixes that video, but (first build, the plain
+//! mask) the ragged edge of a half-masked hand then gives the strongest corners, and on
+//! random-target 24 the pen tip loses its keypoint. So the detection frame is masked by its
+//! own rule ([`mask_surface_for_detection`]: table colours and blends of two, then a 3 × 3
+//! majority vote), and the detectors see the frame as it is unless asked (measured in the
+//! crate docs, session 12).
 //!
 //! Inference masks the same way (the settings are stored in the model). A front end serving
 //! several videos must be told where one starts ([`crate::FrontEnd::new_video`],
-//! [`crate::Inference::new_video`]); `Demo`'s constructors and `vgs infer` do it.
+//! [`crate::Inference::new_video`]); `Demo`'s constructors do it, and `vgs infer` builds
+//! one front end per video.
 
 use image::RgbImage;
 use serde::{Deserialize, Serialize};
@@ -41,8 +46,7 @@ pub const MASKED_GREY: [u8; 3] = [128; 3];
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct SurfaceMask {
-    /// Mask the surface in the patches. Default true (a front end without the entry — files
-    /// written before session 12 — reads [`SurfaceMask::off`]).
+    /// Mask the surface in the patches. Default false (the crate docs, session 12).
     pub enabled: bool,
     /// Colour distance to a dominant colour (on the [0, 1] RGB scale) within which a pixel
     /// is surface. Default 0.12 (the surface randomisation's).
@@ -54,14 +58,20 @@ pub struct SurfaceMask {
 
 impl Default for SurfaceMask {
     fn default() -> Self {
-        Self { enabled: true, distance: 0.12, detect_on_masked: false }
+        Self { enabled: false, distance: 0.12, detect_on_masked: false }
     }
 }
 
 impl SurfaceMask {
-    /// No masking: what a front end without the entry reads (files written before session 12).
+    /// No masking: the default, and what a front end without the entry reads (files written
+    /// before session 12).
     pub fn off() -> Self {
         Self { enabled: false, ..Self::default() }
+    }
+
+    /// Masking the patches (distance 0.12, the detectors on the frame as it is).
+    pub fn on() -> Self {
+        Self { enabled: true, ..Self::default() }
     }
 }
 
@@ -71,6 +81,33 @@ pub fn mask_surface(image: &RgbImage, colours: &SurfaceColours, distance: f32) -
     let mut out = image.clone();
     for pixel in out.pixels_mut() {
         mask_pixel(&mut pixel.0, colours, distance);
+    }
+    out
+}
+
+/// The frame the detectors see with [`SurfaceMask::detect_on_masked`]: surface pixels
+/// (dominant colours or blends of two, [`SurfaceColours::matching_blend`], so the seams of
+/// tiles go too) set to [`MASKED_GREY`], after a 3 × 3 majority vote over the surface map so
+/// that a part only partly of the table's colour (a hand) keeps a smooth outline instead of a
+/// ragged one.
+pub fn mask_surface_for_detection(image: &RgbImage, colours: &SurfaceColours, distance: f32) -> RgbImage {
+    let (width, height) = (image.width() as usize, image.height() as usize);
+    let surface: Vec<bool> =
+        image.pixels().map(|p| colours.matching_blend(p.0.map(|v| v as f32 / 255.0), distance)).collect();
+    let mut out = image.clone();
+    for y in 0..height {
+        for x in 0..width {
+            let (mut votes, mut count) = (0usize, 0usize);
+            for v in y.saturating_sub(1)..(y + 2).min(height) {
+                for u in x.saturating_sub(1)..(x + 2).min(width) {
+                    votes += usize::from(surface[v * width + u]);
+                    count += 1;
+                }
+            }
+            if 2 * votes > count {
+                out.put_pixel(x as u32, y as u32, image::Rgb(MASKED_GREY));
+            }
+        }
     }
     out
 }
@@ -138,5 +175,41 @@ mod tests {
         let mut untouched = image.clone();
         mask_surface_windows(&mut untouched, &colours, 0.12, &[vgs_vision::Keypoint { x: f32::NAN, ..anchor }], 8);
         assert_eq!(untouched, image);
+    }
+
+    /// Tiles of two table colours with a blended seam between them: the detection mask takes
+    /// the seam (a blend) with the tiles, the patch mask leaves it; the majority vote turns a
+    /// lone part-coloured pixel on the table grey and keeps a lone table-coloured pixel inside
+    /// a part.
+    #[test]
+    fn the_detection_mask_takes_the_seams_and_smooths_the_outline() {
+        let (dark, light) = (Rgb([90u8, 84, 77]), Rgb([204u8, 198, 184]));
+        let seam = Rgb([147u8, 141, 130]); // halfway
+        let mut image = RgbImage::from_fn(64, 64, |u, _| if u < 31 { dark } else { light });
+        for v in 0..64 {
+            image.put_pixel(31, v, seam);
+            image.put_pixel(32, v, seam);
+        }
+        for v in 40..60 {
+            for u in 5..25 {
+                image.put_pixel(u, v, Rgb([30, 60, 200]));
+            }
+        }
+        image.put_pixel(15, 50, dark); // a table-coloured pixel inside the part
+        image.put_pixel(10, 10, Rgb([30, 60, 200])); // a part-coloured pixel on the table
+        let colours = SurfaceColours::fit(&image, 0.2);
+        assert_eq!(colours.centres.len(), 2, "{colours:?}");
+        assert!(colours.matching(seam.0.map(|v| v as f32 / 255.0), 0.12).is_none());
+        assert!(colours.matching_blend(seam.0.map(|v| v as f32 / 255.0), 0.12));
+        assert!(!colours.matching_blend([30.0 / 255.0, 60.0 / 255.0, 200.0 / 255.0], 0.12));
+        let detection = mask_surface_for_detection(&image, &colours, 0.12);
+        let patches = mask_surface(&image, &colours, 0.12);
+        assert_eq!(detection.get_pixel(31, 5).0, MASKED_GREY);
+        assert_eq!(patches.get_pixel(31, 5).0, seam.0);
+        assert_eq!(detection.get_pixel(10, 10).0, MASKED_GREY);
+        assert_eq!(patches.get_pixel(10, 10).0, [30, 60, 200]);
+        assert_eq!(detection.get_pixel(15, 50).0, dark.0);
+        assert_eq!(patches.get_pixel(15, 50).0, MASKED_GREY);
+        assert_eq!(detection.get_pixel(20, 45).0, [30, 60, 200]);
     }
 }

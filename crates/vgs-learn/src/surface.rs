@@ -121,6 +121,31 @@ impl SurfaceColours {
         let (index, d2) = nearest_centre(&self.centres, colour);
         (d2 <= distance * distance).then(|| self.centres[index])
     }
+
+    /// Whether `colour` lies within `distance` of a dominant colour or of a blend of two (the
+    /// segment between two centres): where a textured table's colours meet (a tile's edge
+    /// against its grout) the pixels are such blends.
+    pub fn matching_blend(&self, colour: [f32; 3], distance: f32) -> bool {
+        let limit = distance * distance;
+        for (i, a) in self.centres.iter().enumerate() {
+            if squared_distance(*a, colour) <= limit {
+                return true;
+            }
+            for b in &self.centres[i + 1..] {
+                let ab: [f32; 3] = std::array::from_fn(|c| b[c] - a[c]);
+                let length = ab.iter().map(|v| v * v).sum::<f32>();
+                if length <= f32::EPSILON {
+                    continue;
+                }
+                let t = ((0..3).map(|c| (colour[c] - a[c]) * ab[c]).sum::<f32>() / length).clamp(0.0, 1.0);
+                let nearest: [f32; 3] = std::array::from_fn(|c| a[c] + t * ab[c]);
+                if squared_distance(nearest, colour) <= limit {
+                    return true;
+                }
+            }
+        }
+        false
+    }
 }
 
 /// Index and squared distance of the centre nearest to `colour` (`centres` non-empty).

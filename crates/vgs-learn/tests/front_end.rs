@@ -116,8 +116,9 @@ fn surface_masking_hides_the_table_from_the_patches() {
     let skill = Skill::builtin("insertion").unwrap();
     let mut fc = FrontEndConfig::default();
     fc.patch.standardise = false;
+    let plain = fc.clone();
+    fc.surface_mask = SurfaceMask::on();
     assert_eq!(fc.surface_mask, SurfaceMask { enabled: true, distance: 0.12, detect_on_masked: false });
-    let plain = FrontEndConfig { surface_mask: SurfaceMask::off(), ..fc.clone() };
     let wood = common::render(Task::Insertion, Setting::Default, 1, 2, 640, 480);
     let fabric = common::render(Task::Insertion, Setting::Background, 11, 2, 640, 480);
     // Per frame: (patch pixels within 0.12 of `colours`, pixels at the masked grey, pixels).

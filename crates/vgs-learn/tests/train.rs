@@ -317,8 +317,8 @@ fn a_loaded_model_keeps_its_patch_standardisation() {
     let mut loaded = vgs_learn::infer::Inference::load(&path, &Device::Cpu).unwrap();
     assert!(loaded.front_end().patch.standardise);
     // Its answer on a frame is the one for the demo's standardised patches, not the plain ones
-    // (the video's first frame seen first: surface masking fits its colours there, as the
-    // demo's front end did).
+    // (the video's first frame seen first, as by the demo's front end: a masking front end
+    // would fit its colours there).
     loaded.infer(&video.images[0]).unwrap();
     let image = &video.images[6];
     let answer = loaded.infer(image).unwrap();

@@ -204,7 +204,7 @@ pub fn front_end_from_knobs() -> vgs_learn::FrontEndConfig {
     // detectors run on the masked frame (`vgs_learn::mask`).
     if let Some(distance) = std::env::var("SURFMASK").ok().and_then(|s| s.parse::<f32>().ok()) {
         config.surface_mask = match distance > 0.0 {
-            true => vgs_learn::mask::SurfaceMask { distance, ..config.surface_mask },
+            true => vgs_learn::mask::SurfaceMask { distance, ..vgs_learn::mask::SurfaceMask::on() },
             false => vgs_learn::mask::SurfaceMask::off(),
         };
     }
