@@ -138,6 +138,12 @@ impl FrontEnd {
     /// Detectors for `skill` (validated).
     pub fn new(config: &FrontEndConfig, skill: &Skill) -> Result<Self> {
         skill.validate()?;
+        let distance = config.surface_mask.distance;
+        if !(distance.is_finite() && distance >= 0.0) {
+            return Err(LearnError::InvalidConfig(format!(
+                "surface_mask.distance must be finite and ≥ 0 (got {distance})"
+            )));
+        }
         let mut config = config.clone();
         let keypoints_needed =
             skill.kernels.iter().filter(|k| k.source != PointSource::Segments).map(|k| k.max_points).max().unwrap_or(0);
@@ -205,8 +211,9 @@ impl FrontEnd {
             self.surface = Some(SurfaceColours::fit(image, SURFACE_SHARE));
         }
         let mask = self.surface.as_ref().filter(|_| mask_config.enabled);
-        // With `detect_on_masked` the whole frame is masked once; otherwise only the pixels
-        // patches are cropped from (idempotent, so windows shared by kernels may be masked twice).
+        // With `detect_on_masked` the whole frame is masked twice: by the detection rule for the
+        // detectors, by the patch rule for the patches. Otherwise only the pixels patches are
+        // cropped from are masked (idempotent, so windows shared by kernels may be masked twice).
         let for_detection = mask
             .filter(|_| mask_config.detect_on_masked)
             .map(|colours| mask_surface_for_detection(image, colours, mask_config.distance));

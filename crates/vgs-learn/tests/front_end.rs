@@ -156,4 +156,9 @@ fn surface_masking_hides_the_table_from_the_patches() {
     front.frame(&fabric.images[0]).unwrap();
     let fresh = front.frame(&fabric.images[1]).unwrap().remove(0);
     assert_eq!(count(&fresh, &fabric_colours).0, 0);
+    // A distance that is not a distance is refused.
+    for distance in [f32::NAN, -0.1, f32::INFINITY] {
+        let bad = FrontEndConfig { surface_mask: SurfaceMask { distance, ..SurfaceMask::on() }, ..fc.clone() };
+        assert!(FrontEnd::new(&bad, &skill).is_err(), "{distance}");
+    }
 }
