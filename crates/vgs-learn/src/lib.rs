@@ -1003,18 +1003,17 @@
 //!   insertion 400`: human videos of scene seeds 31 and 32, the CLI checks' seeds, on
 //!   random-target / background / camera; one network, weights seed 0): unmasked 33.3, 70.7
 //!   / 0, 0 / 86.7, 88.7 % (mean 46.6), masked **0, 5.3 / 0, 0 / 0, 36.0 %** (6.9). The
-//!   masked top-1s hold the pen tip and miss the cap on most frames: those scenes' cap is
-//!   teal where the demo's is dark blue, and with the table gone its colour is what the
-//!   masked scorer relies on. Through the CLI (`vgs learn --skill insertion` with the mask
+//!   masked top-1s hold the pen tip and miss the cap on most frames (those scenes' cap is
+//!   teal where the demo's is dark blue). Through the CLI (`vgs learn --skill insertion` with the mask
 //!   on, the built-in ensemble, `vgs infer`) the same: random-target 31 / 32 0 / 16.7 %,
 //!   camera 0 / 84.0 %, occlusion 1.3 / 73.3 %, illumination 2.7 / 19.3 %, background
 //!   0 / 0.7 % (unmasked, session 11: 96.7 / 99.3, 98.7 / 100, 86.7 / 86.7, 2.7 / 27.3 %).
-//!   So the mask is **off by default**: the protocol's gain came with a dependence on the
-//!   parts' exact colours that other scenes break, or on something else of the demo's
-//!   scene: a hue rotation of ±1 rad in training (`HUE=1.0`, on plain patches, `LCNPATCH=0`:
-//!   the trainer refuses colour augmentation on standardised ones) leaves random-target
-//!   31 / 32 at 0 / 0 % (plain patches without it: 0 / 0 %).
-//! - *Detectors on the masked frame, refined* (first build, then changed): surface pixels
+//!   So the mask is **off by default**: what it gains on the protocol's scenes it more
+//!   than loses on others. The cap's colour alone does not explain it: a hue rotation of
+//!   ±1 rad in training (`HUE=1.0`, on plain patches, `LCNPATCH=0`: the trainer refuses
+//!   colour augmentation on standardised ones) leaves random-target 31 / 32 at 0 / 0 %
+//!   (plain patches without it: 0 / 0 %). Why the masked scorer fails there is open.
+//! - *Detectors on the masked frame, the current rule*: surface pixels
 //!   taken as dominant colours or blends of two (tile seams) and a 3 × 3 majority vote
 //!   ([`mask::mask_surface_for_detection`]) give the tiles a correct candidate on some
 //!   frames and random-target 24 its tip back (`--example demo_truth`); trained (ensemble,
