@@ -27,7 +27,7 @@ use vgs_vision::{
 
 use crate::error::{LearnError, Result};
 pub use crate::mask::SurfaceMask;
-use crate::mask::{mask_surface, mask_surface_for_detection, mask_surface_windows};
+use crate::mask::{mask_surface_for_detection, mask_surface_windows};
 use crate::skill::{KernelSettings, PointSource, Skill};
 use crate::surface::{SurfaceColours, SURFACE_SHARE};
 
@@ -211,15 +211,12 @@ impl FrontEnd {
             self.surface = Some(SurfaceColours::fit(image, SURFACE_SHARE));
         }
         let mask = self.surface.as_ref().filter(|_| mask_config.enabled);
-        // With `detect_on_masked` the whole frame is masked twice: by the detection rule for the
-        // detectors, by the patch rule for the patches. Otherwise only the pixels patches are
-        // cropped from are masked (idempotent, so windows shared by kernels may be masked twice).
+        // With `detect_on_masked` the detectors see the whole frame masked by the detection
+        // rule. The patches see only the pixels they are cropped from masked, by the patch rule
+        // (idempotent, so windows shared by kernels may be masked twice).
         let for_detection = mask
             .filter(|_| mask_config.detect_on_masked)
             .map(|colours| mask_surface_for_detection(image, colours, mask_config.distance));
-        let whole = mask
-            .filter(|_| mask_config.detect_on_masked)
-            .map(|colours| mask_surface(image, colours, mask_config.distance));
         let detected_on = for_detection.as_ref().unwrap_or(image);
         let keypoints = self.detector.detect(detected_on);
         let segments = match &mut self.lines {
@@ -230,7 +227,7 @@ impl FrontEnd {
             Some(detector) => detector.detect(detected_on),
             None => Vec::new(),
         };
-        let mut windows = mask.filter(|_| whole.is_none()).map(|_| image.clone());
+        let mut windows = mask.map(|colours| (image.clone(), colours));
         let mut out = Vec::with_capacity(self.skill.kernels.len());
         for settings in &self.skill.kernels {
             // The kernel's keypoints, then its segments, then its ellipses: the point list is
@@ -265,14 +262,13 @@ impl FrontEnd {
                 (Some(plain), true) => plain,
                 _ => &self.patches,
             };
-            let patch_image = match (&whole, &mut windows, mask) {
-                (Some(whole), _, _) => whole,
-                (None, Some(windows), Some(colours)) => {
+            let patch_image = match &mut windows {
+                Some((masked, colours)) => {
                     let size = self.config.patch.size;
-                    mask_surface_windows(windows, colours, mask_config.distance, &anchors, size);
-                    &*windows
+                    mask_surface_windows(masked, colours, mask_config.distance, &anchors, size);
+                    &*masked
                 }
-                _ => image,
+                None => image,
             };
             let mut patches = extractor.extract(patch_image, &anchors).data;
             if settings.oriented_segment_patches {

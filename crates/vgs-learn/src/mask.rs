@@ -92,8 +92,7 @@ pub fn mask_surface(image: &RgbImage, colours: &SurfaceColours, distance: f32) -
 /// ragged one.
 pub fn mask_surface_for_detection(image: &RgbImage, colours: &SurfaceColours, distance: f32) -> RgbImage {
     let (width, height) = (image.width() as usize, image.height() as usize);
-    let surface: Vec<bool> =
-        image.pixels().map(|p| colours.matching_blend(p.0.map(|v| v as f32 / 255.0), distance)).collect();
+    let surface: Vec<bool> = image.pixels().map(|p| colours.matching_blend(unit_rgb(p.0), distance)).collect();
     let mut out = image.clone();
     for y in 0..height {
         for x in 0..width {
@@ -113,7 +112,7 @@ pub fn mask_surface_for_detection(image: &RgbImage, colours: &SurfaceColours, di
 }
 
 /// Masks the surface pixels of the `size × size` windows patches are cropped from around
-/// `anchors` (the crop of `vgs_vision::PatchExtractor`: left column `floor(x) − size/2`).
+/// `anchors` (the crop of `vgs_vision::PatchExtractor`, [`vgs_vision::patches::patch_origin`]).
 /// Idempotent, so windows shared by kernels may be masked twice.
 pub fn mask_surface_windows(
     image: &mut RgbImage,
@@ -123,12 +122,7 @@ pub fn mask_surface_windows(
     size: usize,
 ) {
     let (width, height) = (image.width() as i64, image.height() as i64);
-    for anchor in anchors {
-        if !(anchor.x.is_finite() && anchor.y.is_finite() && anchor.x.abs() < 1e7 && anchor.y.abs() < 1e7) {
-            continue;
-        }
-        let left = anchor.x.floor() as i64 - (size / 2) as i64;
-        let top = anchor.y.floor() as i64 - (size / 2) as i64;
+    for (left, top) in anchors.iter().filter_map(|anchor| vgs_vision::patches::patch_origin(anchor, size)) {
         for y in top.max(0)..(top + size as i64).min(height) {
             for x in left.max(0)..(left + size as i64).min(width) {
                 mask_pixel(&mut image.get_pixel_mut(x as u32, y as u32).0, colours, distance);
@@ -138,9 +132,14 @@ pub fn mask_surface_windows(
 }
 
 fn mask_pixel(pixel: &mut [u8; 3], colours: &SurfaceColours, distance: f32) {
-    if colours.matching(pixel.map(|v| v as f32 / 255.0), distance).is_some() {
+    if colours.matching(unit_rgb(*pixel), distance).is_some() {
         *pixel = MASKED_GREY;
     }
+}
+
+/// A pixel on the [0, 1] scale the surface colours are fitted on.
+fn unit_rgb(pixel: [u8; 3]) -> [f32; 3] {
+    pixel.map(|v| v as f32 / 255.0)
 }
 
 #[cfg(test)]

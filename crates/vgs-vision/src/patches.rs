@@ -168,12 +168,9 @@ impl PatchExtractor {
         let pixels = image.as_raw();
         let plane = size * size;
         for (keypoint, patch) in keypoints.iter().zip(batch.data.chunks_exact_mut(3 * plane)) {
-            let inside_range = |v: f32| v.is_finite() && v.abs() < 1.0e7;
-            if !inside_range(keypoint.x) || !inside_range(keypoint.y) {
+            let Some((left, top)) = patch_origin(keypoint, size) else {
                 continue; // stays all zero, like a patch entirely outside the image
-            }
-            let left = keypoint.x.floor() as i64 - (size / 2) as i64;
-            let top = keypoint.y.floor() as i64 - (size / 2) as i64;
+            };
             // Columns of the patch that fall inside the image.
             let first_column = (-left).clamp(0, size as i64) as usize;
             let end_column = (width - left).clamp(0, size as i64) as usize;
@@ -207,6 +204,18 @@ impl PatchExtractor {
             }
         }
     }
+}
+
+/// The image column and row of the top-left pixel of the `size × size` patch cropped around
+/// `keypoint` (`floor(x) − size/2`, `floor(y) − size/2`; it may lie outside the image), or
+/// `None` for a position that is not finite or beyond ±1e7 (such a patch stays all zero).
+pub fn patch_origin(keypoint: &Keypoint, size: usize) -> Option<(i64, i64)> {
+    let inside_range = |v: f32| v.is_finite() && v.abs() < 1.0e7;
+    if !inside_range(keypoint.x) || !inside_range(keypoint.y) {
+        return None;
+    }
+    let half = (size / 2) as i64;
+    Some((keypoint.x.floor() as i64 - half, keypoint.y.floor() as i64 - half))
 }
 
 /// Subtracts, per channel, the mean over `rows × columns` of one `[3][size][size]` patch from
