@@ -13,7 +13,7 @@
 //! | [`chain`] | chained point tracks for long transitions (shared tracks, covered points end; `RewardForm::Chained`) |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure and credit-fit switches |
 //! | [`augment`] | augmentation of training patches: a random colour transform per frame (off by default) and a per-patch rotation (±35° by default since session 5, not for segment endpoints), both measured |
-//! | [`mask`] | surface masking: each video's dominant colours (the table) set to grey in the patches, in training and at inference (the default since session 12) |
+//! | [`mask`] | surface masking: each video's dominant colours (the table) set to grey in the patches, in training and at inference (an option since session 12, off by default) |
 //! | [`surface`] | surface randomisation: the demo's dominant colours (the table) re-textured in training patches |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
 //! | [`best`] | the best weights of a run by the running mean of `J` (handed back at the end) |

@@ -223,8 +223,10 @@ pub fn randomise_surface(
     let plane = size * size;
     let mut replaced = 0;
     for (one, point) in patches.chunks_exact_mut(3 * plane).zip(points) {
-        let left = point.x.floor() as f32 - (size / 2) as f32;
-        let top = point.y.floor() as f32 - (size / 2) as f32;
+        // The patch's crop origin, as the extractor took it (an unusable point has no patch).
+        let anchor = vgs_vision::Keypoint { x: point.x as f32, y: point.y as f32, score: 0.0 };
+        let Some((left, top)) = vgs_vision::patches::patch_origin(&anchor, size) else { continue };
+        let (left, top) = (left as f32, top as f32);
         for p in 0..plane {
             let normalised = [one[p], one[plane + p], one[2 * plane + p]];
             if normalised == [0.0; 3] {
@@ -283,6 +285,26 @@ mod tests {
         // The replaced pixels hold the texture's yellow (shade 1: the pixel is its centre).
         let red = data[0] * patch.std[0] + patch.mean[0];
         assert!((red - 0.9).abs() < 1e-3, "{red}");
+        // A patterned texture is read at the pixels the extractor cropped: the patch's
+        // top-left pixel is image pixel (46, 8), `vgs_vision::patches::patch_origin`'s.
+        let stripes = SurfaceTexture {
+            colours: [[0.1, 0.2, 0.3], [0.8, 0.7, 0.6]],
+            pattern: Pattern::Stripes,
+            period: 3.0,
+            ..texture
+        };
+        let mut striped = original.clone();
+        randomise_surface(&mut striped, &points, &patch, &colours, 0.12, &stripes);
+        for p in [0, 1, 4, 13] {
+            let expect = stripes.at((46 + p % 4) as f32, (8 + p / 4) as f32);
+            let got = striped[p] * patch.std[0] + patch.mean[0];
+            assert!((got - expect[0]).abs() < 1e-4, "pixel {p}: {got} against {expect:?}");
+        }
+        // A point that is not finite has no patch to randomise.
+        let mut untouched = original.clone();
+        let nowhere = [Point2::new(f64::NAN, 10.0)];
+        assert_eq!(randomise_surface(&mut untouched, &nowhere, &patch, &colours, 0.12, &texture), 0);
+        assert_eq!(untouched, original);
     }
 
     /// Textures are seeded, vary between draws and agree in image coordinates.
