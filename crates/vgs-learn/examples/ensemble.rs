@@ -15,7 +15,10 @@
 //! `QUICK=1`: background 11–12 and random-target 21–22 only; `GCR=α` (α_gcr), `NORSW` (RSW
 //! off) for the regulariser ablations; `DEMO=s` trains on the demo of render seed `s`
 //! (default 1, the protocol's); the front-end knobs of `common::front_end_from_knobs`
-//! (`SURFMASK=d`, …).
+//! (`SURFMASK=d`, …); `MIXMASK=1`: the same members trained again on surface-masked
+//! patches join every combination (members `R..2R`), each scored on its own patches;
+//! `HELDOUT=1`: the human videos of scene seeds 31 and 32 on random-target, background and
+//! camera instead of the protocol's.
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd};
@@ -62,27 +65,55 @@ fn main() {
     let started = std::time::Instant::now();
     let outcome = train(&skill, &front_config, &demo, &config, TrainOptions::default()).unwrap();
     println!("{members} members trained in {:.0} s", started.elapsed().as_secs_f64());
+    // MIXMASK=1: also train the same members on surface-masked patches (the detectors on the
+    // frame as it is, so both front ends give the same candidates) and add them to every
+    // combination, each scored on its own front end's patches.
+    let masked_config =
+        vgs_learn::FrontEndConfig { surface_mask: vgs_learn::mask::SurfaceMask::on(), ..front_config.clone() };
+    let masked_nets = match std::env::var("MIXMASK").is_ok_and(|v| v == "1") {
+        true => {
+            let mut masked_front = FrontEnd::new(&masked_config, &skill).unwrap();
+            let masked_demo = Demo::from_images(demo_video.images.clone(), &mut masked_front, &mut |_| {}).unwrap();
+            let mut masked = train(&skill, &masked_config, &masked_demo, &config, TrainOptions::default()).unwrap();
+            println!("{members} masked members trained ({:.0} s in all)", started.elapsed().as_secs_f64());
+            masked.model.nets.swap_remove(0)
+        }
+        false => Vec::new(),
+    };
     let nets = &outcome.model.nets[0];
     let quick = std::env::var("QUICK").is_ok();
-    let runs = [(Setting::Background, [11u64, 12, 13, 14, 15]), (Setting::RandomTarget, [21, 22, 23, 24, 25])];
+    let protocol = vec![(Setting::Background, vec![11u64, 12, 13, 14, 15]), (Setting::RandomTarget, vec![21, 22, 23, 24, 25])];
+    // HELDOUT=1: the human videos of scene seeds 31 and 32 (the CLI checks' seeds) on
+    // random-target, background and camera instead of the protocol's.
+    let runs = match std::env::var("HELDOUT").is_ok_and(|v| v == "1") {
+        true => [Setting::RandomTarget, Setting::Background, Setting::Camera].map(|s| (s, vec![31, 32])).to_vec(),
+        false => protocol,
+    };
     for (setting, videos) in runs {
         let mut means = [0.0f64; 3];
-        let mut prefix_means = vec![0.0f64; nets.len()];
-        let used = &videos[..if quick { 2 } else { 5 }];
+        let mut prefix_means = vec![0.0f64; nets.len() + masked_nets.len()];
+        let used = &videos[..if quick { 2 } else { videos.len() }];
         for &video_seed in used {
             let video = common::render(task, setting, video_seed, 150, 640, 480);
             let mut test_front = FrontEnd::new(&front_config, &skill).unwrap();
+            let mut masked_front = FrontEnd::new(&masked_config, &skill).unwrap();
             // Correct frames per member, then mean g, geo, vote.
-            let mut hits = vec![0usize; nets.len() + 3];
+            let total = nets.len() + masked_nets.len();
+            let mut hits = vec![0usize; total + 3];
             // Correct frames of `geo` over the first 1, 2, …, R members.
-            let mut prefix_hits = vec![0usize; nets.len()];
+            let mut prefix_hits = vec![0usize; total];
             for (f, image) in video.images.iter().enumerate() {
                 let prepared = test_front.frame(image).unwrap();
                 let frame = &prepared[0];
                 if frame.is_empty() {
                     continue;
                 }
-                let bs: Vec<Vec<f64>> = nets.iter().map(|net| scores(net, frame).unwrap()).collect();
+                let mut bs: Vec<Vec<f64>> = nets.iter().map(|net| scores(net, frame).unwrap()).collect();
+                if !masked_nets.is_empty() {
+                    let masked = masked_front.frame(image).unwrap();
+                    assert_eq!(masked[0].len(), frame.len(), "both front ends detect alike");
+                    bs.extend(masked_nets.iter().map(|net| scores(net, &masked[0]).unwrap()));
+                }
                 let gs: Vec<Vec<f64>> = bs.iter().map(|b| vgs_geometry::select::softmax(b).unwrap()).collect();
                 let mean: Vec<f64> =
                     (0..frame.len()).map(|c| gs.iter().map(|g| g[c]).sum::<f64>() / gs.len() as f64).collect();
@@ -109,19 +140,19 @@ fn main() {
             let shown = |v: &[f64]| v.iter().map(|p| format!("{p:.1}")).collect::<Vec<_>>().join(" / ");
             println!(
                 "{setting} {video_seed}: members {} %, mean g {:.1} %, geo {:.1} %, vote {:.1} %",
-                shown(&percent[..nets.len()]),
-                percent[nets.len()],
-                percent[nets.len() + 1],
-                percent[nets.len() + 2]
+                shown(&percent[..total]),
+                percent[total],
+                percent[total + 1],
+                percent[total + 2]
             );
-            println!("    geo over the first 1..{} members: {} %", nets.len(), shown(&prefix));
+            println!("    geo over the first 1..{total} members: {} %", shown(&prefix));
             let videos_used = used.len() as f64;
-            for (m, p) in prefix_means.iter_mut().zip(&prefix).chain(means.iter_mut().zip(&percent[nets.len()..])) {
+            for (m, p) in prefix_means.iter_mut().zip(&prefix).chain(means.iter_mut().zip(&percent[total..])) {
                 *m += p / videos_used;
             }
         }
         println!("{setting} mean: mean g {:.1} %, geo {:.1} %, vote {:.1} %", means[0], means[1], means[2]);
         let shown: Vec<String> = prefix_means.iter().map(|p| format!("{p:.1}")).collect();
-        println!("{setting} mean of geo over the first 1..{} members: {} %", nets.len(), shown.join(" / "));
+        println!("{setting} mean of geo over the first 1..{} members: {} %", prefix_means.len(), shown.join(" / "));
     }
 }

@@ -1025,6 +1025,67 @@
 //! - *Sorting* (QUICK, seed 0): 0.7, 0, 0, 0 % masked and 0 % on the masked frame (before 0,
 //!   0, 0, 3.3 %): its failure is the training signal, not appearance.
 //!
+//! **Session 13: Sorting's signal, measured again; its labelled corner is invisible in grey.**
+//! No default changed. (This session's machine, one thread per run, two runs sharing the two
+//! cores; weights seed 0; Sorting `QUICK=1 --example sorting -- sorting 400`: background 11,
+//! 12 / random-target 21, 22.)
+//! - *What the credit fit chases* (`--example trainer_credit -- sorting`). On the first demo
+//!   frames the best-credited candidates pair points where the arm crosses the wall's edge
+//!   (`(74,27)–(87,75)`): they close inside their 40-frame window. The truth ranks 19–36th
+//!   there and 2–8th on frames 50–90. The defaults train onto such pairs: demo 0 %, test
+//!   0.7, 0.7 / 1.3, 2.0 %, Σ r of the trained top-1 3.05 against the truth's 4.81.
+//! - *Without the credit fit* (`CREDITFIT=0`) the trainer keeps one association through the
+//!   whole demo: the foot of the label's red stripe (the block point the truth candidates use)
+//!   with the end of the L mark's arm, at the middle of the slot's left side — 2.75 cm from
+//!   the slot corner, outside the 2 cm region. Its Σ r is 5.62 against the truth's 4.81; test
+//!   2.0 / 0 %. The objective prefers a near miss.
+//! - *Why the demo cannot tell them apart.* The labelled block corner has no luminance
+//!   contrast: the shaded label reads (112, 104, 108) against the wood's (142, 100, 60), luma
+//!   106 against 108. FAST at threshold 8 never fires there. The nearest detections are 11 and
+//!   12 px away (the stripe's foot and a label mark). At threshold 4 the corner scores Harris
+//!   2e-9 (rank 102 of 169). In the blue channel alone it is detected (rank 35 of 50, 9.9e-7).
+//!   So the truth is measured through points 1 cm from the corner. Their tracks end 10–19 px
+//!   from the slot corner, as far as from the arm's end, and the 12 px closure calls both
+//!   closed. A 4 px closure (`CLOSED=4`, no fit) moves the selection to a slot corner with a
+//!   block point that is no corner (Σ r 7.94 against 5.10; test 0 / 0.3 %). Grey KLT cannot
+//!   follow that corner either, so a colour-aware detector *and* tracker is the lever left
+//!   here (told the truth, the network learns Sorting's appearance: 86.7–100 % with
+//!   `--example supervised`, measured above).
+//! - *Tried, code not kept:*
+//!   - covered still points *held* where they rested to the end of the horizon, not ended
+//!     (a piece of the static scene does not move when something covers it): truth ranks
+//!     unchanged or worse; Sorting 0.3 / 2.3 % (no fit 0 / 0 %; with `CLOSED=4` 0.3 / 0 %);
+//!     Rim `QUICK` random-target 62.3 % against 56.7 %, background 0 % either way (one seed,
+//!     the contact frames still wrong);
+//!   - with it, a lost moving keypoint *carried* by the median step of ≥ 3 tracks within
+//!     30 px that moved with it (a silhouette corner whose background changes): 0.3 / 8.3 %
+//!     (random-target 22 16.7 %), no fit 0 / 0 %;
+//!   - detection and tracking on the blue channel, or on a mix of luma and blue − red
+//!     (`to_gray` swapped): truth ranks 29–55 on the first frames, no better;
+//!   - the credit-fit temperature η 0.5: 0 / 0.7 %; transitions from the first frame
+//!     (`FROMSTART=1`): 0 / 0 % with the fit and without it.
+//! - *Surface masking of the static table only* (Insertion; pixels of the table's colours
+//!   that are also within 0.03 of the demo's median background, so the demo's tan hand stays
+//!   in the patches; code not kept). One network: the protocol's background 89.3, 51.3, 97.3,
+//!   0, 52.0 % (58.0), random-target 100, 96.0, 20.0, 54.0, 82.7 % (70.5); held-out seeds 31
+//!   / 32 random-target 0 / 28.0, background 0 / 10.0, camera 9.3 / 32.7 % (13.3; the colour
+//!   mask 6.9, unmasked 46.6). The held-out top-1s hold the pen tip and miss the cap on 93–136
+//!   of 150 frames. Those caps lie turned so that the opening shows as a dark hole, which the
+//!   demo never shows (as on random-target 23).
+//! - *Unmasked and masked members in one ensemble* (`MIXMASK=1 --example ensemble --
+//!   insertion 4 0`: members 0–3 unmasked, 4–7 the same seeds on masked patches, the
+//!   detectors on the frame as it is, so both score the same candidates; `geo`):
+//!   background 40.0, 78.0, 100, 0, 99.3 % (63.5), random-target 100, 82.0, 76.7, 100, 86.0 %
+//!   (88.9); all ten 76.2 % (unmasked four 47.0 %, masked four 75.4 %). The first six
+//!   members give 36.9 / 99.7 %. Neither half reaches 90 % on both; HELDOUT_RESULT
+//! - *The regularisers under the paper's objective* (no credit fit; `CREDITFIT=0`, one
+//!   network, Insertion, `QUICK`; RSW on / off). p2p: the residual mass outside the top-10 is
+//!   the same (0 / 0 % on three videos, 82.3 / 83.5 % on background 12); conAcc on background
+//!   0.672, 0.149 against 0.242, −0.021. l2l: Acc 36.0, 0, 7.3, 30.7 % against 0, 0, 0.7,
+//!   17.3 %; conAcc 0.17–0.59 against 0–0.33. So without the credit fit the scores are peaky
+//!   with or without RSW (not the paper's 75 % against < 0.1 %), and RSW shows in the
+//!   consistency and in l2l's Acc.
+//!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
 //! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test
