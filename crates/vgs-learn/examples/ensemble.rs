@@ -82,7 +82,8 @@ fn main() {
     };
     let nets = &outcome.model.nets[0];
     let quick = std::env::var("QUICK").is_ok();
-    let protocol = vec![(Setting::Background, vec![11u64, 12, 13, 14, 15]), (Setting::RandomTarget, vec![21, 22, 23, 24, 25])];
+    let protocol =
+        vec![(Setting::Background, vec![11u64, 12, 13, 14, 15]), (Setting::RandomTarget, vec![21, 22, 23, 24, 25])];
     // HELDOUT=1: the human videos of scene seeds 31 and 32 (the CLI checks' seeds) on
     // random-target, background and camera instead of the protocol's.
     let runs = match std::env::var("HELDOUT").is_ok_and(|v| v == "1") {

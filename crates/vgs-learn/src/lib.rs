@@ -1077,7 +1077,10 @@
 //!   detectors on the frame as it is, so both score the same candidates; `geo`):
 //!   background 40.0, 78.0, 100, 0, 99.3 % (63.5), random-target 100, 82.0, 76.7, 100, 86.0 %
 //!   (88.9); all ten 76.2 % (unmasked four 47.0 %, masked four 75.4 %). The first six
-//!   members give 36.9 / 99.7 %. Neither half reaches 90 % on both; HELDOUT_RESULT
+//!   members give 36.9 / 99.7 %. On the held-out scenes (`HELDOUT=1`: seeds 31 / 32) the
+//!   masked members fail as before and pull the mix down: random-target 32.7 / 100 %,
+//!   background 0 / 0 %, camera 74.7 / 100 % (51.2 %), against 98.0, 0 and 99.3 % (65.8 %)
+//!   for the unmasked four alone. Not made a default.
 //! - *The regularisers under the paper's objective* (no credit fit; `CREDITFIT=0`, one
 //!   network, Insertion, `QUICK`; RSW on / off). p2p: the residual mass outside the top-10 is
 //!   the same (0 / 0 % on three videos, 82.3 / 83.5 % on background 12); conAcc on background
