@@ -1048,9 +1048,11 @@
 //!   from the slot corner, as far as from the arm's end, and the 12 px closure calls both
 //!   closed. A 4 px closure (`CLOSED=4`, no fit) moves the selection to a slot corner with a
 //!   block point that is no corner (Σ r 7.94 against 5.10; test 0 / 0.3 %). Grey KLT cannot
-//!   follow that corner either, so a colour-aware detector *and* tracker is the lever left
-//!   here (told the truth, the network learns Sorting's appearance: 86.7–100 % with
-//!   `--example supervised`, measured above).
+//!   follow that corner either. A colour-aware detector *and* tracker is the lever not yet
+//!   tried (told the truth, the network learns Sorting's appearance: 86.7–100 % with
+//!   `--example supervised`, measured above), but it fixes only the late frames: a cheap proxy,
+//!   the blue channel as the grey image, left the truth 29–55th on the first frames, where
+//!   the rivals are the arm's crossings of the wall's edge.
 //! - *Tried, code not kept:*
 //!   - covered still points *held* where they rested to the end of the horizon, not ended
 //!     (a piece of the static scene does not move when something covers it): truth ranks
