@@ -1050,9 +1050,10 @@
 //!   block point that is no corner (Σ r 7.94 against 5.10; test 0 / 0.3 %). Grey KLT cannot
 //!   follow that corner either. A colour-aware detector *and* tracker is the lever not yet
 //!   tried (told the truth, the network learns Sorting's appearance: 86.7–100 % with
-//!   `--example supervised`, measured above), but it fixes only the late frames: a cheap proxy,
-//!   the blue channel as the grey image, left the truth 29–55th on the first frames, where
-//!   the rivals are the arm's crossings of the wall's edge.
+//!   `--example supervised`, measured above). It is not shown to be enough: a cheap proxy,
+//!   the blue channel as the grey image, ranked the truth no better (29–55th on the first
+//!   frames, where the rivals are the arm's crossings of the wall's edge, and 1–10th on
+//!   frames 50–90).
 //! - *Tried, code not kept:*
 //!   - covered still points *held* where they rested to the end of the horizon, not ended
 //!     (a piece of the static scene does not move when something covers it): truth ranks
@@ -1085,7 +1086,8 @@
 //!   for the unmasked four alone. Not made a default.
 //! - *The regularisers under the paper's objective* (no credit fit; `CREDITFIT=0`, one
 //!   network, Insertion, `QUICK`; RSW on / off). p2p: the residual mass outside the top-10 is
-//!   the same (0 / 0 % on three videos, 82.3 / 83.5 % on background 12); conAcc on background
+//!   about the same (0 against 0–0.7 % on three videos, 82.3 against 83.5 % on background
+//!   12); conAcc on background
 //!   0.672, 0.149 against 0.242, −0.021. l2l: Acc 36.0, 0, 7.3, 30.7 % against 0, 0, 0.7,
 //!   17.3 %; conAcc 0.17–0.59 against 0–0.33. So without the credit fit the scores are peaky
 //!   with or without RSW (not the paper's 75 % against < 0.1 %), and RSW shows in the
