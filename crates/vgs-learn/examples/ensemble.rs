@@ -16,7 +16,8 @@
 //! off) for the regulariser ablations; `DEMO=s` trains on the demo of render seed `s`
 //! (default 1, the protocol's); the front-end knobs of `common::front_end_from_knobs`
 //! (`SURFMASK=d`, …); `MIXMASK=1`: the same members trained again on surface-masked
-//! patches join every combination (members `R..2R`), each scored on its own patches;
+//! patches join every combination (members `R..2R`), each scored on its own patches, and
+//! `gated` is the top-1 of whichever half (each combined by `geo`) has the larger top `g`;
 //! `HELDOUT=1`: the human videos of scene seeds 31 and 32 on random-target, background and
 //! camera instead of the protocol's.
 #[path = "../tests/common/mod.rs"]
@@ -91,7 +92,7 @@ fn main() {
         false => protocol,
     };
     for (setting, videos) in runs {
-        let mut means = [0.0f64; 3];
+        let mut means = [0.0f64; 4];
         let mut prefix_means = vec![0.0f64; nets.len() + masked_nets.len()];
         let used = &videos[..if quick { 2 } else { videos.len() }];
         for &video_seed in used {
@@ -100,7 +101,7 @@ fn main() {
             let mut masked_front = FrontEnd::new(&masked_config, &skill).unwrap();
             // Correct frames per member, then mean g, geo, vote.
             let total = nets.len() + masked_nets.len();
-            let mut hits = vec![0usize; total + 3];
+            let mut hits = vec![0usize; total + 4];
             // Correct frames of `geo` over the first 1, 2, …, R members.
             let mut prefix_hits = vec![0usize; total];
             for (f, image) in video.images.iter().enumerate() {
@@ -131,7 +132,18 @@ fn main() {
                     votes[argmax(g)] += 1.0;
                 }
                 let vote: Vec<f64> = votes.iter().zip(&mean).map(|(v, m)| v + m).collect();
-                let picks = gs.iter().map(|g| argmax(g)).chain([argmax(&mean), argmax(geo), argmax(&vote)]);
+                // With MIXMASK: `gated`, the top-1 of whichever half (unmasked or masked
+                // members, each combined by `geo`) is the more confident (the larger top g).
+                let gated = match masked_nets.is_empty() {
+                    true => argmax(geo),
+                    false => {
+                        let half = |b: &[Vec<f64>]| combined_relevance(b.iter().cloned().map(Ok)).unwrap();
+                        let (plain, masked) = (half(&bs[..nets.len()]), half(&bs[nets.len()..]));
+                        let top = |g: &[f64]| g.iter().copied().fold(0.0f64, f64::max);
+                        argmax(if top(&plain) >= top(&masked) { &plain } else { &masked })
+                    }
+                };
+                let picks = gs.iter().map(|g| argmax(g)).chain([argmax(&mean), argmax(geo), argmax(&vote), gated]);
                 for (slot, c) in hits.iter_mut().zip(picks) {
                     *slot += usize::from(video.correct(f, kernel, &frame.candidate_points(c)));
                 }
@@ -140,11 +152,12 @@ fn main() {
             let prefix: Vec<f64> = prefix_hits.iter().map(|&h| 100.0 * h as f64 / video.images.len() as f64).collect();
             let shown = |v: &[f64]| v.iter().map(|p| format!("{p:.1}")).collect::<Vec<_>>().join(" / ");
             println!(
-                "{setting} {video_seed}: members {} %, mean g {:.1} %, geo {:.1} %, vote {:.1} %",
+                "{setting} {video_seed}: members {} %, mean g {:.1} %, geo {:.1} %, vote {:.1} %, gated {:.1} %",
                 shown(&percent[..total]),
                 percent[total],
                 percent[total + 1],
-                percent[total + 2]
+                percent[total + 2],
+                percent[total + 3]
             );
             println!("    geo over the first 1..{total} members: {} %", shown(&prefix));
             let videos_used = used.len() as f64;
@@ -152,7 +165,10 @@ fn main() {
                 *m += p / videos_used;
             }
         }
-        println!("{setting} mean: mean g {:.1} %, geo {:.1} %, vote {:.1} %", means[0], means[1], means[2]);
+        println!(
+            "{setting} mean: mean g {:.1} %, geo {:.1} %, vote {:.1} %, gated {:.1} %",
+            means[0], means[1], means[2], means[3]
+        );
         let shown: Vec<String> = prefix_means.iter().map(|p| format!("{p:.1}")).collect();
         println!("{setting} mean of geo over the first 1..{} members: {} %", prefix_means.len(), shown.join(" / "));
     }

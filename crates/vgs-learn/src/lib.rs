@@ -1084,6 +1084,16 @@
 //!   masked members fail as before and pull the mix down: random-target 32.7 / 100 %,
 //!   background 0 / 0 %, camera 74.7 / 100 % (51.2 %), against 98.0, 0 and 99.3 % (65.8 %)
 //!   for the unmasked four alone. Not made a default.
+//! - *Gated instead of mixed* (the same runs, `gated`: per frame the top-1 of whichever half,
+//!   unmasked or masked, each combined by `geo`, has the larger top `g`): background 2.7,
+//!   92.0, 62.7, 0, 100 % (51.5), random-target 100, 80.0, 98.7, 93.3, 86.0 % (91.6);
+//!   held-out random-target 93.3 / 92.7 %, background 0 / 0 %, camera 98.7 / 98.0 % (63.8 %).
+//!   So the gate keeps the unmasked ensemble's new target poses and held-out scenes (91.6 and
+//!   65.8 % for it alone) and adds half of the masked members' new tables (2.5 → 51.5 %).
+//!   It still misses background 11 (2.7 %: the unmasked half is the more confident there,
+//!   wrongly, while the masked members score 29–83 %) and 14 (no correct candidate). The
+//!   best trade-off measured so far, not yet a feature: inference would need both front ends
+//!   and the model both halves (example only).
 //! - *The regularisers under the paper's objective* (no credit fit; `CREDITFIT=0`, one
 //!   network, Insertion, `QUICK`; RSW on / off). p2p: the residual mass outside the top-10 is
 //!   about the same (0 against 0–0.7 % on three videos, 82.3 against 83.5 % on background
