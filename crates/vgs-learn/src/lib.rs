@@ -1088,8 +1088,9 @@
 //!   unmasked or masked, each combined by `geo`, has the larger top `g`): background 2.7,
 //!   92.0, 62.7, 0, 100 % (51.5), random-target 100, 80.0, 98.7, 93.3, 86.0 % (91.6);
 //!   held-out random-target 93.3 / 92.7 %, background 0 / 0 %, camera 98.7 / 98.0 % (63.8 %).
-//!   So the gate keeps the unmasked ensemble's new target poses and held-out scenes (91.6 and
-//!   65.8 % for it alone) and adds half of the masked members' new tables (2.5 → 51.5 %).
+//!   So the gate keeps the unmasked ensemble's new target poses (91.6 % for it alone), nearly
+//!   keeps its held-out scenes (65.8 % alone), and adds about half of what the masked
+//!   members learn of the new tables (2.5 → 51.5 %; the masked four alone 76.4 %).
 //!   It still misses background 11 (2.7 %: the unmasked half is the more confident there,
 //!   wrongly, while the masked members score 29–83 %) and 14 (no correct candidate). The
 //!   best trade-off measured so far, not yet a feature: inference would need both front ends
