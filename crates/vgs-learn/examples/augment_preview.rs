@@ -26,7 +26,7 @@ fn main() {
         let video = common::render(task, setting, seed.parse().unwrap(), (frame + 1) as u32, 640, 480);
         let colours = vgs_learn::surface::SurfaceColours::fit(&video.images[0], vgs_learn::surface::SURFACE_SHARE);
         println!("surface colours: {:?}", colours.centres);
-        let distance = common::env("SURFMASK", 0.12);
+        let distance = common::env("SURFMASK", vgs_learn::mask::SurfaceMask::default().distance);
         vgs_learn::mask::mask_surface(&video.images[frame], &colours, distance).save(&out).unwrap();
         println!("wrote {out}");
         return;

@@ -85,10 +85,9 @@ fn main() {
     let quick = std::env::var("QUICK").is_ok();
     let protocol =
         vec![(Setting::Background, vec![11u64, 12, 13, 14, 15]), (Setting::RandomTarget, vec![21, 22, 23, 24, 25])];
-    // HELDOUT=1: the human videos of scene seeds 31 and 32 (the CLI checks' seeds) on
-    // random-target, background and camera instead of the protocol's.
+    // HELDOUT=1: the held-out human scenes (`common::heldout_videos`) instead of the protocol's.
     let runs = match std::env::var("HELDOUT").is_ok_and(|v| v == "1") {
-        true => [Setting::RandomTarget, Setting::Background, Setting::Camera].map(|s| (s, vec![31, 32])).to_vec(),
+        true => common::heldout_videos(),
         false => protocol,
     };
     for (setting, videos) in runs {
@@ -137,10 +136,11 @@ fn main() {
                 let gated = match masked_nets.is_empty() {
                     true => argmax(geo),
                     false => {
-                        let half = |b: &[Vec<f64>]| combined_relevance(b.iter().cloned().map(Ok)).unwrap();
-                        let (plain, masked) = (half(&bs[..nets.len()]), half(&bs[nets.len()..]));
+                        // The unmasked half's `geo` is the prefix of its R members.
+                        let plain = &partials[nets.len() - 1];
+                        let masked = combined_relevance(bs[nets.len()..].iter().cloned().map(Ok)).unwrap();
                         let top = |g: &[f64]| g.iter().copied().fold(0.0f64, f64::max);
-                        argmax(if top(&plain) >= top(&masked) { &plain } else { &masked })
+                        argmax(if top(plain) >= top(&masked) { plain } else { &masked })
                     }
                 };
                 let picks = gs.iter().map(|g| argmax(g)).chain([argmax(&mean), argmax(geo), argmax(&vote), gated]);

@@ -294,12 +294,11 @@ fn main() {
         (Demonstrator::Human, Setting::Background, vec![11, 12, 13, 14, 15]),
         (Demonstrator::Human, Setting::RandomTarget, vec![21, 22, 23, 24, 25]),
     ];
-    // HELDOUT=1: instead, human videos of scene seeds 31 and 32 (the CLI checks' seeds:
-    // other hands, sleeves and caps than the protocol's) on random-target, background, camera.
+    // HELDOUT=1: instead, the held-out human scenes (`common::heldout_videos`).
     if std::env::var("HELDOUT").is_ok() {
-        runs = [Setting::RandomTarget, Setting::Background, Setting::Camera]
+        runs = common::heldout_videos()
             .into_iter()
-            .map(|setting| (Demonstrator::Human, setting, vec![31, 32]))
+            .map(|(setting, seeds)| (Demonstrator::Human, setting, seeds))
             .collect();
     }
     if std::env::var("ROBOT").is_ok() {

@@ -37,7 +37,7 @@
 use image::RgbImage;
 use serde::{Deserialize, Serialize};
 
-use crate::surface::SurfaceColours;
+use crate::surface::{unit_rgb, SurfaceColours};
 
 /// The grey a masked surface pixel gets.
 pub const MASKED_GREY: [u8; 3] = [128; 3];
@@ -137,11 +137,6 @@ fn mask_pixel(pixel: &mut [u8; 3], colours: &SurfaceColours, distance: f32) {
     }
 }
 
-/// A pixel on the [0, 1] scale the surface colours are fitted on.
-fn unit_rgb(pixel: [u8; 3]) -> [f32; 3] {
-    pixel.map(|v| v as f32 / 255.0)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -198,9 +193,9 @@ mod tests {
         image.put_pixel(10, 10, Rgb([30, 60, 200])); // a part-coloured pixel on the table
         let colours = SurfaceColours::fit(&image, 0.2);
         assert_eq!(colours.centres.len(), 2, "{colours:?}");
-        assert!(colours.matching(seam.0.map(|v| v as f32 / 255.0), 0.12).is_none());
-        assert!(colours.matching_blend(seam.0.map(|v| v as f32 / 255.0), 0.12));
-        assert!(!colours.matching_blend([30.0 / 255.0, 60.0 / 255.0, 200.0 / 255.0], 0.12));
+        assert!(colours.matching(unit_rgb(seam.0), 0.12).is_none());
+        assert!(colours.matching_blend(unit_rgb(seam.0), 0.12));
+        assert!(!colours.matching_blend(unit_rgb([30, 60, 200]), 0.12));
         let detection = mask_surface_for_detection(&image, &colours, 0.12);
         let patches = mask_surface(&image, &colours, 0.12);
         assert_eq!(detection.get_pixel(31, 5).0, MASKED_GREY);

@@ -65,6 +65,12 @@ pub struct SurfaceColours {
     pub centres: Vec<[f32; 3]>,
 }
 
+/// A pixel on the [0, 1] scale the surface colours are fitted on (and matched on, by
+/// [`crate::mask`]).
+pub(crate) fn unit_rgb(pixel: [u8; 3]) -> [f32; 3] {
+    pixel.map(|v| v as f32 / 255.0)
+}
+
 /// Rec. 601 luma of a [0, 1] colour.
 fn luma(c: [f32; 3]) -> f32 {
     0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]
@@ -79,12 +85,8 @@ impl SurfaceColours {
     /// centres start at evenly spaced ranks of the samples sorted by luma), keeping the centres
     /// whose cluster holds at least `share` of the samples.
     pub fn fit(image: &RgbImage, share: f32) -> Self {
-        let samples: Vec<[f32; 3]> = image
-            .as_raw()
-            .chunks_exact(3)
-            .step_by(SAMPLE_STRIDE)
-            .map(|p| [p[0] as f32 / 255.0, p[1] as f32 / 255.0, p[2] as f32 / 255.0])
-            .collect();
+        let samples: Vec<[f32; 3]> =
+            image.as_raw().chunks_exact(3).step_by(SAMPLE_STRIDE).map(|p| unit_rgb([p[0], p[1], p[2]])).collect();
         if samples.len() < SURFACE_CLUSTERS {
             return Self::default();
         }

@@ -9,6 +9,13 @@ use vgs_eval::{KernelJudge, RegionMap};
 use vgs_geometry::{KernelKind, Point2};
 use vgs_sim::{build_scene, Demonstrator, SceneOptions, SceneSpec, Setting, Task};
 
+/// The examples' held-out human scenes (`HELDOUT=1`): scene seeds 31 and 32, the CLI checks'
+/// seeds (other hands, sleeves and caps than the protocol's), on random-target, background
+/// and camera.
+pub fn heldout_videos() -> Vec<(Setting, Vec<u64>)> {
+    [Setting::RandomTarget, Setting::Background, Setting::Camera].into_iter().map(|s| (s, vec![31, 32])).collect()
+}
+
 /// One rendered video: frames and, per frame, the label map.
 pub struct Rendered {
     pub images: Vec<RgbImage>,
