@@ -150,6 +150,7 @@ fn learn_and_infer(args: &DemoArgs) -> Result<()> {
             plain_patches: false,
             surface_mask: false,
             members: None,
+            masked_members: None,
         })?;
         let test = args.out.join(format!("test-{task}"));
         let spec = crate::sim::parse_spec(task, "human", setting.name(), args.seed + 100, args.frames, &args.size)?;

@@ -58,8 +58,15 @@ pub struct LearnArgs {
     /// Networks trained per kernel, an ensemble whose scores inference averages (member r
     /// is the network `--seed S+r` trains alone; time grows with the count). Default: the
     /// skill's (`members` in a skill TOML; built-ins: 4 for Insertion's p2p, 1 otherwise).
+    /// Masked members come on top (`--masked-members`).
     #[arg(long)]
     pub(crate) members: Option<usize>,
+    /// Networks trained per kernel on surface-masked patches, gated against the plain
+    /// members at inference (masked member j is plain member j on the masked patches; 0:
+    /// none). Default: the skill's (`masked_members` in a skill TOML; built-ins: 4 for
+    /// Insertion's p2p, 0 otherwise).
+    #[arg(long)]
+    pub(crate) masked_members: Option<usize>,
 }
 
 /// The training signal `vgs learn --reward` selects.
@@ -75,8 +82,11 @@ pub fn run(args: LearnArgs) -> Result<()> {
     let mut skill = Skill::resolve(&args.skill)?;
     if let Some(members) = args.members {
         skill.kernels.iter_mut().for_each(|k| k.members = members);
-        skill.validate()?;
     }
+    if let Some(masked) = args.masked_members {
+        skill.kernels.iter_mut().for_each(|k| k.masked_members = masked);
+    }
+    skill.validate()?;
     let mut front_config = FrontEndConfig::default();
     front_config.patch.standardise = !args.plain_patches;
     if args.surface_mask {

@@ -144,19 +144,30 @@ fn learn_then_infer_write_a_model_and_per_frame_errors() {
     let res = vgs(&["infer", pm, d, "--out", dir.path().join("plain_out").to_str().unwrap()]);
     assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
 
-    // An ensemble of two: both members trained and stored, and inference runs on it.
+    // An ensemble of two plain members and one masked one: all three trained and stored
+    // (the masked one after the plain ones), and inference runs on it.
     let pair = dir.path().join("pair");
     let em = pair.to_str().unwrap();
-    let res = vgs(&["learn", d, "--skill", "sorting", "--out", em, "--iterations", "2", "--members", "2"]);
+    let args = ["learn", d, "--skill", "sorting", "--out", em, "--iterations", "2", "--members", "2"];
+    let res = vgs(&[&args[..], &["--masked-members", "1"]].concat());
     assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
     let stdout = String::from_utf8_lossy(&res.stdout);
-    assert!(stdout.contains("p2p: 2 iterations") && stdout.contains("p2p.member1: 2 iterations"), "{stdout}");
+    for unit in ["p2p: 2 iterations", "p2p.member1: 2 iterations", "p2p.member2: 2 iterations"] {
+        assert!(stdout.contains(unit), "{unit}: {stdout}");
+    }
     let meta: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(pair.with_extension("json")).unwrap()).unwrap();
-    assert_eq!(meta["kernels"][0]["members"], 2);
+    assert_eq!(meta["kernels"][0]["members"], 3);
+    assert_eq!(
+        (meta["kernels"][0]["settings"]["members"].as_u64(), meta["kernels"][0]["settings"]["masked_members"].as_u64()),
+        (Some(2), Some(1))
+    );
     let res = vgs(&["infer", em, d, "--out", dir.path().join("pair_out").to_str().unwrap()]);
     assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
-    let res = vgs(&["learn", d, "--skill", "sorting", "--out", em, "--members", "0"]);
-    assert!(!res.status.success());
-    assert!(String::from_utf8_lossy(&res.stderr).contains("members must be in 1..=16"));
+    for bad in [&["--members", "0"][..], &["--members", "9", "--masked-members", "8"][..]] {
+        let res = vgs(&[&["learn", d, "--skill", "sorting", "--out", em][..], bad].concat());
+        assert!(!res.status.success(), "{bad:?}");
+        let stderr = String::from_utf8_lossy(&res.stderr);
+        assert!(stderr.contains("members must be ≥ 1 and members + masked_members at most 16"), "{stderr}");
+    }
 }

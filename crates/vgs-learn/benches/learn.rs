@@ -118,6 +118,16 @@ fn benches(c: &mut Criterion) {
             c.bench_function(&format!("infer_textured_frame_640x480_n60_{count}_points_4_members"), |b| {
                 b.iter(|| inference.infer(&textured).unwrap())
             });
+            // Four plain and four masked members, gated (the built-in Insertion p2p's since
+            // session 14): eight networks, patches cropped twice.
+            ensemble.kernels[0].masked_members = 4;
+            let model =
+                new_skill_model(&ensemble, &front, &config.model, serde_json::Value::Null, &Device::Cpu).unwrap();
+            let mut inference = Inference::new(model).unwrap();
+            c.bench_function(
+                &format!("infer_textured_frame_640x480_n60_{count}_points_4_plus_4_masked_members"),
+                |b| b.iter(|| inference.infer(&textured).unwrap()),
+            );
         }
     }
 }

@@ -90,6 +90,8 @@ fn main() {
         true => common::heldout_videos(),
         false => protocol,
     };
+    // DUMP=path (with MIXMASK): one line per test frame with the two halves' gate features.
+    let mut dump = std::env::var("DUMP").ok().map(|p| std::fs::File::create(p).unwrap());
     for (setting, videos) in runs {
         let mut means = [0.0f64; 4];
         let mut prefix_means = vec![0.0f64; nets.len() + masked_nets.len()];
@@ -143,6 +145,37 @@ fn main() {
                         argmax(if top(plain) >= top(&masked) { plain } else { &masked })
                     }
                 };
+                if let (Some(out), false) = (dump.as_mut(), masked_nets.is_empty()) {
+                    use std::io::Write;
+                    let plain = &partials[nets.len() - 1];
+                    let masked = combined_relevance(bs[nets.len()..].iter().cloned().map(Ok)).unwrap();
+                    let (pp, mp) = (argmax(plain), argmax(&masked));
+                    let second = |g: &[f64], top: usize| {
+                        g.iter().enumerate().filter(|(c, _)| *c != top).map(|(_, v)| *v).fold(0.0f64, f64::max)
+                    };
+                    let agree = |range: std::ops::Range<usize>, pick: usize| {
+                        gs[range].iter().filter(|g| argmax(g) == pick).count()
+                    };
+                    let ok = |c: usize| u8::from(video.correct(f, kernel, &frame.candidate_points(c)));
+                    writeln!(
+                        out,
+                        "{setting} {video_seed} {f} {:.5} {:.5} {:.5} {:.5} {:.5} {:.5} {} {} {} {} {} {} {}",
+                        plain[pp],
+                        second(plain, pp),
+                        plain[mp],
+                        masked[mp],
+                        second(&masked, mp),
+                        masked[pp],
+                        agree(0..nets.len(), pp),
+                        agree(nets.len()..bs.len(), mp),
+                        ok(pp),
+                        ok(mp),
+                        ok(argmax(geo)),
+                        u8::from(pp == mp),
+                        frame.len()
+                    )
+                    .unwrap();
+                }
                 let picks = gs.iter().map(|g| argmax(g)).chain([argmax(&mean), argmax(geo), argmax(&vote), gated]);
                 for (slot, c) in hits.iter_mut().zip(picks) {
                     *slot += usize::from(video.correct(f, kernel, &frame.candidate_points(c)));

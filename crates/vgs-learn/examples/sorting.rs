@@ -277,7 +277,8 @@ fn main() {
                 r_true += (-beta * d).tanh();
                 n_true += 1;
             }
-            let g = vgs_learn::infer::ensemble_relevance(&inference.model().nets[0], f).unwrap();
+            let g = vgs_learn::infer::ensemble_relevance(&inference.model().nets[0], &inference.skill().kernels[0], f)
+                .unwrap();
             let top = (0..g.len()).max_by(|&x, &y| g[x].total_cmp(&g[y])).unwrap_or(0);
             r_top += (-beta * changes[i].forward[top]).tanh();
         }
@@ -346,8 +347,10 @@ fn main() {
                         println!("    frame {f}: top-1 {} |e| {e:.1} roles {roles:?} correct {ok}", nodes.join(" "));
                     }
                     if !prepared[k].is_empty() {
+                        let settings = &inference.skill().kernels[k];
                         let mut g =
-                            vgs_learn::infer::ensemble_relevance(&inference.model().nets[k], &prepared[k]).unwrap();
+                            vgs_learn::infer::ensemble_relevance(&inference.model().nets[k], settings, &prepared[k])
+                                .unwrap();
                         g.sort_by(|a, b| b.total_cmp(a));
                         residual.push(1.0 - g.iter().take(10).sum::<f64>());
                     }

@@ -76,6 +76,10 @@ pub struct KernelFrame {
     pub points: Vec<Point2<f64>>,
     /// Their patches, `[points.len()][3][S][S]`.
     pub patches: Vec<f32>,
+    /// The same points' patches with the video's surface colours set to grey
+    /// ([`crate::mask`]), for a kernel with masked members
+    /// ([`KernelSettings::masked_members`]); empty otherwise.
+    pub masked_patches: Vec<f32>,
     /// Valid candidates, flat (stride = the kernel's node count), into `points`.
     pub candidates: Vec<u32>,
     /// `E_j` of each candidate.
@@ -104,6 +108,26 @@ impl KernelFrame {
     pub fn candidate(&self, c: usize) -> Option<&[u32]> {
         let k = self.candidates.len().checked_div(self.norms.len())?;
         self.candidates.get(c * k..(c + 1) * k)
+    }
+
+    /// The plain patches (`masked = false`) or the surface-masked ones; an error when the
+    /// masked ones were asked for and the front end did not make them (a kernel without
+    /// masked members).
+    pub fn patches_for(&self, masked: bool) -> Result<&[f32]> {
+        match masked {
+            false => Ok(&self.patches),
+            true if self.masked_patches.len() == self.patches.len() => Ok(&self.masked_patches),
+            true => Err(LearnError::InvalidConfig(
+                "a masked member needs masked patches: the frame was prepared for a kernel without masked members"
+                    .into(),
+            )),
+        }
+    }
+
+    /// The frame with its masked patches as its patches (what a masked member trains on).
+    pub fn masked_view(&self) -> Result<KernelFrame> {
+        let patches = self.patches_for(true)?.to_vec();
+        Ok(KernelFrame { patches, masked_patches: Vec::new(), ..self.clone() })
     }
 
     /// Where the nodes of fitted features start in [`KernelFrame::points`] (its length when
@@ -207,7 +231,8 @@ impl FrontEnd {
     /// Every kernel's view of `image`, in skill order.
     pub fn frame(&mut self, image: &RgbImage) -> Result<Vec<KernelFrame>> {
         let mask_config = self.config.surface_mask.clone();
-        if mask_config.enabled && self.surface.is_none() {
+        let masked_members = self.skill.has_masked_members();
+        if (mask_config.enabled || masked_members) && self.surface.is_none() {
             self.surface = Some(SurfaceColours::fit(image, SURFACE_SHARE));
         }
         let mask = self.surface.as_ref().filter(|_| mask_config.enabled);
@@ -228,6 +253,9 @@ impl FrontEnd {
             None => Vec::new(),
         };
         let mut windows = mask.map(|colours| (image.clone(), colours));
+        // Masked members' patches: the frame's windows masked by the patch rule, whether or
+        // not the plain patches are (`KernelSettings::masked_members`).
+        let mut masked_windows = self.surface.as_ref().filter(|_| masked_members).map(|c| (image.clone(), c));
         let mut out = Vec::with_capacity(self.skill.kernels.len());
         for settings in &self.skill.kernels {
             // The kernel's keypoints, then its segments, then its ellipses: the point list is
@@ -274,8 +302,20 @@ impl FrontEnd {
             if settings.oriented_segment_patches {
                 orient_segment_patches(&mut patches, self.config.patch.size, kept.len(), &ends);
             }
+            let masked_patches = match (&mut masked_windows, settings.masked_members > 0) {
+                (Some((masked, colours)), true) => {
+                    mask_surface_windows(masked, colours, mask_config.distance, &anchors, self.config.patch.size);
+                    let mut patches = extractor.extract(masked, &anchors).data;
+                    if settings.oriented_segment_patches {
+                        orient_segment_patches(&mut patches, self.config.patch.size, kept.len(), &ends);
+                    }
+                    patches
+                }
+                _ => Vec::new(),
+            };
             let detected_nodes_from = settings.source.fitted_nodes().then_some(kept.len());
-            let mut frame = KernelFrame { points, patches, detected_nodes_from, ..KernelFrame::default() };
+            let mut frame =
+                KernelFrame { points, patches, masked_patches, detected_nodes_from, ..KernelFrame::default() };
             fill_candidates(settings, kept.len(), &ends, used_ellipses.len(), &mut frame)?;
             out.push(frame);
         }

@@ -69,21 +69,33 @@ pub struct KernelOutput {
 
 /// Score `b` of every candidate of `frame`, empty when the frame has no candidate.
 pub fn scores(net: &KernelNet, frame: &KernelFrame) -> Result<Vec<f64>> {
+    scores_on(net, frame, false)
+}
+
+/// [`scores`] from the frame's plain (`masked = false`) or surface-masked patches
+/// ([`KernelFrame::patches_for`]).
+pub fn scores_on(net: &KernelNet, frame: &KernelFrame, masked: bool) -> Result<Vec<f64>> {
     if frame.is_empty() {
         return Ok(Vec::new());
     }
     let described = FrameCandidates { indices: &frame.candidates, node_offset: 0, node_count: frame.points.len() };
     let batch = CandidateBatch::new(net.kind().spec().node_count(), &[described], net.device())?;
-    let scores: Vec<f32> = net.score_frame(&frame.patches, frame.points.len(), &batch)?.scores.to_vec1()?;
+    let patches = frame.patches_for(masked)?;
+    let scores: Vec<f32> = net.score_frame(patches, frame.points.len(), &batch)?.scores.to_vec1()?;
     Ok(scores.into_iter().map(f64::from).collect())
 }
 
 /// [`scores`] on the fused path.
 pub fn fused_scores(net: &FusedNet, frame: &KernelFrame) -> Result<Vec<f64>> {
+    fused_scores_on(net, frame, false)
+}
+
+/// [`scores_on`] on the fused path.
+pub fn fused_scores_on(net: &FusedNet, frame: &KernelFrame, masked: bool) -> Result<Vec<f64>> {
     if frame.is_empty() {
         return Ok(Vec::new());
     }
-    let scores = net.score_frame(&frame.patches, frame.points.len(), &frame.candidates)?.scores;
+    let scores = net.score_frame(frame.patches_for(masked)?, frame.points.len(), &frame.candidates)?.scores;
     Ok(scores.into_iter().map(f64::from).collect())
 }
 
@@ -123,15 +135,42 @@ pub fn combined_relevance(member_scores: impl IntoIterator<Item = Result<Vec<f64
     Ok(vgs_geometry::select::softmax(&sum)?)
 }
 
-/// Relevance `g` of every candidate of `frame` under a kernel's members
-/// ([`combined_relevance`]).
-pub fn ensemble_relevance(members: &[KernelNet], frame: &KernelFrame) -> Result<Vec<f64>> {
-    combined_relevance(members.iter().map(|net| scores(net, frame)))
+/// The gate between a kernel's two halves ([`KernelSettings::masked_members`]): the
+/// relevances of whichever half, plain or masked (each [`combined_relevance`]), has the larger
+/// top `g`; the plain half on a tie, or when either is empty.
+pub fn gated_relevance(plain: Vec<f64>, masked: Vec<f64>) -> Vec<f64> {
+    let top = |g: &[f64]| g.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if masked.len() == plain.len() && top(&masked) > top(&plain) {
+        masked
+    } else {
+        plain
+    }
+}
+
+/// A kernel's relevances from its networks' scores (`scores[r]` of network `r`, plain
+/// members then masked ones): [`combined_relevance`] of the plain members, gated
+/// ([`gated_relevance`]) against that of the masked ones when there are any.
+pub fn kernel_relevance(settings: &KernelSettings, scores: Vec<Result<Vec<f64>>>) -> Result<Vec<f64>> {
+    let mut scores = scores;
+    let masked = scores.split_off(settings.members.min(scores.len()));
+    let plain = combined_relevance(scores)?;
+    match masked.is_empty() {
+        true => Ok(plain),
+        false => Ok(gated_relevance(plain, combined_relevance(masked)?)),
+    }
+}
+
+/// Relevance `g` of every candidate of `frame` under a kernel's networks
+/// ([`kernel_relevance`]; network `r` reads the patches [`KernelSettings::is_masked_member`]
+/// says).
+pub fn ensemble_relevance(members: &[KernelNet], settings: &KernelSettings, frame: &KernelFrame) -> Result<Vec<f64>> {
+    let scores = members.iter().enumerate().map(|(r, net)| scores_on(net, frame, settings.is_masked_member(r)));
+    kernel_relevance(settings, scores.collect())
 }
 
 /// The answer of one kernel (its members' networks) for a prepared frame.
 pub fn kernel_output(members: &[KernelNet], settings: &KernelSettings, frame: &KernelFrame) -> Result<KernelOutput> {
-    Ok(ranked_output(ensemble_relevance(members, frame)?, settings, frame))
+    Ok(ranked_output(ensemble_relevance(members, settings, frame)?, settings, frame))
 }
 
 /// Top-1 and top-[`TOP_K`] of a frame from its relevances `g`.
@@ -179,7 +218,7 @@ pub fn new_skill_model(
             kind: settings.kind.name().into(),
             config,
             settings: settings_json,
-            members: settings.members,
+            members: settings.networks(),
         });
     }
     let front_json =
@@ -192,7 +231,22 @@ pub fn new_skill_model(
         training,
         metrics: serde_json::Value::Null,
     };
-    Ok(SkillModel::new(meta, device)?)
+    let mut model = SkillModel::new(meta, device)?;
+    // A masked member starts where its plain twin starts ([`KernelSettings::seed_offset`]).
+    for (i, settings) in skill.kernels.iter().enumerate() {
+        let entry = &model.meta.kernels[i];
+        let kind: KernelKind = entry.kind.parse()?;
+        let base = entry.config.clone();
+        let twins = (settings.members..settings.networks())
+            .map(|r| {
+                let seed = base.seed.wrapping_add(settings.seed_offset(r) as u64);
+                KernelNet::new(kind, &ModelConfig { seed, ..base.clone() }, device)
+            })
+            .collect::<vgs_model::Result<Vec<_>>>()?;
+        model.nets[i].truncate(settings.members);
+        model.nets[i].extend(twins);
+    }
+    Ok(model)
 }
 
 /// The skill and front end a model was trained with.
@@ -204,7 +258,7 @@ pub fn skill_of(meta: &ModelMeta) -> Result<(Skill, FrontEndConfig)> {
             let settings: KernelSettings = serde_json::from_value(entry.settings.clone())
                 .map_err(|e| LearnError::InvalidConfig(format!("kernel {}: settings: {e}", entry.name)))?;
             let kind: KernelKind = entry.kind.parse()?;
-            if settings.kind != kind || settings.name != entry.name || settings.members != entry.members {
+            if settings.kind != kind || settings.name != entry.name || settings.networks() != entry.members {
                 return Err(LearnError::InvalidConfig(format!(
                     "kernel {}: settings disagree with the entry",
                     entry.name
@@ -348,12 +402,13 @@ fn outputs(
             Some(fused) => {
                 // Members score in parallel (the fused path is one thread per network): four
                 // members at N = 60 take 18.6 ms one after the other (BENCHMARKS.md, session 11).
+                let score = |(r, net): (usize, &FusedNet)| fused_scores_on(net, frame, settings.is_masked_member(r));
                 let member_scores: Vec<Result<Vec<f64>>> = if fused.len() > 1 {
-                    fused.par_iter().map(|net| fused_scores(net, frame)).collect()
+                    fused.par_iter().enumerate().map(score).collect()
                 } else {
-                    fused.iter().map(|net| fused_scores(net, frame)).collect()
+                    fused.iter().enumerate().map(score).collect()
                 };
-                Ok(ranked_output(combined_relevance(member_scores)?, settings, frame))
+                Ok(ranked_output(kernel_relevance(settings, member_scores)?, settings, frame))
             }
             None => kernel_output(members, settings, frame),
         })
@@ -363,6 +418,35 @@ fn outputs(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The gate takes the half with the larger top g; the plain half on a tie or when the
+    /// masked one is missing; with masked members the halves are split at `members`.
+    #[test]
+    fn the_gate_answers_with_the_more_confident_half() {
+        let softmax = |b: &[f64]| vgs_geometry::select::softmax(b).unwrap();
+        let (sure, unsure) = (softmax(&[4.0, 0.0, 0.0]), softmax(&[0.0, 1.0, 0.0]));
+        assert_eq!(gated_relevance(unsure.clone(), sure.clone()), sure);
+        assert_eq!(gated_relevance(sure.clone(), unsure.clone()), sure);
+        assert_eq!(gated_relevance(unsure.clone(), unsure.clone()), unsure);
+        assert_eq!(gated_relevance(unsure.clone(), Vec::new()), unsure);
+        let mut settings =
+            KernelSettings { members: 2, masked_members: 1, ..KernelSettings::for_kind(KernelKind::P2p) };
+        // Plain members [0, 1, 0] and [0, 1, 0] (top g 0.58), masked [0, 0, 3] (top g 0.91).
+        let scores = || vec![Ok(vec![0.0, 1.0, 0.0]), Ok(vec![0.0, 1.0, 0.0]), Ok(vec![0.0, 0.0, 3.0])];
+        let g = kernel_relevance(&settings, scores()).unwrap();
+        assert_eq!(g, softmax(&[0.0, 0.0, 3.0]));
+        // Without masked members all three are averaged: [0, 2/3, 1].
+        settings.masked_members = 0;
+        settings.members = 3;
+        let g = kernel_relevance(&settings, scores()).unwrap();
+        let expected = softmax(&[0.0, 2.0 / 3.0, 1.0]);
+        assert!(g.iter().zip(&expected).all(|(a, b)| (a - b).abs() < 1e-12), "{g:?}");
+        // A masked member that fails fails the kernel.
+        settings.members = 2;
+        settings.masked_members = 1;
+        let failing = vec![Ok(vec![0.0]), Ok(vec![0.0]), Err(LearnError::InvalidConfig("x".into()))];
+        assert!(kernel_relevance(&settings, failing).is_err());
+    }
 
     #[test]
     fn members_are_combined_by_their_mean_scores() {

@@ -683,6 +683,7 @@ pub(crate) mod tests {
         KernelFrame {
             points: vec![Point2::new(0.0, 0.0), Point2::new(10.0, 0.0), Point2::new(0.0, 10.0)],
             patches,
+            masked_patches: Vec::new(),
             candidates: vec![0, 1, 0, 2, 1, 2],
             errors: norms.iter().map(|&n| ErrorVec::scalar(n as f64)).collect(),
             norms: norms.to_vec(),

@@ -26,6 +26,7 @@
 //! oriented_segment_patches = false # segment endpoints' patches turned to their segment
 //! plain_patches = true              # skip the patch standardisation (the default for l2l, p2l)
 //! members = 1                       # networks trained, their scores averaged (an ensemble; default 1)
+//! masked_members = 0                # more networks, on surface-masked patches, gated against them (default 0)
 //! ```
 //! Omitted fields take the kind's defaults ([`KernelSettings::for_kind`]); unknown fields are
 //! errors.
@@ -87,6 +88,14 @@ pub const MAX_MEMBERS: usize = vgs_model::MAX_MEMBERS;
 /// four networks per frame at inference.
 pub const INSERTION_P2P_MEMBERS: usize = 4;
 
+/// Masked members of the built-in Insertion skill's p2p kernel
+/// ([`KernelSettings::masked_members`], since session 14): the same four seeds trained again
+/// on surface-masked patches, gated against the plain four. Measured on the protocol's
+/// videos (crate docs, sessions 13–14): changed background 2.5 → 51.5 %, random target
+/// 91.6 % either way; on the held-out scenes of seeds 31–32 63.8 % against 65.8 %. Its cost:
+/// the p2p training time doubles, and eight networks score each frame.
+pub const INSERTION_P2P_MASKED_MEMBERS: usize = 4;
+
 /// One kernel of a skill and its front-end settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct KernelSettings {
@@ -133,6 +142,20 @@ pub struct KernelSettings {
     /// [`MAX_MEMBERS`].
     #[serde(default = "vgs_model::default_members")]
     pub members: usize,
+    /// More networks for this kernel, trained on **surface-masked** patches (since session
+    /// 14; [`crate::mask`]: the video's dominant colours set to grey, whatever
+    /// [`crate::FrontEndConfig::surface_mask`]'s `enabled` says, at its `distance`). Masked
+    /// member `j` is what plain member `j` is, trained on the masked patches (the same seeds,
+    /// weights and mini-batches); in the model file the masked members follow the plain ones.
+    /// Inference combines each half by the softmax of its mean scores and **gates**: the
+    /// answer is the half whose top relevance is the larger ([`crate::infer`](mod@crate::infer)).
+    /// Why: plain patches carry the demo's table into the selection (a new table fails), masked
+    /// ones lose the scene where the masked colours are the parts' own; each half is the more
+    /// confident where it is right more often than not (measured, crate docs). Default 0 (no
+    /// gate, what a model file without the field reads); `members + masked_members` is at most
+    /// [`MAX_MEMBERS`].
+    #[serde(default)]
+    pub masked_members: usize,
 }
 
 impl KernelSettings {
@@ -162,6 +185,27 @@ impl KernelSettings {
             oriented_segment_patches: false,
             plain_patches: kind.spec().has_role(vgs_geometry::kernel::Primitive::Line),
             members: 1,
+            masked_members: 0,
+        }
+    }
+
+    /// Networks in all: the plain members, then the masked ones.
+    pub fn networks(&self) -> usize {
+        self.members + self.masked_members
+    }
+
+    /// Whether network `r` (of [`KernelSettings::networks`]) reads the masked patches.
+    pub fn is_masked_member(&self, r: usize) -> bool {
+        r >= self.members
+    }
+
+    /// The seed offset of network `r`: `r` for a plain member, `r − members` for a masked
+    /// one (masked member `j` is plain member `j` on other patches).
+    pub fn seed_offset(&self, r: usize) -> usize {
+        if self.is_masked_member(r) {
+            r - self.members
+        } else {
+            r
         }
     }
 
@@ -199,8 +243,8 @@ impl KernelSettings {
         if self.name.is_empty() || self.name.contains(['.', '/']) {
             return bad("name must be non-empty without '.' or '/'".into());
         }
-        if self.members == 0 || self.members > MAX_MEMBERS {
-            return bad(format!("members must be in 1..={MAX_MEMBERS}"));
+        if self.members == 0 || self.networks() > MAX_MEMBERS {
+            return bad(format!("members must be ≥ 1 and members + masked_members at most {MAX_MEMBERS}"));
         }
         self.candidate_config().validate()?;
         Ok(())
@@ -232,7 +276,11 @@ impl Skill {
             "insertion" => Self {
                 name: name.into(),
                 kernels: vec![
-                    KernelSettings { members: INSERTION_P2P_MEMBERS, ..KernelSettings::for_kind(KernelKind::P2p) },
+                    KernelSettings {
+                        members: INSERTION_P2P_MEMBERS,
+                        masked_members: INSERTION_P2P_MASKED_MEMBERS,
+                        ..KernelSettings::for_kind(KernelKind::P2p)
+                    },
                     KernelSettings::for_kind(KernelKind::L2l),
                 ],
             },
@@ -280,6 +328,7 @@ impl Skill {
                     oriented_segment_patches: k.oriented_segment_patches.unwrap_or(d.oriented_segment_patches),
                     plain_patches: k.plain_patches.unwrap_or(d.plain_patches),
                     members: k.members.unwrap_or(d.members),
+                    masked_members: k.masked_members.unwrap_or(d.masked_members),
                 })
             })
             .collect::<Result<Vec<_>>>()?;
@@ -304,10 +353,20 @@ impl Skill {
         }
     }
 
-    /// The training units: `(kernel, member)` for every member of every kernel, kernel then
-    /// member order (what [`crate::train()`] trains one after the other).
+    /// The training units: `(kernel, network)` for every network of every kernel (plain
+    /// members, then masked ones), kernel then network order (what [`crate::train()`] trains
+    /// one after the other).
     pub fn units(&self) -> Vec<(usize, usize)> {
-        self.kernels.iter().enumerate().flat_map(|(k, settings)| (0..settings.members).map(move |r| (k, r))).collect()
+        self.kernels
+            .iter()
+            .enumerate()
+            .flat_map(|(k, settings)| (0..settings.networks()).map(move |r| (k, r)))
+            .collect()
+    }
+
+    /// Whether any kernel has masked members (the front end then masks their patches too).
+    pub fn has_masked_members(&self) -> bool {
+        self.kernels.iter().any(|k| k.masked_members > 0)
     }
 
     /// Checks every kernel and that names are unique.
@@ -348,6 +407,7 @@ struct KernelFile {
     oriented_segment_patches: Option<bool>,
     plain_patches: Option<bool>,
     members: Option<usize>,
+    masked_members: Option<usize>,
 }
 
 /// Serialises a [`KernelKind`] by its short name.
@@ -379,6 +439,17 @@ mod tests {
         assert_eq!(kinds, [KernelKind::P2p, KernelKind::L2l]);
         let members: Vec<_> = Skill::builtin("insertion").unwrap().kernels.iter().map(|k| k.members).collect();
         assert_eq!(members, [INSERTION_P2P_MEMBERS, 1]);
+        let insertion = Skill::builtin("insertion").unwrap();
+        let masked: Vec<_> = insertion.kernels.iter().map(|k| k.masked_members).collect();
+        assert_eq!(masked, [INSERTION_P2P_MASKED_MEMBERS, 0]);
+        assert!(insertion.has_masked_members() && !Skill::builtin("sorting").unwrap().has_masked_members());
+        // Units: the four plain p2p members, the four masked ones, then l2l.
+        let units = insertion.units();
+        assert_eq!(units.len(), INSERTION_P2P_MEMBERS + INSERTION_P2P_MASKED_MEMBERS + 1);
+        assert_eq!((units[4], units[8]), ((0, 4), (1, 0)));
+        let p2p = &insertion.kernels[0];
+        assert_eq!((0..8).map(|r| p2p.seed_offset(r)).collect::<Vec<_>>(), [0, 1, 2, 3, 0, 1, 2, 3]);
+        assert_eq!((0..8).filter(|&r| p2p.is_masked_member(r)).count(), 4);
         assert_eq!(Skill::builtin("sorting").unwrap().kernels[0].members, 1);
         assert_eq!(Skill::builtin("rim").unwrap().kernels[0].kind, KernelKind::P2c);
         assert!(Skill::builtin("juggling").is_none());
@@ -426,10 +497,16 @@ mod tests {
 
     #[test]
     fn toml_round_trip_and_errors() {
-        let text = "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 30\nmembers = 3\n[[kernel]]\nkind = \"l2l\"\nname = \"axis\"\n";
+        let text = "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 30\nmembers = 3\nmasked_members = 2\n[[kernel]]\nkind = \"l2l\"\nname = \"axis\"\n";
         let skill = Skill::from_toml(text, Path::new("x.toml")).unwrap();
         assert_eq!(skill.kernels[0].max_points, 30);
         assert_eq!((skill.kernels[0].members, skill.kernels[1].members), (3, 1));
+        assert_eq!((skill.kernels[0].masked_members, skill.kernels[1].masked_members), (2, 0));
+        assert_eq!(skill.kernels[0].networks(), 5);
+        // Settings JSON of a model file written before masked members reads none.
+        let mut older = serde_json::to_value(&skill.kernels[0]).unwrap();
+        older.as_object_mut().unwrap().remove("masked_members");
+        assert_eq!(serde_json::from_value::<KernelSettings>(older).unwrap().masked_members, 0);
         // Settings JSON of a model file written before ensembles reads one member.
         let mut old = serde_json::to_value(&skill.kernels[1]).unwrap();
         old.as_object_mut().unwrap().remove("members");
@@ -449,6 +526,7 @@ mod tests {
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmax_points = 0\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 0\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 17\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 9\nmasked_members = 8\n",
             "[[kernel",
         ] {
             let err = Skill::from_toml(bad, Path::new("bad.toml")).unwrap_err();

@@ -17,7 +17,11 @@
 //! `model.seed + kernel + r`), so member `r` is exactly the network that a run with
 //! `--seed S + r` trains alone; β is frozen per member. A training *unit* is one member of one
 //! kernel, in kernel then member order; progress, reports and checkpoints count units (one
-//! per kernel when no kernel has more than one member, as before).
+//! per kernel when no kernel has more than one member, as before). **Masked members**
+//! ([`crate::skill::KernelSettings::masked_members`], since session 14) follow a kernel's
+//! plain ones: masked member `j` draws from `seed + j`, as plain member `j` does, and trains
+//! on the frames' surface-masked patches ([`KernelFrame::masked_view`]) over the same
+//! transitions.
 
 use std::collections::HashMap;
 use std::path::Path;
@@ -174,7 +178,7 @@ pub struct Progress<'a> {
     pub kernel_name: &'a str,
     /// Ensemble member of that kernel being trained (0-based).
     pub member: usize,
-    /// That kernel's member count.
+    /// That kernel's network count (plain members, then masked ones).
     pub members: usize,
     /// Training unit (a member of a kernel, kernel then member order) and the unit count:
     /// the run's progress is `(unit · iterations + iteration) / (units · iterations)`.
@@ -355,7 +359,8 @@ pub fn train(
     let config_json = settings_json(config)?;
     let model = new_skill_model(skill, front, &config.model, config_json.clone(), &options.device)?;
     let units = skill.units();
-    let members: Vec<usize> = skill.kernels.iter().map(|k| k.members).collect();
+    // Networks per kernel (plain members, then masked ones).
+    let members: Vec<usize> = skill.kernels.iter().map(|k| k.networks()).collect();
     let mut state = CheckpointState {
         version: CHECKPOINT_VERSION,
         kernel: 0,
@@ -398,9 +403,19 @@ pub fn train(
         let unit_started = Instant::now();
         let (k, r) = units[u];
         let net = &model.nets[k][r];
-        // Member r draws everything a single network draws from `seed` from `seed + r`.
-        let seed = config.seed.wrapping_add(r as u64);
-        let frames = demo.kernel_frames(k);
+        // Member r draws everything a single network draws from `seed` from `seed + r`; a
+        // masked member from its plain twin's seed, on the masked patches.
+        let settings = &skill.kernels[k];
+        let seed = config.seed.wrapping_add(settings.seed_offset(r) as u64);
+        let masked_frames: Vec<KernelFrame>;
+        let frames = match settings.is_masked_member(r) {
+            true => {
+                masked_frames =
+                    demo.kernel_frames(k).into_iter().map(KernelFrame::masked_view).collect::<Result<_>>()?;
+                masked_frames.iter().collect()
+            }
+            false => demo.kernel_frames(k),
+        };
         // The kernel's own objective settings (the closure tolerance of ellipse kernels).
         let objective_config = config.objective.for_kernel(skill.kernels[k].kind, skill.kernels[k].source);
         let current = match prepared.take() {

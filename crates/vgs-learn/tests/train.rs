@@ -228,6 +228,89 @@ fn ensemble_members_are_the_single_runs_of_consecutive_seeds() {
     assert_eq!(loaded.infer(&video.images[5]).unwrap()[0].top[0].candidate, direct[0].top[0].candidate);
 }
 
+/// Masked members: masked member `j` is what a `--surface-mask` run with seed `S + j`
+/// trains (the same seeds, on patches masked by the same rule), the plain members are what
+/// they are without masked ones, a checkpoint of another masked count is refused, and
+/// inference answers with whichever half is the more confident, on both paths and after a
+/// round trip through the files.
+#[test]
+fn masked_members_are_surface_masked_runs_gated_against_the_plain_ones() {
+    let (video, _) = demo();
+    let front = FrontEndConfig::default();
+    let mut gated = skill();
+    gated.kernels[0].masked_members = 2;
+    let mut fe = FrontEnd::new(&front, &gated).unwrap();
+    let demo = &Demo::from_images(video.images.clone(), &mut fe, &mut |_| {}).unwrap();
+    let frame = &demo.frames[5][0];
+    assert_eq!(frame.masked_patches.len(), frame.patches.len());
+    assert_ne!(frame.masked_patches, frame.patches, "the table's colours are masked");
+    let config = TrainConfig { snapshots: vec![], iterations: 3, ..config() };
+    let full = train(&gated, &front, demo, &config, TrainOptions::default()).unwrap();
+    assert_eq!(full.model.nets[0].len(), 3);
+    assert_eq!(full.model.meta.kernels[0].members, 3);
+    assert_eq!(full.kernels.iter().map(|k| k.member).collect::<Vec<_>>(), [0, 1, 2]);
+    // The plain member is the single run's network.
+    let plain_demo = demo_for(&front, &skill());
+    let alone = train(&skill(), &front, &plain_demo, &config, TrainOptions::default()).unwrap();
+    assert_eq!(net_weights(&alone.model.nets[0][0]), net_weights(&full.model.nets[0][0]));
+    // Masked member j is the run on masked patches with seed S + j.
+    let masked_front = FrontEndConfig { surface_mask: vgs_learn::mask::SurfaceMask::on(), ..front.clone() };
+    let masked_demo = demo_for(&masked_front, &skill());
+    assert_eq!(masked_demo.frames[5][0].patches, frame.masked_patches, "the same masking rule");
+    for j in 0..2u64 {
+        let mut single = config.clone();
+        single.seed += j;
+        single.model.seed += j;
+        let run = train(&skill(), &masked_front, &masked_demo, &single, TrainOptions::default()).unwrap();
+        let member = 1 + j as usize;
+        assert_eq!(net_weights(&run.model.nets[0][0]), net_weights(&full.model.nets[0][member]), "masked {j}");
+    }
+    // A checkpoint of another network count is refused.
+    let dir = tempfile::tempdir().unwrap();
+    let options = TrainOptions { dir: Some(dir.path()), ..Default::default() };
+    train(&gated, &front, demo, &TrainConfig { iterations: 2, ..config.clone() }, options).unwrap();
+    let mut fewer = gated.clone();
+    fewer.kernels[0].masked_members = 1;
+    let options = TrainOptions { dir: Some(dir.path()), resume: true, ..Default::default() };
+    let err = train(&fewer, &front, demo, &config, options).unwrap_err().to_string();
+    assert!(err.contains("members per kernel (checkpoint [3], this skill [2])"), "{err}");
+
+    // Inference: each half's softmax of mean scores, the more confident half's answer.
+    let b: Vec<Vec<f64>> = full.model.nets[0]
+        .iter()
+        .enumerate()
+        .map(|(r, net)| vgs_learn::infer::scores_on(net, frame, r > 0).unwrap())
+        .collect();
+    let plain = vgs_geometry::select::softmax(&b[0]).unwrap();
+    let mean_b: Vec<f64> = (0..frame.len()).map(|c| (b[1][c] + b[2][c]) / 2.0).collect();
+    let masked = vgs_geometry::select::softmax(&mean_b).unwrap();
+    let top = |g: &[f64]| (0..g.len()).max_by(|&x, &y| g[x].total_cmp(&g[y])).unwrap();
+    let chosen = if masked[top(&masked)] > plain[top(&plain)] { &masked } else { &plain };
+    let best = top(chosen);
+    let path = dir.path().join("gated");
+    full.model.save(&path).unwrap();
+    let mut loaded = Inference::load(&path, &Device::Cpu).unwrap();
+    assert_eq!(loaded.skill().kernels[0].masked_members, 2);
+    for fused in [true, false] {
+        loaded.set_fused(fused).unwrap();
+        let out = &loaded.infer_prepared(&demo.frames[5]).unwrap()[0];
+        assert_eq!(out.top[0].candidate, best, "fused {fused}");
+        assert!((out.confidence - chosen[best]).abs() < 1e-5, "fused {fused}: {} vs {}", out.confidence, chosen[best]);
+    }
+    // A frame prepared without masked patches is an error, not a silent plain answer.
+    let unmasked = &plain_demo.frames[5];
+    assert!(loaded.infer_prepared(unmasked).is_err());
+    loaded.new_video();
+    let direct = infer(&full.model, &video.images[0]).unwrap();
+    assert_eq!(loaded.infer(&video.images[0]).unwrap()[0].top[0].candidate, direct[0].top[0].candidate);
+}
+
+fn demo_for(front: &FrontEndConfig, skill: &Skill) -> Demo {
+    let (video, _) = demo();
+    let mut fe = FrontEnd::new(front, skill).unwrap();
+    Demo::from_images(video.images.clone(), &mut fe, &mut |_| {}).unwrap()
+}
+
 /// An ensemble kernel followed by a single one: the second kernel trains on its own
 /// transitions, exactly as without the ensemble before it, and a run stopped between units
 /// (its last checkpoint at the start of kernel 1) resumes to the same model.
