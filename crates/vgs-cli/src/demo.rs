@@ -126,8 +126,8 @@ pub fn run(args: DemoArgs) -> Result<()> {
 
 /// The skills `vgs demo` learns, each from its task's rendered human demonstration, and the
 /// setting of the fresh test video it infers on: Sorting (p2p) on another table, as the seed's
-/// Table I; Insertion (p2p as an ensemble of four, the kernel that passes 90 % on new target
-/// poses, and l2l) and Rim (p2c from detected ellipses) on a random target.
+/// Table I; Insertion (p2p as four plain and four masked networks, gated, the kernel that
+/// passes 90 % on new target poses, and l2l) and Rim (p2c from detected ellipses) on a random target.
 const LEARNED: [(&str, Setting); 3] =
     [("sorting", Setting::Background), ("insertion", Setting::RandomTarget), ("rim", Setting::RandomTarget)];
 

@@ -89,10 +89,14 @@ pub fn infer(args: &InferArgs) -> Result<Vec<KernelScores>> {
             );
             let top5: Vec<serde_json::Value> =
                 out.top.iter().map(|r| serde_json::json!({"points": r.points, "g": r.confidence})).collect();
-            let record = serde_json::json!({
+            let mut record = serde_json::json!({
                 "frame": frame.index, "kernel": out.kind, "name": out.name, "valid": out.valid,
                 "points": out.points, "error": out.error, "confidence": out.confidence, "top5": top5,
             });
+            // A kernel with masked members: which half answered.
+            if let (Some(half), Some(fields)) = (out.half, record.as_object_mut()) {
+                fields.insert("half".into(), half.name().into());
+            }
             let _ = writeln!(jsonl, "{record}");
             let ranked: Vec<Vec<[f32; 2]>> =
                 out.top.iter().map(|r| r.points.iter().map(|p| [p[0] as f32, p[1] as f32]).collect()).collect();

@@ -164,6 +164,19 @@ fn learn_then_infer_write_a_model_and_per_frame_errors() {
     );
     let res = vgs(&["infer", em, d, "--out", dir.path().join("pair_out").to_str().unwrap()]);
     assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    // Each valid record names the half that answered; the plain model's records name none.
+    let halves = |out: &str| -> Vec<Option<String>> {
+        let jsonl = std::fs::read_to_string(dir.path().join(out).join("errors.jsonl")).unwrap();
+        jsonl
+            .lines()
+            .map(|l| serde_json::from_str::<serde_json::Value>(l).unwrap())
+            .filter(|r| r["valid"] == true)
+            .map(|r| r["half"].as_str().map(String::from))
+            .collect()
+    };
+    let gated = halves("pair_out");
+    assert!(!gated.is_empty() && gated.iter().all(|h| matches!(h.as_deref(), Some("plain" | "masked"))), "{gated:?}");
+    assert!(halves("plain_out").iter().all(Option::is_none));
     for bad in [&["--members", "0"][..], &["--members", "9", "--masked-members", "8"][..]] {
         let res = vgs(&[&["learn", d, "--skill", "sorting", "--out", em][..], bad].concat());
         assert!(!res.status.success(), "{bad:?}");

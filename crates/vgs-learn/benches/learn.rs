@@ -1,7 +1,8 @@
 //! `cargo bench -p vgs-learn`: a training step and inference per 640×480 frame at N = 60 and
 //! N = 200 (p2p, default model), on a rendered Sorting demo; inference on the fused path (the
 //! default) and on candle (`_candle`), and the parts of a frame: front end, network alone;
-//! inference with an ensemble of four members at N = 60 (`_4_members`).
+//! inference with an ensemble of four members at N = 60 (`_4_members`), and with four plain
+//! plus four masked members, gated (`_4_plus_4_masked_members`, the built-in Insertion p2p).
 #[path = "../tests/common/mod.rs"]
 mod common;
 

@@ -13,6 +13,18 @@
 //! majority vote: best on the protocol's demo, level with them over other demos, and
 //! fragile where one member is confidently wrong (it can veto the truth).
 //!
+//! A kernel with **masked members** ([`KernelSettings::masked_members`], since session 14)
+//! has two halves: the plain members, on the frame's patches, and the masked ones, on its
+//! surface-masked patches ([`KernelFrame::masked_patches`]). Each half is combined as above;
+//! the **gate** ([`gated_relevance`]) answers with the half whose top `g` is the larger
+//! (top-1, confidence and top-5 all from it). Measured on Insertion p2p (crate docs,
+//! sessions 13–14) against five other label-free gates over the same per-frame scores —
+//! the larger margin `g₁ − g₂`, the larger ratio `g₁ / g₂`, the more members agreeing, each
+//! half's pick scored by both halves, and one softmax over all eight members: the larger
+//! top `g` keeps the plain half's new target poses and held-out scenes best while taking
+//! most of what the masked half learns of new tables; one softmax over all eight does
+//! better on new tables (63.5 against 51.5 %) and worse everywhere else.
+//!
 //! Networks on the CPU run on the fused plain-Rust path ([`vgs_model::FusedNet`], a weight
 //! snapshot taken when the [`Inference`] is built, ≈ 4× faster than candle at N = 60); others
 //! run on candle ([`Backend`]).
@@ -65,6 +77,30 @@ pub struct KernelOutput {
     pub confidence: f64,
     /// The best [`TOP_K`] associations, best first.
     pub top: Vec<Ranked>,
+    /// Which half answered, for a kernel with masked members (`None` otherwise, and when
+    /// invalid).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub half: Option<Half>,
+}
+
+/// The half of a kernel with masked members that the gate chose ([`gated_relevance`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Half {
+    /// The plain members, on the frame's patches.
+    Plain,
+    /// The masked members, on its surface-masked patches.
+    Masked,
+}
+
+impl Half {
+    /// `plain` or `masked`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Half::Plain => "plain",
+            Half::Masked => "masked",
+        }
+    }
 }
 
 /// Score `b` of every candidate of `frame`, empty when the frame has no candidate.
@@ -137,26 +173,30 @@ pub fn combined_relevance(member_scores: impl IntoIterator<Item = Result<Vec<f64
 
 /// The gate between a kernel's two halves ([`KernelSettings::masked_members`]): the
 /// relevances of whichever half, plain or masked (each [`combined_relevance`]), has the larger
-/// top `g`; the plain half on a tie, or when either is empty.
-pub fn gated_relevance(plain: Vec<f64>, masked: Vec<f64>) -> Vec<f64> {
+/// top `g`, and which it is; the plain half on a tie, or when either is empty.
+pub fn gated_relevance(plain: Vec<f64>, masked: Vec<f64>) -> (Vec<f64>, Half) {
     let top = |g: &[f64]| g.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     if masked.len() == plain.len() && top(&masked) > top(&plain) {
-        masked
+        (masked, Half::Masked)
     } else {
-        plain
+        (plain, Half::Plain)
     }
 }
 
 /// A kernel's relevances from its networks' scores (`scores[r]` of network `r`, plain
 /// members then masked ones): [`combined_relevance`] of the plain members, gated
-/// ([`gated_relevance`]) against that of the masked ones when there are any.
-pub fn kernel_relevance(settings: &KernelSettings, scores: Vec<Result<Vec<f64>>>) -> Result<Vec<f64>> {
+/// ([`gated_relevance`]) against that of the masked ones when there are any (then also the
+/// half that answered).
+pub fn kernel_relevance(settings: &KernelSettings, scores: Vec<Result<Vec<f64>>>) -> Result<(Vec<f64>, Option<Half>)> {
     let mut scores = scores;
     let masked = scores.split_off(settings.members.min(scores.len()));
     let plain = combined_relevance(scores)?;
     match masked.is_empty() {
-        true => Ok(plain),
-        false => Ok(gated_relevance(plain, combined_relevance(masked)?)),
+        true => Ok((plain, None)),
+        false => {
+            let (g, half) = gated_relevance(plain, combined_relevance(masked)?);
+            Ok((g, Some(half)))
+        }
     }
 }
 
@@ -164,17 +204,25 @@ pub fn kernel_relevance(settings: &KernelSettings, scores: Vec<Result<Vec<f64>>>
 /// ([`kernel_relevance`]; network `r` reads the patches [`KernelSettings::is_masked_member`]
 /// says).
 pub fn ensemble_relevance(members: &[KernelNet], settings: &KernelSettings, frame: &KernelFrame) -> Result<Vec<f64>> {
+    Ok(gated_members(members, settings, frame)?.0)
+}
+
+fn gated_members(
+    members: &[KernelNet],
+    settings: &KernelSettings,
+    frame: &KernelFrame,
+) -> Result<(Vec<f64>, Option<Half>)> {
     let scores = members.iter().enumerate().map(|(r, net)| scores_on(net, frame, settings.is_masked_member(r)));
     kernel_relevance(settings, scores.collect())
 }
 
 /// The answer of one kernel (its members' networks) for a prepared frame.
 pub fn kernel_output(members: &[KernelNet], settings: &KernelSettings, frame: &KernelFrame) -> Result<KernelOutput> {
-    Ok(ranked_output(ensemble_relevance(members, settings, frame)?, settings, frame))
+    Ok(ranked_output(gated_members(members, settings, frame)?, settings, frame))
 }
 
-/// Top-1 and top-[`TOP_K`] of a frame from its relevances `g`.
-fn ranked_output(g: Vec<f64>, settings: &KernelSettings, frame: &KernelFrame) -> KernelOutput {
+/// Top-1 and top-[`TOP_K`] of a frame from its relevances `g` (and the half that answered).
+fn ranked_output((g, half): (Vec<f64>, Option<Half>), settings: &KernelSettings, frame: &KernelFrame) -> KernelOutput {
     let top: Vec<Ranked> = vgs_geometry::select::top_p_indices(&g, TOP_K)
         .into_iter()
         .map(|c| Ranked {
@@ -192,6 +240,7 @@ fn ranked_output(g: Vec<f64>, settings: &KernelSettings, frame: &KernelFrame) ->
         points: best.map(|b| b.points.clone()).unwrap_or_default(),
         error: best.map(|b| b.error.clone()).unwrap_or_default(),
         confidence: best.map_or(0.0, |b| b.confidence),
+        half: half.filter(|_| best.is_some()),
         top,
     }
 }
@@ -425,20 +474,21 @@ mod tests {
     fn the_gate_answers_with_the_more_confident_half() {
         let softmax = |b: &[f64]| vgs_geometry::select::softmax(b).unwrap();
         let (sure, unsure) = (softmax(&[4.0, 0.0, 0.0]), softmax(&[0.0, 1.0, 0.0]));
-        assert_eq!(gated_relevance(unsure.clone(), sure.clone()), sure);
-        assert_eq!(gated_relevance(sure.clone(), unsure.clone()), sure);
-        assert_eq!(gated_relevance(unsure.clone(), unsure.clone()), unsure);
-        assert_eq!(gated_relevance(unsure.clone(), Vec::new()), unsure);
+        assert_eq!(gated_relevance(unsure.clone(), sure.clone()), (sure.clone(), Half::Masked));
+        assert_eq!(gated_relevance(sure.clone(), unsure.clone()), (sure, Half::Plain));
+        assert_eq!(gated_relevance(unsure.clone(), unsure.clone()), (unsure.clone(), Half::Plain));
+        assert_eq!(gated_relevance(unsure.clone(), Vec::new()), (unsure, Half::Plain));
         let mut settings =
             KernelSettings { members: 2, masked_members: 1, ..KernelSettings::for_kind(KernelKind::P2p) };
         // Plain members [0, 1, 0] and [0, 1, 0] (top g 0.58), masked [0, 0, 3] (top g 0.91).
         let scores = || vec![Ok(vec![0.0, 1.0, 0.0]), Ok(vec![0.0, 1.0, 0.0]), Ok(vec![0.0, 0.0, 3.0])];
         let g = kernel_relevance(&settings, scores()).unwrap();
-        assert_eq!(g, softmax(&[0.0, 0.0, 3.0]));
+        assert_eq!(g, (softmax(&[0.0, 0.0, 3.0]), Some(Half::Masked)));
         // Without masked members all three are averaged: [0, 2/3, 1].
         settings.masked_members = 0;
         settings.members = 3;
-        let g = kernel_relevance(&settings, scores()).unwrap();
+        let (g, half) = kernel_relevance(&settings, scores()).unwrap();
+        assert_eq!(half, None);
         let expected = softmax(&[0.0, 2.0 / 3.0, 1.0]);
         assert!(g.iter().zip(&expected).all(|(a, b)| (a - b).abs() < 1e-12), "{g:?}");
         // A masked member that fails fails the kernel.

@@ -6,21 +6,21 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p as an ensemble of four + l2l, folding, screw, edge = p2l, rim = p2c from ellipses) and the TOML format |
+//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p as four plain + four masked networks, gated, + l2l, folding, screw, edge = p2l, rim = p2c from ellipses) and the TOML format |
 //! | [`data`] | [`FrontEnd`] and [`Demo`]: per frame and kernel the node points, patches, valid candidates and their errors `E_j`, computed once |
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
 //! | [`chain`] | chained point tracks for long transitions (shared tracks, covered points end; `RewardForm::Chained`) |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure and credit-fit switches |
 //! | [`augment`] | augmentation of training patches: a random colour transform per frame (off by default) and a per-patch rotation (±35° by default since session 5, not for segment endpoints), both measured |
-//! | [`mask`] | surface masking: each video's dominant colours (the table) set to grey in the patches, in training and at inference (an option since session 12, off by default) |
+//! | [`mask`] | surface masking: each video's dominant colours (the table) set to grey in the patches, in training and at inference (for all patches an option since session 12, off by default; for masked members the default of Insertion p2p since session 14) |
 //! | [`surface`] | surface randomisation: the demo's dominant colours (the table) re-textured in training patches |
 //! | [`adam`] | Adam with gradient-norm clipping and savable state |
 //! | [`best`] | the best weights of a run by the running mean of `J` (handed back at the end) |
 //! | [`train`](mod@train) | [`train()`]: per kernel (and per ensemble member), shuffled transition mini-batches (optionally also from the first frame), checkpoints, snapshots, progress |
 //! | [`checkpoint`] | atomic checkpoint files; resume continues exactly |
 //! | [`diagnose`] | ground-truth diagnostics: Acc proxy and the rank of the true association (§9) |
-//! | [`infer`](mod@infer) | [`Inference`] / [`infer()`]: per kernel valid flag, top-1 points, error, confidence, top-5 (an ensemble's members combined by their mean scores); CPU networks on the fused path ([`Backend`]) |
+//! | [`infer`](mod@infer) | [`Inference`] / [`infer()`]: per kernel valid flag, top-1 points, error, confidence, top-5 (an ensemble's members combined by their mean scores, masked members gated against the plain ones); CPU networks on the fused path ([`Backend`]) |
 //! | [`error`] | [`LearnError`] |
 //!
 //! ## Public API in one screen
@@ -133,6 +133,14 @@
 //!   cost on new target poses (91.6 / 97.9 → 74.4 / 79.3 %), but on the scenes of seeds 31
 //!   and 32 one masked network scores 6.9 % where an unmasked one scores 46.6 %. Measured
 //!   in the session-12 section below.
+//! * **masked members for Insertion's p2p kernel, the default since session 14**
+//!   ([`skill::KernelSettings::masked_members`], [`skill::INSERTION_P2P_MASKED_MEMBERS`] = 4;
+//!   `vgs learn --masked-members M` for any skill, `--masked-members 0` leaves them out):
+//!   the four members trained again on surface-masked patches, and inference **gated**
+//!   between the two halves (the more confident half answers, [`infer`](mod@infer)). On the
+//!   protocol's videos the new tables go from 2.5 to 51.5 % while new target poses stay at
+//!   91.6 %; on the held-out scenes of seeds 31–32 63.8 % against 65.8 %. Measured in the
+//!   session-13 and session-14 sections below, with five other gates.
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!

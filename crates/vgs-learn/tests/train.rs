@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 use candle_core::Device;
 use image::RgbImage;
 use vgs_learn::data::{Demo, FrontEnd, FrontEndConfig};
-use vgs_learn::infer::{infer, Inference};
+use vgs_learn::infer::{infer, Half, Inference};
 use vgs_learn::skill::Skill;
 use vgs_learn::train::{train, TrainConfig, TrainOptions};
 use vgs_model::ModelConfig;
@@ -285,7 +285,8 @@ fn masked_members_are_surface_masked_runs_gated_against_the_plain_ones() {
     let mean_b: Vec<f64> = (0..frame.len()).map(|c| (b[1][c] + b[2][c]) / 2.0).collect();
     let masked = vgs_geometry::select::softmax(&mean_b).unwrap();
     let top = |g: &[f64]| (0..g.len()).max_by(|&x, &y| g[x].total_cmp(&g[y])).unwrap();
-    let chosen = if masked[top(&masked)] > plain[top(&plain)] { &masked } else { &plain };
+    let masked_answers = masked[top(&masked)] > plain[top(&plain)];
+    let (chosen, half) = if masked_answers { (&masked, Half::Masked) } else { (&plain, Half::Plain) };
     let best = top(chosen);
     let path = dir.path().join("gated");
     full.model.save(&path).unwrap();
@@ -294,7 +295,7 @@ fn masked_members_are_surface_masked_runs_gated_against_the_plain_ones() {
     for fused in [true, false] {
         loaded.set_fused(fused).unwrap();
         let out = &loaded.infer_prepared(&demo.frames[5]).unwrap()[0];
-        assert_eq!(out.top[0].candidate, best, "fused {fused}");
+        assert_eq!((out.top[0].candidate, out.half), (best, Some(half)), "fused {fused}");
         assert!((out.confidence - chosen[best]).abs() < 1e-5, "fused {fused}: {} vs {}", out.confidence, chosen[best]);
     }
     // A frame prepared without masked patches is an error, not a silent plain answer.
