@@ -2,9 +2,8 @@
 //! skill is trained on the same demo, independently.
 //!
 //! Built in ([`Skill::builtin`]): `sorting`, `folding`, `screw` (p2p), `insertion`
-//! (p2p as an ensemble of [`INSERTION_P2P_MEMBERS`] networks and as many masked ones, gated,
-//! + l2l), `edge` (p2l), `rim`
-//! (p2c). A skill file is TOML:
+//! (p2p as an ensemble of [`INSERTION_P2P_MEMBERS`] networks and as many masked ones, gated;
+//! and l2l), `edge` (p2l), `rim` (p2c). A skill file is TOML:
 //!
 //! ```toml
 //! name = "insertion"
