@@ -6,7 +6,7 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p as four plain + four masked networks, gated, + l2l, folding, screw, edge = p2l, rim = p2c from ellipses) and the TOML format |
+//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p as four plain + four masked networks, gated, + l2l, folding, screw, edge = p2l, rim = p2c from ellipses, one plain + one masked network) and the TOML format |
 //! | [`data`] | [`FrontEnd`] and [`Demo`]: per frame and kernel the node points, patches, valid candidates and their errors `E_j`, computed once |
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
@@ -133,14 +133,17 @@
 //!   cost on new target poses (91.6 / 97.9 → 74.4 / 79.3 %), but on the scenes of seeds 31
 //!   and 32 one masked network scores 6.9 % where an unmasked one scores 46.6 %. Measured
 //!   in the session-12 section below.
-//! * **masked members for Insertion's p2p kernel, the default since session 14**
-//!   ([`skill::KernelSettings::masked_members`], [`skill::INSERTION_P2P_MASKED_MEMBERS`] = 4;
+//! * **masked members for Insertion's p2p kernel and for Rim, the default since session 14**
+//!   ([`skill::KernelSettings::masked_members`], [`skill::INSERTION_P2P_MASKED_MEMBERS`] = 4,
+//!   [`skill::RIM_MASKED_MEMBERS`] = 1;
 //!   `vgs learn --masked-members M` for any skill, `--masked-members 0` leaves them out):
 //!   the four members trained again on surface-masked patches, and inference **gated**
 //!   between the two halves (the more confident half answers, [`infer`](mod@infer)). On the
 //!   protocol's videos the new tables go from 2.5 to 51.5 % while new target poses stay at
-//!   91.6 %; on the held-out scenes of seeds 31–32 63.8 % against 65.8 %. Measured in the
-//!   session-13 and session-14 sections below, with five other gates.
+//!   91.6 %; on the held-out scenes of seeds 31–32 63.8 % against 65.8 %. On Rim (one
+//!   network and one masked) the new tables go from 1.5 to 28.4 % and new target poses
+//!   from 55.6 to 51.3 %, and the masked network holds on the held-out scenes too. Measured
+//!   in the session-13 and session-14 sections below, with five other gates.
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -1111,6 +1114,61 @@
 //!   17.3 %; conAcc 0.17–0.59 against 0–0.33. So without the credit fit the scores are peaky
 //!   with or without RSW (not the paper's 75 % against < 0.1 %), and RSW shows in the
 //!   consistency and in l2l's Acc.
+//!
+//! **Session 14: the gate made a feature; the default of Insertion's p2p kernel.**
+//! ([`skill::KernelSettings::masked_members`]; this session's machine, one thread per run, two
+//! runs sharing the two cores; weights seed 0, 400 iterations per network, the protocol's
+//! demo.)
+//! - *Masked members.* A kernel's settings name plain members and masked ones; masked
+//!   member `j` trains on the frames' surface-masked patches from plain member `j`'s seeds.
+//!   The front end crops each point's patch twice, from the frame and from the frame with the
+//!   video's surface colours set to grey (fitted on its first frame, the rule of
+//!   [`mask`]), so both halves score the same candidates. Inference gates between the halves
+//!   ([`infer`](mod@infer)). A test checks that masked member `j` is exactly what a
+//!   `--surface-mask` run with seed `S + j` trains.
+//! - *Through `train` and `Inference`* (`--example sorting -- insertion 400`, the built-in
+//!   skill: p2p 4 + 4, l2l one network; 770 s of training for the nine networks, two runs
+//!   sharing the cores): p2p background 2.7, 92.0, 62.7, 0, 100 % (**51.5 %**), random-target
+//!   100, 80.0, 98.7, 93.3, 86.0 % (**91.6 %**), the example's figures of session 13 to the
+//!   frame; held-out (`HELDOUT=1`) random-target 93.3 / 92.7 %, background 0 / 0 %, camera
+//!   98.7 / 98.0 % (63.8 %). l2l (unchanged, one network): background 36.0, 0, 53.3, 0, 0 %
+//!   (17.9 %), random-target 7.3, 30.7, 0, 58.0, 0.7 % (19.3 %).
+//! - *Other gates* (the same runs' per-frame scores, `DUMP=path --example ensemble`; protocol
+//!   background / random-target, held-out random-target / camera; every gate 0–0.3 % on the
+//!   held-out tables):
+//!
+//! | gate (label-free; which half answers a frame) | background | random-target | held-out random-target | held-out camera |
+//! |---|---|---|---|---|
+//! | plain half only (session 11's default) | 2.5 % | 91.6 % | 98.0 % | 99.3 % |
+//! | masked half only | 76.4 % | 74.4 % | 8.3 % | 42.0 % |
+//! | **the larger top `g`** (the default) | 51.5 % | 91.6 % | 93.0 % | 98.3 % |
+//! | the larger margin `g₁ − g₂` | 51.3 % | 90.7 % | 81.0 % | 94.7 % |
+//! | the larger ratio `g₁ / g₂` | 47.9 % | 86.3 % | 51.7 % | 90.3 % |
+//! | more members agreeing with their half's top-1 (then top `g`) | 58.9 % | 87.9 % | 70.3 % | 89.3 % |
+//! | each half's top-1 scored by both halves' `g`, product | 64.7 % | 88.4 % | 77.0 % | 88.0 % |
+//! | — sum | 52.4 % | 91.7 % | 88.7 % | 98.3 % |
+//! | no gate: one softmax over all eight members (session 13's `geo`) | 63.5 % | 88.9 % | 66.3 % | 87.3 % |
+//! | an oracle (the plain half when it is right) | 76.4 % | 92.9 % | 98.3 % | 99.3 % |
+//!
+//!   The larger top `g` loses least where the plain half is right and takes two thirds of
+//!   what the masked half adds on new tables. Where it fails: on background 11 the plain
+//!   half is the more confident on 146 of 150 frames (median top `g` 0.107 against 0.041)
+//!   and wrong, where the masked half alone scores 95.3 %; on 14 neither half has the truth
+//!   first. The halves' confidences are not calibrated against each other; a calibration
+//!   without labels (each half's confidence on the demo, say) is the next thing to try.
+//! - *Rim, one network and one masked* (`MIXMASK=1 --example ensemble -- rim 1 0 0`: Rim's
+//!   one kernel, so the built-in skill's seeds; `gated` is the default's answer): the plain
+//!   network background 0, 0, 7.3, 0, 0 % (1.5 %), random-target 56.0, 57.3, 54.0, 53.3,
+//!   57.3 % (55.6 %); the masked one 52.7, 22.0, 47.3, 0, 20.7 % (28.5 %) and 57.3, 61.3,
+//!   52.0, 50.7, 29.3 % (50.1 %); **gated 52.7, 21.3, 47.3, 0, 20.7 % (28.4 %) and 56.0,
+//!   57.3, 53.3, 51.3, 38.7 % (51.3 %)**. Held-out (`HELDOUT=1`): plain random-target 33.3 /
+//!   52.7 %, background 0 / 0 %, camera 57.3 / 55.3 %; gated 38.7 / 50.0 %, 0 / 54.7 %,
+//!   58.7 / 54.0 %. Unlike Insertion's, the masked Rim network holds on the held-out scenes
+//!   (a marker's rim is not the table's colour), so the gate gains there too. Made Rim's
+//!   default ([`skill::RIM_MASKED_MEMBERS`]). Its other gates (the table above, Rim's
+//!   protocol): the margin 28.4 / 54.1 %, one softmax over both 28.5 / 55.5 % — level on the
+//!   tables, 3–4 points better on random-target 25 (where the gate takes the masked
+//!   network's 29.3 %); kept the one gate for both kernels.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

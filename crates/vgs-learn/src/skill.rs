@@ -3,7 +3,8 @@
 //!
 //! Built in ([`Skill::builtin`]): `sorting`, `folding`, `screw` (p2p), `insertion`
 //! (p2p as an ensemble of [`INSERTION_P2P_MEMBERS`] networks and as many masked ones, gated;
-//! and l2l), `edge` (p2l), `rim` (p2c). A skill file is TOML:
+//! and l2l), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated).
+//! A skill file is TOML:
 //!
 //! ```toml
 //! name = "insertion"
@@ -95,6 +96,13 @@ pub const INSERTION_P2P_MEMBERS: usize = 4;
 /// 91.6 % either way; on the held-out scenes of seeds 31–32 63.8 % against 65.8 %. Its cost:
 /// the p2p training time doubles, and eight networks score each frame.
 pub const INSERTION_P2P_MASKED_MEMBERS: usize = 4;
+
+/// Masked members of the built-in Rim skill's p2c kernel (since session 14; one plain
+/// network, one masked, gated). Measured on the protocol's videos (crate docs, session 14):
+/// changed background 1.5 → 28.4 %, random target 55.6 → 51.3 %; on the held-out scenes of
+/// seeds 31–32 background 0 → 27.3 %, random target 43.0 → 44.3 %, camera 56.3 % either way.
+/// Its cost: twice the training time, two networks per frame.
+pub const RIM_MASKED_MEMBERS: usize = 1;
 
 /// One kernel of a skill and its front-end settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -285,7 +293,13 @@ impl Skill {
                 ],
             },
             "edge" => Self::single(name, KernelKind::P2l),
-            "rim" => Self::single(name, KernelKind::P2c),
+            "rim" => Self {
+                name: name.into(),
+                kernels: vec![KernelSettings {
+                    masked_members: RIM_MASKED_MEMBERS,
+                    ..KernelSettings::for_kind(KernelKind::P2c)
+                }],
+            },
             _ => return None,
         })
     }
@@ -443,6 +457,8 @@ mod tests {
         let masked: Vec<_> = insertion.kernels.iter().map(|k| k.masked_members).collect();
         assert_eq!(masked, [INSERTION_P2P_MASKED_MEMBERS, 0]);
         assert!(insertion.has_masked_members() && !Skill::builtin("sorting").unwrap().has_masked_members());
+        let rim = &Skill::builtin("rim").unwrap().kernels[0];
+        assert_eq!((rim.members, rim.masked_members, rim.networks()), (1, RIM_MASKED_MEMBERS, 2));
         // Units: the four plain p2p members, the four masked ones, then l2l.
         let units = insertion.units();
         assert_eq!(units.len(), INSERTION_P2P_MEMBERS + INSERTION_P2P_MASKED_MEMBERS + 1);
