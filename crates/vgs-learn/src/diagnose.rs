@@ -10,7 +10,7 @@ use vgs_model::KernelNet;
 
 use crate::data::KernelFrame;
 use crate::error::Result;
-use crate::infer::relevance;
+use crate::infer::{fused_relevance, relevance};
 
 /// Is the association with these points correct on frame `frame` for kernel `kernel`?
 pub type TruthFn<'a> = &'a (dyn Fn(usize, usize, &[Point2<f64>]) -> bool + Sync);
@@ -41,9 +41,19 @@ pub fn diagnose(
     stride: usize,
 ) -> Result<Diagnosis> {
     let (mut correct, mut ranks, mut without, mut evaluated, mut final_error) = (0, Vec::new(), 0, 0, f64::NAN);
+    // A CPU network is scored on the fused path (a snapshot of its current weights, the same
+    // scores to ≈ 1e-6): the diagnoses that `vgs learn` shows every 25 iterations took ≈ 10 %
+    // of Sorting's training time on candle (BENCHMARKS.md, session 14).
+    let fused = match net.device().is_cpu() {
+        true => Some(net.fused()?),
+        false => None,
+    };
     for (t, frame) in frames.iter().enumerate().step_by(stride.max(1)) {
         evaluated += 1;
-        let g = relevance(net, frame)?;
+        let g = match &fused {
+            Some(fused) => fused_relevance(fused, frame)?,
+            None => relevance(net, frame)?,
+        };
         if g.is_empty() {
             without += 1;
             continue;

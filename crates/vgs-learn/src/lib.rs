@@ -6,7 +6,7 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p as four plain + four masked networks, gated, + l2l, folding, screw, edge = p2l, rim = p2c from ellipses, one plain + one masked network) and the TOML format |
+//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p as four plain + four masked networks, gated, + l2l as one + one, folding, screw, edge = p2l, rim = p2c from ellipses, one plain + one masked network) and the TOML format |
 //! | [`data`] | [`FrontEnd`] and [`Demo`]: per frame and kernel the node points, patches, valid candidates and their errors `E_j`, computed once |
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
@@ -133,17 +133,19 @@
 //!   cost on new target poses (91.6 / 97.9 → 74.4 / 79.3 %), but on the scenes of seeds 31
 //!   and 32 one masked network scores 6.9 % where an unmasked one scores 46.6 %. Measured
 //!   in the session-12 section below.
-//! * **masked members for Insertion's p2p kernel and for Rim, the default since session 14**
+//! * **masked members for Insertion's kernels and for Rim, the default since session 14**
 //!   ([`skill::KernelSettings::masked_members`], [`skill::INSERTION_P2P_MASKED_MEMBERS`] = 4,
-//!   [`skill::RIM_MASKED_MEMBERS`] = 1;
+//!   [`skill::INSERTION_L2L_MASKED_MEMBERS`] = 1, [`skill::RIM_MASKED_MEMBERS`] = 1;
 //!   `vgs learn --masked-members M` for any skill, `--masked-members 0` leaves them out):
 //!   the four members trained again on surface-masked patches, and inference **gated**
 //!   between the two halves (the more confident half answers, [`infer`](mod@infer)). On the
 //!   protocol's videos the new tables go from 2.5 to 51.5 % while new target poses stay at
 //!   91.6 %; on the held-out scenes of seeds 31–32 63.8 % against 65.8 %. On Rim (one
 //!   network and one masked) the new tables go from 1.5 to 28.4 % and new target poses
-//!   from 55.6 to 51.3 %, and the masked network holds on the held-out scenes too. Measured
-//!   in the session-13 and session-14 sections below, with five other gates.
+//!   from 55.6 to 51.3 %, and the masked network holds on the held-out scenes too. On
+//!   Insertion l2l (the same) every setting gains: 17.9 → 23.7 % on new tables, 19.3 →
+//!   23.1 % on new target poses, 4.3 → 18.4 % on the held-out scenes' new target poses.
+//!   Measured in the session-13 and session-14 sections below, with five other gates.
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -1169,6 +1171,18 @@
 //!   protocol): the margin 28.4 / 54.1 %, one softmax over both 28.5 / 55.5 % — level on the
 //!   tables, 3–4 points better on random-target 25 (where the gate takes the masked
 //!   network's 29.3 %); kept the one gate for both kernels.
+//! - *Insertion l2l, one network and one masked* (`MASKED=4,1 --example sorting -- insertion
+//!   400`, and `HELDOUT=1`: the built-in skill with l2l's masked member, through the trainer
+//!   and inference; p2p's figures are the ones above to the frame): background 46.7, 0,
+//!   72.0, 0, 0 % (**23.7 %**, against 17.9 % for the plain network above), random-target
+//!   7.3, 37.3, 0, 70.7, 0 % (**23.1 %**, against 19.3 %); held-out random-target 2.7 /
+//!   34.0 % (8.0 / 0.7 % plain), background 0 / 31.3 % (0 / 0 %), camera 0 / 0 % (0 / 0 %).
+//!   The kernel trained alone (`MIXMASK=1 --example ensemble -- insertion 1 0 1`, other
+//!   seeds: its draws are kernel 0's) shows the same: plain background 0 % on all five,
+//!   random-target 7.3, 88.0, 0, 74.0, 0 %; masked 88.7, 0, 70.7, 0, 0 % and 7.3, 92.0, 20.0,
+//!   82.0, 0 %; gated 31.9 % and 37.2 %. Made the default
+//!   ([`skill::INSERTION_L2L_MASKED_MEMBERS`]). l2l stays far from the 90 % bar: five of
+//!   the ten protocol videos stay at 0 %.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

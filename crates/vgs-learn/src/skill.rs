@@ -3,7 +3,7 @@
 //!
 //! Built in ([`Skill::builtin`]): `sorting`, `folding`, `screw` (p2p), `insertion`
 //! (p2p as an ensemble of [`INSERTION_P2P_MEMBERS`] networks and as many masked ones, gated;
-//! and l2l), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated).
+//! and l2l, one network and [`INSERTION_L2L_MASKED_MEMBERS`] masked), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated).
 //! A skill file is TOML:
 //!
 //! ```toml
@@ -96,6 +96,13 @@ pub const INSERTION_P2P_MEMBERS: usize = 4;
 /// 91.6 % either way; on the held-out scenes of seeds 31–32 63.8 % against 65.8 %. Its cost:
 /// the p2p training time doubles, and eight networks score each frame.
 pub const INSERTION_P2P_MASKED_MEMBERS: usize = 4;
+
+/// Masked members of the built-in Insertion skill's l2l kernel (since session 14; one plain
+/// network, one masked, gated). Measured through the trainer and inference (crate docs,
+/// session 14): changed background 17.9 → 23.7 %, random target 19.3 → 23.1 %; held-out
+/// scenes of seeds 31–32 random target 4.3 → 18.4 %, background 0 → 15.7 %, camera 0 %
+/// either way.
+pub const INSERTION_L2L_MASKED_MEMBERS: usize = 1;
 
 /// Masked members of the built-in Rim skill's p2c kernel (since session 14; one plain
 /// network, one masked, gated). Measured on the protocol's videos (crate docs, session 14):
@@ -289,7 +296,10 @@ impl Skill {
                         masked_members: INSERTION_P2P_MASKED_MEMBERS,
                         ..KernelSettings::for_kind(KernelKind::P2p)
                     },
-                    KernelSettings::for_kind(KernelKind::L2l),
+                    KernelSettings {
+                        masked_members: INSERTION_L2L_MASKED_MEMBERS,
+                        ..KernelSettings::for_kind(KernelKind::L2l)
+                    },
                 ],
             },
             "edge" => Self::single(name, KernelKind::P2l),
@@ -455,14 +465,14 @@ mod tests {
         assert_eq!(members, [INSERTION_P2P_MEMBERS, 1]);
         let insertion = Skill::builtin("insertion").unwrap();
         let masked: Vec<_> = insertion.kernels.iter().map(|k| k.masked_members).collect();
-        assert_eq!(masked, [INSERTION_P2P_MASKED_MEMBERS, 0]);
+        assert_eq!(masked, [INSERTION_P2P_MASKED_MEMBERS, INSERTION_L2L_MASKED_MEMBERS]);
         assert!(insertion.has_masked_members() && !Skill::builtin("sorting").unwrap().has_masked_members());
         let rim = &Skill::builtin("rim").unwrap().kernels[0];
         assert_eq!((rim.members, rim.masked_members, rim.networks()), (1, RIM_MASKED_MEMBERS, 2));
         // Units: the four plain p2p members, the four masked ones, then l2l.
         let units = insertion.units();
-        assert_eq!(units.len(), INSERTION_P2P_MEMBERS + INSERTION_P2P_MASKED_MEMBERS + 1);
-        assert_eq!((units[4], units[8]), ((0, 4), (1, 0)));
+        assert_eq!(units.len(), INSERTION_P2P_MEMBERS + INSERTION_P2P_MASKED_MEMBERS + 2);
+        assert_eq!((units[4], units[8], units[9]), ((0, 4), (1, 0), (1, 1)));
         let p2p = &insertion.kernels[0];
         assert_eq!((0..8).map(|r| p2p.seed_offset(r)).collect::<Vec<_>>(), [0, 1, 2, 3, 0, 1, 2, 3]);
         assert_eq!((0..8).filter(|&r| p2p.is_masked_member(r)).count(), 4);
