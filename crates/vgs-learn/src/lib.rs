@@ -1183,6 +1183,11 @@
 //!   82.0, 0 %; gated 31.9 % and 37.2 %. Made the default
 //!   ([`skill::INSERTION_L2L_MASKED_MEMBERS`]). l2l stays far from the 90 % bar: five of
 //!   the ten protocol videos stay at 0 %.
+//! - *Cost.* The built-in Insertion now trains ten networks (986 s through `vgs learn` on
+//!   this machine, where session 11's build trains Sorting in 120–139 s), and its gated p2p
+//!   kernel infers in 35.9 ms at N = 60 (BENCHMARKS.md, session 14). [`diagnose`] now scores
+//!   CPU networks on the fused path: on candle the progress bar's Acc proxy cost ≈ 12 s of
+//!   Sorting's 125 s (116.6 and 119.7 s after, the budget 120 s).
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
