@@ -23,7 +23,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_learn::data::{Demo, FrontEnd};
-use vgs_learn::infer::{combined_relevance, scores};
+use vgs_learn::infer::{combined_relevance, gated_relevance, scores};
 use vgs_learn::skill::Skill;
 use vgs_learn::train::{train, TrainConfig, TrainOptions};
 use vgs_sim::{Setting, Task};
@@ -134,22 +134,20 @@ fn main() {
                 }
                 let vote: Vec<f64> = votes.iter().zip(&mean).map(|(v, m)| v + m).collect();
                 // With MIXMASK: `gated`, the top-1 of whichever half (unmasked or masked
-                // members, each combined by `geo`) is the more confident (the larger top g).
-                let gated = match masked_nets.is_empty() {
-                    true => argmax(geo),
-                    false => {
-                        // The unmasked half's `geo` is the prefix of its R members.
-                        let plain = &partials[nets.len() - 1];
-                        let masked = combined_relevance(bs[nets.len()..].iter().cloned().map(Ok)).unwrap();
-                        let top = |g: &[f64]| g.iter().copied().fold(0.0f64, f64::max);
-                        argmax(if top(plain) >= top(&masked) { plain } else { &masked })
-                    }
-                };
-                if let (Some(out), false) = (dump.as_mut(), masked_nets.is_empty()) {
-                    use std::io::Write;
-                    let plain = &partials[nets.len() - 1];
+                // members, each combined by `geo`) is the more confident, the gate inference
+                // applies (`vgs_learn::infer::gated_relevance`). The unmasked half's `geo` is the
+                // prefix of its R members.
+                let halves = (!masked_nets.is_empty()).then(|| {
                     let masked = combined_relevance(bs[nets.len()..].iter().cloned().map(Ok)).unwrap();
-                    let (pp, mp) = (argmax(plain), argmax(&masked));
+                    (&partials[nets.len() - 1], masked)
+                });
+                let gated = match &halves {
+                    None => argmax(geo),
+                    Some((plain, masked)) => argmax(&gated_relevance(plain.to_vec(), masked.clone()).0),
+                };
+                if let (Some(out), Some((plain, masked))) = (dump.as_mut(), &halves) {
+                    use std::io::Write;
+                    let (pp, mp) = (argmax(plain), argmax(masked));
                     let second = |g: &[f64], top: usize| {
                         g.iter().enumerate().filter(|(c, _)| *c != top).map(|(_, v)| *v).fold(0.0f64, f64::max)
                     };
@@ -164,7 +162,7 @@ fn main() {
                         second(plain, pp),
                         plain[mp],
                         masked[mp],
-                        second(&masked, mp),
+                        second(masked, mp),
                         masked[pp],
                         agree(0..nets.len(), pp),
                         agree(nets.len()..bs.len(), mp),

@@ -290,26 +290,30 @@ impl FrontEnd {
                 (Some(plain), true) => plain,
                 _ => &self.patches,
             };
-            let patch_image = match &mut windows {
-                Some((masked, colours)) => {
-                    let size = self.config.patch.size;
-                    mask_surface_windows(masked, colours, mask_config.distance, &anchors, size);
-                    &*masked
-                }
-                None => image,
+            let size = self.config.patch.size;
+            // The kernel's windows masked into a frame copy, then its patches cropped (from
+            // the copy or the frame) and turned for segment endpoints when it asks.
+            let mask_windows = |copy: &mut (RgbImage, &SurfaceColours)| {
+                mask_surface_windows(&mut copy.0, copy.1, mask_config.distance, &anchors, size);
             };
-            let mut patches = extractor.extract(patch_image, &anchors).data;
-            if settings.oriented_segment_patches {
-                orient_segment_patches(&mut patches, self.config.patch.size, kept.len(), &ends);
-            }
+            let crop = |from: &RgbImage| {
+                let mut patches = extractor.extract(from, &anchors).data;
+                if settings.oriented_segment_patches {
+                    orient_segment_patches(&mut patches, size, kept.len(), &ends);
+                }
+                patches
+            };
+            let patches = match &mut windows {
+                Some(copy) => {
+                    mask_windows(copy);
+                    crop(&copy.0)
+                }
+                None => crop(image),
+            };
             let masked_patches = match (&mut masked_windows, settings.masked_members > 0) {
-                (Some((masked, colours)), true) => {
-                    mask_surface_windows(masked, colours, mask_config.distance, &anchors, self.config.patch.size);
-                    let mut patches = extractor.extract(masked, &anchors).data;
-                    if settings.oriented_segment_patches {
-                        orient_segment_patches(&mut patches, self.config.patch.size, kept.len(), &ends);
-                    }
-                    patches
+                (Some(copy), true) => {
+                    mask_windows(copy);
+                    crop(&copy.0)
                 }
                 _ => Vec::new(),
             };

@@ -187,8 +187,10 @@ pub fn gated_relevance(plain: Vec<f64>, masked: Vec<f64>) -> (Vec<f64>, Half) {
 /// members then masked ones): [`combined_relevance`] of the plain members, gated
 /// ([`gated_relevance`]) against that of the masked ones when there are any (then also the
 /// half that answered).
-pub fn kernel_relevance(settings: &KernelSettings, scores: Vec<Result<Vec<f64>>>) -> Result<(Vec<f64>, Option<Half>)> {
-    let mut scores = scores;
+pub fn kernel_relevance(
+    settings: &KernelSettings,
+    mut scores: Vec<Result<Vec<f64>>>,
+) -> Result<(Vec<f64>, Option<Half>)> {
     let masked = scores.split_off(settings.members.min(scores.len()));
     let plain = combined_relevance(scores)?;
     match masked.is_empty() {
@@ -282,18 +284,12 @@ pub fn new_skill_model(
     };
     let mut model = SkillModel::new(meta, device)?;
     // A masked member starts where its plain twin starts ([`KernelSettings::seed_offset`]).
-    for (i, settings) in skill.kernels.iter().enumerate() {
-        let entry = &model.meta.kernels[i];
+    for ((settings, entry), nets) in skill.kernels.iter().zip(&model.meta.kernels).zip(&mut model.nets) {
         let kind: KernelKind = entry.kind.parse()?;
-        let base = entry.config.clone();
-        let twins = (settings.members..settings.networks())
-            .map(|r| {
-                let seed = base.seed.wrapping_add(settings.seed_offset(r) as u64);
-                KernelNet::new(kind, &ModelConfig { seed, ..base.clone() }, device)
-            })
-            .collect::<vgs_model::Result<Vec<_>>>()?;
-        model.nets[i].truncate(settings.members);
-        model.nets[i].extend(twins);
+        for (r, net) in nets.iter_mut().enumerate().skip(settings.members) {
+            let seed = entry.config.seed.wrapping_add(settings.seed_offset(r) as u64);
+            *net = KernelNet::new(kind, &ModelConfig { seed, ..entry.config.clone() }, device)?;
+        }
     }
     Ok(model)
 }

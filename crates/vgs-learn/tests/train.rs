@@ -182,10 +182,7 @@ fn ensemble_members_are_the_single_runs_of_consecutive_seeds() {
     assert_eq!(full.kernels.iter().map(|k| (k.name.as_str(), k.member)).collect::<Vec<_>>(), [("p2p", 0), ("p2p", 1)]);
     assert_eq!(full.model.nets[0].len(), 2);
     for r in 0..2u64 {
-        let mut single = config.clone();
-        single.seed += r;
-        single.model.seed += r;
-        let alone = train(&skill(), &front, demo, &single, TrainOptions::default()).unwrap();
+        let alone = train(&skill(), &front, demo, &seeded(&config, r), TrainOptions::default()).unwrap();
         assert_eq!(net_weights(&alone.model.nets[0][0]), net_weights(&full.model.nets[0][r as usize]), "member {r}");
     }
     assert_ne!(net_weights(&full.model.nets[0][0]), net_weights(&full.model.nets[0][1]));
@@ -239,8 +236,7 @@ fn masked_members_are_surface_masked_runs_gated_against_the_plain_ones() {
     let front = FrontEndConfig::default();
     let mut gated = skill();
     gated.kernels[0].masked_members = 2;
-    let mut fe = FrontEnd::new(&front, &gated).unwrap();
-    let demo = &Demo::from_images(video.images.clone(), &mut fe, &mut |_| {}).unwrap();
+    let demo = &demo_for(&front, &gated);
     let frame = &demo.frames[5][0];
     assert_eq!(frame.masked_patches.len(), frame.patches.len());
     assert_ne!(frame.masked_patches, frame.patches, "the table's colours are masked");
@@ -258,10 +254,7 @@ fn masked_members_are_surface_masked_runs_gated_against_the_plain_ones() {
     let masked_demo = demo_for(&masked_front, &skill());
     assert_eq!(masked_demo.frames[5][0].patches, frame.masked_patches, "the same masking rule");
     for j in 0..2u64 {
-        let mut single = config.clone();
-        single.seed += j;
-        single.model.seed += j;
-        let run = train(&skill(), &masked_front, &masked_demo, &single, TrainOptions::default()).unwrap();
+        let run = train(&skill(), &masked_front, &masked_demo, &seeded(&config, j), TrainOptions::default()).unwrap();
         let member = 1 + j as usize;
         assert_eq!(net_weights(&run.model.nets[0][0]), net_weights(&full.model.nets[0][member]), "masked {j}");
     }
@@ -306,6 +299,15 @@ fn masked_members_are_surface_masked_runs_gated_against_the_plain_ones() {
     assert_eq!(loaded.infer(&video.images[0]).unwrap()[0].top[0].candidate, direct[0].top[0].candidate);
 }
 
+/// `config` for the run whose weights and mini-batches are drawn from `seed + offset`.
+fn seeded(config: &TrainConfig, offset: u64) -> TrainConfig {
+    let mut single = config.clone();
+    single.seed += offset;
+    single.model.seed += offset;
+    single
+}
+
+/// The small demo's video through a front end of `front` for `skill`.
 fn demo_for(front: &FrontEndConfig, skill: &Skill) -> Demo {
     let (video, _) = demo();
     let mut fe = FrontEnd::new(front, skill).unwrap();
@@ -317,7 +319,6 @@ fn demo_for(front: &FrontEndConfig, skill: &Skill) -> Demo {
 /// (its last checkpoint at the start of kernel 1) resumes to the same model.
 #[test]
 fn a_kernel_after_an_ensemble_trains_as_it_would_alone() {
-    let (video, _) = demo();
     let front = FrontEndConfig::default();
     let two = |members: usize| {
         let mut skill = skill();
@@ -328,8 +329,7 @@ fn a_kernel_after_an_ensemble_trains_as_it_would_alone() {
         skill.kernels.push(second);
         skill
     };
-    let mut fe = FrontEnd::new(&front, &two(1)).unwrap();
-    let demo = &Demo::from_images(video.images.clone(), &mut fe, &mut |_| {}).unwrap();
+    let demo = &demo_for(&front, &two(1));
     let config = TrainConfig { snapshots: vec![], iterations: 2, ..config() };
     let ensemble = train(&two(2), &front, demo, &config, TrainOptions::default()).unwrap();
     let single = train(&two(1), &front, demo, &config, TrainOptions::default()).unwrap();
@@ -391,8 +391,7 @@ fn a_loaded_model_keeps_its_patch_standardisation() {
     let (video, _) = demo();
     let front = FrontEndConfig::default();
     assert!(front.patch.standardise, "the default since session 9");
-    let mut fe = FrontEnd::new(&front, &skill()).unwrap();
-    let demo = Demo::from_images(video.images.clone(), &mut fe, &mut |_| {}).unwrap();
+    let demo = demo_for(&front, &skill());
     let config = TrainConfig { iterations: 2, checkpoint_every: 0, snapshots: vec![], ..config() };
     let out = train(&skill(), &front, &demo, &config, TrainOptions::default()).unwrap();
     let dir = tempfile::tempdir().unwrap();
