@@ -149,6 +149,8 @@ fn learn_and_infer(args: &DemoArgs) -> Result<()> {
             no_cover_reanchor: false,
             plain_patches: false,
             surface_mask: false,
+            colour: false,
+            colour_tracking: false,
             members: None,
             masked_members: None,
         })?;

@@ -16,6 +16,10 @@ pub struct FeaturesArgs {
     /// Also detect line segments (for the line-to-line kernel).
     #[arg(long)]
     lines: bool,
+    /// Detect keypoints on colour (luma and the two opponent-colour channels), which also
+    /// finds corners between surfaces of one brightness and different hue (`DetectorConfig::colour`).
+    #[arg(long)]
+    colour: bool,
     /// Use every k-th frame.
     #[arg(long, default_value_t = 1)]
     stride: usize,
@@ -36,6 +40,7 @@ pub fn run(args: FeaturesArgs) -> Result<()> {
     }
     let mut config = FeaturesConfig::default();
     config.detector.max_keypoints = args.n;
+    config.detector.colour = args.colour;
     config.source.stride = args.stride;
     config.source.resize = args.resize.as_deref().map(vgs_sim::spec::parse_size).transpose()?;
     if !args.lines {

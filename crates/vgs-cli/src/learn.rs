@@ -55,6 +55,16 @@ pub struct LearnArgs {
     /// scenes (vgs-learn docs, session 12).
     #[arg(long)]
     pub(crate) surface_mask: bool,
+    /// Detect keypoints on colour: FAST and Harris on the luma and the two opponent-colour
+    /// channels (`DetectorConfig::colour`), so corners between surfaces of one brightness and
+    /// different hue are found too. Default: the skill's (`colour` in a skill TOML). Stored
+    /// in the model, so `vgs infer` detects the same way.
+    #[arg(long)]
+    pub(crate) colour: bool,
+    /// The trainer's KLT follows points on the luma and the opponent-colour channels
+    /// (`FrontEndConfig::colour_tracking`; training only, ≈ 1.8× the tracks' time).
+    #[arg(long)]
+    pub(crate) colour_tracking: bool,
     /// Networks trained per kernel, an ensemble whose scores inference averages (member r
     /// is the network `--seed S+r` trains alone; time grows with the count). Default: the
     /// skill's (`members` in a skill TOML; built-ins: 4 for Insertion's p2p, 1 otherwise).
@@ -89,6 +99,8 @@ pub fn run(args: LearnArgs) -> Result<()> {
     skill.validate()?;
     let mut front_config = FrontEndConfig::default();
     front_config.patch.standardise = !args.plain_patches;
+    front_config.detector.colour = args.colour || skill.colour;
+    front_config.colour_tracking = args.colour_tracking;
     if args.surface_mask {
         front_config.surface_mask = vgs_learn::mask::SurfaceMask::on();
     }

@@ -127,18 +127,22 @@ fn learn_then_infer_write_a_model_and_per_frame_errors() {
     refused(&["infer", "/nonexistent/model", d, "--out", o], "nonexistent");
     refused(&["learn", d, "--skill", "juggling", "--out", m], "juggling");
     assert_eq!(meta["front_end"]["patch"]["standardise"], true);
+    assert_eq!(meta["front_end"]["detector"]["colour"], false);
     assert_eq!(meta["training"]["objective"]["credit_fit"], true);
     assert_eq!(meta["training"]["objective"]["cover_reanchor_px"], 0.5);
 
-    // Without the session-9 and -10 defaults: stored in the model, and inference runs with them.
+    // Without the session-9 and -10 defaults, and on colour: stored in the model, and
+    // inference runs with them.
     let plain = dir.path().join("plain");
     let pm = plain.to_str().unwrap();
     let args = ["learn", d, "--skill", "sorting", "--out", pm, "--iterations", "2", "--no-credit-fit"];
-    let res = vgs(&[&args[..], &["--plain-patches", "--no-cover-reanchor"]].concat());
+    let res = vgs(&[&args[..], &["--plain-patches", "--no-cover-reanchor", "--colour", "--colour-tracking"]].concat());
     assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
     let meta: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(plain.with_extension("json")).unwrap()).unwrap();
     assert_eq!(meta["front_end"]["patch"]["standardise"], false);
+    assert_eq!(meta["front_end"]["detector"]["colour"], true);
+    assert_eq!(meta["front_end"]["colour_tracking"], true);
     assert_eq!(meta["training"]["objective"]["credit_fit"], false);
     assert_eq!(meta["training"]["objective"]["cover_reanchor_px"], 0.0);
     let res = vgs(&["infer", pm, d, "--out", dir.path().join("plain_out").to_str().unwrap()]);

@@ -36,7 +36,11 @@ fn main() {
             k.masked_members = m.trim().parse().unwrap();
         }
     }
-    let front_config = common::front_end_from_knobs();
+    let mut front_config = common::front_end_from_knobs();
+    // The skill's colour detection unless COLOUR says otherwise.
+    if std::env::var("COLOUR").is_err() {
+        front_config.detector.colour = skill.colour;
+    }
     let t0 = Instant::now();
     let demo_seed: u64 = std::env::var("DEMO").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
     let demo_video = common::render(task, Setting::Default, demo_seed, 150, 640, 480);

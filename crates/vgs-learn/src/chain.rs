@@ -354,8 +354,24 @@ pub fn chained_norms(
     config: &KltConfig,
     rules: &TrackRules,
 ) -> Vec<TrackedNorms> {
+    chained_norms_on(kind, frames, grays, &[], transitions, config, rules)
+}
+
+/// [`chained_norms`], KLT following the points on colour where `opponent[t]` holds frame
+/// `t`'s opponent-colour channels ([`crate::motion::tracking_pyramid`]); the cover check
+/// compares grey windows either way.
+pub fn chained_norms_on(
+    kind: KernelKind,
+    frames: &[&KernelFrame],
+    grays: &[GrayImage],
+    opponent: &[[GrayImage; 2]],
+    transitions: &[(usize, usize)],
+    config: &KltConfig,
+    rules: &TrackRules,
+) -> Vec<TrackedNorms> {
     let n = frames.len().min(grays.len());
-    let pyramids: Vec<Pyramid> = grays[..n].iter().map(|g| Pyramid::new(g, config.levels)).collect();
+    let pyramids: Vec<Pyramid> =
+        (0..n).map(|t| crate::motion::tracking_pyramid(&grays[t], opponent.get(t), config.levels)).collect();
     let ahead: Vec<usize> = (0..n).collect();
     let behind: Vec<usize> = (0..n).rev().collect();
     let horizon = transitions.iter().map(|&(a, b)| b.saturating_sub(a)).max().unwrap_or(0);

@@ -53,6 +53,15 @@ pub struct FrontEndConfig {
     /// checkpoint written before session 12 has no entry and reads it as off.
     #[serde(default = "SurfaceMask::off")]
     pub surface_mask: SurfaceMask,
+    /// The trainer's KLT follows points on colour: the luma and the two opponent-colour
+    /// channels ([`vgs_vision::klt::Pyramid::colour`]; the demo keeps them,
+    /// [`Demo::opponent`]). Off by default; training only (inference tracks nothing). It
+    /// follows a corner between surfaces of one brightness (Sorting's block on the table) for
+    /// about 70 frames where grey KLT loses it within 16; Sorting's training took 195 s with
+    /// it against 111 s without (two runs sharing the two cores). Not a default: it lifted
+    /// Sorting on one weights seed of three (crate docs, session 15). A model file written
+    /// before it reads it as off.
+    pub colour_tracking: bool,
 }
 
 impl Default for FrontEndConfig {
@@ -63,6 +72,7 @@ impl Default for FrontEndConfig {
             lines: LineConfig::default(),
             ellipses: EllipseConfig::default(),
             surface_mask: SurfaceMask::default(),
+            colour_tracking: false,
         }
     }
 }
@@ -392,6 +402,11 @@ pub struct Demo {
     /// The grey (BT.601 luma) frames, kept for the trainer's tracked error changes
     /// ([`crate::motion`]): 0.3 MB per 640×480 frame.
     pub grays: Vec<GrayImage>,
+    /// The opponent-colour channels of every frame ([`vgs_vision::gray::to_opponent`]),
+    /// kept when the front end tracks on colour ([`FrontEndConfig::colour_tracking`]): the
+    /// trainer's KLT then follows points on colour ([`crate::motion::tracking_pyramid`]).
+    /// Empty otherwise; 0.6 MB per 640×480 frame.
+    pub opponent: Vec<[GrayImage; 2]>,
     /// The dominant colours of the first frame (the table, the wall), for the training
     /// augmentation's surface randomisation ([`crate::surface`]).
     pub surface: SurfaceColours,
@@ -420,6 +435,9 @@ impl Demo {
         }
         self.frames.push(front.frame(image)?);
         self.grays.push(vgs_vision::gray::to_gray(image));
+        if front.config().colour_tracking {
+            self.opponent.push(vgs_vision::gray::to_opponent(image));
+        }
         self.source_indices.push(index);
         Ok(())
     }

@@ -314,7 +314,7 @@ pub fn skill_of(meta: &ModelMeta) -> Result<(Skill, FrontEndConfig)> {
         .collect::<Result<Vec<_>>>()?;
     let front: FrontEndConfig = serde_json::from_value(meta.front_end.clone())
         .map_err(|e| LearnError::InvalidConfig(format!("front-end settings: {e}")))?;
-    let skill = Skill { name: meta.skill.clone(), kernels };
+    let skill = Skill { name: meta.skill.clone(), kernels, colour: front.detector.colour };
     skill.validate()?;
     Ok((skill, front))
 }

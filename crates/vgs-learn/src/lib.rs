@@ -1189,6 +1189,51 @@
 //!   CPU networks on the fused path: on candle the progress bar's Acc proxy cost ≈ 12 s of
 //!   Sorting's 125 s (116.6 and 119.7 s after, the budget 120 s).
 //!
+//! **Session 15: a colour front end — the block corner found and followed; the signal still
+//! prefers a near miss.** No default changed. (This session's machine, one thread per run, two
+//! runs sharing the two cores; `QUICK=1 --example sorting -- TASK 400`: background 11, 12 /
+//! random-target 21, 22; knobs `COLOUR=1`, [`vgs_vision::DetectorConfig::colour`], and
+//! `COLOURTRACK=1`, [`FrontEndConfig::colour_tracking`].)
+//! - *What it is.* FAST runs on the luma and on the two opponent-colour channels
+//!   ([`vgs_vision::gray::to_opponent`]: red–green, yellow–blue), the union is ranked by the
+//!   Harris response of the structure tensor summed over the three, and the trainer's KLT can
+//!   sum its structure matrix and residual over the same three channels
+//!   ([`vgs_vision::klt::Pyramid::colour`]). Session 13 found Sorting's labelled block corner
+//!   invisible in grey (luma 106 against the wood's 108).
+//! - *The corner, found and followed* (`--example colour_track`: the truth's role points
+//!   tracked from the demo's first frame). Grey KLT loses `block.corner` at frame 16; on
+//!   colour it stays within 5 px of the truth to frame 70 (0.0–4.3 px every 10 frames), then
+//!   drifts when the block meets the tray (77 px by frame 90: its corner is a silhouette
+//!   corner whose background changes). `block.corner.2` / `.4` hold within 2.2 / 8.6 px to
+//!   frame 50 (grey: 10.8–12.8 px by frame 40–60). With colour detection the demo's frames
+//!   hold 14–16 correct candidates on the first frames (grey 10–13).
+//! - *Sorting* (weights seed 0 unless said): colour detection alone 0, 1.3 / 0, 0 %
+//!   (grey, session 13: 0.7, 0.7 / 1.3, 2.0 %); with colour tracking 0, 0 / 1.3, 2.0 % (the
+//!   training 195 s against 111 s); colour detection without the credit fit 0 % on all four,
+//!   at the 12 px closure and at 4 px. **Colour detection and tracking, no credit fit, closure 4 px: 26.0, 1.3 / 27.3,
+//!   22.0 %** (demo hits on frames 120–150 every one; conAcc 0.47–0.93), the first Sorting
+//!   figures above a few percent in fifteen sessions — but weights seed 1 gives 0 % on all
+//!   four and seed 2 0, 1.3 / 0, 0 % (seed 1 with β 0.25: 0 %). Seed 1 selects the near miss of
+//!   session 13 again, the foot of the label's stripe onto the end of the L mark's arm
+//!   (Σ r of the hard selection 6.27 against the truth's 4.94; seed 0's top-1 5.69): the
+//!   truth is now followed, but its tracks still drift on the frames where the block meets
+//!   the tray, so the signal still ranks a near miss above it. With the credit fit (closure
+//!   4 px) 0, 0.7 / 0, 0 %.
+//! - *Rim* (built-in, 1 + 1 gated): colour detection, weights seed 0, 52.0, 50.7 / 57.3,
+//!   76.7 % against grey 52.7, 21.3 / 56.0, 57.3 %; with colour tracking 52.7, 20.7 / 56.0,
+//!   69.3 %. The full protocol at weights seed 1: colour background 42.7, 52.7, 52.0, 0,
+//!   16.7 % (32.8 %), random-target 55.3, 60.7, 52.7, 52.7, 57.3 % (55.7 %); grey 52.7,
+//!   47.3, 56.0, 0, 18.7 % (34.9 %) and 56.0, 73.3, 54.7, 52.0, 58.0 % (58.8 %). Seed 0's
+//!   gain did not hold.
+//! - *Edge* (p2l) with colour detection: 0 % on all four, as on grey.
+//! - *Kept:* the detector and the tracker as options ([`vgs_vision::DetectorConfig::colour`],
+//!   [`FrontEndConfig::colour_tracking`], `vgs learn --colour` / `--colour-tracking`,
+//!   `colour = true` in a skill file, [`skill::Skill::colour`]; `vgs features --colour`),
+//!   tested (a corner between two surfaces of one luma is found only on colour and followed
+//!   only on colour; one channel is the grey tracker exactly), off everywhere by default.
+//!   Their cost (BENCHMARKS.md, session 15): detection ≈ 2.2–2.6× the grey detector's, KLT
+//!   ≈ 3× per point and ≈ 5× for the pyramids.
+//!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
 //! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test

@@ -128,6 +128,28 @@ pub fn tracked_norms(
     transitions: &[(usize, usize)],
     config: &KltConfig,
 ) -> Vec<TrackedNorms> {
+    tracked_norms_on(kind, frames, grays, &[], transitions, config)
+}
+
+/// The KLT pyramid of one frame: of its luma, or of its luma and its opponent-colour channels
+/// when `opponent` holds them (the demo of a colour front end, [`crate::Demo::opponent`]).
+pub fn tracking_pyramid(gray: &GrayImage, opponent: Option<&[GrayImage; 2]>, levels: usize) -> Pyramid {
+    match opponent {
+        Some([red_green, yellow_blue]) => Pyramid::from_channels(&[gray, red_green, yellow_blue], levels),
+        None => Pyramid::new(gray, levels),
+    }
+}
+
+/// [`tracked_norms`], following the points on colour where `opponent[t]` holds frame `t`'s
+/// opponent-colour channels.
+pub fn tracked_norms_on(
+    kind: KernelKind,
+    frames: &[&KernelFrame],
+    grays: &[GrayImage],
+    opponent: &[[GrayImage; 2]],
+    transitions: &[(usize, usize)],
+    config: &KltConfig,
+) -> Vec<TrackedNorms> {
     let lost = |a: usize, b: usize| TrackedNorms {
         forward: vec![f32::NAN; frames[a].len()],
         backward: vec![f32::NAN; frames[b].len()],
@@ -149,7 +171,7 @@ pub fn tracked_norms(
         dropped = dropped.max(a);
         for (t, g) in [(a, ga), (b, gb)] {
             if pyramids[t].is_none() {
-                pyramids[t] = Some(Pyramid::new(g, config.levels));
+                pyramids[t] = Some(tracking_pyramid(g, opponent.get(t), config.levels));
             }
         }
         let (Some(pa), Some(pb)) = (&pyramids[a], &pyramids[b]) else { continue };

@@ -8,6 +8,7 @@
 //!
 //! ```toml
 //! name = "insertion"
+//! colour = false          # detect keypoints on colour too (luma + opponent channels); default false
 //!
 //! [[kernel]]
 //! kind = "p2p"            # p2p | p2l | l2l | p2c (required)
@@ -273,6 +274,13 @@ pub struct Skill {
     pub name: String,
     /// The kernels, in output order.
     pub kernels: Vec<KernelSettings>,
+    /// The skill is learned with keypoints detected on colour
+    /// ([`vgs_vision::DetectorConfig::colour`]: the luma and the two opponent-colour channels);
+    /// `vgs learn` sets it in the front end it stores in the model, so inference detects the
+    /// same way. Default false (`vgs learn --colour` turns it on for any skill); a model reads
+    /// it back from its front end.
+    #[serde(default)]
+    pub colour: bool,
 }
 
 /// The built-in skill names.
@@ -281,7 +289,7 @@ pub const BUILTIN_SKILLS: [&str; 6] = ["sorting", "insertion", "folding", "screw
 impl Skill {
     /// A skill of one kernel with the kind's defaults.
     pub fn single(name: &str, kind: KernelKind) -> Self {
-        Self { name: name.into(), kernels: vec![KernelSettings::for_kind(kind)] }
+        Self { name: name.into(), kernels: vec![KernelSettings::for_kind(kind)], colour: false }
     }
 
     /// One of [`BUILTIN_SKILLS`]; `None` for another name.
@@ -301,6 +309,7 @@ impl Skill {
                         ..KernelSettings::for_kind(KernelKind::L2l)
                     },
                 ],
+                colour: false,
             },
             "edge" => Self::single(name, KernelKind::P2l),
             "rim" => Self {
@@ -309,6 +318,7 @@ impl Skill {
                     masked_members: RIM_MASKED_MEMBERS,
                     ..KernelSettings::for_kind(KernelKind::P2c)
                 }],
+                colour: false,
             },
             _ => return None,
         })
@@ -356,7 +366,7 @@ impl Skill {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
-        let skill = Self { name: file.name, kernels };
+        let skill = Self { name: file.name, kernels, colour: file.colour.unwrap_or(false) };
         skill.validate().map_err(|e| bad(e.to_string()))?;
         Ok(skill)
     }
@@ -412,6 +422,7 @@ impl Skill {
 #[serde(deny_unknown_fields)]
 struct SkillFile {
     name: String,
+    colour: Option<bool>,
     #[serde(default)]
     kernel: Vec<KernelFile>,
 }
@@ -529,6 +540,13 @@ mod tests {
         assert_eq!((skill.kernels[0].members, skill.kernels[1].members), (3, 1));
         assert_eq!((skill.kernels[0].masked_members, skill.kernels[1].masked_members), (2, 0));
         assert_eq!(skill.kernels[0].networks(), 5);
+        // `colour` is off unless the file asks; a skill without it (an older JSON) reads false.
+        assert!(!skill.colour);
+        let coloured = Skill::from_toml(&format!("colour = true\n{text}"), Path::new("x.toml")).unwrap();
+        assert!(coloured.colour && coloured.kernels == skill.kernels);
+        let json = serde_json::to_string(&coloured).unwrap().replace(",\"colour\":true", "");
+        assert_eq!(serde_json::from_str::<Skill>(&json).unwrap(), skill);
+        assert!(BUILTIN_SKILLS.iter().all(|name| Skill::builtin(name).is_some_and(|s| !s.colour)));
         // Settings JSON of a model file written before masked members reads none.
         let mut older = serde_json::to_value(&skill.kernels[0]).unwrap();
         older.as_object_mut().unwrap().remove("masked_members");

@@ -710,10 +710,16 @@ fn tracked_changes(
     }
     let klt = vgs_vision::KltConfig::default();
     let norms = match form {
-        RewardForm::Chained => {
-            crate::chain::chained_norms(kind, frames, &demo.grays, pairs, &klt, &config.track_rules())
-        }
-        _ => crate::motion::tracked_norms(kind, frames, &demo.grays, pairs, &klt),
+        RewardForm::Chained => crate::chain::chained_norms_on(
+            kind,
+            frames,
+            &demo.grays,
+            &demo.opponent,
+            pairs,
+            &klt,
+            &config.track_rules(),
+        ),
+        _ => crate::motion::tracked_norms_on(kind, frames, &demo.grays, &demo.opponent, pairs, &klt),
     };
     Ok(pairs
         .iter()

@@ -27,6 +27,7 @@ fn every_kind() -> Skill {
             kernel(KernelKind::L2l, 12),
             kernel(KernelKind::P2c, 8),
         ],
+        colour: false,
     }
 }
 

@@ -39,6 +39,10 @@ fn keypoints_and_patches(c: &mut Criterion) {
     group.bench_function("luma", |b| b.iter(|| to_gray(black_box(&frame))));
     let mut detector = KeypointDetector::new(DetectorConfig::default()).unwrap();
     group.bench_function("detect N=60 (from luma)", |b| b.iter(|| detector.detect_gray(black_box(&gray))));
+    let mut colour = KeypointDetector::new(DetectorConfig { colour: true, ..DetectorConfig::default() }).unwrap();
+    group.bench_function("detect N=60 on colour (luma + opponent channels, from RGB)", |b| {
+        b.iter(|| colour.detect(black_box(&frame)))
+    });
     let keypoints = detector.detect_gray(&gray);
     let mut batch = Default::default();
     group.bench_function("patches N=60", |b| {
@@ -87,6 +91,21 @@ fn baselines_and_lines(c: &mut Criterion) {
             let (a, b2) = (Pyramid::new(&first, 3), Pyramid::new(&next, 3));
             track_points(&a, &b2, black_box(&points), &config)
         })
+    });
+    let (first_rgb, next_rgb) = (texture.render(640, 480, (0.0, 0.0)), texture.render(640, 480, (3.3, -2.1)));
+    group.bench_function("KLT 20 points on colour (incl. pyramids from RGB)", |b| {
+        b.iter(|| {
+            let (a, b2) = (Pyramid::colour(&first_rgb, 3), Pyramid::colour(&next_rgb, 3));
+            track_points(&a, &b2, black_box(&points), &config)
+        })
+    });
+    let (a, b2) = (Pyramid::new(&first, 3), Pyramid::new(&next, 3));
+    group.bench_function("KLT 20 points (pyramids built)", |b| {
+        b.iter(|| track_points(&a, &b2, black_box(&points), &config))
+    });
+    let (a, b2) = (Pyramid::colour(&first_rgb, 3), Pyramid::colour(&next_rgb, 3));
+    group.bench_function("KLT 20 points on colour (pyramids built)", |b| {
+        b.iter(|| track_points(&a, &b2, black_box(&points), &config))
     });
     group.finish();
 }

@@ -20,6 +20,26 @@ pub fn to_gray(rgb: &RgbImage) -> GrayImage {
     GrayImage::from_raw(width, height, gray).unwrap_or_else(|| GrayImage::new(width, height))
 }
 
+/// The two opponent-colour channels of an RGB image, each offset to mid-grey and scaled into
+/// `u8`: red–green `O1 = (R − G) / 2 + 128` and yellow–blue `O2 = (R + G − 2B) / 4 + 128`
+/// (rounded, clamped to 0–255).
+///
+/// With the luma they span RGB, so together they see every colour edge; alone they see the
+/// edges luma misses, two surfaces of the same brightness and different hue (a shaded label
+/// against wood: luma 106 against 108, `O2` 128 against 158). The colour keypoint detector
+/// ([`crate::DetectorConfig::colour`]) runs FAST on all three and sums their structure tensors.
+pub fn to_opponent(rgb: &RgbImage) -> [GrayImage; 2] {
+    let (width, height) = rgb.dimensions();
+    let pixels = rgb.as_raw().chunks_exact(3);
+    let red_green: Vec<u8> =
+        pixels.clone().map(|px| ((px[0] as i32 - px[1] as i32 + 257) >> 1).clamp(0, 255) as u8).collect();
+    let yellow_blue: Vec<u8> =
+        pixels.map(|px| ((px[0] as i32 + px[1] as i32 - 2 * px[2] as i32 + 514) >> 2).clamp(0, 255) as u8).collect();
+    // Each buffer has exactly width × height bytes, so `from_raw` cannot fail.
+    let image = |raw: Vec<u8>| GrayImage::from_raw(width, height, raw).unwrap_or_else(|| GrayImage::new(width, height));
+    [image(red_green), image(yellow_blue)]
+}
+
 /// Sobel gradients of a grey image, row-major, same size as the image.
 #[derive(Debug, Clone, Default)]
 pub struct Gradients {
@@ -91,6 +111,18 @@ mod tests {
         rgb.put_pixel(3, 0, image::Rgb([200, 200, 200]));
         let gray = to_gray(&rgb);
         assert_eq!(gray.as_raw(), &vec![77, 149, 29, 200]);
+    }
+
+    #[test]
+    fn opponent_channels_of_primaries_and_grey() {
+        let mut rgb = RgbImage::new(4, 1);
+        rgb.put_pixel(0, 0, image::Rgb([255, 0, 0]));
+        rgb.put_pixel(1, 0, image::Rgb([0, 255, 0]));
+        rgb.put_pixel(2, 0, image::Rgb([0, 0, 255]));
+        rgb.put_pixel(3, 0, image::Rgb([200, 200, 200]));
+        let [red_green, yellow_blue] = to_opponent(&rgb);
+        assert_eq!(red_green.as_raw(), &vec![255, 1, 128, 128]);
+        assert_eq!(yellow_blue.as_raw(), &vec![192, 192, 1, 128]);
     }
 
     #[test]

@@ -9,8 +9,12 @@
 //! the next finer level.
 //!
 //! Decisions:
-//! - intensities are luma on a [0, 1] scale; pyramids are built with the 4-tap binomial filter
-//!   `[1 3 3 1] / 8` centred between the two pixels that merge, so that a coordinate halves
+//! - intensities are luma on a [0, 1] scale, or luma and the two opponent-colour channels
+//!   ([`Pyramid::colour`]): then `G`, the Gauss–Newton right-hand side and the residual are
+//!   sums over the channels (the residual a mean per window pixel and channel, the eigenvalue
+//!   test per window pixel), so points on edges between surfaces of equal brightness and
+//!   different hue can be followed; one channel is the grey tracker exactly;
+//! - pyramids are built with the 4-tap binomial filter `[1 3 3 1] / 8` centred between the two pixels that merge, so that a coordinate halves
 //!   exactly from one level to the next under the pixel-centre convention (`(i + 0.5)`);
 //! - a point is **lost** when its new position leaves the image, when the finest-level `G` is
 //!   near singular (smallest eigenvalue per window pixel below [`KltConfig::min_eigenvalue`]:
@@ -196,22 +200,44 @@ impl Plane {
     }
 }
 
-/// An image pyramid, finest level first.
+/// An image pyramid, finest level first: one plane per channel at every level (the luma, or
+/// the luma and the two opponent-colour channels, [`Pyramid::colour`]).
 #[derive(Debug, Clone)]
 pub struct Pyramid {
-    levels: Vec<Plane>,
+    levels: Vec<Vec<Plane>>,
 }
 
 impl Pyramid {
     /// Builds `levels` levels (at least 1) from a grey image.
     pub fn new(gray: &GrayImage, levels: usize) -> Self {
-        let mut planes = vec![Plane::from_gray(gray)];
+        Self::from_channels(&[gray], levels)
+    }
+
+    /// Builds `levels` levels of the luma and the two opponent-colour channels of a frame
+    /// ([`crate::gray::to_opponent`]). Tracking on it sums the structure matrices and the
+    /// residuals of the three channels, so a window whose parts differ only in hue (a shaded
+    /// label against wood of the same luma) still has texture to follow.
+    pub fn colour(rgb: &RgbImage, levels: usize) -> Self {
+        let [red_green, yellow_blue] = crate::gray::to_opponent(rgb);
+        Self::from_channels(&[&to_gray(rgb), &red_green, &yellow_blue], levels)
+    }
+
+    /// Builds `levels` levels from channels of one size (a channel of another size than the
+    /// first is left out; no channel gives an empty 0×0 pyramid that loses every point).
+    pub fn from_channels(channels: &[&GrayImage], levels: usize) -> Self {
+        let size = channels.first().map(|c| c.dimensions());
+        let finest: Vec<Plane> =
+            channels.iter().filter(|c| Some(c.dimensions()) == size).map(|c| Plane::from_gray(c)).collect();
+        if finest.is_empty() {
+            return Pyramid { levels: vec![vec![Plane { width: 0, height: 0, values: Vec::new() }]] };
+        }
+        let mut planes = vec![finest];
         while planes.len() < levels.max(1) {
             let Some(last) = planes.last() else { break };
-            if last.width < 2 || last.height < 2 {
+            if last[0].width < 2 || last[0].height < 2 {
                 break;
             }
-            let next = last.half();
+            let next = last.iter().map(Plane::half).collect();
             planes.push(next);
         }
         Pyramid { levels: planes }
@@ -222,9 +248,14 @@ impl Pyramid {
         self.levels.len()
     }
 
+    /// Number of channels (1 for a grey pyramid, 3 for [`Pyramid::colour`]).
+    pub fn channel_count(&self) -> usize {
+        self.levels[0].len()
+    }
+
     /// `(width, height)` of the finest level.
     pub fn size(&self) -> (usize, usize) {
-        (self.levels[0].width, self.levels[0].height)
+        (self.levels[0][0].width, self.levels[0][0].height)
     }
 }
 
@@ -244,31 +275,38 @@ fn lost(x: f32, y: f32, reason: LossReason) -> TrackedPoint {
 
 fn track_one(previous: &Pyramid, next: &Pyramid, x: f32, y: f32, config: &KltConfig) -> TrackedPoint {
     let levels = previous.levels.len().min(next.levels.len());
+    let channels = previous.channel_count().min(next.channel_count());
     let (width, height) = previous.size();
     let inside = |px: f32, py: f32| px >= 0.0 && py >= 0.0 && px < width as f32 && py < height as f32;
-    if !x.is_finite() || !y.is_finite() || !inside(x, y) {
+    if !x.is_finite() || !y.is_finite() || !inside(x, y) || channels == 0 {
         return lost(x, y, LossReason::LeftImage);
     }
     let radius = config.window_radius as i64;
     let window_pixels = ((2 * radius + 1) * (2 * radius + 1)) as f32;
+    // Per pixel of the window and per channel: the structure matrix and the residual are
+    // sums over the channels; the thresholds stay per window pixel (and, for the residual,
+    // per channel), so one channel gives the grey tracker exactly.
+    let samples = window_pixels * channels as f32;
     let (mut guess_x, mut guess_y) = (0.0f32, 0.0f32);
     for level in (0..levels).rev() {
         let scale = 0.5f32.powi(level as i32);
         let (ux, uy) = (x * scale, y * scale);
-        let (image_i, image_j) = (&previous.levels[level], &next.levels[level]);
-        // Window of the previous frame: values and gradients.
-        let mut window = Vec::with_capacity(window_pixels as usize);
+        let (planes_i, planes_j) = (&previous.levels[level][..channels], &next.levels[level][..channels]);
+        // Window of the previous frame: values and gradients, channel by channel.
+        let mut window = Vec::with_capacity(samples as usize);
         let (mut gxx, mut gxy, mut gyy) = (0.0f32, 0.0f32, 0.0f32);
-        for dy in -radius..=radius {
-            for dx in -radius..=radius {
-                let (sx, sy) = (ux + dx as f32, uy + dy as f32);
-                let value = image_i.sample(sx, sy);
-                let ix = 0.5 * (image_i.sample(sx + 1.0, sy) - image_i.sample(sx - 1.0, sy));
-                let iy = 0.5 * (image_i.sample(sx, sy + 1.0) - image_i.sample(sx, sy - 1.0));
-                gxx += ix * ix;
-                gxy += ix * iy;
-                gyy += iy * iy;
-                window.push((dx as f32, dy as f32, value, ix, iy));
+        for (channel, image_i) in planes_i.iter().enumerate() {
+            for dy in -radius..=radius {
+                for dx in -radius..=radius {
+                    let (sx, sy) = (ux + dx as f32, uy + dy as f32);
+                    let value = image_i.sample(sx, sy);
+                    let ix = 0.5 * (image_i.sample(sx + 1.0, sy) - image_i.sample(sx - 1.0, sy));
+                    let iy = 0.5 * (image_i.sample(sx, sy + 1.0) - image_i.sample(sx, sy - 1.0));
+                    gxx += ix * ix;
+                    gxy += ix * iy;
+                    gyy += iy * iy;
+                    window.push((channel as u32, dx as f32, dy as f32, value, ix, iy));
+                }
             }
         }
         let determinant = gxx * gyy - gxy * gxy;
@@ -284,8 +322,8 @@ fn track_one(previous: &Pyramid, next: &Pyramid, x: f32, y: f32, config: &KltCon
         let (mut vx, mut vy) = (0.0f32, 0.0f32);
         for _ in 0..config.max_iterations {
             let (mut bx, mut by) = (0.0f32, 0.0f32);
-            for &(dx, dy, value, ix, iy) in &window {
-                let moved = image_j.sample(ux + guess_x + vx + dx, uy + guess_y + vy + dy);
+            for &(channel, dx, dy, value, ix, iy) in &window {
+                let moved = planes_j[channel as usize].sample(ux + guess_x + vx + dx, uy + guess_y + vy + dy);
                 let difference = value - moved;
                 bx += difference * ix;
                 by += difference * iy;
@@ -314,9 +352,11 @@ fn track_one(previous: &Pyramid, next: &Pyramid, x: f32, y: f32, config: &KltCon
             }
             let residual = window
                 .iter()
-                .map(|&(dx, dy, value, _, _)| (value - image_j.sample(new_x + dx, new_y + dy)).abs())
+                .map(|&(channel, dx, dy, value, _, _)| {
+                    (value - planes_j[channel as usize].sample(new_x + dx, new_y + dy)).abs()
+                })
                 .sum::<f32>()
-                / window_pixels;
+                / samples;
             if residual > config.max_residual {
                 return lost(x, y, LossReason::ResidualTooLarge);
             }

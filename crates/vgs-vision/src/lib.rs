@@ -9,7 +9,7 @@
 //! | module | what it holds |
 //! |---|---|
 //! | [`source`] | [`FrameSource`]: one iterator over image directories, animated GIFs and videos (ffmpeg), with stride and resize; [`VideoWriter`] encodes MP4 |
-//! | [`keypoints`] | FAST-9 corners ranked by Harris, radius NMS, top-N, sub-pixel refinement ([`KeypointDetector`]) |
+//! | [`keypoints`] | FAST-9 corners ranked by Harris, radius NMS, top-N, sub-pixel refinement ([`KeypointDetector`]); on luma, or on luma and the opponent-colour channels ([`DetectorConfig::colour`]) |
 //! | [`patches`] | S×S RGB patches around keypoints, normalised, in one `[N, 3, S, S]` `f32` buffer ([`PatchBatch`]) |
 //! | [`lines`] | LSD-style line segments (region growing + rectangle fit) for the l2l kernel ([`LineDetector`]) |
 //! | [`ellipses`] | ellipses from edge contours (RANSAC on five-point conics, perimeter coverage) for the p2c kernel ([`EllipseDetector`]) |
@@ -17,7 +17,7 @@
 //! | [`klt`] | Baseline1's pyramidal Lucas–Kanade tracker ([`KltTracker`]) |
 //! | [`overlay`] | drawing points, ranked associations, segments and 5×7-font labels; atomic PNG / GIF writers |
 //! | [`features`](mod@features) | [`features()`]: per-frame keypoints + lines to `keypoints.jsonl` and `overlay.gif` |
-//! | [`gray`] | BT.601 luma and Sobel gradients shared by the modules above |
+//! | [`gray`] | BT.601 luma, the opponent-colour channels and Sobel gradients shared by the modules above |
 //! | [`atomic`] | temp-file-then-rename writing used for every output file |
 //! | [`error`] | [`VisionError`], the crate's only error type |
 //!

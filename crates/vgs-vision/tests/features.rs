@@ -65,3 +65,22 @@ fn lines_and_overlay_can_be_switched_off_and_bad_input_fails_cleanly() {
     assert!(error.to_string().contains("1.png"), "{error}");
     assert_eq!(std::fs::read_dir(&out).unwrap().count(), 0);
 }
+
+#[test]
+fn the_colour_detector_setting_reaches_the_features_output() {
+    // A label-grey square on wood of the same luma: only its hue tells it apart.
+    let input = scratch_dir("features-colour");
+    let square = image::RgbImage::from_fn(160, 120, |x, y| match (40..110).contains(&x) && (30..90).contains(&y) {
+        true => image::Rgb([112, 104, 108]),
+        false => image::Rgb([142, 100, 60]),
+    });
+    square.save(input.join("0.png")).unwrap();
+    let mut counts = Vec::new();
+    for colour in [false, true] {
+        let mut config = FeaturesConfig { lines: None, overlay: None, ..FeaturesConfig::default() };
+        config.detector.colour = colour;
+        let out = scratch_dir(&format!("features-colour-{colour}"));
+        counts.push(features(&input, &config, &out, |_| {}).unwrap().keypoints);
+    }
+    assert_eq!(counts, vec![0, 4]);
+}

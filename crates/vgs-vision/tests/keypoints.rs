@@ -31,6 +31,52 @@ fn finds_the_four_corners_of_a_white_rectangle_within_1_5_px() {
     }
 }
 
+/// A label-grey square on wood of the same luma (Sorting's block face against the table: luma
+/// 107 against 108), so only its hue differs. Corners at pixel edges, as `white_rectangle`.
+fn same_luma_square() -> (RgbImage, [(f32, f32); 4]) {
+    let image = RgbImage::from_fn(160, 120, |x, y| match (40..110).contains(&x) && (30..90).contains(&y) {
+        true => Rgb([112, 104, 108]),
+        false => Rgb([142, 100, 60]),
+    });
+    (image, [(40.0, 30.0), (110.0, 30.0), (40.0, 90.0), (110.0, 90.0)])
+}
+
+#[test]
+fn the_colour_detector_finds_corners_that_luma_cannot_see() {
+    let (image, corners) = same_luma_square();
+    let luma = KeypointDetector::new(DetectorConfig::default()).unwrap().detect(&image);
+    assert!(luma.is_empty(), "luma detector fired: {luma:?}");
+    let config = DetectorConfig { colour: true, ..DetectorConfig::default() };
+    let mut detector = KeypointDetector::new(config).unwrap();
+    let colour = detector.detect(&image);
+    assert_eq!(colour.len(), 4, "{colour:?}");
+    for (cx, cy) in corners {
+        let nearest = colour.iter().map(|k| (k.x - cx).hypot(k.y - cy)).fold(f32::INFINITY, f32::min);
+        assert!(nearest <= 1.5, "corner ({cx}, {cy}): nearest keypoint {nearest} px");
+    }
+    // A grey image has no colour: detect_gray is the luma detector whatever the setting.
+    let gray = vgs_vision::gray::to_gray(&image);
+    assert!(detector.detect_gray(&gray).is_empty());
+}
+
+#[test]
+fn the_colour_detector_keeps_luma_corners_and_is_deterministic() {
+    let (image, corners) = white_rectangle();
+    let config = DetectorConfig { colour: true, ..DetectorConfig::default() };
+    let keypoints = KeypointDetector::new(config.clone()).unwrap().detect(&image);
+    assert_eq!(keypoints.len(), 4, "{keypoints:?}");
+    for (cx, cy) in corners {
+        let nearest = keypoints.iter().map(|k| (k.x - cx).hypot(k.y - cy)).fold(f32::INFINITY, f32::min);
+        assert!(nearest <= 1.5, "corner ({cx}, {cy}): nearest keypoint {nearest} px");
+    }
+    let cluttered = common::cluttered_frame(640, 480, 11);
+    let mut detector = KeypointDetector::new(config).unwrap();
+    let first = detector.detect(&cluttered);
+    assert_eq!(first.len(), 60);
+    assert!(first.windows(2).all(|w| w[0].score >= w[1].score));
+    assert_eq!(first, detector.detect(&cluttered));
+}
+
 #[test]
 fn nms_leaves_no_two_keypoints_closer_than_the_radius() {
     let image = common::cluttered_frame(640, 480, 7);

@@ -103,3 +103,36 @@ fn appearance_change_is_a_loss_and_wrong_frame_size_an_error() {
     assert!(!empty.track(&RgbImage::new(0, 0)).unwrap()[0].is_tracked());
     assert!(KltTracker::new(KltConfig { levels: 0, ..KltConfig::default() }, &first, &[]).is_err());
 }
+
+/// A smooth texture whose colours vary only along a direction of constant luma (BT.601:
+/// 77·1 − 150·0.3 − 29·1.1 ≈ 0), shifted by `offset`.
+fn same_luma_texture(texture: &SmoothTexture, offset: (f32, f32)) -> RgbImage {
+    RgbImage::from_fn(320, 240, |x, y| {
+        let signal = texture.at(x as f32 + 0.5 - offset.0, y as f32 + 0.5 - offset.1)[0] / 255.0 - 0.5;
+        let channel = |direction: f32| (128.0 + 250.0 * signal * direction).round().clamp(0.0, 255.0) as u8;
+        Rgb([channel(1.0), channel(-0.3), channel(-1.1)])
+    })
+}
+
+#[test]
+fn colour_pyramids_follow_texture_that_luma_cannot_see() {
+    let texture = SmoothTexture::new(44);
+    let (first, second) = (same_luma_texture(&texture, (0.0, 0.0)), same_luma_texture(&texture, (2.4, 1.3)));
+    let points = grid_points();
+    let config = KltConfig::default();
+    let grey = track_points(&Pyramid::new(&to_gray(&first), 3), &Pyramid::new(&to_gray(&second), 3), &points, &config);
+    assert!(grey.iter().all(|t| t.status == TrackStatus::Lost(LossReason::Untextured)), "{grey:?}");
+    let (a, b) = (Pyramid::colour(&first, 3), Pyramid::colour(&second, 3));
+    assert_eq!((a.channel_count(), a.level_count()), (3, 3));
+    for (start, result) in points.iter().zip(track_points(&a, &b, &points, &config)) {
+        assert!(result.is_tracked(), "{start:?}: {result:?}");
+        let error = (result.x - start.0 - 2.4).hypot(result.y - start.1 - 1.3);
+        assert!(error < 0.1, "{start:?} → ({}, {}): error {error}", result.x, result.y);
+    }
+    // One channel is the grey pyramid exactly.
+    let gray = to_gray(&texture.render(320, 240, (0.0, 0.0)));
+    let moved = to_gray(&texture.render(320, 240, (1.5, -0.5)));
+    let one =
+        track_points(&Pyramid::from_channels(&[&gray], 3), &Pyramid::from_channels(&[&moved], 3), &points, &config);
+    assert_eq!(one, track_points(&Pyramid::new(&gray, 3), &Pyramid::new(&moved, 3), &points, &config));
+}

@@ -215,6 +215,14 @@ pub fn front_end_from_knobs() -> vgs_learn::FrontEndConfig {
             false => vgs_learn::mask::SurfaceMask::off(),
         };
     }
+    // COLOUR=1: keypoints detected on colour (luma and opponent channels), `DetectorConfig::colour`;
+    // COLOURTRACK=1: the trainer's KLT on colour, `FrontEndConfig::colour_tracking`.
+    if let Some(on) = std::env::var("COLOUR").ok().and_then(|s| s.parse::<u8>().ok()) {
+        config.detector.colour = on == 1;
+    }
+    if let Some(on) = std::env::var("COLOURTRACK").ok().and_then(|s| s.parse::<u8>().ok()) {
+        config.colour_tracking = on == 1;
+    }
     if std::env::var("SURFDETECT").is_ok_and(|v| v == "1") {
         config.surface_mask.detect_on_masked = true;
     }

@@ -3,9 +3,10 @@
 //!
 //! Pipeline for one frame (grey = BT.601 luma):
 //! 1. FAST-9 segment test with threshold [`DetectorConfig::fast_threshold`], optionally thinned by
-//!    a 3×3 suppression on the FAST score ([`fast`]);
+//!    a 3×3 suppression on the FAST score ([`fast`]); with [`DetectorConfig::colour`] also on
+//!    the two opponent-colour channels, the union of the three;
 //! 2. Harris response (7×7 window, Gaussian σ = 1, k = 0.04) at every surviving candidate
-//!    ([`harris`]);
+//!    ([`harris`]; with `colour`, of the structure tensor summed over the three channels);
 //! 3. candidates sorted by response, ties broken by position (row, then column), so the result
 //!    is deterministic;
 //! 4. greedy radius suppression in that order: a candidate is kept only if no kept keypoint lies
@@ -28,7 +29,7 @@
 pub mod fast;
 pub mod harris;
 
-use crate::gray::{to_gray, Gradients};
+use crate::gray::{to_gray, to_opponent, Gradients};
 use crate::VisionError;
 use fast::{detect_fast9, FastCorner};
 use harris::HarrisResponse;
@@ -89,6 +90,14 @@ pub struct DetectorConfig {
     pub border: u32,
     /// Sub-pixel refinement by a quadratic fit of the response. Default true.
     pub subpixel: bool,
+    /// Detect on colour, not on luma alone ([`KeypointDetector::detect`] on an RGB frame):
+    /// FAST runs on the luma and on the two opponent channels ([`crate::gray::to_opponent`]),
+    /// the union of their corners is ranked by the Harris response of the structure tensor
+    /// summed over the three channels, then suppressed as usual. It finds the corners between
+    /// surfaces of equal brightness and different hue, which luma cannot see, at about three
+    /// times the cost. Default false; a model file written before it reads it as false.
+    /// [`KeypointDetector::detect_gray`] has no colour to use and detects on the grey image.
+    pub colour: bool,
 }
 
 impl Default for DetectorConfig {
@@ -104,6 +113,7 @@ impl Default for DetectorConfig {
             max_keypoints: 60,
             border: 8,
             subpixel: true,
+            colour: false,
         }
     }
 }
@@ -143,7 +153,8 @@ const MAX_CLIMB_STEPS: usize = 2;
 #[derive(Debug, Clone)]
 pub struct KeypointDetector {
     config: DetectorConfig,
-    gradients: Gradients,
+    /// One gradient image per channel detected on (luma, then the opponent channels).
+    gradients: Vec<Gradients>,
     fast_scores: Vec<u16>,
     fast_corners: Vec<FastCorner>,
     candidates: Vec<Candidate>,
@@ -157,7 +168,7 @@ impl KeypointDetector {
         config.validate()?;
         Ok(KeypointDetector {
             config,
-            gradients: Gradients::default(),
+            gradients: Vec::new(),
             fast_scores: Vec::new(),
             fast_corners: Vec::new(),
             candidates: Vec::new(),
@@ -171,32 +182,63 @@ impl KeypointDetector {
         &self.config
     }
 
-    /// Detects keypoints in an RGB frame (via its luma).
+    /// Detects keypoints in an RGB frame: via its luma, or on colour with
+    /// [`DetectorConfig::colour`].
     pub fn detect(&mut self, image: &RgbImage) -> Vec<Keypoint> {
-        self.detect_gray(&to_gray(image))
+        let gray = to_gray(image);
+        match self.config.colour {
+            true => {
+                let [red_green, yellow_blue] = to_opponent(image);
+                self.detect_channels(&[&gray, &red_green, &yellow_blue])
+            }
+            false => self.detect_channels(&[&gray]),
+        }
     }
 
     /// Detects keypoints in a grey image; strongest first (ties by row, then column).
     pub fn detect_gray(&mut self, gray: &GrayImage) -> Vec<Keypoint> {
+        self.detect_channels(&[gray])
+    }
+
+    /// FAST corners of every channel, ranked by the Harris response of their summed structure
+    /// tensor; the channels have one size (the first's).
+    fn detect_channels(&mut self, channels: &[&GrayImage]) -> Vec<Keypoint> {
         let config = &self.config;
+        let Some(first) = channels.first() else { return Vec::new() };
         if config.max_keypoints == 0 {
             return Vec::new();
         }
-        detect_fast9(
-            gray,
-            config.fast_threshold,
-            config.border,
-            config.fast_nonmax,
-            &mut self.fast_scores,
-            &mut self.fast_corners,
+        let mut corners = Vec::new();
+        for channel in channels.iter().filter(|c| c.dimensions() == first.dimensions()) {
+            detect_fast9(
+                channel,
+                config.fast_threshold,
+                config.border,
+                config.fast_nonmax,
+                &mut self.fast_scores,
+                &mut self.fast_corners,
+            );
+            corners.extend(self.fast_corners.iter().map(|c| (c.y, c.x)));
+        }
+        if channels.len() > 1 {
+            // A pixel that fires in two channels is one candidate.
+            corners.sort_unstable();
+            corners.dedup();
+        }
+        self.gradients.resize_with(channels.len(), Gradients::default);
+        for (gradients, channel) in self.gradients.iter_mut().zip(channels) {
+            gradients.compute_into(channel);
+        }
+        let harris = HarrisResponse::over_channels(
+            &self.gradients,
+            config.harris_half_window,
+            config.harris_sigma,
+            config.harris_k,
         );
-        self.gradients.compute_into(gray);
-        let harris =
-            HarrisResponse::new(&self.gradients, config.harris_half_window, config.harris_sigma, config.harris_k);
         self.candidates.clear();
-        self.candidates.extend(self.fast_corners.iter().filter_map(|corner| {
-            let response = harris.at(corner.x as i64, corner.y as i64)?;
-            (response > config.min_response).then_some(Candidate { x: corner.x, y: corner.y, response })
+        self.candidates.extend(corners.iter().filter_map(|&(y, x)| {
+            let response = harris.at(x as i64, y as i64)?;
+            (response > config.min_response).then_some(Candidate { x, y, response })
         }));
         self.candidates
             .sort_unstable_by(|a, b| b.response.total_cmp(&a.response).then(a.y.cmp(&b.y)).then(a.x.cmp(&b.x)));
@@ -205,7 +247,7 @@ impl KeypointDetector {
             &self.candidates,
             &harris,
             config,
-            (gray.width(), gray.height()),
+            first.dimensions(),
             &mut self.grid_heads,
             &mut self.grid_next,
         )
