@@ -2,7 +2,8 @@
 //! For every visible point role of the demo's first frame, tracks it frame by frame with the
 //! grey pyramid and with the colour one (`Pyramid::colour`) and prints, every `STEP` frames,
 //! each track's distance from the role's true position (`lost@t` once KLT loses it).
-//! `cargo run --release -p vgs-learn --example colour_track -- [task] [setting]` (`SEED`, default 1).
+//! `cargo run --release -p vgs-learn --example colour_track -- [task] [setting]` (`SEED`, default 1;
+//! `MAXRES=r`, the tracker's residual limit, default 0.08).
 #[path = "../tests/common/mod.rs"]
 mod common;
 use vgs_sim::{build_scene, truth, Demonstrator, SceneOptions, SceneSpec, Setting, Task};
@@ -19,7 +20,8 @@ fn main() {
         ..SceneSpec::new(task, Demonstrator::Human, setting, common::env("SEED", 1))
     };
     let scene = build_scene(&spec, &SceneOptions::default()).unwrap();
-    let klt = KltConfig::default();
+    // MAXRES=r: KltConfig::max_residual (default 0.08).
+    let klt = KltConfig { max_residual: common::env("MAXRES", 0.08f32), ..KltConfig::default() };
     let step = common::env("STEP", 10usize);
     let renders: Vec<_> = (0..spec.frames).map(|f| scene.render(f)).collect();
     let truths: Vec<_> = renders.iter().enumerate().map(|(f, r)| truth::frame_truth(&scene, f as u32, r)).collect();

@@ -26,7 +26,7 @@ pub fn to_gray(rgb: &RgbImage) -> GrayImage {
 ///
 /// With the luma they span RGB, so together they see every colour edge; alone they see the
 /// edges luma misses, two surfaces of the same brightness and different hue (a shaded label
-/// against wood: luma 106 against 108, `O2` 128 against 158). The colour keypoint detector
+/// against wood: luma 106 against 108, `O2` 128 against 159). The colour keypoint detector
 /// ([`crate::DetectorConfig::colour`]) runs FAST on all three and sums their structure tensors.
 pub fn to_opponent(rgb: &RgbImage) -> [GrayImage; 2] {
     let (width, height) = rgb.dimensions();

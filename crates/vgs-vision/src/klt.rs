@@ -14,8 +14,9 @@
 //!   sums over the channels (the residual a mean per window pixel and channel, the eigenvalue
 //!   test per window pixel), so points on edges between surfaces of equal brightness and
 //!   different hue can be followed; one channel is the grey tracker exactly;
-//! - pyramids are built with the 4-tap binomial filter `[1 3 3 1] / 8` centred between the two pixels that merge, so that a coordinate halves
-//!   exactly from one level to the next under the pixel-centre convention (`(i + 0.5)`);
+//! - pyramids are built with the 4-tap binomial filter `[1 3 3 1] / 8` centred between the two
+//!   pixels that merge, so that a coordinate halves exactly from one level to the next under
+//!   the pixel-centre convention (`(i + 0.5)`);
 //! - a point is **lost** when its new position leaves the image, when the finest-level `G` is
 //!   near singular (smallest eigenvalue per window pixel below [`KltConfig::min_eigenvalue`]:
 //!   no texture to track), or when the mean absolute residual of the window exceeds

@@ -35,8 +35,8 @@ impl<'a> HarrisResponse<'a> {
         Self::over_channels(std::slice::from_ref(gradients), half_window, sigma, k)
     }
 
-    /// The same response on the structure tensor summed over `channels` (all of one size; a
-    /// channel of another size than the first is ignored).
+    /// The same response on the structure tensor summed over `channels`, all of one size (if
+    /// their sizes differ, only the first channel is used).
     pub fn over_channels(channels: &'a [Gradients], half_window: usize, sigma: f32, k: f32) -> Self {
         let (width, height) = channels.first().map_or((0, 0), |g| (g.width, g.height));
         let sigma = sigma.max(0.1);

@@ -94,8 +94,8 @@ pub struct DetectorConfig {
     /// FAST runs on the luma and on the two opponent channels ([`crate::gray::to_opponent`]),
     /// the union of their corners is ranked by the Harris response of the structure tensor
     /// summed over the three channels, then suppressed as usual. It finds the corners between
-    /// surfaces of equal brightness and different hue, which luma cannot see, at about three
-    /// times the cost. Default false; a model file written before it reads it as false.
+    /// surfaces of equal brightness and different hue, which luma cannot see, at ≈ 2.2–2.6×
+    /// the cost (BENCHMARKS.md, session 15). Default false; a model file written before it reads it as false.
     /// [`KeypointDetector::detect_gray`] has no colour to use and detects on the grey image.
     pub colour: bool,
 }
