@@ -59,7 +59,7 @@ pub struct FrontEndConfig {
     /// follows a corner between surfaces of one brightness (Sorting's block on the table) for
     /// about 70 frames where grey KLT loses it within 16; Sorting's training took 195 s with
     /// it against 111 s without (two runs sharing the two cores). Not a default: it lifted
-    /// Sorting on one weights seed of three (crate docs, session 15). A model file written
+    /// Sorting on one weights seed of four (crate docs, session 15). A model file written
     /// before it reads it as off.
     pub colour_tracking: bool,
 }

@@ -1213,13 +1213,15 @@
 //!   at the 12 px closure and at 4 px. **Colour detection and tracking, no credit fit, closure 4 px: 26.0, 1.3 / 27.3,
 //!   22.0 %** (demo hits on frames 120–150 every one; conAcc 0.47–0.93), the first Sorting
 //!   figures above a few percent in fifteen sessions — but weights seed 1 gives 0 % on all
-//!   four and seed 2 0, 1.3 / 0, 0 % (seed 1 with β 0.25: 0 %). Seed 1 selects the near miss of
+//!   four, seed 2 0, 1.3 / 0, 0 %, seed 3 0, 0 / 0, 0.7 % (seed 1 with β 0.25: 0 %), and
+//!   weights seed 0 on another demo (render seed 2) 0 % on all four. Seed 1 selects the near miss of
 //!   session 13 again, the foot of the label's stripe onto the end of the L mark's arm (the
 //!   example's one-step oracle: Σ r of its top-1 6.27 against 4.94 for the mean correct
 //!   candidate; seed 0's top-1 5.69). The truth is now followed, but its tracks still drift
 //!   on the frames where the block meets the tray (at the tracker's residual limit 0.04
 //!   instead of 0.08 `block.corner` is lost at frame 87 instead, `block.corner.2` still
-//!   drifts 33 px by frame 70; `MAXRES`, `--example colour_track`). And the trainer's own
+//!   drifts 33 px by frame 70; `MAXRES`, `--example colour_track`; trained with that limit,
+//!   code not kept, seeds 1 and 2 give 0 / 0 / 0 / 0 % and 0.7, 5.3 / 0, 0.7 %). And the trainer's own
 //!   chained credit (`--example trainer_credit`, the default 12 px closure and credit fit)
 //!   ranks the truth no better on colour: 37–43rd on the first frames (grey 19–36th), 44–100th
 //!   on the backward credit of frames 110–140 (grey 8–60th): colour detection adds rivals
