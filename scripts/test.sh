@@ -12,4 +12,7 @@ if ! command -v ffmpeg >/dev/null 2>&1; then
     exit 1
   fi
 fi
+# The spin limit `vgs` sets for candle's barrier pool (vgs-cli's main: on two cores the
+# default spin takes a core from the work); results do not depend on it.
+export CANDLE_BARRIER_POOL_SPIN_LIMIT="${CANDLE_BARRIER_POOL_SPIN_LIMIT:-1000}"
 cargo test --release --workspace

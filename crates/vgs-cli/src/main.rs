@@ -47,7 +47,24 @@ enum Command {
     Demo(demo::DemoArgs),
 }
 
+/// The spin limit of candle's CPU barrier pool (the `candle-bp-*` threads of its parallel
+/// elementwise ops), set unless the user's environment sets it.
+///
+/// Why: a pool worker spins 25,000 times (candle's default) before it parks, waiting for the
+/// next op. On two cores that spinning takes a core from the main thread and `gemm`'s
+/// workers: `perf` on `vgs learn` (Sorting) put 22 % of all samples in that spin loop.
+/// With 1,000 spins `vgs learn` on the Sorting demo uses a quarter less CPU (117–119 s of
+/// user time against 153–156 s) and its wall time is 2–15 % shorter (runs interleaved with
+/// the default: 104.6 and 106.8 s against 109.0 and 107.3 s; an earlier batch 105.3 and
+/// 118.7 s against 122.4 and 127.2 s; BENCHMARKS.md, session 15). The weights are the same
+/// to the bit.
+const CANDLE_SPIN_LIMIT: &str = "1000";
+
 fn main() -> ExitCode {
+    // Before any candle op creates the pool, and while this process has one thread.
+    if std::env::var_os("CANDLE_BARRIER_POOL_SPIN_LIMIT").is_none() {
+        std::env::set_var("CANDLE_BARRIER_POOL_SPIN_LIMIT", CANDLE_SPIN_LIMIT);
+    }
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Sim(args) => sim::run(args),
