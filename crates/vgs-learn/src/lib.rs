@@ -1241,6 +1241,12 @@
 //!   only on colour; one channel is the grey tracker exactly), off everywhere by default.
 //!   Their cost (BENCHMARKS.md, session 15): detection ≈ 2.2–2.6× the grey detector's, KLT
 //!   ≈ 3× per point and ≈ 5× for the pyramids.
+//! - *Training on two cores, candle's spin.* `perf` on `vgs learn` (Sorting) put 22 % of all
+//!   samples in one `candle-bp-0` thread spinning while it waits for the next elementwise op
+//!   (candle spins 25,000 times before it parks). The `vgs` binary now sets
+//!   `CANDLE_BARRIER_POOL_SPIN_LIMIT=1000` unless the environment sets it: a quarter less CPU
+//!   and 2–15 % less wall time, the same weights to the bit. A program that calls [`train()`]
+//!   directly should set it too, before its first candle op.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
