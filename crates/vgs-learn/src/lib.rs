@@ -1214,7 +1214,10 @@
 //!   22.0 %** (demo hits on frames 120–150 every one; conAcc 0.47–0.93), the first Sorting
 //!   figures above a few percent in fifteen sessions — but weights seed 1 gives 0 % on all
 //!   four, seed 2 0, 1.3 / 0, 0 %, seed 3 0, 0 / 0, 0.7 % (seed 1 with β 0.25: 0 %), and
-//!   weights seed 0 on another demo (render seed 2) 0 % on all four. Seed 1 selects the near miss of
+//!   weights seed 0 on another demo (render seed 2) 0 % on all four. Seed 0 on the full
+//!   protocol: background 26.0, 1.3, 26.7, 0, 0 % (10.8 %), random-target 27.3, 22.0, 24.7,
+//!   10.0, 28.0 % (22.4 %). An ensemble of seeds 0–3 (`MEMBERS=4`) takes the failing
+//!   members' side: 0, 4.7 / 0, 0 %. Seed 1 selects the near miss of
 //!   session 13 again, the foot of the label's stripe onto the end of the L mark's arm (the
 //!   example's one-step oracle: Σ r of its top-1 6.27 against 4.94 for the mean correct
 //!   candidate; seed 0's top-1 5.69). The truth is now followed, but its tracks still drift
