@@ -62,7 +62,8 @@ pub struct LearnArgs {
     #[arg(long)]
     pub(crate) colour: bool,
     /// The trainer's KLT follows points on the luma and the opponent-colour channels
-    /// (`FrontEndConfig::colour_tracking`; training only, ≈ 1.8× the tracks' time).
+    /// (`FrontEndConfig::colour_tracking`; training only: Sorting's training took 195 s with
+    /// it against 111 s without).
     #[arg(long)]
     pub(crate) colour_tracking: bool,
     /// Networks trained per kernel, an ensemble whose scores inference averages (member r

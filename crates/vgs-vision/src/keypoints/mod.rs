@@ -201,7 +201,8 @@ impl KeypointDetector {
     }
 
     /// FAST corners of every channel, ranked by the Harris response of their summed structure
-    /// tensor; the channels have one size (the first's).
+    /// tensor. The channels are of one frame (its luma, and [`DetectorConfig::colour`]'s
+    /// opponent channels), so of one size.
     fn detect_channels(&mut self, channels: &[&GrayImage]) -> Vec<Keypoint> {
         let config = &self.config;
         let Some(first) = channels.first() else { return Vec::new() };
@@ -209,7 +210,7 @@ impl KeypointDetector {
             return Vec::new();
         }
         let mut corners = Vec::new();
-        for channel in channels.iter().filter(|c| c.dimensions() == first.dimensions()) {
+        for channel in channels {
             detect_fast9(
                 channel,
                 config.fast_threshold,
