@@ -23,7 +23,7 @@
 //!   [`KltConfig::max_residual`] (the appearance changed: occlusion, drift);
 //! - samples outside the image repeat its edge;
 //! - a window is read whole at its one sub-pixel offset (`plane`, since session 16: the
-//!   tracker 2.6× faster on grey and 3.9× on colour, a grey pyramid built 8× faster), with
+//!   tracker 2.6× faster on grey and 3.9× on colour, a grey pyramid built ≈ 4× faster), with
 //!   the same values to the bit as sample-by-sample reading; a test keeps the earlier tracker
 //!   (`reference`) and checks that both give the same tracks to the bit.
 //!
