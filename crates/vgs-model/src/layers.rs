@@ -43,7 +43,7 @@ impl Linear {
 
     /// Applies the layer to `[rows, in]`.
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
-        Ok(x.matmul(&self.weight_t)?.broadcast_add(&self.bias)?)
+        crate::bias::add_bias(&x.matmul(&self.weight_t)?, &self.bias)
     }
 }
 
@@ -79,7 +79,10 @@ impl LayerNorm {
         let centred = x.broadcast_sub(&mean)?;
         let variance = centred.sqr()?.mean_keepdim(D::Minus1)?;
         let normed = centred.broadcast_div(&(variance + 1e-5)?.sqrt()?)?;
-        Ok(normed.broadcast_mul(&self.weight)?.broadcast_add(&self.bias)?)
+        match normed.rank() {
+            2 => crate::bias::scale_shift(&normed, &self.weight, &self.bias),
+            _ => Ok(normed.broadcast_mul(&self.weight)?.broadcast_add(&self.bias)?),
+        }
     }
 }
 
@@ -146,7 +149,7 @@ impl Conv3x3 {
         let columns = flat.index_select(index, 1)?.reshape((b * out * out, 9 * c))?;
         // [out, in, ky, kx] → [ky, kx, in, out] → [9·in, out], rows ordered (ky, kx, c)
         let weight_cols = self.weight.permute((2, 3, 1, 0))?.reshape((9 * self.input, self.output))?;
-        let y = columns.matmul(&weight_cols)?.broadcast_add(&self.bias)?.relu()?;
+        let y = crate::bias::add_bias(&columns.matmul(&weight_cols)?, &self.bias)?.relu()?;
         Ok(y.reshape((b, out, out, self.output))?)
     }
 }

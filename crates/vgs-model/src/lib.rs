@@ -10,6 +10,7 @@
 //! |---|---|
 //! | [`config`] | [`ModelConfig`]: sizes with documented defaults |
 //! | [`params`] | [`params::ParamStore`]: named [`candle_core::Var`]s initialised from a seeded `ChaCha8Rng` |
+//! | [`bias`] | [`bias::add_bias`]: a row bias whose backward pass sums the gradient's columns in one sweep (the same values as `broadcast_add` to the bit, faster) |
 //! | [`layers`] | `Linear`, `LayerNorm`, im2col `Conv3x3`, PyTorch-convention `GruCell`, leaky ReLU, [`layers::Mode`] (train / inference) |
 //! | [`encoder`] | [`encoder::PatchEncoder`]: `[N, 3, S, S]` → `[N, h]` |
 //! | [`gnn`] | [`CandidateBatch`] (candidates of several frames, node-major gather) and [`Gnn`] (messages, GRU, readout, score) |
@@ -102,6 +103,7 @@
 //! reached them (fixed; `tests/gnn.rs::encoder_uses_the_current_conv_weights`).
 #![deny(missing_docs)]
 
+pub mod bias;
 pub mod config;
 pub mod encoder;
 pub mod error;
