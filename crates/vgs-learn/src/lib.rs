@@ -173,6 +173,8 @@
 //! including the 4 s KLT precompute) takes 107 s through `vgs learn` on a quiet machine (117 s
 //! at load ≈ 3 with another build running) — inside the 120 s budget (BENCHMARKS.md); the training-step rows above predate the
 //! convolution fix (the helper measured 166–212 ms per step after it, at load ≈ 4.5).
+//! Since session 16 it takes 69 s on that session's machine (103 s before the session's two
+//! changes, the same weights to the bit: the session-16 section below).
 //!
 //! Accuracy (`cargo run --release -p vgs-learn --example sorting`, `QUICK=1` for 2 + 2 test
 //! videos, `ROBOT=1` adds robot videos; trained on one rendered human Sorting demo, 150 frames,
@@ -1250,6 +1252,48 @@
 //!   `CANDLE_BARRIER_POOL_SPIN_LIMIT=1000` unless the environment sets it: a quarter less CPU
 //!   and 2–15 % less wall time, the same weights to the bit. A program that calls [`train()`]
 //!   directly should set it too, before its first candle op.
+//!
+//! **Session 16: training a third faster, the same networks to the bit; the truth's track
+//! mended on the carry, and still 0 %.** No default changed. (This session's machine; the
+//! Sorting runs one thread each, two sharing the two cores; `QUICK=1 --example sorting --
+//! sorting 400` with session 15's best configuration `COLOUR=1 COLOURTRACK=1 CREDITFIT=0
+//! CLOSED=4`.)
+//! - *Speed.* `perf` on `vgs learn` (Sorting) found the chained tracks' sampling (30 % of
+//!   a 60-iteration run) and candle's backward passes of broadcasts (the sum over rows and
+//!   the zero tensors of broadcast views, ≈ a quarter of the training). The tracker now reads
+//!   each window whole at its one sub-pixel offset (`vgs_vision::klt`), and bias additions
+//!   and layer-norm affines are custom ops with one-sweep backward passes
+//!   ([`vgs_model::bias`]). Both give the same values to the bit (tests compare with the old
+//!   code), and the trained Sorting model is the same file (SHA-256). `vgs learn` on the
+//!   Sorting demo: 102.9 → 69.4 s; with `--colour --colour-tracking` 128.3 → ≈ 90 s
+//!   or less (106.3 s after the tracker change alone). BENCHMARKS.md, session 16.
+//! - *Where the truth's colour track fails* (`--example colour_track`, `TRACE=block.corner`):
+//!   at frames 84–87 the block's bottom edge comes over the blue tray, and KLT slides up the
+//!   block's left edge (y 228 → 167 px in three frames) — an aperture slide, not a slow
+//!   drift; its residual stays below 0.015.
+//! - *Tried in the tracker, code not kept:* a constant-velocity start (the previous step's
+//!   displacement) and Tukey-weighted Gauss–Newton steps (scale 0.05–0.2; lost when fewer
+//!   than a fifth of the window fits). At frame 90 `block.corner` is 161 px off (lost at 91)
+//!   with the start alone, 51 px with the weights (0.1), 41 px with both (0.05), against 78
+//!   px plain; every variant still slides at 85–87. Ending a track whose step changes by
+//!   more than `a` px between frames cannot tell the slide from the hand's own jitter: the
+//!   truth's own acceleration reaches 5.9 px, so `a` = 5 ends `block.corner` at frame 55 and
+//!   `a` = 3 at 17.
+//! - *Tried in the trainer, code not kept: snapping* (after each KLT step of a chained track,
+//!   the nearest keypoint of the next frame within 4 px replaces KLT's estimate; the
+//!   example's `SNAP=4`). On the truth it works on the carry: colour `block.corner` stays
+//!   within 1.1–1.8 px to frame 90 (plain: 5.0 px at 80, 78 px at 90), then stops on a
+//!   static point at frame 97 (18–25 px off from 100); `slot.corner` holds 1.3 px throughout
+//!   (plain 4.5–5.0 px from frame 100). The trainer's credit (`--example trainer_credit`,
+//!   colour) ranks the truth 16th on frames 0–10 (43rd, 37th without), 32–48th on the goal
+//!   frames' backward credit (44–100th), but lower on frames 20–90 (53, 50, 34, 12, 5, 8,
+//!   9, 6 against 38, 43, 22, 8, 3, 5, 4, 3). Trained: **weights seed 0 0, 0 / 0, 0 %**
+//!   (26.0, 1.3 / 27.3, 22.0 % without snapping), seed 1 0, 0 / 0.7, 0 % (0 % without).
+//!   Seed 0's trained top-1 is a tray corner with a block point, Σ r 4.35 against the
+//!   truth's 4.94 (the example's one-step oracle): the optimiser stopped short of the truth
+//!   rather than preferring a rival. So mending the truth's track does not by itself make it
+//!   learnable: Sorting's selection is decided by which of many closing pairs the
+//!   optimiser settles on, and that changes with any change to the tracks.
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
