@@ -62,8 +62,8 @@ pub struct LearnArgs {
     #[arg(long)]
     pub(crate) colour: bool,
     /// The trainer's KLT follows points on the luma and the opponent-colour channels
-    /// (`FrontEndConfig::colour_tracking`; training only: Sorting's `vgs learn` takes about 106 s
-    /// with it against 97 s without).
+    /// (`FrontEndConfig::colour_tracking`; training only: Sorting's `vgs learn` takes about 93 s
+    /// with it against 69 s without).
     #[arg(long)]
     pub(crate) colour_tracking: bool,
     /// Networks trained per kernel, an ensemble whose scores inference averages (member r

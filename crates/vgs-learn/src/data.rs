@@ -57,9 +57,9 @@ pub struct FrontEndConfig {
     /// channels ([`vgs_vision::klt::Pyramid::colour`]; the demo keeps them,
     /// [`Demo::opponent`]). Off by default; training only (inference tracks nothing). It
     /// follows a corner between surfaces of one brightness (Sorting's block on the table) for
-    /// about 70 frames where grey KLT loses it within 16; Sorting's `vgs learn` takes 106 s
-    /// with it against 97 s without (session 16, since the tracker reads whole windows;
-    /// session 15: 195 against 111 s, two runs sharing the cores). Not a default: it lifted
+    /// about 70 frames where grey KLT loses it within 16; Sorting's `vgs learn` takes 93 s
+    /// with it against 69 s without (session 16; session 15: 195 against 111 s, two runs
+    /// sharing the cores). Not a default: it lifted
     /// Sorting on one weights seed of four (crate docs, session 15). A model file written
     /// before it reads it as off.
     pub colour_tracking: bool,

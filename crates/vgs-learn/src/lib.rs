@@ -1265,8 +1265,8 @@
 //!   and layer-norm affines are custom ops with one-sweep backward passes
 //!   ([`vgs_model::bias`]). Both give the same values to the bit (tests compare with the old
 //!   code), and the trained Sorting model is the same file (SHA-256). `vgs learn` on the
-//!   Sorting demo: 102.9 → 69.4 s; with `--colour --colour-tracking` 128.3 → ≈ 90 s
-//!   or less (106.3 s after the tracker change alone). BENCHMARKS.md, session 16.
+//!   Sorting demo: 102.9 → 69.4 s; with `--colour --colour-tracking` 128.3 → 92.9 s
+//!   (the same weights too). BENCHMARKS.md, session 16.
 //! - *Where the truth's colour track fails* (`--example colour_track`, `TRACE=block.corner`):
 //!   at frames 84–87 the block's bottom edge comes over the blue tray, and KLT slides up the
 //!   block's left edge (y 228 → 167 px in three frames) — an aperture slide, not a slow
