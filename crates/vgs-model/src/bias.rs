@@ -198,27 +198,42 @@ mod tests {
             .unwrap_or_default()
     }
 
+    /// Values over six decades, with some zeros of both signs (the sign of a zero is where a
+    /// gradient store's `0 + G` differs from `G`).
+    fn draw(count: usize, rng: &mut ChaCha8Rng) -> Vec<f32> {
+        (0..count)
+            .map(|i| match i % 13 {
+                5 => -0.0,
+                9 => 0.0,
+                _ => rng.random_range(-3.0f32..3.0) * 10f32.powi(rng.random_range(-3..3)),
+            })
+            .collect()
+    }
+
+    /// `ours` and `theirs`, functions of `vars`, agree to the bit in value and in every
+    /// variable's gradient of `Σ tanh(y ⊙ upstream)` (a non-trivial upstream gradient).
+    fn assert_same(ours: &Tensor, theirs: &Tensor, vars: &[&Var], upstream: &Tensor, label: &str) -> Result<()> {
+        assert_eq!(bits(ours), bits(theirs), "values {label}");
+        let loss = |y: &Tensor| -> Result<Tensor> { Ok((y * upstream)?.tanh()?.sum_all()?) };
+        let (g_ours, g_theirs) = (loss(ours)?.backward()?, loss(theirs)?.backward()?);
+        for var in vars {
+            let (a, b) = (g_ours.get(var.as_tensor()), g_theirs.get(var.as_tensor()));
+            assert!(a.is_some() && b.is_some(), "both have a gradient ({label})");
+            assert_eq!(a.map(bits), b.map(bits), "gradient {label}");
+        }
+        Ok(())
+    }
+
     #[test]
     fn values_and_gradients_equal_broadcast_add_to_the_bit() -> Result<()> {
         let mut rng = ChaCha8Rng::seed_from_u64(7);
         for (rows, n) in [(1, 1), (3, 5), (257, 16), (4_000, 33)] {
-            let draw = |count: usize, rng: &mut ChaCha8Rng| -> Vec<f32> {
-                (0..count).map(|_| rng.random_range(-3.0f32..3.0) * 10f32.powi(rng.random_range(-3..3))).collect()
-            };
             let x = Var::from_vec(draw(rows * n, &mut rng), (rows, n), &Device::Cpu)?;
             let bias = Var::from_vec(draw(n, &mut rng), n, &Device::Cpu)?;
             let upstream = Tensor::from_vec(draw(rows * n, &mut rng), (rows, n), &Device::Cpu)?;
             let ours = add_bias(x.as_tensor(), bias.as_tensor())?;
             let theirs = x.as_tensor().broadcast_add(bias.as_tensor())?;
-            assert_eq!(bits(&ours), bits(&theirs), "values {rows}×{n}");
-            // A non-trivial upstream gradient: d/dv Σ (v ⊙ upstream).tanh().
-            let loss = |y: &Tensor| -> Result<Tensor> { Ok((y * &upstream)?.tanh()?.sum_all()?) };
-            let (g_ours, g_theirs) = (loss(&ours)?.backward()?, loss(&theirs)?.backward()?);
-            for var in [&x, &bias] {
-                let (a, b) = (g_ours.get(var.as_tensor()), g_theirs.get(var.as_tensor()));
-                assert!(a.is_some() && b.is_some(), "both have a gradient");
-                assert_eq!(a.map(bits), b.map(bits), "gradient {rows}×{n}");
-            }
+            assert_same(&ours, &theirs, &[&x, &bias], &upstream, &format!("{rows}×{n}"))?;
         }
         Ok(())
     }
@@ -227,23 +242,13 @@ mod tests {
     fn scale_shift_equals_the_two_broadcasts_to_the_bit() -> Result<()> {
         let mut rng = ChaCha8Rng::seed_from_u64(11);
         for (rows, n) in [(1, 1), (3, 5), (257, 16), (4_000, 64)] {
-            let draw = |count: usize, rng: &mut ChaCha8Rng| -> Vec<f32> {
-                (0..count).map(|_| rng.random_range(-3.0f32..3.0) * 10f32.powi(rng.random_range(-3..3))).collect()
-            };
             let x = Var::from_vec(draw(rows * n, &mut rng), (rows, n), &Device::Cpu)?;
             let scale = Var::from_vec(draw(n, &mut rng), n, &Device::Cpu)?;
             let shift = Var::from_vec(draw(n, &mut rng), n, &Device::Cpu)?;
             let upstream = Tensor::from_vec(draw(rows * n, &mut rng), (rows, n), &Device::Cpu)?;
             let ours = scale_shift(x.as_tensor(), scale.as_tensor(), shift.as_tensor())?;
             let theirs = x.as_tensor().broadcast_mul(scale.as_tensor())?.broadcast_add(shift.as_tensor())?;
-            assert_eq!(bits(&ours), bits(&theirs), "values {rows}×{n}");
-            let loss = |y: &Tensor| -> Result<Tensor> { Ok((y * &upstream)?.tanh()?.sum_all()?) };
-            let (g_ours, g_theirs) = (loss(&ours)?.backward()?, loss(&theirs)?.backward()?);
-            for var in [&x, &scale, &shift] {
-                let (a, b) = (g_ours.get(var.as_tensor()), g_theirs.get(var.as_tensor()));
-                assert!(a.is_some() && b.is_some(), "both have a gradient");
-                assert_eq!(a.map(bits), b.map(bits), "gradient {rows}×{n}");
-            }
+            assert_same(&ours, &theirs, &[&x, &scale, &shift], &upstream, &format!("{rows}×{n}"))?;
         }
         Ok(())
     }
