@@ -6,17 +6,24 @@
 //! shape for the broadcast view, adds the gradient into it, then sums it over the rows with a
 //! reduction that does two integer divisions per element (candle's path for a reduction
 //! that is not over the last dimension). `perf` on `vgs learn` (Sorting, session 16) put
-//! 12 % of the training's samples in that reduction. Here the forward pass is the same
-//! addition, and the backward pass hands the gradient through for `x` and sums its rows for
-//! the bias in the same order as candle's reduction (row after row, from zero), so every
-//! value — and every trained network — is the same to the bit (tests below; the Sorting
-//! model's SHA-256 is unchanged).
-//!
+//! 12 % of the training's samples in that reduction, and as much again in the zero tensors
+//! and additions. Here the forward pass is the same addition, and the backward pass hands the
+//! gradient through for `x` and sums its rows for the bias in the same order as candle's
+//! reduction (row after row, from +0; candle sums `0 + G` where this sums `G`, and the two
+//! differ only in the sign of a zero term, which a sum that starts from +0 cannot keep).
 //! [`scale_shift`] does the same for `x.broadcast_mul(scale).broadcast_add(shift)`: its
 //! backward pass computes what candle's two broadcasts compute, `(0 + G)·scale` for `x`,
-//! the column sums of `(0 + G)·x` and of `G` for the scale and the shift, in candle's order.
+//! the column sums of `(0 + G)·x` and of `G` for the scale and the shift.
 //!
-//! CPU `f32` only; other devices and dtypes use the broadcasts.
+//! **When the values are the same to the bit** (tests below; the trained Sorting model's
+//! SHA-256 is unchanged): always for the forward pass. For the gradients, when the bias, the
+//! scale and the shift are leaves of the graph (variables or constants, as every layer of
+//! this crate passes them) and `x` is contiguous: then the custom node hands its gradients
+//! on at the point of the backward pass where the broadcasts' nodes did. Otherwise — a bias
+//! computed from `x` itself, a strided `x`, other devices, dtypes or ranks, an empty row —
+//! both functions fall back to the broadcasts, which is also what keeps gradients that
+//! several consumers add up in candle's order. The backward passes run without a graph of
+//! their own, so gradients of gradients are not supported through the fast path.
 
 use candle_core::{CpuStorage, CustomOp1, CustomOp2, CustomOp3, DType, Layout, Shape, Tensor};
 
@@ -24,32 +31,37 @@ use crate::error::Result;
 
 /// `x + bias` for `x` `[rows, n]` and `bias` `[n]`.
 pub fn add_bias(x: &Tensor, bias: &Tensor) -> Result<Tensor> {
-    let fits = x.device().is_cpu()
-        && x.dtype() == DType::F32
-        && bias.dtype() == DType::F32
-        && x.rank() == 2
-        && bias.rank() == 1
-        && x.dim(1)? == bias.dim(0)?;
+    let fits = fast_path(x, &[bias])?;
     if !fits {
         return Ok(x.broadcast_add(bias)?);
     }
-    Ok(x.contiguous()?.apply_op2(&bias.contiguous()?, BiasAdd)?)
+    Ok(x.apply_op2(&bias.contiguous()?, BiasAdd)?)
 }
 
 /// `x ⊙ scale + shift` for `x` `[rows, n]` and `scale`, `shift` `[n]` (the product rounded,
 /// then the sum, as the two broadcasts compute it).
 pub fn scale_shift(x: &Tensor, scale: &Tensor, shift: &Tensor) -> Result<Tensor> {
-    let fits = x.device().is_cpu()
-        && [x.dtype(), scale.dtype(), shift.dtype()] == [DType::F32; 3]
-        && x.rank() == 2
-        && scale.rank() == 1
-        && shift.rank() == 1
-        && x.dim(1)? == scale.dim(0)?
-        && x.dim(1)? == shift.dim(0)?;
+    let fits = fast_path(x, &[scale, shift])?;
     if !fits {
         return Ok(x.broadcast_mul(scale)?.broadcast_add(shift)?);
     }
-    Ok(x.contiguous()?.apply_op3(&scale.contiguous()?, &shift.contiguous()?, ScaleShift)?)
+    Ok(x.apply_op3(&scale.contiguous()?, &shift.contiguous()?, ScaleShift)?)
+}
+
+/// Whether the custom ops give candle's values and gradients to the bit here (module docs):
+/// a contiguous CPU `f32` `x` `[rows, n]`, `n > 0`, and leaf `f32` vectors of length `n`.
+fn fast_path(x: &Tensor, columns: &[&Tensor]) -> Result<bool> {
+    if !(x.device().is_cpu() && x.dtype() == DType::F32 && x.rank() == 2 && x.is_contiguous() && x.dim(1)? > 0) {
+        return Ok(false);
+    }
+    let n = x.dim(1)?;
+    for c in columns {
+        let leaf = c.is_variable() || !c.track_op();
+        if !(leaf && c.dtype() == DType::F32 && c.rank() == 1 && c.dim(0)? == n) {
+            return Ok(false);
+        }
+    }
+    Ok(true)
 }
 
 /// The contiguous `f32` values of a CPU storage under a layout.
@@ -258,8 +270,14 @@ mod tests {
         let x = Tensor::arange(0f32, 24.0, &Device::Cpu)?.reshape((2, 3, 4))?;
         let bias = Tensor::new(&[1f32, 2.0, 3.0, 4.0], &Device::Cpu)?;
         assert_eq!(bits(&add_bias(&x, &bias)?), bits(&x.broadcast_add(&bias)?));
+        // A bias of the wrong size takes the fallback, whose error candle reports.
         let wrong = Tensor::new(&[1f32, 2.0], &Device::Cpu)?;
         assert!(add_bias(&x.reshape((6, 4))?, &wrong).is_err(), "a bias of the wrong size is an error");
+        // Empty rows: the broadcasts' `[r, 0]`, not an error.
+        let empty = Tensor::zeros((3, 0), DType::F32, &Device::Cpu)?;
+        let none = Tensor::zeros(0, DType::F32, &Device::Cpu)?;
+        assert_eq!(add_bias(&empty, &none)?.dims(), &[3, 0]);
+        assert_eq!(scale_shift(&empty, &none, &none)?.dims(), &[3, 0]);
         Ok(())
     }
 }

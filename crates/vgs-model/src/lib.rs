@@ -10,7 +10,7 @@
 //! |---|---|
 //! | [`config`] | [`ModelConfig`]: sizes with documented defaults |
 //! | [`params`] | [`params::ParamStore`]: named [`candle_core::Var`]s initialised from a seeded `ChaCha8Rng` |
-//! | [`bias`] | [`bias::add_bias`]: a row bias whose backward pass sums the gradient's columns in one sweep (the same values as `broadcast_add` to the bit, faster) |
+//! | [`bias`] | [`bias::add_bias`] (a row bias) and [`bias::scale_shift`] (a layer norm's affine step) whose backward passes sum the gradient's columns in one sweep (the same values as the broadcasts to the bit, faster) |
 //! | [`layers`] | `Linear`, `LayerNorm`, im2col `Conv3x3`, PyTorch-convention `GruCell`, leaky ReLU, [`layers::Mode`] (train / inference) |
 //! | [`encoder`] | [`encoder::PatchEncoder`]: `[N, 3, S, S]` → `[N, h]` |
 //! | [`gnn`] | [`CandidateBatch`] (candidates of several frames, node-major gather) and [`Gnn`] (messages, GRU, readout, score) |

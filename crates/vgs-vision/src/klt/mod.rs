@@ -205,6 +205,11 @@ fn lost(x: f32, y: f32, reason: LossReason) -> TrackedPoint {
     TrackedPoint { x, y, status: TrackStatus::Lost(reason), residual: f32::INFINITY }
 }
 
+/// A Gauss–Newton guess this far from the origin (pixels, at any level) has left the image
+/// for good (a near-singular `G` with `min_eigenvalue` 0 can throw it anywhere); sampling
+/// there would overflow the integer pixel coordinates.
+const FAR_PX: f32 = 1.0e7;
+
 fn track_one(previous: &Pyramid, next: &Pyramid, x: f32, y: f32, config: &KltConfig) -> TrackedPoint {
     let levels = previous.levels.len().min(next.levels.len());
     let channels = previous.channel_count().min(next.channel_count());
@@ -269,7 +274,8 @@ fn track_one(previous: &Pyramid, next: &Pyramid, x: f32, y: f32, config: &KltCon
             let step_y = (gxx * by - gxy * bx) / determinant;
             vx += step_x;
             vy += step_y;
-            if !vx.is_finite() || !vy.is_finite() {
+            let far = |v: f32| !v.is_finite() || v.abs() > FAR_PX;
+            if far(ux + guess_x + vx) || far(uy + guess_y + vy) {
                 return lost(x, y, LossReason::LeftImage);
             }
             if step_x.hypot(step_y) < config.epsilon {

@@ -127,7 +127,8 @@ impl Plane {
     pub(super) fn half(&self) -> Plane {
         let (width, height) = ((self.width / 2).max(1), (self.height / 2).max(1));
         const TAPS: [f32; 4] = [0.125, 0.375, 0.375, 0.125];
-        // The taps summed in order from zero, as `Iterator::sum` does.
+        // The taps summed left to right, as `Iterator::sum` does (its −0.0 start changes no
+        // sum: −0 + a is a for every a).
         let filter = |v: [f32; 4]| ((TAPS[0] * v[0] + TAPS[1] * v[1]) + TAPS[2] * v[2]) + TAPS[3] * v[3];
         // Output `x` reads input `2x − 1 … 2x + 2`: inside for `1 ≤ x` and `2x + 2 < size`.
         let interior = |out: usize, size: usize| 1..out.min(size.saturating_sub(1) / 2).max(1);
