@@ -1294,6 +1294,14 @@
 //!   rather than preferring a rival. So mending the truth's track does not by itself make it
 //!   learnable: Sorting's selection is decided by which of many closing pairs the
 //!   optimiser settles on, and that changes with any change to the tracks.
+//! - *Longer training* (cheap now): 1,600 iterations instead of 400. Grey defaults, weights
+//!   seed 0: 0 % on all four (400: 0.7, 0.7 / 1.3, 2.0 %), demo 0 %, its top-1's Σ r 5.22
+//!   against the truth's 4.81. Session 15's best configuration, weights seed 1: 0, 0 / 1.3,
+//!   0 % (400: 0 %); the demo Acc proxy reached 23 % at iteration 100 and fell to 0–7 %
+//!   after, the top-1's Σ r 6.47 against the truth's 4.94 — the objective's optimum is a
+//!   rival, so more steps find it more surely.
+//! - *Training-step benchmarks* (criterion, one thread): N = 60 217 → 137 ms, N = 200
+//!   4.72 → 3.17 s (BENCHMARKS.md, session 16; the table at the top is session 5's).
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
