@@ -298,7 +298,9 @@ impl Tracks {
     /// Per candidate of pass frame `step` (`frame`), `‖E‖` at the last pass frame up to
     /// `later` that all its points reach (`NaN` when that is `step` itself, and — with
     /// `still_lost_px > 0` — when one of its points is [`Tracks::covered_still`]).
-    fn norms(&self, kind: KernelKind, frame: &KernelFrame, step: usize, later: usize, still_lost_px: f64) -> Vec<f32> {
+    fn norms(&self, kind: KernelKind, frame: &KernelFrame, step: usize, later: usize, rules: &TrackRules) -> Vec<f32> {
+        let still_lost_px = rules.still_lost_px;
+        let targets = if rules.still_target_px > 0.0 { target_nodes(kind) } else { &[] };
         let k = kind.spec().node_count();
         // The last frame each point reaches: once per point, not once per candidate it is in.
         let reached: Vec<Option<usize>> = (0..frame.points.len())
@@ -326,7 +328,15 @@ impl Tracks {
                 }
                 let points: Option<Vec<Point2<f64>>> =
                     candidate.iter().map(|&i| self.reach(step, i as usize, last).map(|r| r.1)).collect();
-                points.and_then(|p| kernel_error(kind, &p).ok()).map(|e| e.norm() as f32).unwrap_or(f32::NAN)
+                let Some(points) = points else { return f32::NAN };
+                let target_moved = targets.iter().any(|&node| {
+                    let start = frame.points.get(candidate[node] as usize);
+                    start.is_some_and(|s| nalgebra::distance(s, &points[node]) > rules.still_target_px)
+                });
+                if target_moved {
+                    return f32::NAN;
+                }
+                kernel_error(kind, &points).map(|e| e.norm() as f32).unwrap_or(f32::NAN)
             })
             .collect()
     }
@@ -341,6 +351,21 @@ pub struct TrackRules {
     /// [`crate::objective::ObjectiveConfig::cover_reanchor_px`] (0 = off: the cover check
     /// always compares with the first frame's window).
     pub cover_reanchor_px: f64,
+    /// [`crate::objective::ObjectiveConfig::still_target_px`] (0 = off): for p2l and p2c, a
+    /// candidate whose target points (the line's, the conic's: [`target_nodes`]) move more
+    /// than this over the transition gets no change.
+    pub still_target_px: f64,
+}
+
+/// The nodes of a kernel's target role when it brings a point onto another primitive: the
+/// line of p2l, the conic of p2c (the second role, after the point); none for symmetric
+/// kernels (p2p, l2l), whose roles are interchangeable.
+pub fn target_nodes(kind: KernelKind) -> &'static [usize] {
+    use vgs_geometry::kernel::Primitive;
+    match kind.spec().roles {
+        [point, target] if point.primitive == Primitive::Point && target.primitive != Primitive::Point => target.nodes,
+        _ => &[],
+    }
 }
 
 /// The chained norms of every transition `(a, b)`, `a < b`: `forward` per candidate of `a`
@@ -388,8 +413,8 @@ pub fn chained_norms_on(
                 };
             }
             TrackedNorms {
-                forward: forward.norms(kind, frames[a], a, b, rules.still_lost_px),
-                backward: backward.norms(kind, frames[b], n - 1 - b, n - 1 - a, rules.still_lost_px),
+                forward: forward.norms(kind, frames[a], a, b, rules),
+                backward: backward.norms(kind, frames[b], n - 1 - b, n - 1 - a, rules),
                 links: vec![],
             }
         })
@@ -513,6 +538,35 @@ mod tests {
         assert_eq!(strict[0].forward[0], norms[1].forward[0]);
         assert!(tracks.covered_still(0, 2, 7, 3.0));
         assert!(!tracks.covered_still(0, 1, 7, 3.0) && !tracks.covered_still(0, 0, 7, 3.0), "followed to the end");
+    }
+
+    /// With `still_target_px`, a p2l candidate whose line runs through the moving corner gets
+    /// no change; one whose line rests keeps its change, as without the rule.
+    #[test]
+    fn a_moving_target_gives_no_change_with_still_target_px() {
+        let grays: Vec<GrayImage> = (0..8).map(scene).collect();
+        let points = vec![Point2::new(10.0, 20.0), Point2::new(120.0, 60.0), Point2::new(60.0, 100.0)];
+        // Candidate 0: the moving corner onto the line of the two resting ones; candidate 1:
+        // a resting corner onto the line through the moving one (the converse).
+        let first =
+            KernelFrame { points, candidates: vec![0, 1, 2, 1, 0, 2], norms: vec![0.0; 2], ..KernelFrame::default() };
+        let empty = KernelFrame::default();
+        let frames: Vec<&KernelFrame> = std::iter::once(&first).chain(std::iter::repeat_n(&empty, 7)).collect();
+        let run = |still_target_px: f64| {
+            let rules = TrackRules { still_target_px, ..rules() };
+            chained_norms(KernelKind::P2l, &frames, &grays, &[(0, 4)], &KltConfig::default(), &rules)
+        };
+        let (plain, strict) = (run(0.0), run(3.0));
+        assert!(
+            plain[0].forward.iter().all(|v| v.is_finite()),
+            "both measured without the rule: {:?}",
+            plain[0].forward
+        );
+        assert_eq!(strict[0].forward[0], plain[0].forward[0], "a resting line keeps its change");
+        assert!(strict[0].forward[1].is_nan(), "a moving line gets none: {:?}", strict[0].forward);
+        assert_eq!(target_nodes(KernelKind::P2l), &[1, 2]);
+        assert_eq!(target_nodes(KernelKind::P2c), &[1, 2, 3, 4, 5]);
+        assert!(target_nodes(KernelKind::P2p).is_empty() && target_nodes(KernelKind::L2l).is_empty());
     }
 
     /// A detection within the join radius of a live track shares it (with its offset); a

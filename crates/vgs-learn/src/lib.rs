@@ -1254,7 +1254,8 @@
 //!   directly should set it too, before its first candle op.
 //!
 //! **Session 16: training a third faster, the same networks to the bit; the truth's track
-//! mended on the carry, and still 0 %.** No default changed. (This session's machine; the
+//! mended on the carry, and still 0 %.** No default changed; one option added
+//! ([`objective::ObjectiveConfig::still_target_px`]). (This session's machine; the
 //! Sorting runs one thread each, two sharing the two cores; `QUICK=1 --example sorting --
 //! sorting 400` with session 15's best configuration `COLOUR=1 COLOURTRACK=1 CREDITFIT=0
 //! CLOSED=4`.)
@@ -1300,6 +1301,18 @@
 //!   0 % (400: 0 %); the demo Acc proxy reached 23 % at iteration 100 and fell to 0–7 %
 //!   after, the top-1's Σ r 6.47 against the truth's 4.94 — the objective's optimum is a
 //!   rival, so more steps find it more surely.
+//! - *A resting target for p2l and p2c* ([`objective::ObjectiveConfig::still_target_px`],
+//!   off; the example's `STILLTARGET=3`): a candidate whose line or conic points move more
+//!   than 3 px over a transition gets no change, so the converse constraint (a line through
+//!   the moving part onto a resting point, Edge's selection) earns nothing. Edge (QUICK,
+//!   weights seed 0): still 0 % on all four — the truth is followed on 30 of 100 moving
+//!   transitions and only 36 of 150 frames of random-target 21 hold a correct candidate, so
+//!   Edge stays bound by its 20 keypoints. Rim (built-in 1 + 1 gated, full protocol):
+//!   seed 0 background 51.3, 46.7, 55.3, 0, 22.0 % (35.1 %, against 28.4 %), random-target
+//!   56.0, 56.7, 41.3, 53.3, 30.0 % (47.5 %, against 51.3 %); seed 1 background 54.0, 44.7,
+//!   54.7, 0, 18.7 % (34.4 %, against 34.9 %), random-target 56.0, 62.0, 54.7, 52.0, 54.7 %
+//!   (55.9 %, against 58.8 %). Means +3.1 points on new tables, −3.4 on new target poses:
+//!   not a default.
 //! - *Training-step benchmarks* (criterion, one thread): N = 60 217 → 137 ms, N = 200
 //!   4.72 → 3.17 s (BENCHMARKS.md, session 16; the table at the top is session 5's).
 //!

@@ -134,6 +134,14 @@ pub struct ObjectiveConfig {
     /// a file was written before the rule existed.
     #[serde(default)]
     pub cover_reanchor_px: f64,
+    /// [`RewardForm::Chained`] only, kernels that bring a point onto a line or a conic (p2l,
+    /// p2c): a candidate whose line or conic points move more than this many pixels over a
+    /// transition gets no change there. The demonstrator brings the part to a target that
+    /// rests; a line through points of the moving part onto a resting point closes as well
+    /// and is the converse constraint (Edge's failure, the crate docs). 0 = off. Missing from
+    /// a saved configuration it reads as 0. Measured in the crate docs (session 16).
+    #[serde(default)]
+    pub still_target_px: f64,
     /// Whether kernels with a line role re-anchor the cover check too
     /// ([`ObjectiveConfig::for_kernel`]). Default false: measured on Insertion l2l (weights
     /// seeds 0 and 2) re-anchoring lowered its random-target Acc from 19.3 / 36.9 % to
@@ -229,6 +237,7 @@ impl Default for ObjectiveConfig {
             reward_form: RewardForm::Chained,
             still_lost_px: 0.0,
             cover_reanchor_px: 0.5,
+            still_target_px: 0.0,
             cover_reanchor_lines: false,
             error_scale: ErrorScale::Log { floor_px: 1.0, closed_px: 12.0 },
             beta: Some(1.0),
@@ -272,7 +281,11 @@ pub const FITTED_CLOSED_PX: f64 = 4.0;
 impl ObjectiveConfig {
     /// The rules the chained tracks follow ([`crate::chain::chained_norms`]).
     pub fn track_rules(&self) -> crate::chain::TrackRules {
-        crate::chain::TrackRules { still_lost_px: self.still_lost_px, cover_reanchor_px: self.cover_reanchor_px }
+        crate::chain::TrackRules {
+            still_lost_px: self.still_lost_px,
+            cover_reanchor_px: self.cover_reanchor_px,
+            still_target_px: self.still_target_px,
+        }
     }
 
     /// The settings a `kind` kernel whose nodes come from `source` trains with: for a fitted
@@ -316,6 +329,7 @@ impl ObjectiveConfig {
             && finite_nonneg(self.alpha_consistency)
             && finite_nonneg(self.still_lost_px)
             && finite_nonneg(self.cover_reanchor_px)
+            && finite_nonneg(self.still_target_px)
             && finite_nonneg(self.gamma_closure)
             && finite_pos(self.closure_epsilon)
             && self.closure_window >= 1
@@ -750,7 +764,10 @@ pub(crate) mod tests {
         let config = ObjectiveConfig { still_lost_px: 2.0, ..ObjectiveConfig::default() };
         let reanchor = |c: &ObjectiveConfig, kind: KernelKind| c.for_kernel(kind, PointSource::Keypoints).track_rules();
         let point = reanchor(&config, KernelKind::P2p);
-        assert_eq!(point, crate::chain::TrackRules { still_lost_px: 2.0, cover_reanchor_px: 0.5 });
+        assert_eq!(
+            point,
+            crate::chain::TrackRules { still_lost_px: 2.0, cover_reanchor_px: 0.5, still_target_px: 0.0 }
+        );
         assert_eq!(reanchor(&config, KernelKind::P2c).cover_reanchor_px, 0.5);
         assert_eq!(reanchor(&config, KernelKind::L2l).cover_reanchor_px, 0.0);
         assert_eq!(reanchor(&config, KernelKind::P2l).cover_reanchor_px, 0.0);
