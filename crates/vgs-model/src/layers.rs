@@ -120,17 +120,21 @@ impl Conv3x3 {
     }
 
     /// The im2col index of a `side × side` input: for every output pixel `(oy, ox)` and
-    /// kernel tap `(ky, kx, c)`, the position in the zero-padded, flattened input
-    /// `[(side + 2)², C]`.
+    /// kernel tap `(ky, kx)`, the pixel of the zero-padded, flattened input `[(side + 2)², C]`
+    /// whose `C` channels the tap reads.
+    ///
+    /// Pixels, not single values (session 16): candle's `index_select` then copies `C`
+    /// values per index instead of one, and its scatter-add backward adds into every
+    /// element in the same order as with one index per value, so the gradients are the
+    /// same to the bit (the trained Sorting model is the same file).
     pub fn gather_index(&self, side: usize, device: &candle_core::Device) -> Result<Tensor> {
-        let (c, padded, out) = (self.input, side + 2, Self::output_side(side));
-        let mut index = Vec::with_capacity(out * out * 9 * c);
+        let (padded, out) = (side + 2, Self::output_side(side));
+        let mut index = Vec::with_capacity(out * out * 9);
         for oy in 0..out {
             for ox in 0..out {
                 for ky in 0..3 {
                     for kx in 0..3 {
-                        let base = ((2 * oy + ky) * padded + 2 * ox + kx) * c;
-                        index.extend((0..c).map(|ch| (base + ch) as u32));
+                        index.push(((2 * oy + ky) * padded + 2 * ox + kx) as u32);
                     }
                 }
             }
@@ -145,8 +149,8 @@ impl Conv3x3 {
         let (b, side, _, c) = x.dims4()?;
         let out = Self::output_side(side);
         let padded = x.pad_with_zeros(1, 1, 1)?.pad_with_zeros(2, 1, 1)?;
-        let flat = padded.reshape((b, (side + 2) * (side + 2) * c))?;
-        let columns = flat.index_select(index, 1)?.reshape((b * out * out, 9 * c))?;
+        let pixels = padded.reshape((b, (side + 2) * (side + 2), c))?;
+        let columns = pixels.index_select(index, 1)?.reshape((b * out * out, 9 * c))?;
         // [out, in, ky, kx] → [ky, kx, in, out] → [9·in, out], rows ordered (ky, kx, c)
         let weight_cols = self.weight.permute((2, 3, 1, 0))?.reshape((9 * self.input, self.output))?;
         let y = crate::bias::add_bias(&columns.matmul(&weight_cols)?, &self.bias)?.relu()?;
