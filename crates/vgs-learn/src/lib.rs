@@ -1264,7 +1264,8 @@
 //!   the zero tensors of broadcast views, ≈ a quarter of the training). The tracker now reads
 //!   each window whole at its one sub-pixel offset (`vgs_vision::klt`), and bias additions
 //!   and layer-norm affines are custom ops with one-sweep backward passes
-//!   ([`vgs_model::bias`]). Both give the same values to the bit (tests compare with the old
+//!   ([`vgs_model::bias`]), and the convolutions gather whole pixels
+//!   ([`vgs_model::layers::Conv3x3::gather_index`]). All give the same values to the bit (tests compare with the old
 //!   code), and the trained Sorting model is the same file (SHA-256). `vgs learn` on the
 //!   Sorting demo: 102.9 → 69.4 s; with `--colour --colour-tracking` 128.3 → 92.9 s
 //!   (the same weights too). BENCHMARKS.md, session 16.
