@@ -194,10 +194,7 @@ fn analyse(
     overlay_options: Option<&OverlayOptions>,
 ) -> Result<FrameFeatures, VisionError> {
     let gray = crate::gray::to_gray(&frame.image);
-    let keypoints = match keypoint_detector.config().colour {
-        true => keypoint_detector.detect(&frame.image),
-        false => keypoint_detector.detect_gray(&gray),
-    };
+    let keypoints = keypoint_detector.detect_frame(&frame.image, &gray);
     let segments = line_detector.map_or_else(Vec::new, |detector| detector.detect_gray(&gray));
     let overlay = overlay_options
         .map(|options| {

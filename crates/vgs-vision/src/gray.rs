@@ -102,24 +102,25 @@ impl Gradients {
 mod tests {
     use super::*;
 
+    /// Red, green, blue and a light grey, one pixel each.
+    fn primaries_and_grey() -> RgbImage {
+        let mut rgb = RgbImage::new(4, 1);
+        for (x, colour) in [[255, 0, 0], [0, 255, 0], [0, 0, 255], [200, 200, 200]].into_iter().enumerate() {
+            rgb.put_pixel(x as u32, 0, image::Rgb(colour));
+        }
+        rgb
+    }
+
     #[test]
     fn luma_of_primaries_and_grey() {
-        let mut rgb = RgbImage::new(4, 1);
-        rgb.put_pixel(0, 0, image::Rgb([255, 0, 0]));
-        rgb.put_pixel(1, 0, image::Rgb([0, 255, 0]));
-        rgb.put_pixel(2, 0, image::Rgb([0, 0, 255]));
-        rgb.put_pixel(3, 0, image::Rgb([200, 200, 200]));
+        let rgb = primaries_and_grey();
         let gray = to_gray(&rgb);
         assert_eq!(gray.as_raw(), &vec![77, 149, 29, 200]);
     }
 
     #[test]
     fn opponent_channels_of_primaries_and_grey() {
-        let mut rgb = RgbImage::new(4, 1);
-        rgb.put_pixel(0, 0, image::Rgb([255, 0, 0]));
-        rgb.put_pixel(1, 0, image::Rgb([0, 255, 0]));
-        rgb.put_pixel(2, 0, image::Rgb([0, 0, 255]));
-        rgb.put_pixel(3, 0, image::Rgb([200, 200, 200]));
+        let rgb = primaries_and_grey();
         let [red_green, yellow_blue] = to_opponent(&rgb);
         assert_eq!(red_green.as_raw(), &vec![255, 1, 128, 128]);
         assert_eq!(yellow_blue.as_raw(), &vec![192, 192, 1, 128]);

@@ -157,6 +157,8 @@ pub struct KeypointDetector {
     gradients: Vec<Gradients>,
     fast_scores: Vec<u16>,
     fast_corners: Vec<FastCorner>,
+    /// FAST corners `(row, column)` of every channel, one per pixel.
+    corner_pixels: Vec<(u32, u32)>,
     candidates: Vec<Candidate>,
     grid_heads: Vec<u32>,
     grid_next: Vec<u32>,
@@ -171,6 +173,7 @@ impl KeypointDetector {
             gradients: Vec::new(),
             fast_scores: Vec::new(),
             fast_corners: Vec::new(),
+            corner_pixels: Vec::new(),
             candidates: Vec::new(),
             grid_heads: Vec::new(),
             grid_next: Vec::new(),
@@ -185,13 +188,18 @@ impl KeypointDetector {
     /// Detects keypoints in an RGB frame: via its luma, or on colour with
     /// [`DetectorConfig::colour`].
     pub fn detect(&mut self, image: &RgbImage) -> Vec<Keypoint> {
-        let gray = to_gray(image);
+        self.detect_frame(image, &to_gray(image))
+    }
+
+    /// [`KeypointDetector::detect`] for a caller that already has the frame's luma `gray`
+    /// ([`crate::gray::to_gray`] of `image`).
+    pub fn detect_frame(&mut self, image: &RgbImage, gray: &GrayImage) -> Vec<Keypoint> {
         match self.config.colour {
             true => {
                 let [red_green, yellow_blue] = to_opponent(image);
-                self.detect_channels(&[&gray, &red_green, &yellow_blue])
+                self.detect_channels(&[gray, &red_green, &yellow_blue])
             }
-            false => self.detect_channels(&[&gray]),
+            false => self.detect_channels(&[gray]),
         }
     }
 
@@ -209,7 +217,8 @@ impl KeypointDetector {
         if config.max_keypoints == 0 {
             return Vec::new();
         }
-        let mut corners = Vec::new();
+        let corners = &mut self.corner_pixels;
+        corners.clear();
         for channel in channels {
             detect_fast9(
                 channel,
@@ -237,7 +246,7 @@ impl KeypointDetector {
             config.harris_k,
         );
         self.candidates.clear();
-        self.candidates.extend(corners.iter().filter_map(|&(y, x)| {
+        self.candidates.extend(self.corner_pixels.iter().filter_map(|&(y, x)| {
             let response = harris.at(x as i64, y as i64)?;
             (response > config.min_response).then_some(Candidate { x, y, response })
         }));

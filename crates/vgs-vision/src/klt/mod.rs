@@ -263,7 +263,7 @@ fn track_one(previous: &Pyramid, next: &Pyramid, x: f32, y: f32, config: &KltCon
         }
         let (mut vx, mut vy) = (0.0f32, 0.0f32);
         for _ in 0..config.max_iterations {
-            next_windows(planes_j, ux + guess_x + vx, uy + guess_y + vy, radius, &mut scratch, &mut moved);
+            next_windows(planes_j, ux + guess_x + vx, uy + guess_y + vy, radius, &mut moved);
             let (mut bx, mut by) = (0.0f32, 0.0f32);
             for k in 0..values.len() {
                 let difference = values[k] - moved[k];
@@ -293,7 +293,7 @@ fn track_one(previous: &Pyramid, next: &Pyramid, x: f32, y: f32, config: &KltCon
             if !inside(new_x, new_y) {
                 return lost(x, y, LossReason::LeftImage);
             }
-            next_windows(planes_j, new_x, new_y, radius, &mut scratch, &mut moved);
+            next_windows(planes_j, new_x, new_y, radius, &mut moved);
             let mut sum = 0.0f32;
             for (value, there) in values.iter().zip(&moved) {
                 sum += (value - there).abs();
@@ -324,6 +324,7 @@ fn previous_window(
     gradients_y: &mut Vec<f32>,
 ) {
     if exact_offsets(ux, radius + 1) && exact_offsets(uy, radius + 1) {
+        scratch.clear();
         plane.window(ux, uy, radius + 1, scratch);
         let wide = (2 * radius + 3) as usize;
         let side = (2 * radius + 1) as usize;
@@ -348,11 +349,10 @@ fn previous_window(
 }
 
 /// Every channel's window `sample(cx + dx, cy + dy)` of the next frame, channel after channel.
-fn next_windows(planes: &[Plane], cx: f32, cy: f32, radius: i64, scratch: &mut Vec<f32>, out: &mut Vec<f32>) {
+fn next_windows(planes: &[Plane], cx: f32, cy: f32, radius: i64, out: &mut Vec<f32>) {
     out.clear();
     for plane in planes {
-        plane.window(cx, cy, radius, scratch);
-        out.extend_from_slice(scratch);
+        plane.window(cx, cy, radius, out);
     }
 }
 

@@ -87,11 +87,10 @@ impl Plane {
         top * (1.0 - ay) + bottom * ay
     }
 
-    /// Fills `out` with `sample(cx + dx, cy + dy)` for `dy`, then `dx`, in `-radius..=radius`
+    /// Appends to `out` `sample(cx + dx, cy + dy)` for `dy`, then `dx`, in `-radius..=radius`
     /// (row-major, `(2·radius + 1)²` values; the coordinates as `f32` sums, as a caller writing
     /// the loop would compute them). The same values as those calls to the bit.
     pub(super) fn window(&self, cx: f32, cy: f32, radius: i64, out: &mut Vec<f32>) {
-        out.clear();
         let side = (2 * radius + 1) as usize;
         let fast = exact_offsets(cx, radius) && exact_offsets(cy, radius);
         // With exact sums the floor of every column is the centre's plus the offset, and the
@@ -236,6 +235,7 @@ mod tests {
             for j in [-3.0f32, 0.2, 7.77, 63.3, 64.01, 100.123_45, 127.9, 136.5, 150.0] {
                 let (cx, cy) = (i as f32 * 0.4371 - 5.0, j + i as f32 * 1e-3);
                 for radius in [1i64, 3, 7, 8] {
+                    out.clear();
                     plane.window(cx, cy, radius, &mut out);
                     let mut k = 0;
                     for dy in -radius..=radius {
