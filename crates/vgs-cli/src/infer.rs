@@ -113,6 +113,11 @@ pub fn infer(args: &InferArgs) -> Result<Vec<KernelScores>> {
         bar.inc(1);
     }
     bar.finish_and_clear();
+    if inference.surface_is_new() == Some(true) {
+        println!(
+            "the video's table is not the demo's (surface check): kernels with masked networks answered with them"
+        );
+    }
     gif.finish()?;
     vgs_sim::dataset::atomic_write(&args.out.join("errors.csv"), csv.as_bytes())?;
     vgs_sim::dataset::atomic_write(&args.out.join("errors.jsonl"), jsonl.as_bytes())?;

@@ -27,7 +27,7 @@ use vgs_vision::{
 
 use crate::error::{LearnError, Result};
 pub use crate::mask::SurfaceMask;
-use crate::mask::{mask_surface_for_detection, mask_surface_windows};
+use crate::mask::{mask_surface_for_detection, mask_surface_windows, surface_is_new};
 use crate::skill::{KernelSettings, PointSource, Skill};
 use crate::surface::{SurfaceColours, SURFACE_SHARE};
 
@@ -102,6 +102,12 @@ pub struct KernelFrame {
     /// otherwise. The chained reward snaps these nodes to detections instead of trusting KLT
     /// ([`crate::chain`]).
     pub detected_nodes_from: Option<usize>,
+    /// The video shows a surface the demo did not (the front end's surface check,
+    /// [`crate::mask::surface_is_new`], on the video's first frame, against the demo's
+    /// colours [`FrontEnd::set_demo_surface`] gave): a kernel with masked members then
+    /// answers with its masked half ([`crate::infer::kernel_relevance`]). False when the
+    /// check did not run (no demo colours, no masked members) or found nothing.
+    pub new_surface: bool,
 }
 
 impl KernelFrame {
@@ -167,6 +173,10 @@ pub struct FrontEnd {
     ellipses: Option<EllipseDetector>,
     /// The current video's dominant colours, when masking (fitted on its first frame).
     surface: Option<SurfaceColours>,
+    /// The demo's dominant colours, for the surface check ([`FrontEnd::set_demo_surface`]).
+    demo_surface: Option<SurfaceColours>,
+    /// The surface check of the current video (with `surface`).
+    surface_is_new: Option<bool>,
 }
 
 impl FrontEnd {
@@ -221,12 +231,30 @@ impl FrontEnd {
             skill: skill.clone(),
             config,
             surface: None,
+            demo_surface: None,
+            surface_is_new: None,
         })
+    }
+
+    /// The demo's dominant colours ([`Demo::surface`]; a model stores them,
+    /// [`crate::infer::ModelDemo`]): with them, and masked members in the skill, every video's
+    /// first frame is checked for a surface the demo did not show
+    /// ([`crate::mask::surface_is_new`]; [`KernelFrame::new_surface`]). `None` turns the check
+    /// off. Takes effect from the next video ([`FrontEnd::new_video`]).
+    pub fn set_demo_surface(&mut self, colours: Option<SurfaceColours>) {
+        self.demo_surface = colours;
+    }
+
+    /// The surface check of the current video: `Some(true)` when it shows a surface the demo
+    /// did not, `None` before its first frame or when the check does not run.
+    pub fn surface_is_new(&self) -> Option<bool> {
+        self.surface_is_new
     }
 
     /// The next frame starts a new video: surface masking fits its colours again.
     pub fn new_video(&mut self) {
         self.surface = None;
+        self.surface_is_new = None;
     }
 
     /// The settings in use (after raising the counts).
@@ -241,28 +269,51 @@ impl FrontEnd {
 
     /// Every kernel's view of `image`, in skill order.
     pub fn frame(&mut self, image: &RgbImage) -> Result<Vec<KernelFrame>> {
+        Ok(self.frame_and_gray(image)?.0)
+    }
+
+    /// [`FrontEnd::frame`], and the luma of `image` when the detectors saw `image` itself
+    /// (not a masked copy), so a caller that needs it ([`Demo`]) need not convert again.
+    fn frame_and_gray(&mut self, image: &RgbImage) -> Result<(Vec<KernelFrame>, Option<GrayImage>)> {
         let mask_config = self.config.surface_mask.clone();
         let masked_members = self.skill.has_masked_members();
         if (mask_config.enabled || masked_members) && self.surface.is_none() {
-            self.surface = Some(SurfaceColours::fit(image, SURFACE_SHARE));
+            let own = SurfaceColours::fit(image, SURFACE_SHARE);
+            self.surface_is_new = match (&self.demo_surface, masked_members) {
+                (Some(demo), true) => surface_is_new(demo, &own, image, mask_config.distance),
+                _ => None,
+            };
+            self.surface = Some(own);
         }
+        let new_surface = self.surface_is_new == Some(true);
         let mask = self.surface.as_ref().filter(|_| mask_config.enabled);
         // With `detect_on_masked` the detectors see the whole frame masked by the detection
-        // rule. The patches see only the pixels they are cropped from masked, by the patch rule
-        // (idempotent, so windows shared by kernels may be masked twice).
-        let for_detection = mask
-            .filter(|_| mask_config.detect_on_masked)
+        // rule; so they do on a surface the demo did not show with `detect_on_new_surface`
+        // (the masked half answers there). The patches see only the pixels they are cropped
+        // from masked, by the patch rule (idempotent, so windows shared by kernels may be
+        // masked twice).
+        let detect_masked = match mask {
+            Some(_) => mask_config.detect_on_masked,
+            None => new_surface && mask_config.detect_on_new_surface,
+        };
+        let for_detection = self
+            .surface
+            .as_ref()
+            .filter(|_| detect_masked)
             .map(|colours| mask_surface_for_detection(image, colours, mask_config.distance));
         let detected_on = for_detection.as_ref().unwrap_or(image);
-        let keypoints = self.detector.detect(detected_on);
+        // One luma image for all three detectors.
+        let gray = vgs_vision::gray::to_gray(detected_on);
+        let keypoints = self.detector.detect_frame(detected_on, &gray);
         let segments = match &mut self.lines {
-            Some(detector) => detector.detect(detected_on),
+            Some(detector) => detector.detect_gray(&gray),
             None => Vec::new(),
         };
         let ellipses = match &mut self.ellipses {
-            Some(detector) => detector.detect(detected_on),
+            Some(detector) => detector.detect_gray(&gray),
             None => Vec::new(),
         };
+        let gray_of_image = for_detection.is_none().then_some(gray);
         let mut windows = mask.map(|colours| (image.clone(), colours));
         // Masked members' patches: the frame's windows masked by the patch rule, whether or
         // not the plain patches are (`KernelSettings::masked_members`).
@@ -329,12 +380,18 @@ impl FrontEnd {
                 _ => Vec::new(),
             };
             let detected_nodes_from = settings.source.fitted_nodes().then_some(kept.len());
-            let mut frame =
-                KernelFrame { points, patches, masked_patches, detected_nodes_from, ..KernelFrame::default() };
+            let mut frame = KernelFrame {
+                points,
+                patches,
+                masked_patches,
+                detected_nodes_from,
+                new_surface,
+                ..KernelFrame::default()
+            };
             fill_candidates(settings, kept.len(), &ends, used_ellipses.len(), &mut frame)?;
             out.push(frame);
         }
-        Ok(out)
+        Ok((out, gray_of_image))
     }
 }
 
@@ -434,8 +491,9 @@ impl Demo {
         if self.frames.is_empty() {
             self.surface = SurfaceColours::fit(image, SURFACE_SHARE);
         }
-        self.frames.push(front.frame(image)?);
-        self.grays.push(vgs_vision::gray::to_gray(image));
+        let (frames, gray) = front.frame_and_gray(image)?;
+        self.frames.push(frames);
+        self.grays.push(gray.unwrap_or_else(|| vgs_vision::gray::to_gray(image)));
         if front.config().colour_tracking {
             self.opponent.push(vgs_vision::gray::to_opponent(image));
         }

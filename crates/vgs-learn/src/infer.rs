@@ -25,6 +25,12 @@
 //! most of what the masked half learns of new tables; one softmax over all eight does
 //! better on new tables (63.5 against 51.5 %) and worse everywhere else.
 //!
+//! **On a table the demo did not show** (since session 17) the gate is skipped: the front end's
+//! surface check ([`crate::mask::surface_is_new`], against the demo's colours the model keeps,
+//! [`ModelDemo`]) marks the video's frames ([`KernelFrame::new_surface`]), and the masked half
+//! answers every one of them; its plain members are not run. A model file without the demo's
+//! colours (written before session 17) gates every frame as before.
+//!
 //! Networks on the CPU run on the fused plain-Rust path ([`vgs_model::FusedNet`], a weight
 //! snapshot taken when the [`Inference`] is built, ≈ 4× faster than candle at N = 60); others
 //! run on candle ([`Backend`]).
@@ -43,6 +49,7 @@ use vgs_model::{
 use crate::data::{FrontEnd, FrontEndConfig, KernelFrame};
 use crate::error::{LearnError, Result};
 use crate::skill::{KernelSettings, Skill};
+use crate::surface::SurfaceColours;
 
 /// Alternatives reported per kernel.
 pub const TOP_K: usize = 5;
@@ -186,17 +193,20 @@ pub fn gated_relevance(plain: Vec<f64>, masked: Vec<f64>) -> (Vec<f64>, Half) {
 /// A kernel's relevances from its networks' scores (`scores[r]` of network `r`, plain
 /// members then masked ones): [`combined_relevance`] of the plain members, gated
 /// ([`gated_relevance`]) against that of the masked ones when there are any (then also the
-/// half that answered).
+/// half that answered). On a video whose surface the demo did not show (`new_surface`,
+/// [`KernelFrame::new_surface`]) the masked half answers every frame, and the plain members'
+/// scores are ignored.
 pub fn kernel_relevance(
     settings: &KernelSettings,
     mut scores: Vec<Result<Vec<f64>>>,
+    new_surface: bool,
 ) -> Result<(Vec<f64>, Option<Half>)> {
     let masked = scores.split_off(settings.members.min(scores.len()));
-    let plain = combined_relevance(scores)?;
-    match masked.is_empty() {
-        true => Ok((plain, None)),
-        false => {
-            let (g, half) = gated_relevance(plain, combined_relevance(masked)?);
+    match (masked.is_empty(), new_surface) {
+        (true, _) => Ok((combined_relevance(scores)?, None)),
+        (false, true) => Ok((combined_relevance(masked)?, Some(Half::Masked))),
+        (false, false) => {
+            let (g, half) = gated_relevance(combined_relevance(scores)?, combined_relevance(masked)?);
             Ok((g, Some(half)))
         }
     }
@@ -214,8 +224,18 @@ fn gated_members(
     settings: &KernelSettings,
     frame: &KernelFrame,
 ) -> Result<(Vec<f64>, Option<Half>)> {
-    let scores = members.iter().enumerate().map(|(r, net)| scores_on(net, frame, settings.is_masked_member(r)));
-    kernel_relevance(settings, scores.collect())
+    let scores = members.iter().enumerate().map(|(r, net)| match answers(settings, frame, r) {
+        true => scores_on(net, frame, settings.is_masked_member(r)),
+        false => Ok(Vec::new()),
+    });
+    kernel_relevance(settings, scores.collect(), frame.new_surface)
+}
+
+/// Whether network `r` of a kernel can answer for `frame`: every one, except the plain
+/// members on a video whose surface the demo did not show ([`kernel_relevance`] ignores their
+/// scores there, so they are not run).
+fn answers(settings: &KernelSettings, frame: &KernelFrame, r: usize) -> bool {
+    !(frame.new_surface && settings.masked_members > 0 && !settings.is_masked_member(r))
 }
 
 /// The answer of one kernel (its members' networks) for a prepared frame.
@@ -281,6 +301,7 @@ pub fn new_skill_model(
         front_end: front_json,
         training,
         metrics: serde_json::Value::Null,
+        demo: serde_json::Value::Null,
     };
     let mut model = SkillModel::new(meta, device)?;
     // A masked member starts where its plain twin starts ([`KernelSettings::seed_offset`]).
@@ -319,6 +340,43 @@ pub fn skill_of(meta: &ModelMeta) -> Result<(Skill, FrontEndConfig)> {
     Ok((skill, front))
 }
 
+/// What a model keeps of the demonstration it learned from (`ModelMeta::demo` in the model
+/// JSON, written by [`crate::train()`] since session 17): the demo's dominant surface colours
+/// ([`crate::Demo::surface`]), for the surface check of kernels with masked members
+/// ([`crate::mask::surface_is_new`]).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct ModelDemo {
+    /// The demo's dominant colours (on its first frame).
+    pub surface: SurfaceColours,
+}
+
+impl ModelDemo {
+    /// The facts `meta` holds; `None` for a file written before session 17 (then every
+    /// video is gated frame by frame, as before).
+    pub fn of(meta: &ModelMeta) -> Result<Option<Self>> {
+        if meta.demo.is_null() {
+            return Ok(None);
+        }
+        serde_json::from_value(meta.demo.clone())
+            .map(Some)
+            .map_err(|e| LearnError::InvalidConfig(format!("the model's demo facts: {e}")))
+    }
+
+    /// These facts as the model JSON stores them.
+    pub fn to_json(&self) -> Result<serde_json::Value> {
+        serde_json::to_value(self).map_err(|e| LearnError::InvalidConfig(format!("the demo facts: {e}")))
+    }
+}
+
+/// A front end for `model`'s videos: its skill and settings, and the demo's colours for the
+/// surface check ([`FrontEnd::set_demo_surface`]).
+pub fn video_front_end(model: &SkillModel) -> Result<FrontEnd> {
+    let (skill, front) = skill_of(&model.meta)?;
+    let mut out = FrontEnd::new(&front, &skill)?;
+    out.set_demo_surface(ModelDemo::of(&model.meta)?.map(|d| d.surface));
+    Ok(out)
+}
+
 /// Which code runs a kernel's network in [`Inference`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Backend {
@@ -355,8 +413,13 @@ pub struct Inference {
 impl Inference {
     /// Detectors and networks for `model`; CPU networks get a fused weight snapshot.
     pub fn new(model: SkillModel) -> Result<Self> {
-        let (skill, front) = skill_of(&model.meta)?;
-        Ok(Self { front: FrontEnd::new(&front, &skill)?, fused: fused_nets(&model)?, model })
+        Ok(Self { front: video_front_end(&model)?, fused: fused_nets(&model)?, model })
+    }
+
+    /// A fresh front end like this one's ([`video_front_end`]), for frames prepared apart
+    /// and given to [`Inference::infer_prepared`].
+    pub fn video_front_end(&self) -> Result<FrontEnd> {
+        video_front_end(&self.model)
     }
 
     /// The backend of each kernel, in skill order.
@@ -393,6 +456,13 @@ impl Inference {
         self.front.new_video();
     }
 
+    /// The surface check of the current video ([`FrontEnd::surface_is_new`]): `Some(true)`
+    /// when its first frame showed a surface the demo did not, so kernels with masked
+    /// members answer with their masked halves.
+    pub fn surface_is_new(&self) -> Option<bool> {
+        self.front.surface_is_new()
+    }
+
     /// The front-end settings frames go through (the model's own).
     pub fn front_end(&self) -> &FrontEndConfig {
         self.front.config()
@@ -413,9 +483,9 @@ impl Inference {
 /// One-off inference: builds the detectors for `model` and runs every kernel on `image`
 /// (use [`Inference`] for a video, it keeps the detectors).
 pub fn infer(model: &SkillModel, image: &RgbImage) -> Result<Vec<KernelOutput>> {
-    let (skill, front) = skill_of(&model.meta)?;
-    let frames = FrontEnd::new(&front, &skill)?.frame(image)?;
-    outputs(model, &fused_nets(model)?, &skill, &frames)
+    let mut front = video_front_end(model)?;
+    let frames = front.frame(image)?;
+    outputs(model, &fused_nets(model)?, front.skill(), &frames)
 }
 
 fn outputs(
@@ -447,13 +517,16 @@ fn outputs(
             Some(fused) => {
                 // Members score in parallel (the fused path is one thread per network): four
                 // members at N = 60 take 18.6 ms one after the other (BENCHMARKS.md, session 11).
-                let score = |(r, net): (usize, &FusedNet)| fused_scores_on(net, frame, settings.is_masked_member(r));
+                let score = |(r, net): (usize, &FusedNet)| match answers(settings, frame, r) {
+                    true => fused_scores_on(net, frame, settings.is_masked_member(r)),
+                    false => Ok(Vec::new()),
+                };
                 let member_scores: Vec<Result<Vec<f64>>> = if fused.len() > 1 {
                     fused.par_iter().enumerate().map(score).collect()
                 } else {
                     fused.iter().enumerate().map(score).collect()
                 };
-                Ok(ranked_output(kernel_relevance(settings, member_scores)?, settings, frame))
+                Ok(ranked_output(kernel_relevance(settings, member_scores, frame.new_surface)?, settings, frame))
             }
             None => kernel_output(members, settings, frame),
         })
@@ -478,12 +551,12 @@ mod tests {
             KernelSettings { members: 2, masked_members: 1, ..KernelSettings::for_kind(KernelKind::P2p) };
         // Plain members [0, 1, 0] and [0, 1, 0] (top g 0.58), masked [0, 0, 3] (top g 0.91).
         let scores = || vec![Ok(vec![0.0, 1.0, 0.0]), Ok(vec![0.0, 1.0, 0.0]), Ok(vec![0.0, 0.0, 3.0])];
-        let g = kernel_relevance(&settings, scores()).unwrap();
+        let g = kernel_relevance(&settings, scores(), false).unwrap();
         assert_eq!(g, (softmax(&[0.0, 0.0, 3.0]), Some(Half::Masked)));
         // Without masked members all three are averaged: [0, 2/3, 1].
         settings.masked_members = 0;
         settings.members = 3;
-        let (g, half) = kernel_relevance(&settings, scores()).unwrap();
+        let (g, half) = kernel_relevance(&settings, scores(), false).unwrap();
         assert_eq!(half, None);
         let expected = softmax(&[0.0, 2.0 / 3.0, 1.0]);
         assert!(g.iter().zip(&expected).all(|(a, b)| (a - b).abs() < 1e-12), "{g:?}");
@@ -491,7 +564,29 @@ mod tests {
         settings.members = 2;
         settings.masked_members = 1;
         let failing = vec![Ok(vec![0.0]), Ok(vec![0.0]), Err(LearnError::InvalidConfig("x".into()))];
-        assert!(kernel_relevance(&settings, failing).is_err());
+        assert!(kernel_relevance(&settings, failing, false).is_err());
+    }
+
+    /// On a new surface the masked half answers even where the plain half is the more
+    /// confident; without masked members the flag changes nothing.
+    #[test]
+    fn a_new_surface_hands_the_answer_to_the_masked_half() {
+        let mut settings =
+            KernelSettings { members: 1, masked_members: 1, ..KernelSettings::for_kind(KernelKind::P2p) };
+        let sure = vec![5.0, 0.0, 0.0];
+        let unsure = vec![0.0, 0.5, 0.0];
+        let scores = || vec![Ok(sure.clone()), Ok(unsure.clone())];
+        let (g, half) = kernel_relevance(&settings, scores(), false).unwrap();
+        assert_eq!((half, g[0] > 0.9), (Some(Half::Plain), true));
+        let (g, half) = kernel_relevance(&settings, scores(), true).unwrap();
+        assert_eq!(half, Some(Half::Masked));
+        assert_eq!(g, vgs_geometry::select::softmax(&unsure).unwrap());
+        // The plain members' scores are not looked at there (they are not run).
+        let (g2, _) = kernel_relevance(&settings, vec![Ok(Vec::new()), Ok(unsure.clone())], true).unwrap();
+        assert_eq!(g2, g);
+        settings.masked_members = 0;
+        let (g, half) = kernel_relevance(&settings, vec![Ok(sure.clone())], true).unwrap();
+        assert_eq!((half, g), (None, vgs_geometry::select::softmax(&sure).unwrap()));
     }
 
     #[test]

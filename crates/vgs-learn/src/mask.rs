@@ -29,6 +29,17 @@
 //! majority vote), and the detectors see the frame as it is unless asked (measured in the
 //! crate docs, session 12).
 //!
+//! **The surface check** ([`surface_is_new`], since session 17): a model keeps the demo's
+//! dominant colours ([`crate::infer::ModelDemo`]), and the front end of a skill with masked
+//! members compares each video's first frame with them. Where the demo's colours cover less
+//! than half of what the video's own cover, the video shows a table the demo did not; there
+//! the masked halves answer every frame ([`crate::infer::kernel_relevance`]) and, with
+//! [`SurfaceMask::detect_on_new_surface`], the detectors see the frame masked by the
+//! detection rule. The plain networks learned the demo's table as part of the parts'
+//! appearance, so on another table their confidence means little: on Insertion's
+//! `background` 11 the plain half was the more confident on 146 of 150 frames and wrong
+//! (crate docs, session 14). On the demo's table the per-frame gate decides as before.
+//!
 //! Inference masks the same way (the settings are stored in the model). A front end serving
 //! several videos must be told where one starts ([`crate::FrontEnd::new_video`],
 //! [`crate::Inference::new_video`]); `Demo`'s constructors do it, and `vgs infer` builds
@@ -54,11 +65,16 @@ pub struct SurfaceMask {
     /// Run the detectors (keypoints, segments, ellipses) on the masked frame too (module
     /// docs). Default false.
     pub detect_on_masked: bool,
+    /// With masking off: run the detectors on the frame masked by the detection rule on a
+    /// video the surface check finds new ([`surface_is_new`]; only a skill with masked members
+    /// checks, and there its masked halves answer). Default true (crate docs, session 17);
+    /// no effect on training, where the check never runs.
+    pub detect_on_new_surface: bool,
 }
 
 impl Default for SurfaceMask {
     fn default() -> Self {
-        Self { enabled: false, distance: 0.12, detect_on_masked: false }
+        Self { enabled: false, distance: 0.12, detect_on_masked: false, detect_on_new_surface: true }
     }
 }
 
@@ -131,6 +147,29 @@ pub fn mask_surface_windows(
     }
 }
 
+/// A video's surface is new when the demo's colours cover less than this share of what its
+/// own colours cover on its first frame ([`surface_is_new`]).
+pub const NEW_SURFACE_COVERAGE_RATIO: f32 = 0.5;
+
+/// The surface check: whether the video whose first frame is `image` (its dominant colours
+/// `own`, [`SurfaceColours::fit`]) shows a surface the demo (its colours `demo`) did not —
+/// the demo's colours cover less than [`NEW_SURFACE_COVERAGE_RATIO`] of what the video's own
+/// cover, both within `distance`. `None` when either set of colours covers nothing (no
+/// dominant colour was found), so nothing is known.
+///
+/// Measured on the rendered scenes' first frames (Insertion, Sorting, Rim; demo seed 1):
+/// the ratio is 0.00–0.13 on every new table (`background`, the protocol's seeds 11–15 and
+/// the held-out 31–32) and under the robot's spotlight (`illumination`), and 0.92–1.05 on
+/// every scene with the demo's wood (`random-target`, `camera`, `occlusion`, human and
+/// robot), so the threshold sits in a wide gap.
+pub fn surface_is_new(demo: &SurfaceColours, own: &SurfaceColours, image: &RgbImage, distance: f32) -> Option<bool> {
+    let own_coverage = own.coverage(image, distance);
+    if demo.centres.is_empty() || own_coverage <= 0.0 {
+        return None;
+    }
+    Some(demo.coverage(image, distance) < NEW_SURFACE_COVERAGE_RATIO * own_coverage)
+}
+
 fn mask_pixel(pixel: &mut [u8; 3], colours: &SurfaceColours, distance: f32) {
     if colours.matching(unit_rgb(*pixel), distance).is_some() {
         *pixel = MASKED_GREY;
@@ -141,6 +180,8 @@ fn mask_pixel(pixel: &mut [u8; 3], colours: &SurfaceColours, distance: f32) {
 mod tests {
     use super::*;
     use image::Rgb;
+
+    const SURFACE_SHARE_FOR_TESTS: f32 = 0.3;
 
     /// A brown table with a blue square: masking turns the table grey and leaves the square;
     /// the window mask touches only a patch's pixels.
@@ -169,6 +210,34 @@ mod tests {
         let mut untouched = image.clone();
         mask_surface_windows(&mut untouched, &colours, 0.12, &[vgs_vision::Keypoint { x: f32::NAN, ..anchor }], 8);
         assert_eq!(untouched, image);
+    }
+
+    /// The surface check: the demo's own frame and one with the part moved show the demo's
+    /// surface; a frame with a blue table does not; colours that cover nothing decide
+    /// nothing.
+    #[test]
+    fn the_surface_check_tells_a_new_table_from_the_demos() {
+        let scene = |table: [u8; 3], part_at: u32| {
+            let mut image = RgbImage::from_pixel(64, 64, Rgb(table));
+            for v in part_at..part_at + 16 {
+                for u in part_at..part_at + 16 {
+                    image.put_pixel(u, v, Rgb([200, 40, 40]));
+                }
+            }
+            image
+        };
+        let demo_frame = scene([140, 95, 55], 10);
+        let demo = SurfaceColours::fit(&demo_frame, SURFACE_SHARE_FOR_TESTS);
+        let check =
+            |image: &RgbImage| surface_is_new(&demo, &SurfaceColours::fit(image, SURFACE_SHARE_FOR_TESTS), image, 0.12);
+        assert_eq!(check(&demo_frame), Some(false));
+        assert_eq!(check(&scene([140, 95, 55], 40)), Some(false));
+        assert_eq!(check(&scene([150, 100, 62], 40)), Some(false), "a slightly lighter wood is the same table");
+        assert_eq!(check(&scene([40, 60, 130], 10)), Some(true));
+        let none = SurfaceColours::default();
+        assert_eq!(surface_is_new(&none, &demo, &demo_frame, 0.12), None);
+        assert_eq!(surface_is_new(&demo, &none, &demo_frame, 0.12), None);
+        assert_eq!(demo.coverage(&RgbImage::new(0, 0), 0.12), 0.0);
     }
 
     /// Tiles of two table colours with a blended seam between them: the detection mask takes

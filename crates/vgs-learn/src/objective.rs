@@ -702,6 +702,7 @@ pub(crate) mod tests {
             errors: norms.iter().map(|&n| ErrorVec::scalar(n as f64)).collect(),
             norms: norms.to_vec(),
             detected_nodes_from: None,
+            new_surface: false,
         }
     }
 

@@ -115,6 +115,22 @@ impl SurfaceColours {
         Self { centres }
     }
 
+    /// The share of `image`'s pixels (every `SAMPLE_STRIDE`-th, as [`SurfaceColours::fit`]
+    /// samples them) within `distance` of a dominant colour; 0 for an empty image or no
+    /// colours.
+    pub fn coverage(&self, image: &RgbImage, distance: f32) -> f32 {
+        let (mut near, mut total) = (0usize, 0usize);
+        for p in image.as_raw().chunks_exact(3).step_by(SAMPLE_STRIDE) {
+            total += 1;
+            near += usize::from(self.matching(unit_rgb([p[0], p[1], p[2]]), distance).is_some());
+        }
+        if total == 0 {
+            0.0
+        } else {
+            near as f32 / total as f32
+        }
+    }
+
     /// The nearest dominant centre to `colour` within `distance`, if any.
     pub fn matching(&self, colour: [f32; 3], distance: f32) -> Option<[f32; 3]> {
         if self.centres.is_empty() {

@@ -41,7 +41,7 @@ use crate::checkpoint::{model_tensors, read_checkpoint, write_checkpoint, Checkp
 use crate::data::{Demo, FrontEndConfig, KernelFrame};
 use crate::diagnose::{diagnose, Diagnosis, TruthFn};
 use crate::error::{LearnError, Result};
-use crate::infer::new_skill_model;
+use crate::infer::{new_skill_model, ModelDemo};
 use crate::objective::{
     frame_stats, frame_stats_with, objective, reward_delta, BatchLog, FrameAugment, ObjectiveConfig, RewardForm,
     TransitionChanges,
@@ -551,6 +551,7 @@ pub fn train(
     }
     let mut model = model;
     model.meta.metrics = serde_json::to_value(&reports).unwrap_or(serde_json::Value::Null);
+    model.meta.demo = ModelDemo { surface: demo.surface.clone() }.to_json()?;
     Ok(TrainOutcome { model, kernels: reports, stopped })
 }
 

@@ -118,7 +118,10 @@ fn surface_masking_hides_the_table_from_the_patches() {
     fc.patch.standardise = false;
     let plain = fc.clone();
     fc.surface_mask = SurfaceMask::on();
-    assert_eq!(fc.surface_mask, SurfaceMask { enabled: true, distance: 0.12, detect_on_masked: false });
+    assert_eq!(
+        fc.surface_mask,
+        SurfaceMask { enabled: true, distance: 0.12, detect_on_masked: false, detect_on_new_surface: true }
+    );
     let wood = common::render(Task::Insertion, Setting::Default, 1, 2, 640, 480);
     let fabric = common::render(Task::Insertion, Setting::Background, 11, 2, 640, 480);
     // Per frame: (patch pixels within 0.12 of `colours`, pixels at the masked grey, pixels).
@@ -161,4 +164,57 @@ fn surface_masking_hides_the_table_from_the_patches() {
         let bad = FrontEndConfig { surface_mask: SurfaceMask { distance, ..SurfaceMask::on() }, ..fc.clone() };
         assert!(FrontEnd::new(&bad, &skill).is_err(), "{distance}");
     }
+}
+
+/// The surface check in the front end: told the demo's wood, a skill with masked members
+/// marks a video on the demo's table as such and one on grey tiles as new; on the tiles the
+/// detectors then see the frame masked by the detection rule (`detect_on_new_surface`), so
+/// the tiles' corners give no keypoints and the part's do. Without masked members, or without
+/// the demo's colours, nothing is checked.
+#[test]
+fn a_new_table_is_found_and_detected_on_masked() {
+    use vgs_learn::surface::{SurfaceColours, SURFACE_SHARE};
+    let part = |image: &mut image::RgbImage| {
+        for v in 100..140 {
+            for u in 140..180 {
+                image.put_pixel(u, v, image::Rgb([200, 40, 40]));
+            }
+        }
+    };
+    let mut wood = image::RgbImage::from_pixel(320, 240, image::Rgb([140, 95, 55]));
+    part(&mut wood);
+    // Dark square tiles on a light ground (four corners each).
+    let mut tiles = image::RgbImage::from_fn(320, 240, |u, v| match (u % 40 < 20, v % 40 < 20) {
+        (true, true) => image::Rgb([90, 84, 77]),
+        _ => image::Rgb([204, 198, 184]),
+    });
+    part(&mut tiles);
+    let mut skill = Skill::builtin("sorting").unwrap();
+    skill.kernels[0].masked_members = 1;
+    let on_part = |frame: &vgs_learn::data::KernelFrame| {
+        frame.points.iter().filter(|p| (136.0..184.0).contains(&p.x) && (96.0..144.0).contains(&p.y)).count()
+    };
+    let frame_of = |skill: &Skill, config: &FrontEndConfig, demo: Option<SurfaceColours>, image| {
+        let mut front = FrontEnd::new(config, skill).unwrap();
+        front.set_demo_surface(demo);
+        let frame = front.frame(image).unwrap().remove(0);
+        (front.surface_is_new(), frame)
+    };
+    let demo = Some(SurfaceColours::fit(&wood, SURFACE_SHARE));
+    let config = FrontEndConfig::default();
+    let (check, frame) = frame_of(&skill, &config, demo.clone(), &wood);
+    assert_eq!((check, frame.new_surface), (Some(false), false));
+    let (check, frame) = frame_of(&skill, &config, demo.clone(), &tiles);
+    assert_eq!((check, frame.new_surface), (Some(true), true));
+    assert!(!frame.points.is_empty() && on_part(&frame) == frame.points.len(), "{:?}", frame.points);
+    // The detectors on the frame as it is find the tiles' corners too.
+    let mut as_is = config.clone();
+    as_is.surface_mask.detect_on_new_surface = false;
+    let (_, frame) = frame_of(&skill, &as_is, demo.clone(), &tiles);
+    assert!(frame.new_surface && frame.points.len() > on_part(&frame) + 10, "{}", frame.points.len());
+    // No check without the demo's colours or without masked members.
+    let (check, frame) = frame_of(&skill, &config, None, &tiles);
+    assert_eq!((check, frame.new_surface), (None, false));
+    let (check, frame) = frame_of(&Skill::builtin("sorting").unwrap(), &config, demo, &tiles);
+    assert_eq!((check, frame.new_surface), (None, false));
 }

@@ -297,6 +297,45 @@ fn masked_members_are_surface_masked_runs_gated_against_the_plain_ones() {
     loaded.new_video();
     let direct = infer(&full.model, &video.images[0]).unwrap();
     assert_eq!(loaded.infer(&video.images[0]).unwrap()[0].top[0].candidate, direct[0].top[0].candidate);
+
+    // The model keeps the demo's surface colours. The demo's own video shows its surface;
+    // the same frame with the table's colours inverted shows a new one, and there the masked
+    // half answers whatever the plain one says.
+    let facts = vgs_learn::infer::ModelDemo::of(&loaded.model().meta).unwrap().unwrap();
+    assert_eq!(facts.surface, demo.surface);
+    assert!(!facts.surface.centres.is_empty());
+    let mut fe = loaded.video_front_end().unwrap();
+    assert!(!fe.frame(&video.images[0]).unwrap()[0].new_surface);
+    assert_eq!(fe.surface_is_new(), Some(false));
+    let mut inverted = video.images[0].clone();
+    for pixel in inverted.pixels_mut() {
+        if facts.surface.matching(pixel.0.map(|v| v as f32 / 255.0), 0.12).is_some() {
+            pixel.0 = pixel.0.map(|v| 255 - v);
+        }
+    }
+    fe.new_video();
+    let new_table = fe.frame(&inverted).unwrap();
+    assert_eq!(fe.surface_is_new(), Some(true));
+    let frame = &new_table[0];
+    assert!(frame.new_surface && !frame.is_empty());
+    let b: Vec<Vec<f64>> =
+        (1..3).map(|r| vgs_learn::infer::scores_on(&full.model.nets[0][r], frame, true).unwrap()).collect();
+    let masked =
+        vgs_geometry::select::softmax(&(0..frame.len()).map(|c| (b[0][c] + b[1][c]) / 2.0).collect::<Vec<_>>())
+            .unwrap();
+    let plain = vgs_learn::infer::relevance(&full.model.nets[0][0], frame).unwrap();
+    assert!(plain[top(&plain)] > masked[top(&masked)], "the gate alone would answer with the plain half");
+    for fused in [true, false] {
+        loaded.set_fused(fused).unwrap();
+        let out = &loaded.infer_prepared(&new_table).unwrap()[0];
+        assert_eq!((out.top[0].candidate, out.half), (top(&masked), Some(Half::Masked)), "fused {fused}");
+        assert!((out.confidence - masked[top(&masked)]).abs() < 1e-5, "fused {fused}");
+    }
+    // Without the demo's colours the check does not run, and the frame is gated.
+    fe.set_demo_surface(None);
+    fe.new_video();
+    assert!(!fe.frame(&inverted).unwrap()[0].new_surface);
+    assert_eq!(fe.surface_is_new(), None);
 }
 
 /// `config` for the run whose weights and mini-batches are drawn from `seed + offset`.

@@ -74,6 +74,11 @@ pub struct ModelMeta {
     /// Training metrics (objective, timings, …).
     #[serde(default)]
     pub metrics: serde_json::Value,
+    /// What inference needs to know of the demonstration itself (owned by the training
+    /// crate: its surface colours since session 17). Absent (null) in older files, and then
+    /// not written.
+    #[serde(default, skip_serializing_if = "serde_json::Value::is_null")]
+    pub demo: serde_json::Value,
 }
 
 /// A skill's networks and their metadata: what a model file holds.

@@ -18,6 +18,7 @@ fn meta() -> ModelMeta {
         front_end: serde_json::json!({"n": 60}),
         training: serde_json::Value::Null,
         metrics: serde_json::json!({"objective": 0.5}),
+        demo: serde_json::json!({"surface": [[0.5, 0.3, 0.2]]}),
     }
 }
 
@@ -79,6 +80,24 @@ fn a_version_1_file_reads_as_one_member_per_kernel() {
         m.nets[0][0].vars()["head.out.weight"].flatten_all().unwrap().to_vec1().unwrap()
     };
     assert_eq!(head(&loaded), head(&model));
+}
+
+/// A file without the demo's facts (written before session 17) loads with none, and saving
+/// it writes none.
+#[test]
+fn a_file_without_demo_facts_reads_and_writes_none() {
+    let (dir, path, model) = saved();
+    let json = path.with_extension("json");
+    let mut value: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(value["demo"], model.meta.demo);
+    value.as_object_mut().unwrap().remove("demo");
+    std::fs::write(&json, serde_json::to_string(&value).unwrap()).unwrap();
+    let loaded = SkillModel::load(&path, &Device::Cpu).unwrap();
+    assert!(loaded.meta.demo.is_null());
+    let again = dir.path().join("again");
+    loaded.save(&again).unwrap();
+    let text = std::fs::read_to_string(again.with_extension("json")).unwrap();
+    assert!(!text.contains("\"demo\""), "{text}");
 }
 
 /// An ensemble entry: members start from consecutive seeds, are stored under

@@ -226,6 +226,11 @@ pub fn front_end_from_knobs() -> vgs_learn::FrontEndConfig {
     if std::env::var("SURFDETECT").is_ok_and(|v| v == "1") {
         config.surface_mask.detect_on_masked = true;
     }
+    // NEWDETECT=0: detectors on the frame as it is on new surfaces too,
+    // `SurfaceMask::detect_on_new_surface`.
+    if std::env::var("NEWDETECT").is_ok_and(|v| v == "0") {
+        config.surface_mask.detect_on_new_surface = false;
+    }
     config
 }
 
