@@ -118,23 +118,29 @@ pub fn run(args: DemoArgs) -> Result<()> {
         learn_and_infer(&args)?;
     }
     println!(
-        "wrote {} (one folder per task, contact_sheet.png, model/, test-sorting/, test-insertion/, test-rim/)",
+        "wrote {} (one folder per task, contact_sheet.png, model/, test-sorting/, test-insertion/, test-insertion-background/, test-rim/)",
         args.out.display()
     );
     Ok(())
 }
 
 /// The skills `vgs demo` learns, each from its task's rendered human demonstration, and the
-/// setting of the fresh test video it infers on: Sorting (p2p) on another table, as the seed's
-/// Table I; Insertion (p2p as four plain and four masked networks, gated, the kernel that
-/// passes 90 % on new target poses, and l2l) and Rim (p2c from detected ellipses) on a random target.
-const LEARNED: [(&str, Setting); 3] =
-    [("sorting", Setting::Background), ("insertion", Setting::RandomTarget), ("rim", Setting::RandomTarget)];
+/// settings of the fresh test videos it infers on: Sorting (p2p) on another table, as the
+/// seed's Table I; Insertion (p2p as four plain and four masked networks, the kernel that
+/// passes 90 % on new target poses and on new tables, and l2l) on a random target and on
+/// another table (where the surface check hands the answer to the masked networks); Rim
+/// (p2c from detected ellipses) on a random target. The first setting's video goes to
+/// `test-TASK/`, another's to `test-TASK-SETTING/`.
+const LEARNED: [(&str, &[Setting]); 3] = [
+    ("sorting", &[Setting::Background]),
+    ("insertion", &[Setting::RandomTarget, Setting::Background]),
+    ("rim", &[Setting::RandomTarget]),
+];
 
 /// Learns each skill of [`LEARNED`] from its task's demonstration and infers on a fresh human
 /// test video.
 fn learn_and_infer(args: &DemoArgs) -> Result<()> {
-    for (task, setting) in LEARNED {
+    for (task, settings) in LEARNED {
         println!("\nlearning the {task} skill from {} …", args.out.join(task).display());
         let model = args.out.join("model").join(task);
         crate::learn::run(crate::learn::LearnArgs {
@@ -154,23 +160,30 @@ fn learn_and_infer(args: &DemoArgs) -> Result<()> {
             members: None,
             masked_members: None,
         })?;
-        let test = args.out.join(format!("test-{task}"));
-        let spec = crate::sim::parse_spec(task, "human", setting.name(), args.seed + 100, args.frames, &args.size)?;
-        let scene = build_scene(&spec, &SceneOptions::default())?;
-        let bar = crate::progress::bar(scene.spec.frames as u64, "test video");
-        dataset::write_dataset(&scene, &test, true, &|| bar.inc(1))
-            .with_context(|| format!("writing {}", test.display()))?;
-        bar.finish_and_clear();
-        let out = test.join("inferred");
-        let scores = crate::infer::infer(&crate::infer::InferArgs { model, video: test.clone(), out: out.clone() })?;
-        for s in scores {
-            let acc = s.acc.map_or("n/a".to_string(), |a| format!("{a:.1} %"));
-            println!(
-                "{task} test video ({setting}): {} Acc {acc}, conAcc {:.3} → {}",
-                s.name,
-                s.con_acc,
-                out.display()
-            );
+        for (i, setting) in settings.iter().enumerate() {
+            let test = match i {
+                0 => args.out.join(format!("test-{task}")),
+                _ => args.out.join(format!("test-{task}-{}", setting.name())),
+            };
+            let spec = crate::sim::parse_spec(task, "human", setting.name(), args.seed + 100, args.frames, &args.size)?;
+            let scene = build_scene(&spec, &SceneOptions::default())?;
+            let bar = crate::progress::bar(scene.spec.frames as u64, "test video");
+            dataset::write_dataset(&scene, &test, true, &|| bar.inc(1))
+                .with_context(|| format!("writing {}", test.display()))?;
+            bar.finish_and_clear();
+            let out = test.join("inferred");
+            let video = test.clone();
+            let scores =
+                crate::infer::infer(&crate::infer::InferArgs { model: model.clone(), video, out: out.clone() })?;
+            for s in scores {
+                let acc = s.acc.map_or("n/a".to_string(), |a| format!("{a:.1} %"));
+                println!(
+                    "{task} test video ({setting}): {} Acc {acc}, conAcc {:.3} → {}",
+                    s.name,
+                    s.con_acc,
+                    out.display()
+                );
+            }
         }
     }
     Ok(())

@@ -181,6 +181,19 @@ fn learn_then_infer_write_a_model_and_per_frame_errors() {
     let gated = halves("pair_out");
     assert!(!gated.is_empty() && gated.iter().all(|h| matches!(h.as_deref(), Some("plain" | "masked"))), "{gated:?}");
     assert!(halves("plain_out").iter().all(Option::is_none));
+    // The model keeps the demo's table colours; on a video with another table the masked
+    // half answers every frame, and `vgs infer` says why.
+    assert!(!meta["demo"]["surface"]["centres"].as_array().unwrap().is_empty(), "{}", meta["demo"]);
+    let other = dir.path().join("other_table");
+    let ot = other.to_str().unwrap();
+    let args = ["sim", "--task", "sorting", "--setting", "background", "--frames", "8", "--size", "320x240"];
+    assert!(vgs(&[&args[..], &["--seed", "4", "--out", ot]].concat()).status.success());
+    let res = vgs(&["infer", em, ot, "--out", dir.path().join("other_out").to_str().unwrap()]);
+    assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
+    assert!(String::from_utf8_lossy(&res.stdout).contains("is not the demo's"));
+    let new_table = halves("other_out");
+    assert!(!new_table.is_empty() && new_table.iter().all(|h| h.as_deref() == Some("masked")), "{new_table:?}");
+    assert!(!String::from_utf8_lossy(&vgs(&["infer", em, d, "--out", o]).stdout).contains("is not the demo's"));
     for bad in [&["--members", "0"][..], &["--members", "9", "--masked-members", "8"][..]] {
         let res = vgs(&[&["learn", d, "--skill", "sorting", "--out", em][..], bad].concat());
         assert!(!res.status.success(), "{bad:?}");

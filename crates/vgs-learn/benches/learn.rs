@@ -129,6 +129,20 @@ fn benches(c: &mut Criterion) {
                 &format!("infer_textured_frame_640x480_n60_{count}_points_4_plus_4_masked_members"),
                 |b| b.iter(|| inference.infer(&textured).unwrap()),
             );
+            // The same on a table the demo did not show (the surface check, since session 17):
+            // the demo's colours a green the frame lacks, so the masked half alone answers and
+            // the detectors see the masked frame.
+            let mut model =
+                new_skill_model(&ensemble, &front, &config.model, serde_json::Value::Null, &Device::Cpu).unwrap();
+            let green = vgs_learn::surface::SurfaceColours { centres: vec![[0.0, 1.0, 0.0]] };
+            model.meta.demo = vgs_learn::infer::ModelDemo { surface: green }.to_json().unwrap();
+            let mut inference = Inference::new(model).unwrap();
+            inference.infer(&textured).unwrap();
+            assert_eq!(inference.surface_is_new(), Some(true));
+            c.bench_function(
+                &format!("infer_textured_frame_640x480_n60_{count}_points_4_plus_4_masked_members_new_table"),
+                |b| b.iter(|| inference.infer(&textured).unwrap()),
+            );
         }
     }
 }

@@ -146,6 +146,16 @@
 //!   Insertion l2l (the same) every setting gains: 17.9 → 23.7 % on new tables, 19.3 →
 //!   23.1 % on new target poses, 4.3 → 18.4 % on the held-out scenes' new target poses.
 //!   Measured in the session-13 and session-14 sections below, with five other gates.
+//! * **the surface check, the default since session 17** ([`mask::surface_is_new`],
+//!   [`infer::ModelDemo`], [`mask::SurfaceMask::detect_on_new_surface`]): a model keeps the
+//!   demo's dominant colours, and a video whose first frame they cover less than half as well
+//!   as its own colours do shows a table the demo did not. There a kernel's masked half
+//!   answers every frame (no gate), and the detectors see the frame masked by the detection
+//!   rule, so a tiled table's corners no longer crowd out the parts'. On the rendered
+//!   scenes the coverage ratio is 0.00–0.13 on every new table and 0.92–1.05 wherever the
+//!   demo's wood shows (`--example surface_check`). Insertion p2p on new tables: 51.5 →
+//!   **91.5 %** (new target poses 91.6 %, unchanged); Rim 28.4 → 35.9 %; Insertion l2l
+//!   23.7 → 31.6 %. Measured in the session-17 section below.
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -1316,6 +1326,52 @@
 //!   not a default.
 //! - *Training-step benchmarks* (criterion, one thread): N = 60 217 → 137 ms, N = 200
 //!   4.72 → 3.17 s (BENCHMARKS.md, session 16; the table at the top is session 5's).
+//!
+//! **Session 17: the surface check — Insertion p2p above 90 % on new tables too.** One default
+//! added ([`mask::surface_is_new`], [`mask::SurfaceMask::detect_on_new_surface`]); the same
+//! networks as before (a model learned from the Sorting demo is the same file, SHA-256).
+//! (This session's machine, one thread per run, two runs sharing the two cores; weights
+//! seed 0; `--example sorting -- TASK 400`, the full protocol unless said.)
+//! - *The gate's failure, read from session 14's per-frame scores.* On a new table the
+//!   plain half is confidently wrong (background 11: the more confident on 146 of 150
+//!   frames, 0 %), and on the demo's wood it is right (new target poses 91.6 %). A per-frame
+//!   confidence cannot tell the two apart, but the table can: whether a video shows the
+//!   demo's table is a fact of its first frame. On session 14's dumps, answering with the
+//!   masked half on every `background` video and gating the others would have given
+//!   Insertion p2p 76.4 % on new tables (the gate 51.5 %), with every other figure equal;
+//!   choosing per video by the two halves' median confidence only 57.3 %.
+//! - *The check* (`--example surface_check`): the demo's dominant colours (the wood and
+//!   the wall, [`surface::SurfaceColours::fit`]) cover 0.00–0.13 of what a new table's own
+//!   colours cover on its first frame (the protocol's seeds 11–15, the held-out 31–32, and
+//!   the robot's spotlight, seed 61), and 0.92–1.05 wherever the wood shows (random-target,
+//!   camera, occlusion; human and robot; Insertion, Sorting and Rim). The threshold is 0.5.
+//! - *Masked half only on a new table* (the example's figures through [`train()`] and
+//!   [`Inference`]): Insertion p2p background 95.3, 92.0, 94.7, 0, 100 % (**76.4 %**,
+//!   against 51.5 %), random-target 100, 80.0, 98.7, 93.3, 86.0 % (91.6 %, unchanged to the
+//!   frame); l2l 23.7 / 23.1 % (unchanged: its gate already answered with the masked
+//!   network there); Rim background 52.7, 22.0, 47.3, 0, 20.7 % (28.5 %, against 28.4 %),
+//!   random-target 51.3 % (unchanged).
+//! - *And the detectors on the masked frame there* ([`mask::SurfaceMask::detect_on_new_surface`]:
+//!   the detection rule of session 12, which gave the tiles of background 14 their parts'
+//!   corners back but cost random-target 24 its pen tip — now it runs only where the table
+//!   is new): **Insertion p2p background 98.0, 98.0, 98.7, 65.3, 97.3 % (91.5 %; conAcc
+//!   0.98, 1.00, 1.00, 0.70, 1.00)**, random-target 91.6 % (unchanged); l2l background 52.7,
+//!   19.3, 64.7, 16.0, 5.3 % (31.6 %), random-target 23.1 %; Rim background 54.7, 34.0,
+//!   38.0, 13.3, 39.3 % (**35.9 %**), random-target 51.3 %. Held-out scenes (`HELDOUT=1`,
+//!   seeds 31 / 32): Insertion p2p random-target 93.3 / 92.7 %, camera 98.7 / 98.0 %
+//!   (unchanged), background 1.3 / 0.7 % (0 / 0 %: the masked members fail on those
+//!   scenes' caps, session 12); l2l background 51.3 / 43.3 % (0 / 31.3 %); Rim background
+//!   32.7 / 54.0 % (0 / 54.7 %), random-target 38.7 / 50.0 %, camera 58.7 / 54.0 %
+//!   (unchanged).
+//! - *Tried, code not kept: holding the selection* (at inference, κ added to the score of
+//!   every candidate whose role means lie within r px of the previous frame's top-1's; Rim,
+//!   `QUICK`): κ = 2.3, r = 10 px: background 54.7, 35.3 %, random-target 56.0, 57.3 % (the
+//!   check alone 54.7, 34.0 / 56.0, 57.3 %) with conAcc 0.84–0.99 (0.72–0.79); κ = 9, r = 20:
+//!   59.3, 34.7 / 57.3, 57.3 %, conAcc 0.98–0.99. It smooths the error (conAcc measures
+//!   that, not correctness) but does not carry the tip through the contact: from the frame
+//!   the stylus touches the rim (random-target 21, frame 85) the held point is a stylus
+//!   point 10–15 px above the rim, the tip itself having no keypoint on most contact frames
+//!   (a correct candidate on 124 of 150 frames).
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
