@@ -567,6 +567,23 @@ mod tests {
         assert!(kernel_relevance(&settings, failing, false).is_err());
     }
 
+    /// A model's demo facts read back as written; a file without them has none; a malformed
+    /// entry is an error when the model is loaded for inference.
+    #[test]
+    fn the_demo_facts_read_back_and_a_bad_entry_is_refused() {
+        let skill = Skill::builtin("sorting").unwrap();
+        let front = FrontEndConfig::default();
+        let mut model =
+            new_skill_model(&skill, &front, &ModelConfig::default(), serde_json::Value::Null, &Device::Cpu).unwrap();
+        assert_eq!(ModelDemo::of(&model.meta).unwrap(), None);
+        let facts = ModelDemo { surface: SurfaceColours { centres: vec![[0.5, 0.3, 0.2]] } };
+        model.meta.demo = facts.to_json().unwrap();
+        assert_eq!(ModelDemo::of(&model.meta).unwrap(), Some(facts));
+        model.meta.demo = serde_json::json!({"surface": 5});
+        let err = Inference::new(model).unwrap_err().to_string();
+        assert!(err.contains("the model's demo facts"), "{err}");
+    }
+
     /// On a new surface the masked half answers even where the plain half is the more
     /// confident; without masked members the flag changes nothing.
     #[test]
