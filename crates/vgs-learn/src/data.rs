@@ -27,7 +27,7 @@ use vgs_vision::{
 
 use crate::error::{LearnError, Result};
 pub use crate::mask::SurfaceMask;
-use crate::mask::{mask_surface_for_detection, mask_surface_windows, surface_is_new};
+use crate::mask::{mask_surface_for_detection_with, mask_surface_windows, surface_is_new, SurfaceLookup};
 use crate::skill::{KernelSettings, PointSource, Skill};
 use crate::surface::{SurfaceColours, SURFACE_SHARE};
 
@@ -177,6 +177,9 @@ pub struct FrontEnd {
     demo_surface: Option<SurfaceColours>,
     /// The surface check of the current video (with `surface`).
     surface_is_new: Option<bool>,
+    /// The detection rule's colour test for the current video, remembered per colour (made
+    /// when the detectors first see a masked frame).
+    detection_lookup: Option<SurfaceLookup>,
 }
 
 impl FrontEnd {
@@ -233,6 +236,7 @@ impl FrontEnd {
             surface: None,
             demo_surface: None,
             surface_is_new: None,
+            detection_lookup: None,
         })
     }
 
@@ -255,6 +259,7 @@ impl FrontEnd {
     pub fn new_video(&mut self) {
         self.surface = None;
         self.surface_is_new = None;
+        self.detection_lookup = None;
     }
 
     /// The settings in use (after raising the counts).
@@ -296,11 +301,15 @@ impl FrontEnd {
             Some(_) => mask_config.detect_on_masked,
             None => new_surface && mask_config.detect_on_new_surface,
         };
-        let for_detection = self
-            .surface
-            .as_ref()
-            .filter(|_| detect_masked)
-            .map(|colours| mask_surface_for_detection(image, colours, mask_config.distance));
+        let for_detection = match (&self.surface, detect_masked) {
+            (Some(colours), true) => {
+                let lookup = self
+                    .detection_lookup
+                    .get_or_insert_with(|| SurfaceLookup::new(colours.clone(), mask_config.distance));
+                Some(mask_surface_for_detection_with(image, lookup))
+            }
+            _ => None,
+        };
         let detected_on = for_detection.as_ref().unwrap_or(image);
         // One luma image for all three detectors.
         let gray = vgs_vision::gray::to_gray(detected_on);

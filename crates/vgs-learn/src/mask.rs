@@ -107,8 +107,57 @@ pub fn mask_surface(image: &RgbImage, colours: &SurfaceColours, distance: f32) -
 /// that a part only partly of the table's colour (a hand) keeps a smooth outline instead of a
 /// ragged one.
 pub fn mask_surface_for_detection(image: &RgbImage, colours: &SurfaceColours, distance: f32) -> RgbImage {
-    let (width, height) = (image.width() as usize, image.height() as usize);
     let surface: Vec<bool> = image.pixels().map(|p| colours.matching_blend(unit_rgb(p.0), distance)).collect();
+    vote_and_mask(image, &surface)
+}
+
+/// [`mask_surface_for_detection`] with the colour test answered by `lookup` (the same
+/// answers, remembered per colour across a video's frames).
+pub fn mask_surface_for_detection_with(image: &RgbImage, lookup: &mut SurfaceLookup) -> RgbImage {
+    let surface: Vec<bool> = image.pixels().map(|p| lookup.is_surface(p.0)).collect();
+    vote_and_mask(image, &surface)
+}
+
+/// The detection rule's colour test ([`SurfaceColours::matching_blend`]) remembered for every
+/// 24-bit colour met, for one video's colours and distance.
+///
+/// Why: the test compares a pixel with every dominant colour and every blend of two (up to
+/// 6 + 15 comparisons), for all 307,200 pixels of a 640 × 480 frame; measured, that made
+/// detection on the masked frame cost ≈ 40 ms a frame (BENCHMARKS.md, session 17). A video's
+/// frames share most of their colours, so each is tested once; the table is 16 MiB of
+/// lazily zeroed memory, one byte a colour.
+#[derive(Debug, Clone)]
+pub struct SurfaceLookup {
+    colours: SurfaceColours,
+    distance: f32,
+    /// Per colour `r << 16 | g << 8 | b`: 0 not tested yet, 1 not surface, 2 surface.
+    states: Vec<u8>,
+}
+
+impl SurfaceLookup {
+    /// An empty table for `colours` within `distance`.
+    pub fn new(colours: SurfaceColours, distance: f32) -> Self {
+        Self { colours, distance, states: vec![0; 1 << 24] }
+    }
+
+    /// Whether `pixel` is surface by the detection rule ([`SurfaceColours::matching_blend`]).
+    pub fn is_surface(&mut self, pixel: [u8; 3]) -> bool {
+        let index = (pixel[0] as usize) << 16 | (pixel[1] as usize) << 8 | pixel[2] as usize;
+        match self.states[index] {
+            0 => {
+                let surface = self.colours.matching_blend(unit_rgb(pixel), self.distance);
+                self.states[index] = 1 + u8::from(surface);
+                surface
+            }
+            state => state == 2,
+        }
+    }
+}
+
+/// `image` with every pixel whose 3 × 3 neighbourhood is mostly `surface` set to
+/// [`MASKED_GREY`].
+fn vote_and_mask(image: &RgbImage, surface: &[bool]) -> RgbImage {
+    let (width, height) = (image.width() as usize, image.height() as usize);
     let mut out = image.clone();
     for y in 0..height {
         for x in 0..width {
@@ -274,5 +323,15 @@ mod tests {
         assert_eq!(detection.get_pixel(15, 50).0, dark.0);
         assert_eq!(patches.get_pixel(15, 50).0, MASKED_GREY);
         assert_eq!(detection.get_pixel(20, 45).0, [30, 60, 200]);
+        // The remembered test gives the same frame, twice.
+        let mut lookup = SurfaceLookup::new(colours.clone(), 0.12);
+        assert_eq!(mask_surface_for_detection_with(&image, &mut lookup), detection);
+        assert_eq!(mask_surface_for_detection_with(&image, &mut lookup), detection);
+        let mut state = 12345u32;
+        for _ in 0..20_000 {
+            state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let pixel = [(state >> 24) as u8, (state >> 16) as u8, (state >> 8) as u8];
+            assert_eq!(lookup.is_surface(pixel), colours.matching_blend(unit_rgb(pixel), 0.12), "{pixel:?}");
+        }
     }
 }
