@@ -353,13 +353,26 @@ pub struct ModelDemo {
 impl ModelDemo {
     /// The facts `meta` holds; `None` for a file written before session 17 (then every
     /// video is gated frame by frame, as before).
+    /// An entry that does not parse, or whose colours are not finite values in [0, 1] or
+    /// number more than [`crate::surface::SURFACE_CLUSTERS`] (what a fit gives), is an
+    /// error.
     pub fn of(meta: &ModelMeta) -> Result<Option<Self>> {
         if meta.demo.is_null() {
             return Ok(None);
         }
-        serde_json::from_value(meta.demo.clone())
-            .map(Some)
-            .map_err(|e| LearnError::InvalidConfig(format!("the model's demo facts: {e}")))
+        let facts: Self = serde_json::from_value(meta.demo.clone())
+            .map_err(|e| LearnError::InvalidConfig(format!("the model's demo facts: {e}")))?;
+        let centres = &facts.surface.centres;
+        if centres.len() > crate::surface::SURFACE_CLUSTERS
+            || centres.iter().flatten().any(|v| !(0.0..=1.0).contains(v))
+        {
+            return Err(LearnError::InvalidConfig(format!(
+                "the model's demo facts: {} surface colours, each channel in [0, 1] expected, at most {}",
+                centres.len(),
+                crate::surface::SURFACE_CLUSTERS
+            )));
+        }
+        Ok(Some(facts))
     }
 
     /// These facts as the model JSON stores them.
@@ -579,7 +592,14 @@ mod tests {
         let facts = ModelDemo { surface: SurfaceColours { centres: vec![[0.5, 0.3, 0.2]] } };
         model.meta.demo = facts.to_json().unwrap();
         assert_eq!(ModelDemo::of(&model.meta).unwrap(), Some(facts));
-        model.meta.demo = serde_json::json!({"surface": 5});
+        for bad in [
+            serde_json::json!({"surface": 5}),
+            serde_json::json!({"surface": {"centres": [[0.5, 1.5, 0.2]]}}),
+            serde_json::json!({"surface": {"centres": vec![[0.5, 0.3, 0.2]; 7]}}),
+        ] {
+            model.meta.demo = bad;
+            assert!(ModelDemo::of(&model.meta).unwrap_err().to_string().contains("the model's demo facts"));
+        }
         let err = Inference::new(model).unwrap_err().to_string();
         assert!(err.contains("the model's demo facts"), "{err}");
     }

@@ -153,7 +153,8 @@
 //!   answers every frame (no gate), and the detectors see the frame masked by the detection
 //!   rule, so a tiled table's corners no longer crowd out the parts'. On the rendered
 //!   scenes the coverage ratio is 0.00–0.13 on every new table and 0.92–1.05 wherever the
-//!   demo's wood shows (`--example surface_check`). Insertion p2p on new tables: 51.5 →
+//!   demo's wood shows under the demo's light (`--example surface_check`; the robot's
+//!   spotlight counts as new, 0.00–0.01). Insertion p2p on new tables: 51.5 →
 //!   **91.5 %** (new target poses 91.6 %, unchanged); Rim 28.4 → 35.9 %; Insertion l2l
 //!   23.7 → 31.6 %. Measured in the session-17 section below.
 //!
@@ -1329,7 +1330,8 @@
 //!
 //! **Session 17: the surface check — Insertion p2p above 90 % on new tables too.** One default
 //! added ([`mask::surface_is_new`], [`mask::SurfaceMask::detect_on_new_surface`]); the same
-//! networks as before (a model learned from the Sorting demo is the same file, SHA-256).
+//! networks as before (a model learned from the Sorting demo has the same weights file,
+//! SHA-256; its JSON gains the demo's colours).
 //! (This session's machine, one thread per run, two runs sharing the two cores; weights
 //! seed 0; `--example sorting -- TASK 400`, the full protocol unless said.)
 //! - *The gate's failure, read from session 14's per-frame scores.* On a new table the
@@ -1342,9 +1344,11 @@
 //!   choosing per video by the two halves' median confidence only 57.3 %.
 //! - *The check* (`--example surface_check`): the demo's dominant colours (the wood and
 //!   the wall, [`surface::SurfaceColours::fit`]) cover 0.00–0.13 of what a new table's own
-//!   colours cover on its first frame (the protocol's seeds 11–15, the held-out 31–32, and
-//!   the robot's spotlight, seed 61), and 0.92–1.05 wherever the wood shows (random-target,
-//!   camera, occlusion; human and robot; Insertion, Sorting and Rim). The threshold is 0.5.
+//!   colours cover on its first frame (the protocol's seeds 11–15, the held-out 31–32),
+//!   and 0.92–1.05 wherever the wood shows under the demo's light (random-target, camera,
+//!   occlusion; human and robot; Insertion, Sorting and Rim). The threshold is 0.5. The
+//!   robot's spotlight (`illumination`, seed 61) recolours the wood (0.00–0.01), so the
+//!   check calls it new as well; no kernel with masked members was measured there.
 //! - *Masked half only on a new table* (the example's figures through [`train()`] and
 //!   [`Inference`]): Insertion p2p background 95.3, 92.0, 94.7, 0, 100 % (**76.4 %**,
 //!   against 51.5 %), random-target 100, 80.0, 98.7, 93.3, 86.0 % (91.6 %, unchanged to the
@@ -1372,6 +1376,29 @@
 //!   the stylus touches the rim (random-target 21, frame 85) the held point is a stylus
 //!   point 10–15 px above the rim, the tip itself having no keypoint on most contact frames
 //!   (a correct candidate on 124 of 150 frames).
+//! - *Another weights seed* (`SEED=4`, the defaults with the check): Insertion p2p
+//!   background 100, 98.0, 96.0, 65.3, 98.0 % (91.5 %), random-target 100, 99.3, 46.7,
+//!   98.7, 99.3 % (**88.8 %**: video 23, the cap whose opening shows as a dark hole); l2l
+//!   44.5 / 29.6 %. So the p2p bar holds on both halves for seed 0 and on new tables for
+//!   seed 4.
+//! - *The regularisers, with the check* (Insertion, built-in skill; p2p Acc background /
+//!   random-target, mean p2p conAcc background / random-target, l2l Acc):
+//!
+//!   | run | p2p Acc | p2p conAcc | residual mass outside the top-10 (p2p) | l2l Acc |
+//!   |---|---|---|---|---|
+//!   | defaults, seed 0 | 91.5 / 91.6 % | 0.934 / 0.891 | 46–85 % / 38–71 % | 31.6 / 23.1 % |
+//!   | RSW off (`NORSW`), seed 0 | 89.7 / 95.6 % | 0.946 / 0.982 | 47–86 % / 37–72 % | 30.4 / 21.7 % |
+//!   | GCR off (`GCR=0`), seed 0 | 91.3 / 97.3 % | 0.955 / 0.974 | 45–88 % / 26–63 % | 27.7 / 29.3 % |
+//!   | defaults, seed 4 | 91.5 / 88.8 % | 0.996 / 0.971 | 43–76 % / 41–84 % | 44.5 / 29.6 % |
+//!   | GCR off, seed 4 | 90.9 / 92.8 % | 0.991 / 0.946 | 49–83 % / 43–84 % | 50.0 / 38.9 % |
+//!
+//!   Neither regulariser shows the paper's effect here: without RSW the residual mass is
+//!   the same (the paper: ≈ 75 % against < 0.1 %), and without GCR conAcc is not lower
+//!   (higher on seed 0, lower on seed 4's new target poses) and Acc is 4–6 points higher on
+//!   new target poses on both seeds — carried mostly by one video each (random-target 22 on
+//!   seed 0, 23 on seed 4). Two seeds are not enough to turn off a part of the method; not
+//!   a default. The mass outside the top-10 is large for p2p with every setting, and near 0
+//!   for l2l with every setting (0–18 %).
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

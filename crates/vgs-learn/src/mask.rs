@@ -67,8 +67,10 @@ pub struct SurfaceMask {
     pub detect_on_masked: bool,
     /// With masking off: run the detectors on the frame masked by the detection rule on a
     /// video the surface check finds new ([`surface_is_new`]; only a skill with masked members
-    /// checks, and there its masked halves answer). Default true (crate docs, session 17);
-    /// no effect on training, where the check never runs.
+    /// checks, and there its masked halves answer). The detectors serve every kernel of the
+    /// skill, so a kernel without masked members beside them also gets the masked frame's
+    /// candidates there (no built-in skill mixes the two). Default true (crate docs, session
+    /// 17); no effect on training, where the check never runs.
     pub detect_on_new_surface: bool,
 }
 
@@ -124,14 +126,25 @@ pub fn mask_surface_for_detection_with(image: &RgbImage, lookup: &mut SurfaceLoo
 /// Why: the test compares a pixel with every dominant colour and every blend of two (up to
 /// 6 + 15 comparisons), for all 307,200 pixels of a 640 × 480 frame; measured, that made
 /// detection on the masked frame cost ≈ 40 ms a frame (BENCHMARKS.md, session 17). A video's
-/// frames share most of their colours, so each is tested once; the table is 16 MiB of
-/// lazily zeroed memory, one byte a colour.
-#[derive(Debug, Clone)]
+/// frames share most of their colours, so each is tested once (a video's first frame still
+/// pays the whole test); the table is 16 MiB of lazily zeroed memory, one byte a colour.
+#[derive(Clone)]
 pub struct SurfaceLookup {
     colours: SurfaceColours,
     distance: f32,
     /// Per colour `r << 16 | g << 8 | b`: 0 not tested yet, 1 not surface, 2 surface.
     states: Vec<u8>,
+}
+
+impl std::fmt::Debug for SurfaceLookup {
+    /// The colours and distance, and how many colours are known (not the 16 MiB table).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SurfaceLookup")
+            .field("colours", &self.colours)
+            .field("distance", &self.distance)
+            .field("known", &self.states.iter().filter(|&&s| s != 0).count())
+            .finish()
+    }
 }
 
 impl SurfaceLookup {
@@ -208,9 +221,11 @@ pub const NEW_SURFACE_COVERAGE_RATIO: f32 = 0.5;
 ///
 /// Measured on the rendered scenes' first frames (Insertion, Sorting, Rim; demo seed 1):
 /// the ratio is 0.00–0.13 on every new table (`background`, the protocol's seeds 11–15 and
-/// the held-out 31–32) and under the robot's spotlight (`illumination`), and 0.92–1.05 on
-/// every scene with the demo's wood (`random-target`, `camera`, `occlusion`, human and
-/// robot), so the threshold sits in a wide gap.
+/// the held-out 31–32), and 0.92–1.05 on every scene with the demo's wood under the demo's
+/// light (`random-target`, `camera`, `occlusion`, human and robot), so the threshold sits in
+/// a wide gap. The robot's spotlight (`illumination`, seed 61) changes the wood's colours so
+/// much (ratio 0.00–0.01) that the check calls it a new surface too; no kernel with masked
+/// members has been measured there.
 pub fn surface_is_new(demo: &SurfaceColours, own: &SurfaceColours, image: &RgbImage, distance: f32) -> Option<bool> {
     let own_coverage = own.coverage(image, distance);
     if demo.centres.is_empty() || own_coverage <= 0.0 {
@@ -327,11 +342,18 @@ mod tests {
         let mut lookup = SurfaceLookup::new(colours.clone(), 0.12);
         assert_eq!(mask_surface_for_detection_with(&image, &mut lookup), detection);
         assert_eq!(mask_surface_for_detection_with(&image, &mut lookup), detection);
-        let mut state = 12345u32;
+        // Colours within ±40 of the seam, so both answers are tested (seeded LCG).
+        let (mut state, mut surface) = (12345u32, 0);
         for _ in 0..20_000 {
-            state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-            let pixel = [(state >> 24) as u8, (state >> 16) as u8, (state >> 8) as u8];
-            assert_eq!(lookup.is_surface(pixel), colours.matching_blend(unit_rgb(pixel), 0.12), "{pixel:?}");
+            let mut pixel = seam.0;
+            for channel in &mut pixel {
+                state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                *channel = (*channel as i32 + (state >> 24) as i32 % 81 - 40).clamp(0, 255) as u8;
+            }
+            let expected = colours.matching_blend(unit_rgb(pixel), 0.12);
+            assert_eq!(lookup.is_surface(pixel), expected, "{pixel:?}");
+            surface += usize::from(expected);
         }
+        assert!((2_000..18_000).contains(&surface), "{surface} of 20,000 surface");
     }
 }

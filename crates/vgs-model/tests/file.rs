@@ -18,7 +18,7 @@ fn meta() -> ModelMeta {
         front_end: serde_json::json!({"n": 60}),
         training: serde_json::Value::Null,
         metrics: serde_json::json!({"objective": 0.5}),
-        demo: serde_json::json!({"surface": [[0.5, 0.3, 0.2]]}),
+        demo: serde_json::json!({"surface": {"centres": [[0.5, 0.3, 0.2]]}}),
     }
 }
 
