@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`, `LASTWEIGHTS` (the last weights, not the best by `J`), `CREDITFIT=α` / `ETA=η` / `FITLINES` (the credit-fit term's weight, 0 = off; its temperature; line kernels too), `FROMSTART` (transitions from the demo's first frame),
-//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `STILLTARGET=d` (`ObjectiveConfig::still_target_px`), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 point), `DEMO=s` (train on the demo of render seed s, default 1), `HELDOUT=1` (human seeds 31, 32 on random-target, background and camera instead of the protocol's videos), `MEMBERS=R` (every kernel an ensemble of R; the built-in Insertion p2p has 4 since session 11, `MEMBERS=1` gives the single networks measured before), `MASKED=m0,m1,…` (masked members per kernel in skill order, `KernelSettings::masked_members`; the built-in Insertion has 4,1 since session 14), `NOSURFACECHECK=1` (test videos gated frame by frame even where the surface is new, `vgs_learn::mask::surface_is_new`).
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `STILLTARGET=d` (`ObjectiveConfig::still_target_px`), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 point), `DEMO=s` (train on the demo of render seed s, default 1), `HELDOUT=1` (human seeds 31, 32 on random-target, background and camera instead of the protocol's videos), `MEMBERS=R` (every kernel an ensemble of R; the built-in Insertion p2p has 4 since session 11, `MEMBERS=1` gives the single networks measured before), `MASKED=m0,m1,…` (masked members per kernel in skill order, `KernelSettings::masked_members`; the built-in Insertion has 4,1 since session 14), `NOSURFACECHECK=1` (test videos gated frame by frame even where the surface is new, `vgs_learn::mask::surface_is_new`), `VIDEOS=setting:s1,s2;…` (these human test videos instead).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -321,6 +321,16 @@ fn main() {
         for (setting, seed) in [(Setting::RandomTarget, 31u64), (Setting::Camera, 41), (Setting::Occlusion, 51)] {
             runs.push((Demonstrator::Robot, setting, vec![seed, seed + 1]));
         }
+    }
+    // VIDEOS=setting:s1,s2;setting:s3 (human videos): instead of the protocol's.
+    if let Ok(list) = std::env::var("VIDEOS") {
+        runs = list
+            .split(';')
+            .map(|group| {
+                let (setting, seeds) = group.split_once(':').unwrap();
+                (Demonstrator::Human, setting.parse().unwrap(), seeds.split(',').map(|x| x.parse().unwrap()).collect())
+            })
+            .collect();
     }
     let mut summary: Vec<(String, f64, f64, f64)> = Vec::new();
     for (who, setting, seeds) in runs {
