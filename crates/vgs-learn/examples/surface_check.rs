@@ -24,6 +24,7 @@ fn main() {
             videos.push((Demonstrator::Human, setting, seed));
         }
     }
+    videos.extend([61, 62].map(|s| (Demonstrator::Human, Setting::Illumination, s)));
     for (setting, seed) in
         [(Setting::RandomTarget, 31), (Setting::Camera, 41), (Setting::Occlusion, 51), (Setting::Illumination, 61)]
     {
@@ -37,10 +38,18 @@ fn main() {
             let image = first_frame(task, who, setting, seed);
             let own = SurfaceColours::fit(&image, SURFACE_SHARE);
             let (by_demo, by_own) = (demo.coverage(&image, DISTANCE), own.coverage(&image, DISTANCE));
+            let chroma: Vec<String> = [0.01f32, 0.02, 0.03]
+                .iter()
+                .map(|&d| {
+                    let (a, b) = (demo.chroma_coverage(&image, d), own.chroma_coverage(&image, d));
+                    format!("{d}: {:.2}", a / b.max(1e-6))
+                })
+                .collect();
             println!(
-                "  {who:?} {setting} {seed}: covered by the demo's colours {by_demo:.3}, by its own {by_own:.3} (ratio {:.2}); new surface: {:?}",
+                "  {who:?} {setting} {seed}: covered by the demo's colours {by_demo:.3}, by its own {by_own:.3} (ratio {:.2}; chromaticity ratios {}); new surface: {:?}",
                 by_demo / by_own.max(1e-6),
-                surface_is_new(&demo, &own, &image, DISTANCE)
+                chroma.join(", "),
+                surface_is_new(&demo, &own, &image)
             );
         }
     }

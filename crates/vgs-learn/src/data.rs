@@ -285,7 +285,7 @@ impl FrontEnd {
         if (mask_config.enabled || masked_members) && self.surface.is_none() {
             let own = SurfaceColours::fit(image, SURFACE_SHARE);
             self.surface_is_new = match (&self.demo_surface, masked_members) {
-                (Some(demo), true) => surface_is_new(demo, &own, image, mask_config.distance),
+                (Some(demo), true) => surface_is_new(demo, &own, image),
                 _ => None,
             };
             self.surface = Some(own);

@@ -149,12 +149,11 @@
 //! * **the surface check, the default since session 17** ([`mask::surface_is_new`],
 //!   [`infer::ModelDemo`], [`mask::SurfaceMask::detect_on_new_surface`]): a model keeps the
 //!   demo's dominant colours, and a video whose first frame they cover less than half as well
-//!   as its own colours do shows a table the demo did not. There a kernel's masked half
+//!   as its own colours do (by chromaticity) shows a table the demo did not. There a kernel's masked half
 //!   answers every frame (no gate), and the detectors see the frame masked by the detection
 //!   rule, so a tiled table's corners no longer crowd out the parts'. On the rendered
-//!   scenes the coverage ratio is 0.00–0.13 on every new table and 0.92–1.05 wherever the
-//!   demo's wood shows under the demo's light (`--example surface_check`; the robot's
-//!   spotlight counts as new, 0.00–0.01). Insertion p2p on new tables: 51.5 →
+//!   scenes the coverage ratio is 0.00–0.03 on every new table, 0.92–1.01 wherever the
+//!   demo's wood shows and 0.65–0.85 under a spotlight (`--example surface_check`). Insertion p2p on new tables: 51.5 →
 //!   **91.5 %** (new target poses 91.6 %, unchanged); Rim 28.4 → 35.9 %; Insertion l2l
 //!   23.7 → 31.6 %. Measured in the session-17 section below.
 //!
@@ -1343,12 +1342,19 @@
 //!   Insertion p2p 76.4 % on new tables (the gate 51.5 %), with every other figure equal;
 //!   choosing per video by the two halves' median confidence only 57.3 %.
 //! - *The check* (`--example surface_check`): the demo's dominant colours (the wood and
-//!   the wall, [`surface::SurfaceColours::fit`]) cover 0.00–0.13 of what a new table's own
-//!   colours cover on its first frame (the protocol's seeds 11–15, the held-out 31–32),
-//!   and 0.92–1.05 wherever the wood shows under the demo's light (random-target, camera,
-//!   occlusion; human and robot; Insertion, Sorting and Rim). The threshold is 0.5. The
-//!   robot's spotlight (`illumination`, seed 61) recolours the wood (0.00–0.01), so the
-//!   check calls it new as well; no kernel with masked members was measured there.
+//!   the wall, [`surface::SurfaceColours::fit`]) cover, within 0.12 in RGB, 0.00–0.13 of
+//!   what a new table's own colours cover on its first frame (the protocol's seeds 11–15,
+//!   the held-out 31–32), and 0.92–1.05 wherever the wood shows under the demo's light
+//!   (random-target, camera, occlusion; human and robot; Insertion, Sorting and Rim); the
+//!   threshold is 0.5. Under a spotlight (`illumination`, human 61–62 and robot 61) the
+//!   wood read as new too (0.00–0.02), and there the masked half did worse than the gate:
+//!   Insertion p2p human illumination 61 / 62 0 / 8.7 % against 2.7 / 26.7 % (l2l 0 / 0
+//!   against 2.0 / 0 %; neither half learns a spotlight). So the check compares
+//!   chromaticities (`(r, g) / (r + g + b)` within 0.02,
+//!   [`surface::SurfaceColours::chroma_coverage`]): new tables 0.00–0.03, the wood 0.92–1.01,
+//!   the wood under a spotlight 0.65–0.85 — the same answer on every protocol and held-out
+//!   video as by RGB (so every figure below holds for it), and the spotlight gated as
+//!   before.
 //! - *Masked half only on a new table* (the example's figures through [`train()`] and
 //!   [`Inference`]): Insertion p2p background 95.3, 92.0, 94.7, 0, 100 % (**76.4 %**,
 //!   against 51.5 %), random-target 100, 80.0, 98.7, 93.3, 86.0 % (91.6 %, unchanged to the

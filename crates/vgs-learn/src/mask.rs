@@ -213,25 +213,32 @@ pub fn mask_surface_windows(
 /// own colours cover on its first frame ([`surface_is_new`]).
 pub const NEW_SURFACE_COVERAGE_RATIO: f32 = 0.5;
 
+/// The chromaticity distance within which the surface check counts a pixel as covered by a
+/// colour ([`SurfaceColours::chroma_coverage`]).
+pub const NEW_SURFACE_CHROMA_DISTANCE: f32 = 0.02;
+
 /// The surface check: whether the video whose first frame is `image` (its dominant colours
 /// `own`, [`SurfaceColours::fit`]) shows a surface the demo (its colours `demo`) did not —
 /// the demo's colours cover less than [`NEW_SURFACE_COVERAGE_RATIO`] of what the video's own
-/// cover, both within `distance`. `None` when either set of colours covers nothing (no
-/// dominant colour was found), so nothing is known.
+/// cover, by chromaticity within [`NEW_SURFACE_CHROMA_DISTANCE`]
+/// ([`SurfaceColours::chroma_coverage`]: hue and saturation, not brightness, so the demo's
+/// table under another light is not new). `None` when either set of colours covers nothing
+/// (no dominant colour was found), so nothing is known.
 ///
-/// Measured on the rendered scenes' first frames (Insertion, Sorting, Rim; demo seed 1):
-/// the ratio is 0.00–0.13 on every new table (`background`, the protocol's seeds 11–15 and
-/// the held-out 31–32), and 0.92–1.05 on every scene with the demo's wood under the demo's
-/// light (`random-target`, `camera`, `occlusion`, human and robot), so the threshold sits in
-/// a wide gap. The robot's spotlight (`illumination`, seed 61) changes the wood's colours so
-/// much (ratio 0.00–0.01) that the check calls it a new surface too; no kernel with masked
-/// members has been measured there.
-pub fn surface_is_new(demo: &SurfaceColours, own: &SurfaceColours, image: &RgbImage, distance: f32) -> Option<bool> {
-    let own_coverage = own.coverage(image, distance);
+/// Measured on the rendered scenes' first frames (Insertion, Sorting, Rim; demo seed 1;
+/// `--example surface_check`): the ratio is 0.00–0.03 on every new table (`background`,
+/// the protocol's seeds 11–15 and the held-out 31–32), 0.92–1.01 on every scene with the
+/// demo's wood under the demo's light (`random-target`, `camera`, `occlusion`, human and
+/// robot) and 0.65–0.85 under the spotlight (`illumination`, human and robot). By RGB distance (the
+/// first build) the spotlight's wood read as new (0.00–0.01), and on Insertion's human
+/// `illumination` videos 61 and 62 the masked half then scored 0 and 8.7 % where the gate
+/// scores 2.7 and 26.7 %.
+pub fn surface_is_new(demo: &SurfaceColours, own: &SurfaceColours, image: &RgbImage) -> Option<bool> {
+    let own_coverage = own.chroma_coverage(image, NEW_SURFACE_CHROMA_DISTANCE);
     if demo.centres.is_empty() || own_coverage <= 0.0 {
         return None;
     }
-    Some(demo.coverage(image, distance) < NEW_SURFACE_COVERAGE_RATIO * own_coverage)
+    Some(demo.chroma_coverage(image, NEW_SURFACE_CHROMA_DISTANCE) < NEW_SURFACE_COVERAGE_RATIO * own_coverage)
 }
 
 fn mask_pixel(pixel: &mut [u8; 3], colours: &SurfaceColours, distance: f32) {
@@ -293,14 +300,16 @@ mod tests {
         let demo_frame = scene([140, 95, 55], 10);
         let demo = SurfaceColours::fit(&demo_frame, SURFACE_SHARE_FOR_TESTS);
         let check =
-            |image: &RgbImage| surface_is_new(&demo, &SurfaceColours::fit(image, SURFACE_SHARE_FOR_TESTS), image, 0.12);
+            |image: &RgbImage| surface_is_new(&demo, &SurfaceColours::fit(image, SURFACE_SHARE_FOR_TESTS), image);
         assert_eq!(check(&demo_frame), Some(false));
         assert_eq!(check(&scene([140, 95, 55], 40)), Some(false));
         assert_eq!(check(&scene([150, 100, 62], 40)), Some(false), "a slightly lighter wood is the same table");
+        assert_eq!(check(&scene([210, 142, 82], 40)), Some(false), "the wood under a brighter light too");
+        assert_eq!(check(&scene([128, 128, 128], 10)), Some(true), "a grey table is new");
         assert_eq!(check(&scene([40, 60, 130], 10)), Some(true));
         let none = SurfaceColours::default();
-        assert_eq!(surface_is_new(&none, &demo, &demo_frame, 0.12), None);
-        assert_eq!(surface_is_new(&demo, &none, &demo_frame, 0.12), None);
+        assert_eq!(surface_is_new(&none, &demo, &demo_frame), None);
+        assert_eq!(surface_is_new(&demo, &none, &demo_frame), None);
         assert_eq!(demo.coverage(&RgbImage::new(0, 0), 0.12), 0.0);
     }
 

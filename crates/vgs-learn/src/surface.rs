@@ -131,6 +131,29 @@ impl SurfaceColours {
         }
     }
 
+    /// The share of `image`'s pixels (sampled as [`SurfaceColours::coverage`] samples them)
+    /// whose chromaticity `(r, g) / (r + g + b)` lies within `distance` of a dominant
+    /// colour's: the colours' hue and saturation without their brightness, so the same
+    /// table under a brighter or dimmer light stays covered. Pixels darker than
+    /// `r + g + b < 0.15` (on the [0, 1] scale) have no reliable chromaticity and count as
+    /// not covered. 0 for an empty image or no colours.
+    pub fn chroma_coverage(&self, image: &RgbImage, distance: f32) -> f32 {
+        let centres: Vec<[f32; 2]> = self.centres.iter().filter_map(|c| chromaticity(*c)).collect();
+        let limit = distance * distance;
+        let (mut near, mut total) = (0usize, 0usize);
+        for p in image.as_raw().chunks_exact(3).step_by(SAMPLE_STRIDE) {
+            total += 1;
+            if let Some(q) = chromaticity(unit_rgb([p[0], p[1], p[2]])) {
+                near += usize::from(centres.iter().any(|c| (c[0] - q[0]).powi(2) + (c[1] - q[1]).powi(2) <= limit));
+            }
+        }
+        if total == 0 {
+            0.0
+        } else {
+            near as f32 / total as f32
+        }
+    }
+
     /// The nearest dominant centre to `colour` within `distance`, if any.
     pub fn matching(&self, colour: [f32; 3], distance: f32) -> Option<[f32; 3]> {
         if self.centres.is_empty() {
@@ -164,6 +187,12 @@ impl SurfaceColours {
         }
         false
     }
+}
+
+/// `(r, g) / (r + g + b)` of a [0, 1] colour; `None` below `r + g + b = 0.15`.
+fn chromaticity(c: [f32; 3]) -> Option<[f32; 2]> {
+    let sum = c[0] + c[1] + c[2];
+    (sum >= 0.15).then(|| [c[0] / sum, c[1] / sum])
 }
 
 /// Index and squared distance of the centre nearest to `colour` (`centres` non-empty).
