@@ -1385,8 +1385,10 @@
 //! - *Another weights seed* (`SEED=4`, the defaults with the check): Insertion p2p
 //!   background 100, 98.0, 96.0, 65.3, 98.0 % (91.5 %), random-target 100, 99.3, 46.7,
 //!   98.7, 99.3 % (**88.8 %**: video 23, the cap whose opening shows as a dark hole); l2l
-//!   44.5 / 29.6 %. So the p2p bar holds on both halves for seed 0 and on new tables for
-//!   seed 4.
+//!   44.5 / 29.6 %. Seed 8: p2p background 100, 96.7, 99.3, 65.3, 97.3 % (91.7 %),
+//!   random-target 100, 98.7, 61.3, 78.7, 100 % (87.7 %); l2l 54.3 / 32.9 %. So the p2p bar
+//!   holds on new tables for all three seeds (91.5, 91.5, 91.7 %) and on new target poses
+//!   for seed 0 only (91.6, 88.8, 87.7 %: mean 89.4 %).
 //! - *The regularisers, with the check* (Insertion, built-in skill; p2p Acc background /
 //!   random-target, mean p2p conAcc background / random-target, l2l Acc):
 //!
@@ -1397,13 +1399,15 @@
 //!   | GCR off (`GCR=0`), seed 0 | 91.3 / 97.3 % | 0.955 / 0.974 | 45–88 % / 26–63 % | 27.7 / 29.3 % |
 //!   | defaults, seed 4 | 91.5 / 88.8 % | 0.996 / 0.971 | 43–76 % / 41–84 % | 44.5 / 29.6 % |
 //!   | GCR off, seed 4 | 90.9 / 92.8 % | 0.991 / 0.946 | 49–83 % / 43–84 % | 50.0 / 38.9 % |
+//!   | defaults, seed 8 | 91.7 / 87.7 % | 0.959 / 0.903 | 45–79 % / 30–77 % | 54.3 / 32.9 % |
+//!   | GCR off, seed 8 | 91.7 / 85.5 % | 0.948 / 0.932 | 21–82 % / 20–76 % | 42.5 / 40.3 % |
 //!
 //!   Neither regulariser shows the paper's effect here: without RSW the residual mass is
 //!   the same (the paper: ≈ 75 % against < 0.1 %), and without GCR conAcc is not lower
-//!   (higher on seed 0, lower on seed 4's new target poses) and Acc is 4–6 points higher on
-//!   new target poses on both seeds — carried mostly by one video each (random-target 22 on
-//!   seed 0, 23 on seed 4). Two seeds are not enough to turn off a part of the method; not
-//!   a default. The mass outside the top-10 is large for p2p with every setting, and near 0
+//!   (higher on seed 0 and seed 8's new target poses, lower on seed 4's), and Acc on new
+//!   target poses is 4–6 points higher on seeds 0 and 4 — carried mostly by one video each
+//!   (random-target 22 on seed 0, 23 on seed 4) — and 2.2 points lower on seed 8. Not a
+//!   default. The mass outside the top-10 is large for p2p with every setting, and near 0
 //!   for l2l with every setting (0–18 %).
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
