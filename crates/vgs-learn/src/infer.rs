@@ -224,18 +224,27 @@ fn gated_members(
     settings: &KernelSettings,
     frame: &KernelFrame,
 ) -> Result<(Vec<f64>, Option<Half>)> {
-    let scores = members.iter().enumerate().map(|(r, net)| match answers(settings, frame, r) {
-        true => scores_on(net, frame, settings.is_masked_member(r)),
-        false => Ok(Vec::new()),
-    });
+    let scores = members
+        .iter()
+        .enumerate()
+        .map(|(r, net)| member_scores(settings, frame, r, |masked| scores_on(net, frame, masked)));
     kernel_relevance(settings, scores.collect(), frame.new_surface)
 }
 
-/// Whether network `r` of a kernel can answer for `frame`: every one, except the plain
-/// members on a video whose surface the demo did not show ([`kernel_relevance`] ignores their
-/// scores there, so they are not run).
-fn answers(settings: &KernelSettings, frame: &KernelFrame, r: usize) -> bool {
-    !(frame.new_surface && settings.masked_members > 0 && !settings.is_masked_member(r))
+/// Network `r`'s scores for `frame` by `score` (told whether `r` is a masked member), or none
+/// where it cannot answer: the plain members on a video whose surface the demo did not show
+/// ([`kernel_relevance`] ignores their scores there, so they are not run).
+fn member_scores(
+    settings: &KernelSettings,
+    frame: &KernelFrame,
+    r: usize,
+    score: impl FnOnce(bool) -> Result<Vec<f64>>,
+) -> Result<Vec<f64>> {
+    let masked = settings.is_masked_member(r);
+    match frame.new_surface && settings.masked_members > 0 && !masked {
+        true => Ok(Vec::new()),
+        false => score(masked),
+    }
 }
 
 /// The answer of one kernel (its members' networks) for a prepared frame.
@@ -530,9 +539,8 @@ fn outputs(
             Some(fused) => {
                 // Members score in parallel (the fused path is one thread per network): four
                 // members at N = 60 take 18.6 ms one after the other (BENCHMARKS.md, session 11).
-                let score = |(r, net): (usize, &FusedNet)| match answers(settings, frame, r) {
-                    true => fused_scores_on(net, frame, settings.is_masked_member(r)),
-                    false => Ok(Vec::new()),
+                let score = |(r, net): (usize, &FusedNet)| {
+                    member_scores(settings, frame, r, |masked| fused_scores_on(net, frame, masked))
                 };
                 let member_scores: Vec<Result<Vec<f64>>> = if fused.len() > 1 {
                     fused.par_iter().enumerate().map(score).collect()

@@ -85,8 +85,7 @@ impl SurfaceColours {
     /// centres start at evenly spaced ranks of the samples sorted by luma), keeping the centres
     /// whose cluster holds at least `share` of the samples.
     pub fn fit(image: &RgbImage, share: f32) -> Self {
-        let samples: Vec<[f32; 3]> =
-            image.as_raw().chunks_exact(3).step_by(SAMPLE_STRIDE).map(|p| unit_rgb([p[0], p[1], p[2]])).collect();
+        let samples: Vec<[f32; 3]> = samples(image).collect();
         if samples.len() < SURFACE_CLUSTERS {
             return Self::default();
         }
@@ -119,16 +118,7 @@ impl SurfaceColours {
     /// samples them) within `distance` of a dominant colour; 0 for an empty image or no
     /// colours.
     pub fn coverage(&self, image: &RgbImage, distance: f32) -> f32 {
-        let (mut near, mut total) = (0usize, 0usize);
-        for p in image.as_raw().chunks_exact(3).step_by(SAMPLE_STRIDE) {
-            total += 1;
-            near += usize::from(self.matching(unit_rgb([p[0], p[1], p[2]]), distance).is_some());
-        }
-        if total == 0 {
-            0.0
-        } else {
-            near as f32 / total as f32
-        }
+        share_of_samples(image, |colour| self.matching(colour, distance).is_some())
     }
 
     /// The share of `image`'s pixels (sampled as [`SurfaceColours::coverage`] samples them)
@@ -140,18 +130,10 @@ impl SurfaceColours {
     pub fn chroma_coverage(&self, image: &RgbImage, distance: f32) -> f32 {
         let centres: Vec<[f32; 2]> = self.centres.iter().filter_map(|c| chromaticity(*c)).collect();
         let limit = distance * distance;
-        let (mut near, mut total) = (0usize, 0usize);
-        for p in image.as_raw().chunks_exact(3).step_by(SAMPLE_STRIDE) {
-            total += 1;
-            if let Some(q) = chromaticity(unit_rgb([p[0], p[1], p[2]])) {
-                near += usize::from(centres.iter().any(|c| (c[0] - q[0]).powi(2) + (c[1] - q[1]).powi(2) <= limit));
-            }
-        }
-        if total == 0 {
-            0.0
-        } else {
-            near as f32 / total as f32
-        }
+        share_of_samples(image, |colour| {
+            chromaticity(colour)
+                .is_some_and(|q| centres.iter().any(|c| (c[0] - q[0]).powi(2) + (c[1] - q[1]).powi(2) <= limit))
+        })
     }
 
     /// The nearest dominant centre to `colour` within `distance`, if any.
@@ -186,6 +168,26 @@ impl SurfaceColours {
             }
         }
         false
+    }
+}
+
+/// The pixels of `image` the fit and the coverages look at: every `SAMPLE_STRIDE`-th, on the
+/// [0, 1] scale.
+fn samples(image: &RgbImage) -> impl Iterator<Item = [f32; 3]> + '_ {
+    image.as_raw().chunks_exact(3).step_by(SAMPLE_STRIDE).map(|p| unit_rgb([p[0], p[1], p[2]]))
+}
+
+/// The share of `image`'s [`samples`] for which `covered` holds; 0 for an empty image.
+fn share_of_samples(image: &RgbImage, mut covered: impl FnMut([f32; 3]) -> bool) -> f32 {
+    let (mut near, mut total) = (0usize, 0usize);
+    for colour in samples(image) {
+        total += 1;
+        near += usize::from(covered(colour));
+    }
+    if total == 0 {
+        0.0
+    } else {
+        near as f32 / total as f32
     }
 }
 
