@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`, `LASTWEIGHTS` (the last weights, not the best by `J`), `CREDITFIT=α` / `ETA=η` / `FITLINES` (the credit-fit term's weight, 0 = off; its temperature; line kernels too), `FROMSTART` (transitions from the demo's first frame),
-//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `STILLTARGET=d` (`ObjectiveConfig::still_target_px`), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 point), `DEMO=s` (train on the demo of render seed s, default 1), `HELDOUT=1` (human seeds 31, 32 on random-target, background and camera instead of the protocol's videos), `MEMBERS=R` (every kernel an ensemble of R; the built-in Insertion p2p has 4 since session 11, `MEMBERS=1` gives the single networks measured before), `MASKED=m0,m1,…` (masked members per kernel in skill order, `KernelSettings::masked_members`; the built-in Insertion has 4,1 since session 14), `NOSURFACECHECK=1` (test videos gated frame by frame even where the surface is new, `vgs_learn::mask::surface_is_new`), `VIDEOS=setting:s1,s2;…` (these human test videos instead).
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `STILLTARGET=d` (`ObjectiveConfig::still_target_px`), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 point), `DEMO=s` (train on the demo of render seed s, default 1), `HELDOUT=1` (human seeds 31, 32 on random-target, background and camera instead of the protocol's videos), `MEMBERS=R` (every kernel an ensemble of R; the built-in Insertion p2p has 4 since session 11, `MEMBERS=1` gives the single networks measured before), `MASKED=m0,m1,…` (masked members per kernel in skill order, `KernelSettings::masked_members`; the built-in Insertion has 4,1 since session 14), `NOSURFACECHECK=1` (test videos gated frame by frame even where the surface is new, `vgs_learn::mask::surface_is_new`), `VIDEOS=setting:s1,s2;…` (these human test videos instead), `KERNEL=i` (the skill's kernel i alone, trained and judged against the scene's kernel i).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -26,6 +26,12 @@ fn main() {
     let closure = args.get(2).is_some_and(|s| s == "1");
     let mut skill = Skill::builtin(task.name()).unwrap();
     common::feature_sources_from_knobs(&mut skill);
+    // KERNEL=i: train and evaluate the skill's kernel i alone (its truth is still the scene's
+    // kernel i).
+    let kernel_offset: usize = common::env("KERNEL", 0);
+    if std::env::var("KERNEL").is_ok() {
+        skill.kernels = vec![skill.kernels[kernel_offset].clone()];
+    }
     if let Some(r) = std::env::var("MEMBERS").ok().and_then(|s| s.parse().ok()) {
         skill.kernels.iter_mut().for_each(|k| k.members = r);
     }
@@ -180,7 +186,7 @@ fn main() {
     if let Some(b) = std::env::var("BETA").ok().and_then(|s| s.parse().ok()) {
         config.objective.beta = Some(b);
     }
-    let truth = |f: usize, k: usize, p: &[vgs_geometry::Point2<f64>]| demo_video.correct(f, k, p);
+    let truth = |f: usize, k: usize, p: &[vgs_geometry::Point2<f64>]| demo_video.correct(f, k + kernel_offset, p);
     let mut report = |p: &vgs_learn::train::Progress<'_>| {
         if p.iteration % 25 == 0 {
             let d = p
@@ -236,13 +242,54 @@ fn main() {
                     let out = inference.infer_prepared(&demo.frames[t]).unwrap();
                     let pts: Vec<vgs_geometry::Point2<f64>> =
                         out[0].points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
-                    out[0].valid && demo_video.correct(t, 0, &pts)
+                    out[0].valid && demo_video.correct(t, kernel_offset, &pts)
                 })
                 .count();
             hits.to_string()
         })
         .collect();
     println!("demo hits per 10 frames: {}", bins.join(" "));
+    // Per kernel, the mass outside the top-10 on the demo's own frames (where RSW acts in
+    // training): the kernel's answer (members combined) and each network alone.
+    let outside_top10 = |mut g: Vec<f64>| {
+        g.sort_by(|a, b| b.total_cmp(a));
+        1.0 - g.iter().take(10).sum::<f64>()
+    };
+    for (k, settings) in inference.skill().kernels.iter().enumerate() {
+        let nets = &inference.model().nets[k];
+        let frames: Vec<&vgs_learn::KernelFrame> =
+            demo.frames.iter().map(|f| &f[k]).filter(|f| !f.is_empty()).collect();
+        let mean = |v: Vec<f64>| v.iter().sum::<f64>() / v.len().max(1) as f64;
+        let kernel = mean(
+            frames
+                .iter()
+                .map(|f| outside_top10(vgs_learn::infer::ensemble_relevance(nets, settings, f).unwrap()))
+                .collect(),
+        );
+        let per_net: Vec<String> = nets
+            .iter()
+            .enumerate()
+            .map(|(r, net)| {
+                let masked = settings.is_masked_member(r);
+                let m = mean(
+                    frames
+                        .iter()
+                        .map(|f| {
+                            let alone = [vgs_learn::infer::scores_on(net, f, masked)];
+                            outside_top10(vgs_learn::infer::combined_relevance(alone).unwrap())
+                        })
+                        .collect(),
+                );
+                format!("{:.2}", 100.0 * m)
+            })
+            .collect();
+        println!(
+            "demo residual mass outside top-10, kernel {}: {:.2}% (networks alone: {} %)",
+            settings.name,
+            100.0 * kernel,
+            per_net.join(", ")
+        );
+    }
     let top1: Vec<String> = (0..demo.len())
         .step_by(10)
         .map(|t| {
@@ -250,7 +297,7 @@ fn main() {
             let e = out[0].error.iter().map(|x| x * x).sum::<f64>().sqrt();
             let f = &demo.frames[t][0];
             let truth = (0..f.len())
-                .filter(|&c| demo_video.correct(t, 0, &f.candidate_points(c)))
+                .filter(|&c| demo_video.correct(t, kernel_offset, &f.candidate_points(c)))
                 .map(|c| f.norms[c])
                 .fold(f32::INFINITY, f32::min);
             let p = &out[0].points;
@@ -285,7 +332,9 @@ fn main() {
             let (a, _) = pairs[i];
             let f = frames[a];
             let correct: Vec<usize> = (0..f.len())
-                .filter(|&c| tracked[i].forward[c].is_finite() && demo_video.correct(a, 0, &f.candidate_points(c)))
+                .filter(|&c| {
+                    tracked[i].forward[c].is_finite() && demo_video.correct(a, kernel_offset, &f.candidate_points(c))
+                })
                 .collect();
             if !correct.is_empty() {
                 let d = correct.iter().map(|&c| changes[i].forward[c]).sum::<f32>() / correct.len() as f32;
@@ -358,11 +407,13 @@ fn main() {
                     let o = &out[k];
                     let pts: Vec<vgs_geometry::Point2<f64>> =
                         o.points.iter().map(|p| vgs_geometry::Point2::new(p[0], p[1])).collect();
-                    correct.push(o.valid && video.correct(f, k, &pts));
-                    strict += usize::from(o.valid && video.correct_strict(f, k, &pts));
+                    correct.push(o.valid && video.correct(f, k + kernel_offset, &pts));
+                    strict += usize::from(o.valid && video.correct_strict(f, k + kernel_offset, &pts));
                     let kf = &prepared[k];
-                    covered += usize::from((0..kf.len()).any(|c| video.correct(f, k, &kf.candidate_points(c))));
-                    let roles = video.roles_hit(f, k, &pts);
+                    covered += usize::from(
+                        (0..kf.len()).any(|c| video.correct(f, k + kernel_offset, &kf.candidate_points(c))),
+                    );
+                    let roles = video.roles_hit(f, k + kernel_offset, &pts);
                     let code = usize::from(o.valid && roles.first() == Some(&true))
                         + 2 * usize::from(o.valid && roles.get(1) == Some(&true));
                     hits[code] += 1;

@@ -79,6 +79,9 @@
 //! * `‖Ec‖ = Σ_j g_j φ(‖E_j‖)` over **all** candidates ([`objective::EcForm::All`], §3.5's
 //!   "equivalent in the limit" form) with `g = softmax(b/τ)`, τ = 4: with the top-p form, or
 //!   τ = 1, the gradient reaches only the current top few candidates and the selection collapses.
+//!   With every candidate charged, RSW has no mass outside the top-p to hold back (0.00 % on
+//!   Insertion p2p with or without it, without the credit fit); in the top-p form it has the
+//!   paper's effect (measured in the session-18 section below).
 //! * A log error ([`objective::ErrorScale::Log`], a §9 normalised error): the reward measures
 //!   each association's *relative* change, so the pair that closes earns more than pairs that
 //!   merely shrink (in pixels every block-to-target pair earns the same). With the one-step
@@ -1409,6 +1412,72 @@
 //!   (random-target 22 on seed 0, 23 on seed 4) — and 2.2 points lower on seed 8. Not a
 //!   default. The mass outside the top-10 is large for p2p with every setting, and near 0
 //!   for l2l with every setting (0–18 %).
+//!
+//! **Session 18: what l2l's demo shows, and where RSW acts.** No default changed. (This
+//! session's machine, one thread per run, two runs sharing the two cores, 400 iterations per
+//! network; `--example sorting`'s new knob `KERNEL=i` trains and judges one kernel of the
+//! skill alone, with that kernel's own random draws.)
+//! - *The demo barely shows the axis constraint* (`truth_inspect`, vgs-sim: the true l2l
+//!   error every 10 frames). On the demo (render seed 1) it reads 22.9, 22.9, 20.8, 19.4,
+//!   5.5, 19.1, 30.4, 24.5, 18.6, 12.4, 1.7, 10.5, 0, 0, 0 px: it starts small, dips to
+//!   ≈ 5 px at frame 40, rises to ≈ 30 px and only then closes. Every one of render seeds
+//!   1–8 shows the same shape (starts 11–40 px, dips to 2–11 px at frames 30–50, back up to
+//!   16–32 px), and so do random-target 21–25. The pen's 3 cm arc carries it across the
+//!   cap's line of sight: its start (6 cm to the cap's −y side, towards the camera, 3.5 cm
+//!   up) projects close to the cap's image line. Without the arc the error falls
+//!   monotonically but from 11–40 px only; started from the cap's +y side instead it falls
+//!   from 70–130 px to 0 on every demo and test video measured (with the arc it stays flat
+//!   for ≈ 50 frames first). The trainer's one-step oracle agrees: the true associations'
+//!   Σ r is 0.97 on the demo (the trained top-1's 3.68), 4.23 from the +y side without the
+//!   arc (top-1 4.44–4.80).
+//! - *So the world was changed to show it, and the change was not kept.* l2l alone
+//!   (`KERNEL=1`, one network and one masked), l2l Acc background / random-target, weights
+//!   seeds 0, 4, 8: the current world 29.1 / 37.2, 32.8 / 33.6, 42.7 / 33.3 %; +y start,
+//!   no arc 56.1 / 36.7, 32.3 / 48.8, 36.0 / 69.1 % (means 34.9 / 34.7 against 41.5 /
+//!   51.5 %, conAcc 0.41–0.68 against 0.16–0.36); +y start with the arc 46.1 / 10.0, 42.3 /
+//!   17.2, 50.4 / 26.8 %. But through the built-in skill (its l2l networks take other
+//!   draws) l2l gave 40.0 / 14.3 % (seed 0) and 31.1 / 29.9 % (seed 4) against 31.6 /
+//!   23.1 and 44.5 / 29.6 % in the current world, and p2p fell: 83.5 / 67.9 % (seed 0) and
+//!   83.7 / 85.3 % (seed 4) against 91.5 / 91.6 and 91.5 / 88.8 %. Two new tables (14,
+//!   15) hold a correct p2p candidate on only 103 and 128 of 150 frames there (the
+//!   ceiling both seeds hit exactly). A better-shown constraint does not by itself make
+//!   l2l learnable: its wrong top-1s touch the cap's axis only (both segments on the cap,
+//!   or one on the cap and one elsewhere) on most failing frames, in both worlds.
+//! - *Rim's closure tolerance* is already [`objective::FITTED_CLOSED_PX`] (4 px) for a
+//!   fitted conic: `CLOSED=4` and `CLOSED=8` give the default's figures to the frame.
+//! - *Where RSW acts, and why it shows no effect by default.* The example now prints each
+//!   kernel's mass outside the top-10 on the demo's own frames (where RSW is trained), for
+//!   the kernel's answer and for each network alone. Insertion p2p (`KERNEL=0`, which
+//!   reproduces the built-in skill's p2p figures to the frame: 91.5 / 91.6 % with RSW,
+//!   89.7 / 95.6 % without), weights seed 0:
+//!
+//!   | run | demo: kernel / networks alone | test videos: kernel | p2p Acc |
+//!   |---|---|---|---|
+//!   | defaults | 32.0 % / 12–70 % | 67.3 / 52.8 % | 91.5 / 91.6 % |
+//!   | RSW off | 31.8 % / 13–69 % | 68.9 / 50.9 % | 89.7 / 95.6 % |
+//!   | no credit fit (`CREDITFIT=0`) | 0.00 % / 0.00 % | 0.00 / 0.00 % | 70.8 / 87.5 % |
+//!   | no credit fit, RSW off | 0.00 % / 0.00–0.01 % | 0.16 / 0.25 % | 69.7 / 86.7 % |
+//!   | the paper's top-p form, no fit (`TOPP=1 CREDITFIT=0`) | 21.7 % / 0.00–5.4 % (mean 1.0 %) | — | demo 11 % |
+//!   | top-p form, no fit, RSW off | 7.4 % / 0.3–85 % (mean 31.0 %) | — | demo 0 % |
+//!
+//!   So RSW does what the paper says where the paper's select-out is used: with `‖Ec‖` over
+//!   the top-p only, mass outside them costs nothing but RSW, and without it three of the
+//!   eight networks leave 56–85 % of it there (the paper: ≈ 75 % against < 0.1 %). (The
+//!   kernel's figure there mixes members that disagree; the networks' own figures are the
+//!   measure.) But that form does not learn here (demo Acc 0–11 %: the gradient reaches
+//!   only the current top few, the collapse noted above). The default charges every
+//!   candidate its own change ([`objective::EcForm::All`]), so no mass is left for RSW to
+//!   hold back: 0.00 % with or without it. What spreads the default's mass (32 % on the
+//!   demo, 53–67 % on the test videos) is the credit fit, whose target `softmax(credit/η)`
+//!   shares it among candidates of near-equal credit (the same tip and opening seen through
+//!   neighbouring keypoints), and RSW at λ = 0.1 does not counter it (Rim, `QUICK`: λ = 1
+//!   and 3 leave the test residual at 45–56 % and 33–34 %, Acc within a point or two).
+//!   l2l (no fit, the default form): 7.2 / 0.2 % on the test videos with RSW, 1.5 / 0.0 %
+//!   without; Rim 44.3 / 42.8 % with, 41.9 / 42.2 % without. (Until this session
+//!   [`objective::EcForm::TopP`] applied to the independent reward only; the tracked and
+//!   chained changes summed over all candidates whatever it said. It now weights them as
+//!   the paper's select-out does, [`objective::FrameStats::g_changes`]; the default is
+//!   unchanged, and so is every figure measured with it.)
 //!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of

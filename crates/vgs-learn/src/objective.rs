@@ -43,7 +43,10 @@ use crate::inmaxent::{InMaxEnt, DEFAULT_SIGMA0};
 #[serde(rename_all = "kebab-case")]
 pub enum EcForm {
     /// `Σ_{j ∈ top-p} g_j‖E_j‖` (§3.5's reconstruction of P2's Ec): the gradient reaches only
-    /// the current top-p candidates of each frame.
+    /// the current top-p candidates of each frame. With the tracked and chained rewards the
+    /// candidates' own changes are weighted the same way (`softmax(b)` on the top-p, 0
+    /// elsewhere; since session 18 — before, those rewards summed over all candidates
+    /// whatever this said), so mass outside the top-p is held back by RSW alone.
     TopP,
     /// `Σ_j g_j‖E_j‖` over all candidates (§3.5's "equivalent in the limit" form, RSW → 0):
     /// every candidate gets gradient `g_j(‖E_j‖ − ‖Ec‖)`, which lets the untrained network
@@ -365,6 +368,10 @@ pub struct FrameStats {
     pub scores: Tensor,
     /// The relevances used inside `‖Ec‖` (`softmax(b/τ)`).
     pub g_ec: Tensor,
+    /// The relevances that weight the tracked and chained changes ([`reward_delta`]): `g_ec`
+    /// with [`EcForm::All`]; with [`EcForm::TopP`] the paper's select-out, `softmax(b)` on
+    /// the top-p candidates and 0 elsewhere, so mass outside the top-p costs nothing but RSW.
+    pub g_changes: Tensor,
 }
 
 /// Photometric augmentation of a batch's frames ([`crate::augment`]): one seed per frame.
@@ -456,6 +463,14 @@ fn select_out(
         }
     };
     let rsw = g_top.sum_all()?.affine(-1.0, 1.0)?;
+    let g_changes = match config.ec_form {
+        EcForm::All => g_ec.clone(),
+        EcForm::TopP => {
+            let mut keep = vec![0f32; values.len()];
+            top.iter().for_each(|&i| keep[i] = 1.0);
+            (&g * Tensor::from_vec(keep, values.len(), device)?)?
+        }
+    };
     let mut bar = g_ec.unsqueeze(0)?.matmul(latent)?.squeeze(0)?;
     if config.gcr_center {
         bar = (bar - latent.mean(0)?)?;
@@ -464,7 +479,7 @@ fn select_out(
         let norm = (bar.sqr()?.sum_all()? + 1e-12)?.sqrt()?;
         bar = bar.broadcast_div(&norm)?;
     }
-    Ok(FrameStats { ec, rsw, latent: bar, scores, g_ec })
+    Ok(FrameStats { ec, rsw, latent: bar, scores, g_ec, g_changes })
 }
 
 /// The per-candidate changes `φ(E(t')) − φ(E(t))` of one transition for
@@ -523,11 +538,11 @@ pub fn reward_delta(s0: &FrameStats, s1: &FrameStats, changes: Option<&Transitio
     match changes {
         None => Ok((&s1.ec - &s0.ec)?),
         Some(c) => {
-            let device = s0.g_ec.device();
+            let device = s0.g_changes.device();
             let forward = Tensor::from_slice(&c.forward, c.forward.len(), device)?;
             let backward = Tensor::from_slice(&c.backward, c.backward.len(), device)?;
-            let ahead = (&s0.g_ec * forward)?.sum_all()?;
-            let behind = (&s1.g_ec * backward)?.sum_all()?;
+            let ahead = (&s0.g_changes * forward)?.sum_all()?;
+            let behind = (&s1.g_changes * backward)?.sum_all()?;
             Ok(((ahead + behind)? * 0.5)?)
         }
     }
@@ -933,5 +948,32 @@ pub(crate) mod tests {
         let on = value(&ObjectiveConfig { consistency: true, alpha_consistency: 2.0, ..base.clone() });
         assert!((on.consistency - expect).abs() < 1e-5);
         assert!((on.objective - off.objective - 2.0 * expect).abs() < 1e-4, "{} {}", on.objective, off.objective);
+    }
+
+    /// With the top-p form the tracked change weighs only the top-p candidates, by `softmax(b)`
+    /// (a change outside them costs nothing); with the default form every candidate's.
+    #[test]
+    fn top_p_form_weighs_only_the_top_candidates_changes() {
+        let net = small_net();
+        let (a, b) = (frame([50.0, 40.0, 30.0]), frame([45.0, 40.0, 35.0]));
+        let g0 = crate::infer::relevance(&net, &a).unwrap();
+        let g1 = crate::infer::relevance(&net, &b).unwrap();
+        let top = |g: &[f64]| (0..3).max_by(|&i, &j| g[i].total_cmp(&g[j])).unwrap();
+        let changes =
+            TransitionChanges { forward: vec![-0.2, 0.3, -0.5], backward: vec![0.1, -0.4, 0.6], links: vec![] };
+        let delta = |config: &ObjectiveConfig| {
+            let stats = frame_stats(&net, &[&a, &b], config).unwrap();
+            f64::from(reward_delta(&stats[0], &stats[1], Some(&changes)).unwrap().to_scalar::<f32>().unwrap())
+        };
+        let top_p = ObjectiveConfig { top_p: 1, ec_form: EcForm::TopP, ..ObjectiveConfig::default() };
+        let (t0, t1) = (top(&g0), top(&g1));
+        let expect = 0.5 * (g0[t0] * f64::from(changes.forward[t0]) + g1[t1] * f64::from(changes.backward[t1]));
+        assert!((delta(&top_p) - expect).abs() < 1e-5, "{} vs {expect}", delta(&top_p));
+        // All candidates, at τ = 1: the full relevance-weighted sum.
+        let all = ObjectiveConfig { top_p: 1, ec_temperature: 1.0, ..ObjectiveConfig::default() };
+        let sum = |g: &[f64], d: &[f32]| g.iter().zip(d).map(|(g, &d)| g * f64::from(d)).sum::<f64>();
+        let expect_all = 0.5 * (sum(&g0, &changes.forward) + sum(&g1, &changes.backward));
+        assert!((delta(&all) - expect_all).abs() < 1e-5, "{} vs {expect_all}", delta(&all));
+        assert!((expect - expect_all).abs() > 1e-3, "the two forms must differ here");
     }
 }
