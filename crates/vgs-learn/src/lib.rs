@@ -1421,8 +1421,9 @@
 //!   error every 10 frames). On the demo (render seed 1) it reads 22.9, 22.9, 20.8, 19.4,
 //!   5.5, 19.1, 30.4, 24.5, 18.6, 12.4, 1.7, 10.5, 0, 0, 0 px: it starts small, dips to
 //!   ≈ 5 px at frame 40, rises to ≈ 30 px and only then closes. Every one of render seeds
-//!   1–8 shows the same shape (starts 11–40 px, dips to 2–11 px at frames 30–50, back up to
-//!   16–32 px), and so do random-target 21–25. The pen's 3 cm arc carries it across the
+//!   1–8 shows the same shape (starts 11–40 px, dips to 2–10 px at frames 30–50, back up to
+//!   21–32 px); random-target 21–25 start at 5–45 px and rise again to 18–40 px at frames
+//!   50–80 before they close. The pen's 3 cm arc carries it across the
 //!   cap's line of sight: its start (6 cm to the cap's −y side, towards the camera, 3.5 cm
 //!   up) projects close to the cap's image line. Without the arc the error falls
 //!   monotonically but from 11–40 px only; started from the cap's +y side instead it falls
@@ -1434,7 +1435,7 @@
 //!   (`KERNEL=1`, one network and one masked), l2l Acc background / random-target, weights
 //!   seeds 0, 4, 8: the current world 29.1 / 37.2, 32.8 / 33.6, 42.7 / 33.3 %; +y start,
 //!   no arc 56.1 / 36.7, 32.3 / 48.8, 36.0 / 69.1 % (means 34.9 / 34.7 against 41.5 /
-//!   51.5 %, conAcc 0.41–0.68 against 0.16–0.36); +y start with the arc 46.1 / 10.0, 42.3 /
+//!   51.5 %, conAcc 0.41–0.68 against 0.16–0.50); +y start with the arc 46.1 / 10.0, 42.3 /
 //!   17.2, 50.4 / 26.8 %. But through the built-in skill (its l2l networks take other
 //!   draws) l2l gave 40.0 / 14.3 % (seed 0) and 31.1 / 29.9 % (seed 4) against 31.6 /
 //!   23.1 and 44.5 / 29.6 % in the current world, and p2p fell: 83.5 / 67.9 % (seed 0) and
@@ -1455,6 +1456,7 @@
 //!   |---|---|---|---|
 //!   | defaults | 32.0 % / 12–70 % | 67.3 / 52.8 % | 91.5 / 91.6 % |
 //!   | RSW off | 31.8 % / 13–69 % | 68.9 / 50.9 % | 89.7 / 95.6 % |
+//!   | λ = 10 (`LAMBDA=10`) | 5.9 % / 3.0–12.0 % | 33.0 / 32.6 % | 90.7 / 86.3 % |
 //!   | no credit fit (`CREDITFIT=0`) | 0.00 % / 0.00 % | 0.00 / 0.00 % | 70.8 / 87.5 % |
 //!   | no credit fit, RSW off | 0.00 % / 0.00–0.01 % | 0.16 / 0.25 % | 69.7 / 86.7 % |
 //!   | the paper's top-p form, no fit (`TOPP=1 CREDITFIT=0`) | 21.7 % / 0.00–5.4 % (mean 1.0 %) | — | demo 11 % |
@@ -1470,8 +1472,13 @@
 //!   hold back: 0.00 % with or without it. What spreads the default's mass (32 % on the
 //!   demo, 53–67 % on the test videos) is the credit fit, whose target `softmax(credit/η)`
 //!   shares it among candidates of near-equal credit (the same tip and opening seen through
-//!   neighbouring keypoints), and RSW at λ = 0.1 does not counter it (Rim, `QUICK`: λ = 1
-//!   and 3 leave the test residual at 45–56 % and 33–34 %, Acc within a point or two).
+//!   neighbouring keypoints), and RSW at λ = 0.1 does not counter it. At λ = 10 it does,
+//!   in part: the demo's mass outside the top-10 falls from 32 to 5.9 % and the test
+//!   videos' from 53–67 to 33 %, at a cost on new target poses (86.3 against 91.6 %: video
+//!   23 68.7 against 98.7 %, 22 79.3 against 80.0 %); seed 4 gives 91.2 / 89.9 % (the
+//!   default's 91.5 / 88.8 %, demo mass 6.5 %), seed 8 84.1 / 65.5 % (91.7 / 87.7 %; demo
+//!   mass 21.4 %, two networks at 59 and 67 %), so λ stays 0.1 (Rim, `QUICK`: λ = 1
+//!   and 3 leave the test residual at 45–56 % and 33–34 %, Acc within 2.3 points).
 //!   l2l (no fit, the default form): 7.2 / 0.2 % on the test videos with RSW, 1.5 / 0.0 %
 //!   without; Rim 44.3 / 42.8 % with, 41.9 / 42.2 % without. (Until this session
 //!   [`objective::EcForm::TopP`] applied to the independent reward only; the tracked and

@@ -8,8 +8,8 @@
 //!
 //! The human's axis (l2l) error does not fall smoothly: the pen starts 6 cm to the cap's −y
 //! side and arcs 3 cm up, which from the default camera carries it across the cap's line of
-//! sight, so the true l2l error starts at 11–40 px, dips to 2–11 px at frames 30–50, rises to
-//! 16–32 px and then closes (render seeds 1–8; `--example truth_inspect`). A start on the
+//! sight, so the true l2l error starts at 11–40 px, dips to 2–10 px at frames 30–50, rises to
+//! 21–32 px and then closes (render seeds 1–8; `--example truth_inspect`). A start on the
 //! +y side without the arc makes it fall from 70–130 px, but Insertion learned no better
 //! there and its p2p kernel worse (measured in session 18, vgs-learn's crate docs), so the
 //! world stays as it is.
