@@ -4,7 +4,7 @@
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
 //! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr), `GAMMA`, `NORSW`, `LASTWEIGHTS` (the last weights, not the best by `J`), `CREDITFIT=α` / `ETA=η` / `FITLINES` (the credit-fit term's weight, 0 = off; its temperature; line kernels too), `FROMSTART` (transitions from the demo's first frame),
-//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `STILLTARGET=d` (`ObjectiveConfig::still_target_px`), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 point), `DEMO=s` (train on the demo of render seed s, default 1), `HELDOUT=1` (human seeds 31, 32 on random-target, background and camera instead of the protocol's videos), `MEMBERS=R` (every kernel an ensemble of R; the built-in Insertion p2p has 4 since session 11, `MEMBERS=1` gives the single networks measured before), `MASKED=m0,m1,…` (masked members per kernel in skill order, `KernelSettings::masked_members`; the built-in Insertion has 4,1 since session 14), `NOSURFACECHECK=1` (test videos gated frame by frame even where the surface is new, `vgs_learn::mask::surface_is_new`), `VIDEOS=setting:s1,s2;…` (these human test videos instead), `KERNEL=i` (the skill's kernel i alone, trained and judged against the scene's kernel i; `MASKED` then names its count first).
+//! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `STILLTARGET=d` (`ObjectiveConfig::still_target_px`), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 points, its `g`, and the best correct candidate's rank and `g`), `DEMO=s` (train on the demo of render seed s, default 1), `HELDOUT=1` (human seeds 31, 32 on random-target, background and camera instead of the protocol's videos), `MEMBERS=R` (every kernel an ensemble of R; the built-in Insertion p2p has 4 since session 11, `MEMBERS=1` gives the single networks measured before), `MASKED=m0,m1,…` (masked members per kernel in skill order, `KernelSettings::masked_members`; the built-in Insertion has 4,1 since session 14), `NOSURFACECHECK=1` (test videos gated frame by frame even where the surface is new, `vgs_learn::mask::surface_is_new`), `VIDEOS=setting:s1,s2;…` (these human test videos instead), `KERNEL=i` (the skill's kernel i alone, trained and judged against the scene's kernel i; `MASKED` then names its count first).
 #[path = "../tests/common/mod.rs"]
 mod common;
 
@@ -419,13 +419,29 @@ fn main() {
                     hits[code] += 1;
                     norms.push(o.error.iter().map(|e| e * e).sum::<f64>().sqrt());
                     // TOPDUMP=n: every n-th test frame's top-1 (its first two nodes: for p2c and
-                    // p2l the point and one line / conic node), its error and the roles touched.
+                    // p2l the point and one line / conic node; l2l all four), its error, the
+                    // roles touched, its g, and the rank and g of the best correct candidate.
                     if dump_every > 0 && f % dump_every == 0 {
                         let e = norms.last().copied().unwrap_or(f64::NAN);
+                        let shown = if skill.kernels[k].kind == vgs_geometry::KernelKind::L2l { 4 } else { 2 };
                         let nodes: Vec<String> =
-                            o.points.iter().take(2).map(|p| format!("({:.0}, {:.0})", p[0], p[1])).collect();
+                            o.points.iter().take(shown).map(|p| format!("({:.0}, {:.0})", p[0], p[1])).collect();
                         let ok = correct.last().copied().unwrap_or(false);
-                        println!("    frame {f}: top-1 {} |e| {e:.1} roles {roles:?} correct {ok}", nodes.join(" "));
+                        let settings = &inference.skill().kernels[k];
+                        let g = vgs_learn::infer::ensemble_relevance(&inference.model().nets[k], settings, kf)
+                            .unwrap_or_default();
+                        let best_true = (0..kf.len())
+                            .filter(|&c| video.correct(f, k + kernel_offset, &kf.candidate_points(c)))
+                            .max_by(|&a, &b| g[a].total_cmp(&g[b]));
+                        let truth = best_true.map_or("none".to_string(), |c| {
+                            let rank = g.iter().filter(|&&x| x > g[c]).count() + 1;
+                            format!("rank {rank} g {:.3}", g[c])
+                        });
+                        let top = g.iter().cloned().fold(0.0, f64::max);
+                        println!(
+                            "    frame {f}: top-1 {} |e| {e:.1} roles {roles:?} correct {ok} g {top:.3}; best correct: {truth}",
+                            nodes.join(" ")
+                        );
                     }
                     if !prepared[k].is_empty() {
                         let settings = &inference.skill().kernels[k];

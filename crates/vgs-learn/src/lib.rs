@@ -1444,6 +1444,16 @@
 //!   ceiling both seeds hit exactly). A better-shown constraint does not by itself make
 //!   l2l learnable: its wrong top-1s touch the cap's axis only (both segments on the cap,
 //!   or one on the cap and one elsewhere) on most failing frames, in both worlds.
+//! - *What l2l selects where it fails* (`TOPDUMP=15 KERNEL=1 VIDEOS=…`; the dump now shows
+//!   all four l2l nodes, the top-1's `g` and the best correct candidate's rank and `g`).
+//!   On random-target 25 and background 14 and 15 (0 % each) the top-1 pairs a short
+//!   segment at the cap (its lower edge or shadow, often outside the axis band) with one on
+//!   the demonstrator's hand or wrist — edges that move with the pen, horizontal or
+//!   vertical — at `g` 0.17–0.94, while the best correct candidate ranks 4th–243rd with
+//!   `g` ≤ 0.01 (a correct candidate is there on 124–139 of 150 frames). On random-target
+//!   24 (76.7 %) the truth ranks first on 8 of the 10 frames sampled and 2nd–3rd on the
+//!   others. So l2l does not narrowly miss: on those videos the scorer does not take the
+//!   pen's short visible segments (the hand covers most of the pen) for the moving line.
 //! - *Rim's closure tolerance* is already [`objective::FITTED_CLOSED_PX`] (4 px) for a
 //!   fitted conic: `CLOSED=4` and `CLOSED=8` give the default's figures to the frame.
 //! - *Where RSW acts, and why it shows no effect by default.* The example now prints each
