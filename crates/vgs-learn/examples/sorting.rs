@@ -418,6 +418,14 @@ fn main() {
                         + 2 * usize::from(o.valid && roles.get(1) == Some(&true));
                     hits[code] += 1;
                     norms.push(o.error.iter().map(|e| e * e).sum::<f64>().sqrt());
+                    // The kernel's relevances of this frame, for the dump and the residual mass.
+                    let g = match kf.is_empty() {
+                        true => Vec::new(),
+                        false => {
+                            let settings = &inference.skill().kernels[k];
+                            vgs_learn::infer::ensemble_relevance(&inference.model().nets[k], settings, kf).unwrap()
+                        }
+                    };
                     // TOPDUMP=n: every n-th test frame's top-1 (its first two nodes: for p2c and
                     // p2l the point and one line / conic node; l2l all four), its error, the
                     // roles touched, its g, and the rank and g of the best correct candidate.
@@ -427,9 +435,6 @@ fn main() {
                         let nodes: Vec<String> =
                             o.points.iter().take(shown).map(|p| format!("({:.0}, {:.0})", p[0], p[1])).collect();
                         let ok = correct.last().copied().unwrap_or(false);
-                        let settings = &inference.skill().kernels[k];
-                        let g = vgs_learn::infer::ensemble_relevance(&inference.model().nets[k], settings, kf)
-                            .unwrap_or_default();
                         let best_true = (0..kf.len())
                             .filter(|&c| video.correct(f, k + kernel_offset, &kf.candidate_points(c)))
                             .max_by(|&a, &b| g[a].total_cmp(&g[b]));
@@ -437,19 +442,14 @@ fn main() {
                             let rank = g.iter().filter(|&&x| x > g[c]).count() + 1;
                             format!("rank {rank} g {:.3}", g[c])
                         });
-                        let top = g.iter().cloned().fold(0.0, f64::max);
                         println!(
-                            "    frame {f}: top-1 {} |e| {e:.1} roles {roles:?} correct {ok} g {top:.3}; best correct: {truth}",
-                            nodes.join(" ")
+                            "    frame {f}: top-1 {} |e| {e:.1} roles {roles:?} correct {ok} g {:.3}; best correct: {truth}",
+                            nodes.join(" "),
+                            o.confidence
                         );
                     }
-                    if !prepared[k].is_empty() {
-                        let settings = &inference.skill().kernels[k];
-                        let mut g =
-                            vgs_learn::infer::ensemble_relevance(&inference.model().nets[k], settings, &prepared[k])
-                                .unwrap();
-                        g.sort_by(|a, b| b.total_cmp(a));
-                        residual.push(1.0 - g.iter().take(10).sum::<f64>());
+                    if !kf.is_empty() {
+                        residual.push(outside_top10(g));
                     }
                 }
                 let acc = vgs_geometry::metrics::acc(&correct);

@@ -958,7 +958,7 @@ pub(crate) mod tests {
         let (a, b) = (frame([50.0, 40.0, 30.0]), frame([45.0, 40.0, 35.0]));
         let g0 = crate::infer::relevance(&net, &a).unwrap();
         let g1 = crate::infer::relevance(&net, &b).unwrap();
-        let top = |g: &[f64]| (0..3).max_by(|&i, &j| g[i].total_cmp(&g[j])).unwrap();
+        let top = |g: &[f64]| vgs_geometry::select::top_p_indices(g, 1)[0];
         let changes =
             TransitionChanges { forward: vec![-0.2, 0.3, -0.5], backward: vec![0.1, -0.4, 0.6], links: vec![] };
         let delta = |config: &ObjectiveConfig| {
