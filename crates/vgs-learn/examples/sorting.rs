@@ -257,27 +257,38 @@ fn main() {
     };
     for (k, settings) in inference.skill().kernels.iter().enumerate() {
         let nets = &inference.model().nets[k];
-        let frames: Vec<&vgs_learn::KernelFrame> =
-            demo.frames.iter().map(|f| &f[k]).filter(|f| !f.is_empty()).collect();
+        // Each network scores each demo frame once; the kernel's answer is combined from
+        // those scores as inference combines them (`infer::kernel_relevance`).
+        let scored: Vec<(&vgs_learn::KernelFrame, Vec<Vec<f64>>)> = demo
+            .frames
+            .iter()
+            .map(|f| &f[k])
+            .filter(|f| !f.is_empty())
+            .map(|f| {
+                let scores = nets
+                    .iter()
+                    .enumerate()
+                    .map(|(r, net)| vgs_learn::infer::scores_on(net, f, settings.is_masked_member(r)).unwrap());
+                (f, scores.collect())
+            })
+            .collect();
         let mean = |v: Vec<f64>| v.iter().sum::<f64>() / v.len().max(1) as f64;
         let kernel = mean(
-            frames
+            scored
                 .iter()
-                .map(|f| outside_top10(vgs_learn::infer::ensemble_relevance(nets, settings, f).unwrap()))
+                .map(|(f, scores)| {
+                    let all = scores.iter().cloned().map(Ok).collect();
+                    outside_top10(vgs_learn::infer::kernel_relevance(settings, all, f.new_surface).unwrap().0)
+                })
                 .collect(),
         );
-        let per_net: Vec<String> = nets
-            .iter()
-            .enumerate()
-            .map(|(r, net)| {
-                let masked = settings.is_masked_member(r);
+        let per_net: Vec<String> = (0..nets.len())
+            .map(|r| {
+                let alone = |scores: &Vec<Vec<f64>>| [Ok(scores[r].clone())];
                 let m = mean(
-                    frames
+                    scored
                         .iter()
-                        .map(|f| {
-                            let alone = [vgs_learn::infer::scores_on(net, f, masked)];
-                            outside_top10(vgs_learn::infer::combined_relevance(alone).unwrap())
-                        })
+                        .map(|(_, scores)| outside_top10(vgs_learn::infer::combined_relevance(alone(scores)).unwrap()))
                         .collect(),
                 );
                 format!("{:.2}", 100.0 * m)
