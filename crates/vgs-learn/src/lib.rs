@@ -1496,6 +1496,77 @@
 //!   the paper's select-out does, [`objective::FrameStats::g_changes`]; the default is
 //!   unchanged, and so is every figure measured with it.)
 //!
+//! **Session 19: six levers on Sorting, Edge, Rim and Insertion l2l, none kept; Rim's contact
+//! frames are learnable with labels and get no credit without.** No default changed and no
+//! code kept. (This session's machine, one thread per run, two runs sharing the two cores,
+//! 400 iterations; `QUICK=1 --example sorting`: background 11, 12 / random-target 21, 22;
+//! weights seed 0 unless said.)
+//! - *Sorting, a dark base band on the block* (vgs-sim, the bottom fifth of every side face
+//!   printed in the label's ink, so that the bottom corners are grey corners: session 13
+//!   found the shaded paper at the wood's luma). Defaults 0.7, 0 / 2.0, 1.3 % (the current
+//!   world 0.7, 0.7 / 1.3, 2.0 %); `CLOSED=4` the same; no credit fit, `CLOSED=4` 3.3, 8.0 /
+//!   1.3, 2.7 % (seed 1: 0 % on all four); with colour detection and tracking as well (session
+//!   15's best configuration) 3.3, 8.0 / 0, 0.7 % (seed 1: 0 %), against 26.0, 1.3 / 27.3,
+//!   22.0 % without the band. Why a visible corner is not enough: the best correct candidate
+//!   ends the demo 10–13 px apart (the slot corner lies under the block, and the nearest tray
+//!   detections are the L mark's corners, 1–1.4 cm off), while the trained top-1s end 9–26 px
+//!   apart; without the fit the top-1 was the back-right slot corner with the band's top
+//!   above the front-right block corner (Σ r 6.39 against the truth's 5.05). Not kept.
+//! - *Sorting, one role must rest* (`still_target_px` extended to p2p: a candidate whose two
+//!   points both move more than 3 px over a transition gets no change, which removes the
+//!   pairs of arm points and arm-over-wall junctions the credit fit chases on the first
+//!   frames; code not kept): 0 % on all four with the fit and without. Without the fit the
+//!   top-1 is a block point onto the tray's back-right corner, which ends 23 px off (Σ r
+//!   5.08 against the truth's 4.81).
+//! - *Edge* (p2l). Keypoints onto segments (`P2LSEG=60`, a correct candidate on 146–150 of
+//!   150 frames) with `STILLTARGET=3`: 0 % on background 11, 12 and random-target 21, as
+//!   without the rule. A world without the stylus's 4 cm lift (vgs-sim): with the lift the
+//!   tip crosses the edge's line of sight halfway, so its true error is 3.7 px by frame 60
+//!   of 150 and stays there while the tip slides along the edge; without it the error falls
+//!   93 → 58 → 36 → 21 → 8.5 → 1.6 px at frames 0, 50, 60, 80, 90, 100 (`truth_inspect`).
+//!   Learned with 20 keypoints: 0, 0 / 0, 22.7 % (seed 0) and 0, 0 / 0, 14.7 % (seed 1),
+//!   but the current world gives 0, 0 / 0, 11.3 % at seed 1 too; onto segments 0, 0 / 0,
+//!   2.0 %, the truth's Σ r 3.24 against the top-1's 5.05 (a stylus point 34 px above the
+//!   tip, onto the ruler's edge). Not kept: Edge stays at 0–15 % on one video in four.
+//! - *Rim's contact frames are learnable when told.* With labels (`LCN=1 --example supervised
+//!   -- rim`) the network reaches demo 98.7 %, random-target 21 / 22 88.7 / 70.7 % and
+//!   background 11 / 12 25.3 / 6.0 %, against the learned 56.0 / 57.3 and 54.7 / 34.0 %:
+//!   the learned Rim is right on every demo frame up to frame 90 and wrong on every one
+//!   after (demo hits 10 per 10 frames, then 0), where it takes a stylus point 20–30 px
+//!   above the tip. *Why they get no credit* (`--example trainer_credit -- rim`): the
+//!   trainer's credit ranks the truth 1st on the forward credit of frames 10–80 and on the
+//!   backward credit of frames 50–90, but 56th–144th on the backward credit of frames
+//!   100–120, and frames 130–149 have none. `PROBE=100` shows why: every point of the true
+//!   candidate ends its backward track within 1–3 frames. KLT loses the tip at frame 97 → 96
+//!   (its window spans the dark rim band and the white marker, and no keypoint lies within
+//!   4 px to rescue it), and the five ellipse nodes end at frames 97–99 (the ellipse is
+//!   re-fitted under the stylus and no node lies within the 3 px snap). Tried in the tracks,
+//!   code not kept:
+//!   - holding a fitted node where its snap fails if it stayed within 3 or 8 px of its start:
+//!     two of the five nodes then reach back to frame 55, the tip still ends at 97;
+//!   - rescuing a lost keypoint with a detection within 4 px instead of 1.5: no change;
+//!   - carrying a lost moving keypoint by the median step of ≥ 3 followed moving tracks
+//!     within 30 px: the tip is carried, but with the hand (to (327, 84) at frame 55, where
+//!     the truth is near (308, 200)), so its credit is wrong even where its rank improves.
+//!
+//!   And in the objective (`FITFORWARD`, code not kept): the credit fit on each transition's
+//!   first frame only, since the contact frames are only ever second frames and their
+//!   backward credit favours the stylus points that survive: Rim 44.3 / 55.7 % (seed 0) and
+//!   43.7 / 56.0 % (seed 1), against the defaults' 44.3 / 56.7 and 41.7 / 64.7 %. The
+//!   contact frames stay wrong. The lever left: a tracker that follows a thin tip across
+//!   the target's edge, or a goal-state signal that does not need tracks.
+//! - *GCR on Rim* (background / random-target conAcc; Acc in brackets): α_gcr 0: 0.678 /
+//!   0.942 (44.0 / 56.7 %); 0.1, the default: 0.646 / 0.757 (44.3 / 56.7 %); 1: 0.745 / 0.927
+//!   (45.0 / 57.0 %). Seed 1: GCR off 0.890 / 0.658 (41.3 / 66.7 %), the default 0.867 /
+//!   0.492 (41.7 / 64.7 %). Switching GCR off does not lower conAcc on Rim either (on
+//!   random-target it raises it on both seeds); the second regulariser figure is
+//!   not reproduced (Insertion p2p, session 17: the same).
+//! - *Insertion without the pen's arc* (vgs-sim, the 3 cm lift removed, the start kept): the
+//!   true l2l error falls monotonically, 22.9 → 21.5 → 14.0 → 6.4 → 1.6 → 0 px at frames 0,
+//!   40, 50, 60, 90, 120 (session 18: it dipped to 5.5 px at frame 40 and rose to 30 px).
+//!   l2l alone (`KERNEL=1`, the full protocol): 30.1 / 22.1 % against 29.1 / 37.2 %. Not
+//!   kept.
+//!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
 //! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test

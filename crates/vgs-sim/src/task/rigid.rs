@@ -81,6 +81,10 @@ pub(super) fn sorting(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaC
     let block =
         build.add(object("block", block_mesh, Material::new(Arc::new(label), (0.5 / half) as f32), Placement::Carried));
 
+    // The label's paper on the shaded side faces has the wood's luma, so grey detectors miss
+    // the bottom corners; a dark base band printed on every side face makes them grey corners,
+    // but Sorting learned no better with it (session 19, vgs-learn docs): the slot corner lies
+    // under the block at the goal, so the true pair still ends 10–13 px apart.
     // The block's four bottom corners and the slot corners they land on. The first pair (the
     // corner the L mark points at) is the kernel's roles; each other pair closes the same task
     // as well — a square block in a square slot gives the demonstrator's error no way to tell
@@ -246,6 +250,11 @@ pub(super) fn edge(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8
     // The tip starts low and well in front of the edge: from 6 cm up and 11 cm in front (the
     // layout until session 5) the two offsets cancelled in the image, so the tip began 21 px
     // from the edge's line and the demonstration's p2l error barely changed (21 → 3 → 28 → 0).
+    // The carry's 4 cm lift still brings the tip onto the edge's line of sight halfway: the
+    // true error reads 93 px at the start, 3.7 px at frame 60 of 150, then stays near 0 while
+    // the tip slides along the edge. Without the lift it falls over the whole approach (93 →
+    // 36 → 8.5 → 1.6 px at frames 0, 60, 90, 100), but Edge learned no better (session 19,
+    // vgs-learn docs), so the lift stays.
     let start = jitter(ruler_pose * pose_deg(-0.13, -0.16, 0.015, -30.0, 15.0, 0.0), 0.03, 15.0, rng);
     stylus_layout(start, goal)
 }
