@@ -1553,8 +1553,13 @@
 //!   first frame only, since the contact frames are only ever second frames and their
 //!   backward credit favours the stylus points that survive: Rim 44.3 / 55.7 % (seed 0) and
 //!   43.7 / 56.0 % (seed 1), against the defaults' 44.3 / 56.7 and 41.7 / 64.7 %. The
-//!   contact frames stay wrong. The lever left: a tracker that follows a thin tip across
-//!   the target's edge, or a goal-state signal that does not need tracks.
+//!   contact frames stay wrong. The levers left: a tracker that follows a thin tip across
+//!   the target's edge, or a goal-state signal that does not need tracks — for instance an
+//!   *arrival* credit on the frames no moving transition starts from: a candidate whose
+//!   point's window there differs from the demo's first frame's at the same pixel (something
+//!   arrived) and whose error is within the closure tolerance. On Rim's goal frames that
+//!   holds for the tip on the rim, not for the stylus points 20–30 px above it (not closed)
+//!   nor for the rim's own points (nothing arrived there). Not tried.
 //! - *GCR on Rim* (background / random-target conAcc; Acc in brackets): α_gcr 0: 0.678 /
 //!   0.942 (44.0 / 56.7 %); 0.1, the default: 0.646 / 0.757 (44.3 / 56.7 %); 1: 0.745 / 0.927
 //!   (45.0 / 57.0 %). Seed 1: GCR off 0.890 / 0.658 (41.3 / 66.7 %), the default 0.867 /
