@@ -1553,13 +1553,20 @@
 //!   first frame only, since the contact frames are only ever second frames and their
 //!   backward credit favours the stylus points that survive: Rim 44.3 / 55.7 % (seed 0) and
 //!   43.7 / 56.0 % (seed 1), against the defaults' 44.3 / 56.7 and 41.7 / 64.7 %. The
-//!   contact frames stay wrong. The levers left: a tracker that follows a thin tip across
-//!   the target's edge, or a goal-state signal that does not need tracks — for instance an
-//!   *arrival* credit on the frames no moving transition starts from: a candidate whose
-//!   point's window there differs from the demo's first frame's at the same pixel (something
-//!   arrived) and whose error is within the closure tolerance. On Rim's goal frames that
-//!   holds for the tip on the rim, not for the stylus points 20–30 px above it (not closed)
-//!   nor for the rim's own points (nothing arrived there). Not tried.
+//!   contact frames stay wrong.
+//!
+//!   And a goal-state signal without tracks (`ARRIVAL=α`, code not kept): an *arrival*
+//!   credit on the frames after the last moving transition's start, fitted as the credit fit
+//!   is (`softmax(−φ(E)/η)` over the candidates whose point's 11 × 11 window differs from the
+//!   demo's first frame's at the same pixel, NCC < 0.8 — something arrived there — and
+//!   nearly nothing on the others), one such frame per batch. α = 1: Rim 42.7 / 56.3 %
+//!   (seed 0), 32.3 / 55.7 % (seed 1); the goal frames stay wrong. Two reasons, dumped per
+//!   frame: the last moving transition starts at frame 107 (the tip's overshoot), so the
+//!   wrong frames 90–107 get none of it; and on frames 110–140 the arrived candidates within the 4 px
+//!   closure include stylus points 40–80 px above the tip that lie on another of the
+//!   frame's eight detected ellipses (E 0.8–2.8 px), which share the top credit with the
+//!   tip. The levers left: a tracker that follows a thin tip across the target's edge, or an
+//!   arrival credit that also knows which ellipse the demonstration closed onto.
 //! - *GCR on Rim* (background / random-target conAcc; Acc in brackets): α_gcr 0: 0.678 /
 //!   0.942 (44.0 / 56.7 %); 0.1, the default: 0.646 / 0.757 (44.3 / 56.7 %); 1: 0.745 / 0.927
 //!   (45.0 / 57.0 %). Seed 1: GCR off 0.890 / 0.658 (41.3 / 66.7 %), the default 0.867 /
