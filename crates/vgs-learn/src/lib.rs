@@ -1565,8 +1565,21 @@
 //!   wrong frames 90–107 get none of it; and on frames 110–140 the arrived candidates within the 4 px
 //!   closure include stylus points 40–80 px above the tip that lie on another of the
 //!   frame's eight detected ellipses (E 0.8–2.8 px), which share the top credit with the
-//!   tip. The levers left: a tracker that follows a thin tip across the target's edge, or an
-//!   arrival credit that also knows which ellipse the demonstration closed onto.
+//!   tip. A second build (code not kept) counted only candidates whose point arrived and
+//!   most of whose ellipse nodes did not (a still target), on every frame where such a
+//!   candidate is within the closure tolerance (frames 100–149): there the top credit goes
+//!   to stylus points 20–30 px above the tip, at 0.1–0.9 px from the rim's ellipse. *Rim's
+//!   goal state is ambiguous in the image*: the stylus lands on the rim's front-left
+//!   (200–250° round it), where the rim's outline runs along the stylus in the image, so
+//!   the stylus points above the tip lie on the rim's image ellipse as well as the tip does
+//!   — the learned top-1 on the contact frames is as closed as the truth, and only the
+//!   judge's tip region tells them apart. A landing at the rim's front (255–285°, where the
+//!   outline crosses the stylus; vgs-sim, not kept) removes that, but the tip then crosses
+//!   the rim's image ellipse on its way (true error 27 → 7.5 → 5.5 → 14.5 → 1.1 px at frames
+//!   60–100) and Rim learned no better: 43.7 / 51.3 % (seed 0), 43.7 / 51.7 % (seed 1), the
+//!   demo still wrong from frame 80. The levers left: a tracker that follows a thin tip
+//!   across the target's edge, and a landing that is unambiguous in the image without a
+//!   crossing on the way.
 //! - *GCR on Rim* (background / random-target conAcc; Acc in brackets): α_gcr 0: 0.678 /
 //!   0.942 (44.0 / 56.7 %); 0.1, the default: 0.646 / 0.757 (44.3 / 56.7 %); 1: 0.745 / 0.927
 //!   (45.0 / 57.0 %). Seed 1: GCR off 0.890 / 0.658 (41.3 / 66.7 %), the default 0.867 /

@@ -297,6 +297,10 @@ pub(super) fn rim(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaCha8R
     build.role("marker.rim", marker, RoleKind::Conic, points, band, &[]);
     build.kernel(KernelKind::P2c, &["stylus.tip", "marker.rim"]);
 
+    // Front-left of the rim: from the default camera its outline there runs along the
+    // stylus, so stylus points above the tip also lie on the rim's image ellipse at the goal.
+    // A landing at the front (255–285°) avoids that but makes the tip cross the ellipse on the
+    // way; Rim learned no better with it (session 19, vgs-learn docs).
     let angle = rng.random_range(200.0..250.0f64).to_radians();
     let landing = Vector3::new(radius * angle.cos(), radius * angle.sin(), height);
     let goal = marker_pose
