@@ -162,32 +162,30 @@
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
-//! The speed figures below are from session 5's machine; BENCHMARKS.md's session-9 section
-//! has the budgets re-measured on session 8's (126 fps at N = 60; `vgs learn` on the Sorting
-//! demo in 81 s before the session-9 defaults, the figure with them there too).
-//!
-//! Speed (`cargo bench -p vgs-learn`; p2p, default model `h = 32, T = 2`; training rows at
-//! machine load 1–2, inference rows at load ≈ 4.5 (median of three runs' medians, BENCHMARKS.md);
-//! ±30 %):
+//! Speed, re-measured in session 19 (`cargo bench -p vgs-learn --bench learn`, nothing else
+//! running, one run, criterion's point estimates of 10 samples; p2p, default model `h = 32,
+//! T = 2`; `RAYON_NUM_THREADS` unset, i.e. both cores, unless said; BENCHMARKS.md, session
+//! 19, has every row and the earlier sessions' figures):
 //!
 //! | what | time |
 //! |---|---|
-//! | training step, 2 transitions (4 frames, ≈ 670 candidates each) | ≈ 127 ms |
-//! | training step, 4 frames at N = 200 (19,900 candidates each) | ≈ 4.9 s |
-//! | inference, rendered 640×480 Sorting frame (≈ 40 keypoints found, ≈ 700 pairs) | 3.6 ms (candle: 10.7 ms) |
-//! | inference, textured 640×480 frame with N = 60 (1,770 pairs): front end 3.9 ms + network 3.8 ms | **7.8 ms (128 fps)** (candle: 22.9 ms, 44 fps) |
-//! | inference, textured frame with N = 200 (19,900 pairs) | 32 ms (candle: 191 ms) |
+//! | training step, 2 transitions (4 frames, 946 candidates each), one thread | 130 ms (session 16: 122.5 ms) |
+//! | training step, 2 transitions at N = 200 (19,900 candidates each), one thread | 2.76 s (session 16: 3.02 s) |
+//! | inference, rendered 640×480 Sorting frame, N = 60 | 6.0 ms (candle: 17.8 ms) |
+//! | inference, textured 640×480 frame with N = 60 (1,770 pairs): front end 5.7 ms + network 4.6 ms | **9.0 ms (111 fps)** (candle: 25.0 ms) |
+//! | the same, Insertion p2p's four plain + four masked members, gated | 34.6 ms (29 fps) |
+//! | inference, textured frame with N = 200 (19,900 pairs) | 43.1 ms (candle: 153 ms) |
+//! | `vgs learn` on the Sorting demo (150 frames, 400 iterations; wall) | 60.3 s (72 s user) |
 //!
 //! [`Inference`] runs CPU networks on `vgs_model::FusedNet` (a plain-Rust forward pass over a
 //! snapshot of the weights, same scores as candle to ≈ 1e-6), so the ≥ 60 fps target at N = 60
-//! holds with a 2× margin even on the loaded machine; the network is ≈ 4.5× faster than candle's
-//! (per-op allocation and dispatch dominated there, DESIGN.md §5). Training still runs on
-//! candle. Training the Sorting kernel (400 iterations, tracked reward, trainable convolutions,
-//! including the 4 s KLT precompute) takes 107 s through `vgs learn` on a quiet machine (117 s
-//! at load ≈ 3 with another build running) — inside the 120 s budget (BENCHMARKS.md); the training-step rows above predate the
-//! convolution fix (the helper measured 166–212 ms per step after it, at load ≈ 4.5).
-//! Since session 16 it takes 69 s on that session's machine (103 s before the session's two
-//! changes, the same weights to the bit: the session-16 section below).
+//! holds with a ≈ 1.8× margin (111 fps; the network alone is ≈ 4× faster than candle's, 4.6
+//! against 18.3 ms: per-op allocation and dispatch dominate there, DESIGN.md §5). Training
+//! runs on candle. `vgs learn` on the Sorting demo (chained reward, trainable convolutions,
+//! the tracks' precompute included) takes 60.3 s, inside the 120 s budget; the same weights
+//! file as sessions 16 and 17 (SHA-256 `5fa624f3…`). Session 5's table (training step
+//! ≈ 127 ms, 128 fps at N = 60 on a loaded machine) and the sessions between are in
+//! BENCHMARKS.md.
 //!
 //! Accuracy (`cargo run --release -p vgs-learn --example sorting`, `QUICK=1` for 2 + 2 test
 //! videos, `ROBOT=1` adds robot videos; trained on one rendered human Sorting demo, 150 frames,
