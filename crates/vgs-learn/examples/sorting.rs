@@ -284,11 +284,11 @@ fn main() {
         );
         let per_net: Vec<String> = (0..nets.len())
             .map(|r| {
-                let alone = |scores: &Vec<Vec<f64>>| [Ok(scores[r].clone())];
+                // One network's relevance is the softmax of its own scores.
                 let m = mean(
                     scored
                         .iter()
-                        .map(|(_, scores)| outside_top10(vgs_learn::infer::combined_relevance(alone(scores)).unwrap()))
+                        .map(|(_, scores)| outside_top10(vgs_geometry::select::softmax(&scores[r]).unwrap()))
                         .collect(),
                 );
                 format!("{:.2}", 100.0 * m)

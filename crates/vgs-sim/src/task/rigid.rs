@@ -85,6 +85,7 @@ pub(super) fn sorting(build: &mut Build, target: &Isometry3<f64>, rng: &mut ChaC
     // the bottom corners; a dark base band printed on every side face makes them grey corners,
     // but Sorting learned no better with it (session 19, vgs-learn docs): the slot corner lies
     // under the block at the goal, so the true pair still ends 10–13 px apart.
+
     // The block's four bottom corners and the slot corners they land on. The first pair (the
     // corner the L mark points at) is the kernel's roles; each other pair closes the same task
     // as well — a square block in a square slot gives the demonstrator's error no way to tell
