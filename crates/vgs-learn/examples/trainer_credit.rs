@@ -3,8 +3,9 @@
 //! Builds the transitions, the chained changes and the still-transition filter as
 //! `vgs_learn::train` does (default [`TrainConfig`]; kernel 0), then for every 10th frame prints, for the
 //! moving transitions that start there (forward credit) and that end there (backward credit),
-//! the rank of the best correct candidate by credit `−Δ_j` and the best-credited candidate's
-//! points. Shows which frames the objective can teach and what it teaches there.
+//! the rank of the best correct candidate by credit `−Δ_j` (with its points and credit) and
+//! the best-credited candidate's points; the tracks follow colour where the front end's
+//! `COLOURTRACK=1` asks for it, as in training. Shows which frames the objective can teach and what it teaches there.
 //! `cargo run --release -p vgs-learn --example trainer_credit -- [task]` (knobs `STEP`, default
 //! 10; `FROMSTART=1`: also a transition from the first frame to every frame beyond the gap,
 //! and the second-frame lines show those; the front-end knobs of
@@ -47,10 +48,12 @@ fn main() {
     if from_start {
         pairs.extend(vgs_learn::train::from_start_transitions(&frames, config.max_frame_gap));
     }
-    let tracked = vgs_learn::chain::chained_norms(
+    // As the trainer: on colour where the front end tracks on colour.
+    let tracked = vgs_learn::chain::chained_norms_on(
         skill.kernels[k].kind,
         &frames,
         &demo.grays,
+        &demo.opponent,
         &pairs,
         &vgs_vision::KltConfig::default(),
         &objective.track_rules(),
@@ -71,8 +74,13 @@ fn main() {
         let rank = order.iter().position(|&c| video.correct(t, k, &f.candidate_points(c)));
         let top = order[0];
         let p = f.candidate_points(top);
+        let truth = rank.map(|r| order[r]);
+        let truth = truth.map_or("-".into(), |c| {
+            let q = f.candidate_points(c);
+            format!("({:.0},{:.0})-({:.0},{:.0}) {:.2}", q[0].x, q[0].y, q[1].x, q[1].y, -credit[c])
+        });
         format!(
-            "truth rank {} | top ({:.0},{:.0})-({:.0},{:.0}) credit {:.2} |E| {:.1}",
+            "truth rank {} {truth} | top ({:.0},{:.0})-({:.0},{:.0}) credit {:.2} |E| {:.1}",
             rank.map(|r| (r + 1).to_string()).unwrap_or("-".into()),
             p[0].x,
             p[0].y,

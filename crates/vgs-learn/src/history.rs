@@ -1409,6 +1409,88 @@
 //!   l2l alone (`KERNEL=1`, the full protocol): 30.1 / 22.1 % against 29.1 / 37.2 %. Not
 //!   kept.
 //!
+//! **Session 20: the truth's credit on Sorting mended by track rules, the training not;
+//! GCR on adjacent frames.** No default changed and no library code kept. (This session's
+//! machine, one thread per run, two runs sharing the two cores, 400 iterations per network;
+//! `--example trainer_credit` now follows points on colour where `COLOURTRACK=1` asks for
+//! it, as the trainer does, and prints the best correct candidate's points and credit.)
+//! - *Why the truth's chained credit was low on Sorting* (colour detection and tracking,
+//!   `COLOUR=1 COLOURTRACK=1`, the demo of render seed 1). Two things, found by printing
+//!   where each point's forward track ends:
+//!   - *a moving point ended as "covered".* The detected block point nearest the labelled
+//!     corner is the foot of the label's stripe, 11 px from the corner. It rests on the
+//!     demo's first frames, so its track keeps a cover window, taken again at every step
+//!     once it moves (re-anchoring). At frame 89 the block passes over the L mark, the
+//!     window stops matching, and the track ends there as if covered. Detections on later
+//!     frames join that track, so the truth's credit ended at frame 89 whatever frame it
+//!     started on.
+//!   - *the horizon rewards passing.* Over 40 frames, a block point passing a tray corner
+//!     earns as much as the pair the demonstrator closes.
+//!
+//!   So four track rules were built (code not kept), each a switch:
+//!   - *to the end*: transitions `(t, last)`;
+//!   - *free movers*: a point that rested and has since moved more than `d` px loses its
+//!     cover window;
+//!   - *carry*: a lost moving keypoint takes the median step of the ≥ 3 followed moving
+//!     tracks within `r` px;
+//!   - *deviation*: a moving keypoint whose step strays more than 1.5 px from that median
+//!     takes the median.
+//!
+//!   The forward-credit rank of the best correct candidate at frames 0, 10, …, 90:
+//!
+//!   | rules | rank |
+//!   |---|---|
+//!   | the default (H 40) | 49, 36, 45, 34, 23, 7, 14, 5, 37, 5 |
+//!   | to the end | 5, 7, 7, 9, 11, 15, 14, 2, 37, 5 |
+//!   | + free movers, 3 px | 2, 2, 3, 3, 2, 17, 1, 2, 15, 5 |
+//!   | + free movers 20 px, carry 30 px | 2, 2, 2, 2, 2, 2, 2, 4, 4, 6 |
+//!   | + deviation 1.5 px | 3, 3, 3, 3, 2, 1, 1, 1, 1, 3 |
+//!
+//!   What each rule did to the stripe's foot:
+//!   - freed, KLT follows it to frame 98;
+//!   - carried, to the end, but it slid along the block's bottom edge onto the L (15 px off
+//!     by frame 105);
+//!   - with the deviation rule, it stays on the stripe.
+//!
+//!   But the margins are ties: the truth earns 2.92 against the top's 2.96 at frame 0. Even
+//!   followed, the true pair ends 11 px apart, because the block's own corner is not
+//!   detected. Its rivals end 6–9 px apart: the back-right slot corner with a block point
+//!   that ends over it, and the L arm's end with the stripe's foot.
+//! - *Trained* (`QUICK`, weights seed 0). Session 15's configuration (colour detection and
+//!   tracking, no credit fit, 4 px closure) gives 26.0, 1.3 / 27.3, 22.0 %, its figures to
+//!   the digit. Added to it:
+//!   - to the end: 0, 0 / 0, 0.7 %;
+//!   - free 20 px, carry 30 px, deviation 1.5 px: 0, 0 / 0, 0.7 %;
+//!   - both, and covered still points held where they rested: 0 % on all four, the
+//!     selection on a static tray pair (‖E‖ 53 px throughout).
+//!
+//!   With the credit fit and the 12 px closure (the defaults), to the end with free movers
+//!   and carry gives 0 % on all four; its demo hits are on frames 0–40 only. Free movers
+//!   and carry alone give 0, 0 / 0, 0.7 %. The better-ranked credit does not train a better
+//!   selection: near ties stay near ties.
+//! - *Rim with the track rules* (full protocol, weights seed 0). Free 20 px, carry 30 px and
+//!   deviation 1.5 px give 38.0 / 54.9 % against the default's 35.9 / 51.3 %, which is within
+//!   a seed's spread. The contact frames' backward credit ranks the truth as before (108th,
+//!   144th, 56th at frames 100–120). Holding the fitted nodes of a still ellipse where their
+//!   snap fails makes it 134th, 194th and 93rd.
+//! - *GCR on adjacent frames* (code not kept). Each transition's first frame was compared
+//!   with the demo's next frame instead of with the transition's second frame, which lies
+//!   40 frames on. The paper's transitions are consecutive frames, so its GCR asks the
+//!   selection to stay put from one frame to the next. Rim, full protocol, mean conAcc on
+//!   background / random-target (Acc):
+//!
+//!   | run | seed 0 | seed 1 |
+//!   |---|---|---|
+//!   | the default (GCR over the transition) | 0.701 / 0.731 (35.9 / 51.3 %) | 0.666 / 0.632 (37.5 / 58.8 %) |
+//!   | GCR off | 0.669 / 0.734 (39.2 / 55.2 %) | 0.743 / 0.687 (37.9 / 59.2 %) |
+//!   | adjacent, α_gcr 0.1 | 0.662 / 0.825 (37.7 / 54.1 %) | 0.698 / 0.701 (35.1 / 58.5 %) |
+//!   | adjacent, α_gcr 1 | 0.652 / 0.725 (38.0 / 54.4 %) | — |
+//!
+//!   Over the two seeds, adjacent GCR raises conAcc on new target poses (0.763 against 0.711
+//!   with GCR off) and lowers it on new tables (0.680 against 0.706). It also makes training
+//!   1.5× slower (191–223 s against 127–150 s), so it was not kept. GCR off is still not
+//!   worse than GCR on.
+//!
 //! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
 //! taken at construction, so training (and loading) never changed them; every number of
 //! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test
