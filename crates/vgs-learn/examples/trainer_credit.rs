@@ -12,6 +12,7 @@
 //! `common::front_end_from_knobs`; `PROBE=t`: instead, for up to four correct candidates of
 //! frame `t`, their backward chained `‖E‖` over gaps 1, 5, …, 45 and the frame where each of
 //! their points' backward tracks ends — which point's track stops a goal frame's credit;
+//! `FOLLOW=1`: also where the forward tracks of the truth's and the top's points end;
 //! `REANCHOR=d`: `ObjectiveConfig::cover_reanchor_px`, which kernels with a line role
 //! ignore, as in training; `DEMO=s`: the demo of render seed `s`, default 1).
 #[path = "../tests/common/mod.rs"]
@@ -90,6 +91,11 @@ fn main() {
             f.norms[top]
         )
     };
+    // FOLLOW=1: where the forward tracks of the truth's and the top's points end (frames 0,
+    // 30, 60), and the path of frame 0's best correct candidate every 5 frames.
+    if std::env::var("FOLLOW").is_ok_and(|v| v == "1") {
+        follow_report(&frames, &demo, &video, &pairs, &changes, &moving, &objective);
+    }
     let step = common::env("STEP", 10);
     for t in (0..frames.len()).step_by(step) {
         let ahead = moving.iter().find(|&&i| pairs[i].0 == t);
@@ -99,6 +105,61 @@ fn main() {
         let a = ahead.map(|&i| describe(t, &changes[i].forward)).unwrap_or("not trained".into());
         let b = behind.map(|&i| describe(t, &changes[i].backward)).unwrap_or("not trained".into());
         println!("t{t:3} first frame: {a}\n     second frame: {b}");
+    }
+}
+
+/// `FOLLOW=1`: for frames 0, 30 and 60, the three best correct and the three best-credited
+/// candidates of the forward transition starting there, with where each point's forward
+/// track ends (frame, position); for frame 0's best correct candidate, its points' paths.
+fn follow_report(
+    frames: &[&vgs_learn::data::KernelFrame],
+    demo: &Demo,
+    video: &common::Rendered,
+    pairs: &[(usize, usize)],
+    changes: &[TransitionChanges],
+    moving: &[usize],
+    objective: &vgs_learn::objective::ObjectiveConfig,
+) {
+    let (k, n) = (0, frames.len());
+    let klt = vgs_vision::KltConfig::default();
+    let pyramids: Vec<_> =
+        (0..n).map(|t| vgs_learn::motion::tracking_pyramid(&demo.grays[t], demo.opponent.get(t), klt.levels)).collect();
+    let ahead: Vec<usize> = (0..n).collect();
+    let reanchor = objective.track_rules().cover_reanchor_px;
+    let fwd = vgs_learn::chain::Tracks::build(frames, &demo.grays, &pyramids, &ahead, n, &klt, reanchor);
+    for t in [0usize, 30, 60] {
+        let Some(&i) = moving.iter().find(|&&i| pairs[i].0 == t) else { continue };
+        let (credit, f) = (&changes[i].forward, frames[t]);
+        let mut order: Vec<usize> = (0..credit.len()).collect();
+        order.sort_by(|&x, &y| credit[x].total_cmp(&credit[y]));
+        let correct = order.iter().copied().filter(|&c| video.correct(t, k, &f.candidate_points(c)));
+        let listed: Vec<(&str, usize)> =
+            correct.take(3).map(|c| ("truth", c)).chain(order.iter().take(3).map(|&c| ("top", c))).collect();
+        for &(label, c) in &listed {
+            let ends: Vec<String> = f
+                .candidate(c)
+                .unwrap_or(&[])
+                .iter()
+                .map(|&p| {
+                    let q = f.points[p as usize];
+                    let end = fwd.reach(t, p as usize, n - 1);
+                    let end = end.map_or("-".into(), |(s, e)| format!("{s} ({:.0},{:.0})", e.x, e.y));
+                    format!("({:.0},{:.0}) -> {end}", q.x, q.y)
+                })
+                .collect();
+            println!("t{t} {label} credit {:.2}: {}", -credit[c], ends.join(" ; "));
+        }
+        let first_truth = listed.iter().find(|(label, _)| *label == "truth");
+        if let (0, Some(&(_, c))) = (t, first_truth) {
+            for &p in f.candidate(c).unwrap_or(&[]) {
+                let path: Vec<String> = (0..n)
+                    .step_by(5)
+                    .filter_map(|s| fwd.reach(0, p as usize, s).filter(|r| r.0 == s))
+                    .map(|(s, q)| format!("{s}:({:.0},{:.0})", q.x, q.y))
+                    .collect();
+                println!("   path {}", path.join(" "));
+            }
+        }
     }
 }
 
