@@ -1466,8 +1466,17 @@
 //!
 //!   With the credit fit and the 12 px closure (the defaults), to the end with free movers
 //!   and carry gives 0 % on all four; its demo hits are on frames 0–40 only. Free movers
-//!   and carry alone give 0, 0 / 0, 0.7 %. The better-ranked credit does not train a better
-//!   selection: near ties stay near ties.
+//!   and carry alone give 0, 0 / 0, 0.7 %. All four rules with the defaults' objective:
+//!   - weights seed 0 gives 0.7, 0 / 14.0, 34.7 %, the demo right on 53 of its first 80
+//!     frames and on none after (no transition starts after frame 109, so the goal frames
+//!     are trained only as the last frame's backward credit);
+//!   - seeds 1, 2, 3 give 0 % on all four, or 0.7 / 1.3 % on one video;
+//!   - with the horizon's transitions added to the ones to the end, 0, 0.7 / 0, 0.7 %
+//!     (seed 0) and 0, 0.7 / 0, 0 % (seed 1).
+//!
+//!   The better-ranked credit does not train a better selection: near ties stay near
+//!   ties, and one weights seed in four learns something, as with session 15's
+//!   configuration. (A `QUICK` Sorting run now takes 3–4 minutes, training 52–103 s.)
 //! - *Rim with the track rules* (full protocol, weights seed 0). Free 20 px, carry 30 px and
 //!   deviation 1.5 px give 38.0 / 54.9 % against the default's 35.9 / 51.3 %, which is within
 //!   a seed's spread. The contact frames' backward credit ranks the truth as before (108th,
