@@ -1477,6 +1477,14 @@
 //!   The better-ranked credit does not train a better selection: near ties stay near
 //!   ties, and one weights seed in four learns something, as with session 15's
 //!   configuration. (A `QUICK` Sorting run now takes 3–4 minutes, training 52–103 s.)
+//!
+//!   With session 19's dark base band as well (here every side face's bottom and one side
+//!   strip in the label's ink; vgs-sim, not kept), the block's own corner is detected and
+//!   followed to the end, yet it ends 8–9 px from the L's inner corner where it lands. The
+//!   L arm's end is a resting point; the arriving block drags it 13 px (its cover window
+//!   re-anchored step by step), to 3 px from the corner's track. With the 4 px closure and
+//!   the rules, that pair is first at every frame from 0 to 60 (credit 3.88 against the
+//!   truth's 3.35). Not trained.
 //! - *Rim with the track rules* (full protocol, weights seed 0). Free 20 px, carry 30 px and
 //!   deviation 1.5 px give 38.0 / 54.9 % against the default's 35.9 / 51.3 %, which is within
 //!   a seed's spread. The contact frames' backward credit ranks the truth as before (108th,
