@@ -46,7 +46,7 @@
 //!
 //! With both (horizon 80, closed 12 px, floor 1 px) the truth ranks 2 / 4 / 34 on Sorting and
 //! 1 / 1 / 20 on Insertion p2p (horizon 40). Trained with horizon 40 (the default), Insertion
-//! p2p generalises to new target poses better on each of three seeds (the crate docs).
+//! p2p generalises to new target poses better on each of three seeds ([`crate::history`]).
 //!
 //! **Nodes of fitted features are snapped to detections.** The points of a detected ellipse
 //! (`source = keypoints+ellipses`; [`crate::skill::PointSource::fitted_nodes`]) sit on

@@ -40,7 +40,7 @@ pub struct FrontEndConfig {
     pub detector: DetectorConfig,
     /// Patches (side, normalisation). Default: `vgs_vision`'s, but **standardised per
     /// channel** ([`PatchConfig::standardise`], since session 9: with the credit fit it raised
-    /// Insertion p2p's and Rim's new target poses over weights seeds, crate docs), except for
+    /// Insertion p2p's and Rim's new target poses over weights seeds, [`crate::history`]), except for
     /// kernels with [`KernelSettings::plain_patches`] (line kinds by default). A model file
     /// written before then has no `standardise` entry and reads it as false, so it infers as
     /// it was trained.
@@ -60,7 +60,7 @@ pub struct FrontEndConfig {
     /// about 70 frames where grey KLT loses it within 16; Sorting's `vgs learn` takes 93 s
     /// with it against 69 s without (session 16; session 15: 195 against 111 s, two runs
     /// sharing the cores). Not a default: it lifted
-    /// Sorting on one weights seed of four (crate docs, session 15). A model file written
+    /// Sorting on one weights seed of four ([`crate::history`], session 15). A model file written
     /// before it reads it as off.
     pub colour_tracking: bool,
 }

@@ -9,7 +9,7 @@
 //! scores before the softmax: `g = softmax((1/R) Σ_r b_r)`, the normalised geometric mean of
 //! the members' relevances (a product of experts: a candidate must be ranked well by all of
 //! them); the top-1, the confidence and the top-5 come from it. Measured on Insertion p2p
-//! (four members; crate docs, session 11) against the arithmetic mean of the `g_r` and a
+//! (four members; [`crate::history`], session 11) against the arithmetic mean of the `g_r` and a
 //! majority vote: best on the protocol's demo, level with them over other demos, and
 //! fragile where one member is confidently wrong (it can veto the truth).
 //!
@@ -17,7 +17,7 @@
 //! has two halves: the plain members, on the frame's patches, and the masked ones, on its
 //! surface-masked patches ([`KernelFrame::masked_patches`]). Each half is combined as above;
 //! the **gate** ([`gated_relevance`]) answers with the half whose top `g` is the larger
-//! (top-1, confidence and top-5 all from it). Measured on Insertion p2p (crate docs,
+//! (top-1, confidence and top-5 all from it). Measured on Insertion p2p ([`crate::history`],
 //! sessions 13–14) against five other label-free gates over the same per-frame scores —
 //! the larger margin `g₁ − g₂`, the larger ratio `g₁ / g₂`, the more members agreeing, each
 //! half's pick scored by both halves, and one softmax over all eight members: the larger

@@ -27,7 +27,7 @@
 //! random-target 24 the pen tip loses its keypoint. So the detection frame is masked by its
 //! own rule ([`mask_surface_for_detection`]: table colours and blends of two, then a 3 × 3
 //! majority vote), and the detectors see the frame as it is unless asked (measured in the
-//! crate docs, session 12).
+//! [`crate::history`], session 12).
 //!
 //! **The surface check** ([`surface_is_new`], since session 17): a model keeps the demo's
 //! dominant colours ([`crate::infer::ModelDemo`]), and the front end of a skill with masked
@@ -38,7 +38,7 @@
 //! detection rule. The plain networks learned the demo's table as part of the parts'
 //! appearance, so on another table their confidence means little: on Insertion's
 //! `background` 11 the plain half was the more confident on 146 of 150 frames and wrong
-//! (crate docs, session 14). On the demo's table the per-frame gate decides as before.
+//! ([`crate::history`], session 14). On the demo's table the per-frame gate decides as before.
 //!
 //! Inference masks the same way (the settings are stored in the model). A front end serving
 //! several videos must be told where one starts ([`crate::FrontEnd::new_video`],
@@ -57,7 +57,7 @@ pub const MASKED_GREY: [u8; 3] = [128; 3];
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct SurfaceMask {
-    /// Mask the surface in the patches. Default false (the crate docs, session 12).
+    /// Mask the surface in the patches. Default false ([`crate::history`], session 12).
     pub enabled: bool,
     /// Colour distance to a dominant colour (on the [0, 1] RGB scale) within which a pixel
     /// is surface. Default 0.12 (the surface randomisation's).
@@ -69,7 +69,7 @@ pub struct SurfaceMask {
     /// video the surface check finds new ([`surface_is_new`]; only a skill with masked members
     /// checks, and there its masked halves answer). The detectors serve every kernel of the
     /// skill, so a kernel without masked members beside them also gets the masked frame's
-    /// candidates there (no built-in skill mixes the two). Default true (crate docs, session
+    /// candidates there (no built-in skill mixes the two). Default true ([`crate::history`], session
     /// 17); no effect on training, where the check never runs.
     pub detect_on_new_surface: bool,
 }

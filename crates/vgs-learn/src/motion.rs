@@ -6,7 +6,7 @@
 //! in its linear range, so the network is paid for choosing a *large*-error association on the
 //! first frames and a *small*-error one on the last — whatever it selects in between. Trained
 //! that way the scorer learned the end configuration (the block sitting on the mark) and picked
-//! a rigid 28 px pair during the carry (crate docs). Here the change is measured *through the
+//! a rigid 28 px pair during the carry ([`crate::history`]). Here the change is measured *through the
 //! same association*: the points of every candidate of frame `t` are followed into frame
 //! `t + g` by pyramidal Lucas–Kanade (`vgs_vision::klt`), and the candidate's error at the
 //! followed points is compared with its error at `t`. Switching associations between frames then

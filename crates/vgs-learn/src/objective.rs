@@ -21,14 +21,14 @@
 //! `α_c·Σ_{(j,k)} g_{t,j} g_{t',k}` per transition: the probability that both frames select
 //! the same association, candidate `j` of `t` being candidate `k` of `t'` by KLT
 //! ([`TransitionChanges::links`], [`tracked_consistency`]). Only associations that move count
-//! (see the crate docs for why and for what it measured).
+//! (see [`crate::history`] for why and for what it measured).
 //!
 //! The **credit-fit** term ([`ObjectiveConfig::credit_fit`], a deviation, on by default since
 //! session 9 for kernels without a line role) adds
 //! `−α_fit·H(q, softmax(b))` per transition (the mean over its two frames), `q = softmax(c/η)` from the
 //! candidates' own tracked credits ([`credit_cross_entropy`]): where the reward's gradient has
 //! died on a candidate the network rates unlikely, the cross-entropy still pulls the
-//! best-credited one up (measured in the crate docs, session 9).
+//! best-credited one up (measured in [`crate::history`], session 9).
 
 use candle_core::{Device, Tensor, D};
 use serde::{Deserialize, Serialize};
@@ -117,14 +117,14 @@ impl ErrorScale {
 #[serde(default, deny_unknown_fields)]
 pub struct ObjectiveConfig {
     /// What `Δ‖Ec‖` compares. Default [`RewardForm::Chained`] over the trainer's 40-frame
-    /// transitions (deviation, see the crate docs and [`crate::chain`]; [`RewardForm::Tracked`]
+    /// transitions (deviation, see [`crate`] and [`crate::chain`]; [`RewardForm::Tracked`]
     /// was the default until session 4).
     pub reward_form: RewardForm,
     /// [`RewardForm::Chained`] only: a point that stops being followed before the transition
     /// ends while still within this many pixels of where it was at its start was covered (a
     /// still point is lost only when something moves over it), and its candidates get no
     /// change — they are not measured "closed" at the moment something covers them. 0 = off
-    /// (the default; see the crate docs for what it measured).
+    /// (the default; see [`crate::history`] for what it measured).
     pub still_lost_px: f64,
     /// [`RewardForm::Chained`] only: a point that was still on its first step is checked for
     /// cover against the window where it rested; once KLT has moved it more than this many
@@ -141,17 +141,17 @@ pub struct ObjectiveConfig {
     /// p2c): a candidate whose line or conic points move more than this many pixels over a
     /// transition gets no change there. The demonstrator brings the part to a target that
     /// rests; a line through points of the moving part onto a resting point closes as well
-    /// and is the converse constraint (Edge's failure, the crate docs). 0 = off. Missing from
-    /// a saved configuration it reads as 0. Measured in the crate docs (session 16).
+    /// and is the converse constraint (Edge's failure, [`crate::history`]). 0 = off. Missing from
+    /// a saved configuration it reads as 0. Measured in [`crate::history`] (session 16).
     #[serde(default)]
     pub still_target_px: f64,
     /// Whether kernels with a line role re-anchor the cover check too
     /// ([`ObjectiveConfig::for_kernel`]). Default false: measured on Insertion l2l (weights
     /// seeds 0 and 2) re-anchoring lowered its random-target Acc from 19.3 / 36.9 % to
-    /// 4.5 / 28.1 % and its background from 17.9 % to 0 % on seed 0 (the crate docs).
+    /// 4.5 / 28.1 % and its background from 17.9 % to 0 % on seed 0 ([`crate::history`]).
     pub cover_reanchor_lines: bool,
     /// How candidate errors enter `‖Ec‖`. Default `Log { floor_px: 1, closed_px: 12 }`
-    /// (deviation, see the crate docs and [`crate::chain`]; `Pixels` is the paper's form; the
+    /// (deviation, see [`crate`] and [`crate::chain`]; `Pixels` is the paper's form; the
     /// one-step tracked reward used `Log { floor_px: 10, closed_px: 0 }`).
     pub error_scale: ErrorScale,
     /// Reward scale β. `None`: §4.1's rule, `1 / median |Δ‖Ec‖|` over the demo's transitions
@@ -219,7 +219,7 @@ pub struct ObjectiveConfig {
     /// the reward does not move the selection there. The cross-entropy's gradient on a score
     /// is `½α_fit(q_j − g_j)`: large for the best-credited candidate exactly when it is
     /// unlikely. Default true since session 9, for kernels without a line role
-    /// ([`ObjectiveConfig::for_kernel`]; measured in the crate docs). Missing from a saved
+    /// ([`ObjectiveConfig::for_kernel`]; measured in [`crate::history`]). Missing from a saved
     /// configuration it reads as false: such a file was written before the term existed.
     #[serde(default)]
     pub credit_fit: bool,
@@ -278,7 +278,7 @@ impl Default for ObjectiveConfig {
 /// stylus point 13–16 px above the tip, which never reaches the rim, is "closed" as well as
 /// the tip. Measured on Rim (QUICK, seed 1, 400 iterations, 40 keypoints onto ellipses, their
 /// points following detections): demo 0 % and test 0 % on all four videos at 12 px;
-/// demo 60 %, random-target 51.3 / 57.3 %, background 0 / 0 % at 4 px (the crate docs).
+/// demo 60 %, random-target 51.3 / 57.3 %, background 0 / 0 % at 4 px ([`crate::history`]).
 pub const FITTED_CLOSED_PX: f64 = 4.0;
 
 impl ObjectiveConfig {

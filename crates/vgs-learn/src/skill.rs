@@ -86,27 +86,27 @@ pub const MAX_MEMBERS: usize = vgs_model::MAX_MEMBERS;
 /// other built-in kernels have one). Over two ensembles of four (weights seeds 0–3 and
 /// 4–7) trained on the protocol's demo its random-target Acc is 91.6 and 97.9 %, against
 /// 78.8 and 90.5 % for their members alone; on two other demos 31.2 and 62.9 % (members
-/// 36 and 75 %; crate docs, session 11). Its cost: four times the p2p training time, and
+/// 36 and 75 %; [`crate::history`], session 11). Its cost: four times the p2p training time, and
 /// four networks per frame at inference.
 pub const INSERTION_P2P_MEMBERS: usize = 4;
 
 /// Masked members of the built-in Insertion skill's p2p kernel
 /// ([`KernelSettings::masked_members`], since session 14): the same four seeds trained again
 /// on surface-masked patches, gated against the plain four. Measured on the protocol's
-/// videos (crate docs, sessions 13–14): changed background 2.5 → 51.5 %, random target
+/// videos ([`crate::history`], sessions 13–14): changed background 2.5 → 51.5 %, random target
 /// 91.6 % either way; on the held-out scenes of seeds 31–32 63.8 % against 65.8 %. Its cost:
 /// the p2p training time doubles, and eight networks score each frame.
 pub const INSERTION_P2P_MASKED_MEMBERS: usize = 4;
 
 /// Masked members of the built-in Insertion skill's l2l kernel (since session 14; one plain
-/// network, one masked, gated). Measured through the trainer and inference (crate docs,
+/// network, one masked, gated). Measured through the trainer and inference ([`crate::history`],
 /// session 14): changed background 17.9 → 23.7 %, random target 19.3 → 23.1 %; held-out
 /// scenes of seeds 31–32 random target 4.3 → 18.4 %, background 0 → 15.7 %, camera 0 %
 /// either way.
 pub const INSERTION_L2L_MASKED_MEMBERS: usize = 1;
 
 /// Masked members of the built-in Rim skill's p2c kernel (since session 14; one plain
-/// network, one masked, gated). Measured on the protocol's videos (crate docs, session 14):
+/// network, one masked, gated). Measured on the protocol's videos ([`crate::history`], session 14):
 /// changed background 1.5 → 28.4 %, random target 55.6 → 51.3 %; on the held-out scenes of
 /// seeds 31–32 background 0 → 27.3 %, random target 43.0 → 44.3 %, camera 56.3 % either way.
 /// Its cost: twice the training time, two networks per frame.
@@ -139,7 +139,7 @@ pub struct KernelSettings {
     /// Turn each segment endpoint's patch so that its segment runs along the patch's +x axis,
     /// towards the other endpoint (an orientation like SIFT's, taken from the segment): a
     /// part turned on the table then gives the same patches. Default off (measured worse on
-    /// Insertion l2l, crate docs). The turned patches are what surface randomisation
+    /// Insertion l2l, [`crate::history`]). The turned patches are what surface randomisation
     /// ([`crate::surface`]) then sees, as if axis-aligned: do not combine the two.
     #[serde(default)]
     pub oriented_segment_patches: bool,
@@ -148,7 +148,7 @@ pub struct KernelSettings {
     /// on for kinds with a line role (l2l, p2l), off otherwise. Why: on Insertion l2l the
     /// standardised patches lowered the background videos from 20.5 to 1.5 % (mean of weights
     /// seeds 0, 2, 3) while new target poses stayed level (28.3 → 28.0 %); p2p and p2c gain
-    /// with them (crate docs). A model file without the field reads false.
+    /// with them ([`crate::history`]). A model file without the field reads false.
     #[serde(default)]
     pub plain_patches: bool,
     /// Networks trained for this kernel, an ensemble (since session 11): member `r` is the
@@ -167,7 +167,7 @@ pub struct KernelSettings {
     /// answer is the half whose top relevance is the larger ([`crate::infer`](mod@crate::infer)).
     /// Why: plain patches carry the demo's table into the selection (a new table fails), masked
     /// ones lose the scene where the masked colours are the parts' own; each half is the more
-    /// confident where it is right more often than not (measured, crate docs). Default 0 (no
+    /// confident where it is right more often than not (measured, [`crate::history`]). Default 0 (no
     /// gate, what a model file without the field reads); `members + masked_members` is at most
     /// [`MAX_MEMBERS`].
     #[serde(default)]

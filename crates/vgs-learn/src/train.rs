@@ -84,7 +84,7 @@ pub struct TrainConfig {
     /// two points of the withdrawing arm). Credit from the start measures what the whole
     /// demonstration closed (`--example trainer_credit`). Needs [`RewardForm::Chained`]; the
     /// still-transition filter judges these transitions among themselves. Default false (see
-    /// the crate docs).
+    /// [`crate::history`]).
     pub from_start: bool,
     /// Adam learning rate. Default 1e-3 (3e-3 measured unstable with the tracked reward).
     pub learning_rate: f64,
