@@ -1,18 +1,20 @@
 //! Diagnostic: the trainer's own chained credit, per demo frame and side of a transition.
 //!
 //! Builds the transitions, the chained changes and the still-transition filter as
-//! `vgs_learn::train` does (default [`TrainConfig`]; kernel 0), then for every 10th frame prints, for the
-//! moving transitions that start there (forward credit) and that end there (backward credit),
-//! the rank of the best correct candidate by credit `−Δ_j` (with its points and credit) and
-//! the best-credited candidate's points; the tracks follow colour where the front end's
-//! `COLOURTRACK=1` asks for it, as in training. Shows which frames the objective can teach and what it teaches there.
+//! `vgs_learn::train` does (default [`TrainConfig`]; kernel 0), then for every 10th frame
+//! prints, for the moving transitions that start there (forward credit) and that end there
+//! (backward credit), the rank of the best correct candidate by credit `−Δ_j` (with its points
+//! and credit) and the best-credited candidate's points. Every track follows colour where the
+//! front end's `COLOURTRACK=1` asks for it, as in training. Shows which frames the objective
+//! can teach and what it teaches there.
 //! `cargo run --release -p vgs-learn --example trainer_credit -- [task]` (knobs `STEP`, default
 //! 10; `FROMSTART=1`: also a transition from the first frame to every frame beyond the gap,
 //! and the second-frame lines show those; the front-end knobs of
 //! `common::front_end_from_knobs`; `PROBE=t`: instead, for up to four correct candidates of
 //! frame `t`, their backward chained `‖E‖` over gaps 1, 5, …, 45 and the frame where each of
 //! their points' backward tracks ends — which point's track stops a goal frame's credit;
-//! `FOLLOW=1`: also where the forward tracks of the truth's and the top's points end;
+//! `FOLLOW=1`: also, for frames 0, 30 and 60, where the forward tracks of the truth's and the
+//! top's points end when followed to the demo's end (past the trainer's horizon);
 //! `REANCHOR=d`: `ObjectiveConfig::cover_reanchor_px`, which kernels with a line role
 //! ignore, as in training; `DEMO=s`: the demo of render seed `s`, default 1).
 #[path = "../tests/common/mod.rs"]
@@ -44,7 +46,7 @@ fn main() {
     }
     let mut pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap);
     // FROMSTART=1: also every frame's transition from the demo's first frame.
-    let from_start = std::env::var("FROMSTART").is_ok();
+    let from_start = std::env::var("FROMSTART").is_ok_and(|v| v == "1");
     let ordinary = pairs.len();
     if from_start {
         pairs.extend(vgs_learn::train::from_start_transitions(&frames, config.max_frame_gap));
@@ -179,8 +181,17 @@ fn probe(
     let klt = vgs_vision::KltConfig::default();
     let gaps: Vec<(usize, usize)> = (1..=45).step_by(4).map(|g| (t - g, t)).collect();
     let rules = objective.track_rules();
-    let norms = vgs_learn::chain::chained_norms(skill.kernels[k].kind, frames, &demo.grays, &gaps, &klt, &rules);
-    let pyramids: Vec<_> = demo.grays[..n].iter().map(|g| vgs_vision::klt::Pyramid::new(g, klt.levels)).collect();
+    let norms = vgs_learn::chain::chained_norms_on(
+        skill.kernels[k].kind,
+        frames,
+        &demo.grays,
+        &demo.opponent,
+        &gaps,
+        &klt,
+        &rules,
+    );
+    let pyramids: Vec<_> =
+        (0..n).map(|t| vgs_learn::motion::tracking_pyramid(&demo.grays[t], demo.opponent.get(t), klt.levels)).collect();
     let behind: Vec<usize> = (0..n).rev().collect();
     let back =
         vgs_learn::chain::Tracks::build(frames, &demo.grays, &pyramids, &behind, 45, &klt, rules.cover_reanchor_px);

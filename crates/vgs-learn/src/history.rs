@@ -96,6 +96,11 @@
 //! 3 (trained convolutions) the top-1 is correct on the placed frames only and static during
 //! the carry (oracle Σ r 1.35 against the truth's 13.6) — the end configuration again.
 //!
+//! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
+//! taken at construction, so training (and loading) never changed them; every number of
+//! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test
+//! `encoder_uses_the_current_conv_weights`).
+//!
 //! **Objective or optimiser? The objective** (sessions 2–3). The sorting example's oracle line
 //! sums the tracked reward `tanh(−βΔ)` over the demo's 107–108 moving transitions for a hard
 //! selection, the true associations (mean change of the correct, followed candidates) against
@@ -1409,14 +1414,14 @@
 //!   l2l alone (`KERNEL=1`, the full protocol): 30.1 / 22.1 % against 29.1 / 37.2 %. Not
 //!   kept.
 //!
-//! **Session 20: the truth's credit on Sorting mended by track rules, the training not;
-//! GCR on adjacent frames.** No default changed and no library code kept. (This session's
+//! **Session 20: track rules mend the truth's credit on Sorting, not the training; GCR on
+//! adjacent frames.** No default changed and no library code kept. (This session's
 //! machine, one thread per run, two runs sharing the two cores, 400 iterations per network;
 //! `--example trainer_credit` now follows points on colour where `COLOURTRACK=1` asks for
 //! it, as the trainer does, and prints the best correct candidate's points and credit.)
 //! - *Why the truth's chained credit was low on Sorting* (colour detection and tracking,
-//!   `COLOUR=1 COLOURTRACK=1`, the demo of render seed 1). Two things, found by printing
-//!   where each point's forward track ends:
+//!   `COLOUR=1 COLOURTRACK=1`, the demo of render seed 1). Two things (the first found by
+//!   printing where each point's forward track ends, `FOLLOW=1`):
 //!   - *a moving point ended as "covered".* The detected block point nearest the labelled
 //!     corner is the foot of the label's stripe, 11 px from the corner. It rests on the
 //!     demo's first frames, so its track keeps a cover window, taken again at every step
@@ -1427,7 +1432,8 @@
 //!   - *the horizon rewards passing.* Over 40 frames, a block point passing a tray corner
 //!     earns as much as the pair the demonstrator closes.
 //!
-//!   So four track rules were built (code not kept), each a switch:
+//!   So one choice of transitions and three track rules were built (code not kept), each a
+//!   switch:
 //!   - *to the end*: transitions `(t, last)`;
 //!   - *free movers*: a point that rested and has since moved more than `d` px loses its
 //!     cover window;
@@ -1464,9 +1470,9 @@
 //!   - both, and covered still points held where they rested: 0 % on all four, the
 //!     selection on a static tray pair (‖E‖ 53 px throughout).
 //!
-//!   With the credit fit and the 12 px closure (the defaults), to the end with free movers
-//!   and carry gives 0 % on all four; its demo hits are on frames 0–40 only. Free movers
-//!   and carry alone give 0, 0 / 0, 0.7 %. All four rules with the defaults' objective:
+//!   With the credit fit and the 12 px closure (the defaults), the transitions to the end
+//!   with the free-mover and carry rules give 0 % on all four; its demo hits are on frames 0–40 only. Free movers
+//!   and carry alone give 0, 0 / 0, 0.7 %. All four with the defaults' objective:
 //!   - weights seed 0 gives 0.7, 0 / 14.0, 34.7 %, the demo right on 53 of its first 80
 //!     frames and on none after (no transition starts after frame 109, so the goal frames
 //!     are trained only as the last frame's backward credit);
@@ -1507,11 +1513,6 @@
 //!   with GCR off) and lowers it on new tables (0.680 against 0.706). It also makes training
 //!   1.5× slower (191–223 s against 127–150 s), so it was not kept. GCR off is still not
 //!   worse than GCR on.
-//!
-//! A bug found in session 2: the encoder's convolutions multiplied by a copy of their weights
-//! taken at construction, so training (and loading) never changed them; every number of
-//! session 1 was measured with random convolutions. Fixed in `vgs-model` (regression test
-//! `encoder_uses_the_current_conv_weights`).
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

@@ -190,23 +190,24 @@
 //!
 //! ## Where issue 4 stands (session 20)
 //!
-//! Issue 4's accuracy bars are **not met** except Insertion p2p's. Every figure below comes
-//! from `--example sorting`, which calls the same [`train()`] and [`Inference`] as `vgs learn`
-//! and `vgs infer`; [`history`] has how each was measured and every lever tried since
-//! session 1 (kept or not, with its numbers).
+//! Of issue 4's accuracy bars only Insertion p2p's is met, and on new target poses for
+//! weights seed 0 only. The accuracy figures below come from `--example sorting`, which
+//! calls the same [`train()`] and [`Inference`] as `vgs learn` and `vgs infer`; [`history`]
+//! has how each was measured and every lever tried since session 1 (kept or not, with its
+//! numbers).
 //!
 //! | bar | now | where it fails |
 //! |---|---|---|
 //! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | defaults 0.7–2 %; colour detection and tracking 26.0, 1.3 / 27.3, 22.0 % (background 11, 12 / random-target 21, 22; weights seed 0 only) | the true corner pair ends the demo 10–13 px apart (the slot corner lies under the block, the block's own corner is not detected), rival pairs 6–26 px: the demo's error does not single it out; track rules that follow the truth to the end rank it 1st–3rd, in near ties, and train no better (session 20) |
 //! | Sorting robot Acc ≥ 90 % | 0–1.3 % | as above |
-//! | Insertion p2p ≥ 90 % | 91.5 % new tables, 91.6 % new target poses (weights seed 0); seeds 4, 8: 88.8, 87.7 % on new target poses | met on seed 0 only |
+//! | Insertion p2p ≥ 90 % | 91.5 % new tables, 91.6 % new target poses (weights seed 0); seeds 4, 8: 88.8, 87.7 % on new target poses | new tables on seeds 0, 4, 8 (91.5, 91.5, 91.7 %); new target poses on seed 0 only (mean over the three 89.4 %: video 23, a cap whose opening shows as a dark hole) |
 //! | Insertion l2l ≥ 90 % | 23–54 % | the pen's arc crosses the cap's line of sight, so the demo's l2l error dips and rises before it closes |
-//! | Edge p2l ≥ 80 % | 0–23 % on one video in four | the stylus tip reaches the edge's line of sight halfway and slides along it |
-//! | Rim p2c ≥ 80 % | 33–59 % | right up to the contact, wrong after: the tip's track ends there, and stylus points above the tip lie on the rim's image ellipse too |
-//! | RSW off: residual mass far larger | in the paper's top-p select-out only: networks without RSW leave up to 56–85 % outside the top-10, with it ≤ 5.4 % (Insertion p2p, session 18); by default 31.8 against 32.0 % on the demo | the default charges every candidate ([`objective::EcForm::All`]) and the credit fit spreads the mass; that top-p form does not learn (demo Acc 0–11 %) |
-//! | GCR off: conAcc drops | not reproduced (Sorting, Insertion p2p, Rim: off is as consistent or more; GCR on adjacent frames, as the paper's transitions are, neither: session 20) | — |
+//! | Edge p2l ≥ 80 % | 0–15 % on one video in four | the stylus tip reaches the edge's line of sight halfway and slides along it |
+//! | Rim p2c ≥ 80 % | 33–59 % (full protocol; seed 0 35.9 / 51.3 %) | right up to the contact, wrong after: the tip's track ends there, and stylus points above the tip lie on the rim's image ellipse too |
+//! | RSW off: residual mass far larger | in the paper's top-p select-out only: three of eight networks without RSW leave 56–85 % outside the top-10, with it all ≤ 5.4 % (Insertion p2p, session 18); by default 31.8 % with RSW off against 32.0 % on, on the demo | the default charges every candidate ([`objective::EcForm::All`]) and the credit fit spreads the mass; that top-p form does not learn (demo Acc 0–11 %) |
+//! | GCR off: conAcc drops | not reproduced: on Sorting, Insertion p2p and Rim conAcc with GCR off is not consistently lower (higher on some seeds and settings, lower on others), nor with GCR on adjacent frames, the paper's transitions (session 20) | — |
 //! | resume = uninterrupted | met (`train` tests) | — |
-//! | `vgs learn` Sorting ≤ 120 s; ≥ 60 fps at N = 60 | met: 60.3 s; 111 fps | — |
+//! | `vgs learn` Sorting ≤ 120 s; ≥ 60 fps at N = 60 | met: 60.3 s (session 19; 64.2 s in session 20); 111 fps | — |
 #![deny(missing_docs)]
 
 pub mod adam;
