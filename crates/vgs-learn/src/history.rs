@@ -1513,6 +1513,30 @@
 //!   with GCR off) and lowers it on new tables (0.680 against 0.706). It also makes training
 //!   1.5× slower (191–223 s against 127–150 s), so it was not kept. GCR off is still not
 //!   worse than GCR on.
+//! - *GCR's weight.* At the default α_gcr = 0.1 the term hardly counts: the normalised
+//!   latents of a transition's two frames differ by ‖b̄' − b̄‖² ≈ 0.002–0.012 (the training
+//!   log's `gcr`), so it moves `J` by ≈ 10⁻³, against credit-fit terms of 2–6. Rim, full
+//!   protocol, mean conAcc on background / random-target (Acc):
+//!
+//!   | α_gcr | seed 0 | seed 1 | seed 2 |
+//!   |---|---|---|---|
+//!   | 0 (off) | 0.669 / 0.734 (39.2 / 55.2 %) | 0.743 / 0.687 (37.9 / 59.2 %) | 0.759 / 0.681 (32.0 / 55.9 %) |
+//!   | 0.1 (the default) | 0.701 / 0.731 (35.9 / 51.3 %) | 0.666 / 0.632 (37.5 / 58.8 %) | 0.705 / 0.646 (35.5 / 55.5 %) |
+//!   | 30 | 0.748 / 0.839 (36.0 / 55.2 %) | 0.678 / 0.710 (37.2 / 58.4 %) | 0.838 / 0.747 (33.3 / 55.1 %) |
+//!   | 300 | 0.681 / 0.767 (38.8 / 55.9 %) | — | — |
+//!
+//!   At α_gcr = 30, switching GCR off lowers conAcc on Rim: over the three seeds the means
+//!   are 0.755 / 0.765 with GCR and 0.724 / 0.701 without. New target poses are lower on
+//!   every seed, new tables on two of three. Acc stays within a point (35.5 / 56.2 against
+//!   36.4 / 56.8 %). This is the second regulariser figure, in the paper's
+//!   direction, on one kernel and at a weight 300 times the default.
+//!
+//!   It is not a default, because Insertion (built-in skill, full protocol) loses at α_gcr
+//!   = 30:
+//!   - weights seed 0: p2p 83.5 / 88.9 % against 91.5 / 91.6 %, with p2p conAcc 0.832 /
+//!     0.943 against 0.934 / 0.891; l2l 7.2 / 12.7 % against 31.6 / 23.1 %;
+//!   - seed 4: p2p 87.8 / 92.5 % against 91.5 / 88.8 %, with conAcc 0.958 / 0.921 against
+//!     0.996 / 0.971; l2l 24.3 / 35.9 % against 44.5 / 29.6 %.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

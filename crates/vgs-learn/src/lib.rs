@@ -205,7 +205,7 @@
 //! | Edge p2l ≥ 80 % | 0–15 % on one video in four | the stylus tip reaches the edge's line of sight halfway and slides along it |
 //! | Rim p2c ≥ 80 % | 33–59 % (full protocol; seed 0 35.9 / 51.3 %) | right up to the contact, wrong after: the tip's track ends there, and stylus points above the tip lie on the rim's image ellipse too |
 //! | RSW off: residual mass far larger | in the paper's top-p select-out only: three of eight networks without RSW leave 56–85 % outside the top-10, with it all ≤ 5.4 % (Insertion p2p, session 18); by default 31.8 % with RSW off against 32.0 % on, on the demo | the default charges every candidate ([`objective::EcForm::All`]) and the credit fit spreads the mass; that top-p form does not learn (demo Acc 0–11 %) |
-//! | GCR off: conAcc drops | not reproduced: on Sorting, Insertion p2p and Rim conAcc with GCR off is not consistently lower (higher on some seeds and settings, lower on others), nor with GCR on adjacent frames, the paper's transitions (session 20) | — |
+//! | GCR off: conAcc drops | at the default α_gcr = 0.1, not reproduced: on Sorting, Insertion p2p and Rim conAcc with GCR off is not consistently lower (higher on some seeds and settings, lower on others), nor with GCR on adjacent frames, the paper's transitions. At α_gcr = 30 it is shown on Rim over three seeds (0.755 / 0.765 with GCR, 0.724 / 0.701 off; session 20) | the default's term moves `J` by ≈ 10⁻³; α_gcr = 30 costs Insertion p2p 8 points on new tables (83.5 against 91.5 %, seed 0), so it is not the default |
 //! | resume = uninterrupted | met (`train` tests) | — |
 //! | `vgs learn` Sorting ≤ 120 s; ≥ 60 fps at N = 60 | met: 60.3 s (session 19; 64.2 s in session 20); 111 fps | — |
 #![deny(missing_docs)]
