@@ -1415,7 +1415,8 @@
 //!   kept.
 //!
 //! **Session 20: track rules mend the truth's credit on Sorting, not the training; GCR on
-//! adjacent frames.** No default changed and no library code kept. (This session's
+//! adjacent frames; GCR's weight, 30 for Rim.** One default changed: the built-in Rim
+//! kernel's α_gcr (last item); no other library code kept. (This session's
 //! machine, one thread per run, two runs sharing the two cores, 400 iterations per network;
 //! `--example trainer_credit` now follows points on colour where `COLOURTRACK=1` asks for
 //! it, as the trainer does, and prints the best correct candidate's points and credit.)
@@ -1531,8 +1532,10 @@
 //!   36.4 / 56.8 %). This is the second regulariser figure, in the paper's
 //!   direction, on one kernel and at a weight 300 times the default.
 //!
-//!   It is not a default, because Insertion (built-in skill, full protocol) loses at α_gcr
-//!   = 30:
+//!   **Kept for Rim alone**: the built-in Rim kernel takes α_gcr = 30
+//!   ([`skill::RIM_GCR_WEIGHT`], a new per-kernel setting [`skill::KernelSettings::gcr_weight`]).
+//!   It is not the objective's default, because Insertion (built-in skill, full protocol)
+//!   loses at α_gcr = 30:
 //!   - weights seed 0: p2p 83.5 / 88.9 % against 91.5 / 91.6 %, with p2p conAcc 0.832 /
 //!     0.943 against 0.934 / 0.891; l2l 7.2 / 12.7 % against 31.6 / 23.1 %;
 //!   - seed 4: p2p 87.8 / 92.5 % against 91.5 / 88.8 %, with conAcc 0.958 / 0.921 against

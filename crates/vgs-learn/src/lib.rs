@@ -6,7 +6,7 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p as four plain + four masked networks, gated, + l2l as one + one, folding, screw, edge = p2l, rim = p2c from ellipses, one plain + one masked network) and the TOML format |
+//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p as four plain + four masked networks, gated, + l2l as one + one, folding, screw, edge = p2l, rim = p2c from ellipses, one plain + one masked network, α_gcr 30) and the TOML format |
 //! | [`data`] | [`FrontEnd`] and [`Demo`]: per frame and kernel the node points, patches, valid candidates and their errors `E_j`, computed once |
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
@@ -46,7 +46,7 @@
 //!
 //! `J = mean[(1 − w)·r* − α_gcr‖b̄' − b̄‖² − α_fit·H̄]`, `r* = −tanh(β·Δ‖Ec‖) − λ·RSW̄`, `w` from the
 //! closed-form InMaxEnt slope at `r*` (the surrogate `stopgrad(1 − w)·r*`), σ0 = 0.55,
-//! λ = 0.1, p = 10, α_gcr = 0.1, Adam (lr 1e-3), clip 1.0, 2 transitions per batch of 40
+//! λ = 0.1, p = 10, α_gcr = 0.1 (the built-in Rim's kernel 30, [`skill::RIM_GCR_WEIGHT`]), Adam (lr 1e-3), clip 1.0, 2 transitions per batch of 40
 //! frames each. Deviations, each a switch in [`objective::ObjectiveConfig`] /
 //! [`train::TrainConfig`] / [`augment::AugmentConfig`], measured on rendered Sorting and
 //! Insertion (numbers in [`history`]):
@@ -205,7 +205,7 @@
 //! | Edge p2l ≥ 80 % | 0–15 % on one video in four | the stylus tip reaches the edge's line of sight halfway and slides along it |
 //! | Rim p2c ≥ 80 % | 33–59 % (full protocol; seed 0 35.9 / 51.3 %) | right up to the contact, wrong after: the tip's track ends there, and stylus points above the tip lie on the rim's image ellipse too |
 //! | RSW off: residual mass far larger | in the paper's top-p select-out only: three of eight networks without RSW leave 56–85 % outside the top-10, with it all ≤ 5.4 % (Insertion p2p, session 18); by default 31.8 % with RSW off against 32.0 % on, on the demo | the default charges every candidate ([`objective::EcForm::All`]) and the credit fit spreads the mass; that top-p form does not learn (demo Acc 0–11 %) |
-//! | GCR off: conAcc drops | at the default α_gcr = 0.1, not reproduced: on Sorting, Insertion p2p and Rim conAcc with GCR off is not consistently lower (higher on some seeds and settings, lower on others), nor with GCR on adjacent frames, the paper's transitions. At α_gcr = 30 it is shown on Rim over three seeds (0.755 / 0.765 with GCR, 0.724 / 0.701 off; session 20) | the default's term moves `J` by ≈ 10⁻³; α_gcr = 30 costs Insertion p2p 8 points on new tables (83.5 against 91.5 %, seed 0), so it is not the default |
+//! | GCR off: conAcc drops | shown on Rim, whose built-in kernel takes α_gcr = 30 since session 20 ([`skill::RIM_GCR_WEIGHT`]): over three weights seeds conAcc 0.755 / 0.765 with GCR, 0.724 / 0.701 off. At the objective's α_gcr = 0.1 not reproduced on Sorting, Insertion p2p or Rim (not consistently lower off), nor with GCR on adjacent frames | α_gcr = 0.1 moves `J` by ≈ 10⁻³; 30 costs Insertion p2p 8 points on new tables (83.5 against 91.5 %, seed 0), so the other kernels keep 0.1 |
 //! | resume = uninterrupted | met (`train` tests) | — |
 //! | `vgs learn` Sorting ≤ 120 s; ≥ 60 fps at N = 60 | met: 60.3 s (session 19; 64.2 s in session 20); 111 fps | — |
 #![deny(missing_docs)]

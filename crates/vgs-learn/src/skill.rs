@@ -3,7 +3,7 @@
 //!
 //! Built in ([`Skill::builtin`]): `sorting`, `folding`, `screw` (p2p), `insertion`
 //! (p2p as an ensemble of [`INSERTION_P2P_MEMBERS`] networks and as many masked ones, gated;
-//! and l2l, one network and [`INSERTION_L2L_MASKED_MEMBERS`] masked), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated).
+//! and l2l, one network and [`INSERTION_L2L_MASKED_MEMBERS`] masked), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated; GCR weight [`RIM_GCR_WEIGHT`]).
 //! A skill file is TOML:
 //!
 //! ```toml
@@ -29,6 +29,7 @@
 //! plain_patches = true              # skip the patch standardisation (the default for l2l, p2l)
 //! members = 1                       # networks trained, their scores averaged (an ensemble; default 1)
 //! masked_members = 0                # more networks, on surface-masked patches, gated against them (default 0)
+//! gcr_weight = 30.0                 # this kernel's α_gcr instead of the objective's (default: the objective's)
 //! ```
 //! Omitted fields take the kind's defaults ([`KernelSettings::for_kind`]); unknown fields are
 //! errors.
@@ -112,6 +113,15 @@ pub const INSERTION_L2L_MASKED_MEMBERS: usize = 1;
 /// Its cost: twice the training time, two networks per frame.
 pub const RIM_MASKED_MEMBERS: usize = 1;
 
+/// GCR's weight for the built-in Rim kernel (since session 20; [`KernelSettings::gcr_weight`]).
+/// At the objective's α_gcr = 0.1 the term moves `J` by ≈ 10⁻³ and switching it off does not
+/// lower conAcc. At 30, over weights seeds 0–2 on the full protocol, Rim's mean conAcc is
+/// 0.755 / 0.765 on new tables / new target poses, against 0.691 / 0.670 at 0.1 and
+/// 0.724 / 0.701 with GCR off, and Acc stays within a point (35.5 / 56.2 % against
+/// 36.3 / 55.2 %). The same weight costs Insertion's p2p 8 points on new tables, so it is
+/// Rim's alone ([`crate::history`], session 20).
+pub const RIM_GCR_WEIGHT: f64 = 30.0;
+
 /// One kernel of a skill and its front-end settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct KernelSettings {
@@ -172,6 +182,12 @@ pub struct KernelSettings {
     /// [`MAX_MEMBERS`].
     #[serde(default)]
     pub masked_members: usize,
+    /// This kernel's GCR weight α_gcr, in place of the objective's
+    /// ([`crate::objective::ObjectiveConfig::alpha_gcr`]); `None` (the default, what a file
+    /// without the field reads): the objective's. GCR itself stays switched by
+    /// [`crate::objective::ObjectiveConfig::gcr`]. The built-in Rim sets [`RIM_GCR_WEIGHT`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gcr_weight: Option<f64>,
 }
 
 impl KernelSettings {
@@ -202,6 +218,7 @@ impl KernelSettings {
             plain_patches: kind.spec().has_role(vgs_geometry::kernel::Primitive::Line),
             members: 1,
             masked_members: 0,
+            gcr_weight: None,
         }
     }
 
@@ -262,6 +279,9 @@ impl KernelSettings {
         if self.members == 0 || self.networks() > MAX_MEMBERS {
             return bad(format!("members must be ≥ 1 and members + masked_members at most {MAX_MEMBERS}"));
         }
+        if self.gcr_weight.is_some_and(|a| !a.is_finite() || a < 0.0) {
+            return bad("gcr_weight must be finite and ≥ 0".into());
+        }
         self.candidate_config().validate()?;
         Ok(())
     }
@@ -316,6 +336,7 @@ impl Skill {
                 name: name.into(),
                 kernels: vec![KernelSettings {
                     masked_members: RIM_MASKED_MEMBERS,
+                    gcr_weight: Some(RIM_GCR_WEIGHT),
                     ..KernelSettings::for_kind(KernelKind::P2c)
                 }],
                 colour: false,
@@ -363,6 +384,7 @@ impl Skill {
                     plain_patches: k.plain_patches.unwrap_or(d.plain_patches),
                     members: k.members.unwrap_or(d.members),
                     masked_members: k.masked_members.unwrap_or(d.masked_members),
+                    gcr_weight: k.gcr_weight.or(d.gcr_weight),
                 })
             })
             .collect::<Result<Vec<_>>>()?;
@@ -443,6 +465,7 @@ struct KernelFile {
     plain_patches: Option<bool>,
     members: Option<usize>,
     masked_members: Option<usize>,
+    gcr_weight: Option<f64>,
 }
 
 /// Serialises a [`KernelKind`] by its short name.
@@ -480,6 +503,9 @@ mod tests {
         assert!(insertion.has_masked_members() && !Skill::builtin("sorting").unwrap().has_masked_members());
         let rim = &Skill::builtin("rim").unwrap().kernels[0];
         assert_eq!((rim.members, rim.masked_members, rim.networks()), (1, RIM_MASKED_MEMBERS, 2));
+        assert_eq!(rim.gcr_weight, Some(RIM_GCR_WEIGHT));
+        let sorting = &Skill::builtin("sorting").unwrap().kernels[0];
+        assert_eq!(sorting.gcr_weight, None, "other kernels take the objective's weight");
         // Units: the four plain p2p members, the four masked ones, then l2l.
         let units = insertion.units();
         assert_eq!(units.len(), INSERTION_P2P_MEMBERS + INSERTION_P2P_MASKED_MEMBERS + 2);
@@ -540,6 +566,13 @@ mod tests {
         assert_eq!((skill.kernels[0].members, skill.kernels[1].members), (3, 1));
         assert_eq!((skill.kernels[0].masked_members, skill.kernels[1].masked_members), (2, 0));
         assert_eq!(skill.kernels[0].networks(), 5);
+        // A kernel's own GCR weight: none unless asked (and none in a model file without it).
+        assert_eq!((skill.kernels[0].gcr_weight, skill.kernels[1].gcr_weight), (None, None));
+        let weighted =
+            Skill::from_toml(&text.replace("members = 3\n", "members = 3\ngcr_weight = 30.0\n"), Path::new("x.toml"))
+                .unwrap();
+        assert_eq!(weighted.kernels[0].gcr_weight, Some(30.0));
+        assert!(!serde_json::to_string(&skill.kernels[0]).unwrap().contains("gcr_weight"));
         // `colour` is off unless the file asks; a skill without it (an older JSON) reads false.
         assert!(!skill.colour);
         let coloured = Skill::from_toml(&format!("colour = true\n{text}"), Path::new("x.toml")).unwrap();
@@ -571,6 +604,7 @@ mod tests {
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 0\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 17\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 9\nmasked_members = 8\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\ngcr_weight = -1.0\n",
             "[[kernel",
         ] {
             let err = Skill::from_toml(bad, Path::new("bad.toml")).unwrap_err();
