@@ -322,7 +322,7 @@ fn main() {
     // associations (mean change of the followed correct candidates), (b) the trained top-1.
     {
         let frames = demo.kernel_frames(0);
-        let kernel_objective = config.objective.for_kernel(skill.kernels[0].kind, skill.kernels[0].source);
+        let kernel_objective = config.objective.for_settings(&skill.kernels[0]);
         let pairs: Vec<(usize, usize)> = (0..frames.len() - 2).map(|t| (t, t + 2)).collect();
         let tracked = vgs_learn::motion::tracked_norms(
             skill.kernels[0].kind,

@@ -38,9 +38,7 @@ fn main() {
             &demo.grays,
             &pairs,
             &klt,
-            &vgs_learn::objective::ObjectiveConfig::default()
-                .for_kernel(skill.kernels[0].kind, skill.kernels[0].source)
-                .track_rules(),
+            &vgs_learn::objective::ObjectiveConfig::default().for_settings(&skill.kernels[0]).track_rules(),
         )
     } else {
         tracked_norms(skill.kernels[0].kind, &frames, &demo.grays, &pairs, &klt)

@@ -39,7 +39,7 @@ fn main() {
     }
     let k = 0;
     let frames = demo.kernel_frames(k);
-    let objective = config.objective.for_kernel(skill.kernels[k].kind, skill.kernels[k].source);
+    let objective = config.objective.for_settings(&skill.kernels[k]);
     if let Some(t) = std::env::var("PROBE").ok().and_then(|s| s.parse::<usize>().ok()) {
         probe(t.clamp(45, frames.len().saturating_sub(1).max(45)), &frames, &demo, &video, &skill, &objective);
         return;
@@ -72,8 +72,7 @@ fn main() {
     // Rank (1-based) of the best correct candidate by credit −d, and the top candidate.
     let describe = |t: usize, credit: &[f32]| -> String {
         let f = frames[t];
-        let mut order: Vec<usize> = (0..credit.len()).collect();
-        order.sort_by(|&x, &y| credit[x].total_cmp(&credit[y]));
+        let order = by_credit(credit);
         let rank = order.iter().position(|&c| video.correct(t, k, &f.candidate_points(c)));
         let top = order[0];
         let p = f.candidate_points(top);
@@ -110,6 +109,19 @@ fn main() {
     }
 }
 
+/// Candidate indices, best credit (most negative change) first.
+fn by_credit(credit: &[f32]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..credit.len()).collect();
+    order.sort_by(|&x, &y| credit[x].total_cmp(&credit[y]));
+    order
+}
+
+/// The first `n` demo frames' pyramids as the trainer's KLT sees them (on colour where the
+/// demo kept its opponent channels).
+fn tracking_pyramids(demo: &Demo, n: usize, levels: usize) -> Vec<vgs_vision::klt::Pyramid> {
+    (0..n).map(|t| vgs_learn::motion::tracking_pyramid(&demo.grays[t], demo.opponent.get(t), levels)).collect()
+}
+
 /// `FOLLOW=1`: for frames 0, 30 and 60, the three best correct and the three best-credited
 /// candidates of the forward transition starting there, with where each point's forward
 /// track ends (frame, position); for frame 0's best correct candidate, its points' paths.
@@ -124,16 +136,14 @@ fn follow_report(
 ) {
     let (k, n) = (0, frames.len());
     let klt = vgs_vision::KltConfig::default();
-    let pyramids: Vec<_> =
-        (0..n).map(|t| vgs_learn::motion::tracking_pyramid(&demo.grays[t], demo.opponent.get(t), klt.levels)).collect();
+    let pyramids = tracking_pyramids(demo, n, klt.levels);
     let ahead: Vec<usize> = (0..n).collect();
     let reanchor = objective.track_rules().cover_reanchor_px;
     let fwd = vgs_learn::chain::Tracks::build(frames, &demo.grays, &pyramids, &ahead, n, &klt, reanchor);
     for t in [0usize, 30, 60] {
         let Some(&i) = moving.iter().find(|&&i| pairs[i].0 == t) else { continue };
         let (credit, f) = (&changes[i].forward, frames[t]);
-        let mut order: Vec<usize> = (0..credit.len()).collect();
-        order.sort_by(|&x, &y| credit[x].total_cmp(&credit[y]));
+        let order = by_credit(credit);
         let correct = order.iter().copied().filter(|&c| video.correct(t, k, &f.candidate_points(c)));
         let listed: Vec<(&str, usize)> =
             correct.take(3).map(|c| ("truth", c)).chain(order.iter().take(3).map(|&c| ("top", c))).collect();
@@ -190,8 +200,7 @@ fn probe(
         &klt,
         &rules,
     );
-    let pyramids: Vec<_> =
-        (0..n).map(|t| vgs_learn::motion::tracking_pyramid(&demo.grays[t], demo.opponent.get(t), klt.levels)).collect();
+    let pyramids = tracking_pyramids(demo, n, klt.levels);
     let behind: Vec<usize> = (0..n).rev().collect();
     let back =
         vgs_learn::chain::Tracks::build(frames, &demo.grays, &pyramids, &behind, 45, &klt, rules.cover_reanchor_px);

@@ -309,6 +309,17 @@ impl ObjectiveConfig {
         out
     }
 
+    /// The settings one kernel of a skill trains with: [`ObjectiveConfig::for_kernel`] for its
+    /// kind and point source, and its own GCR weight where it has one
+    /// ([`crate::skill::KernelSettings::gcr_weight`]).
+    pub fn for_settings(&self, kernel: &crate::skill::KernelSettings) -> Self {
+        let mut out = self.for_kernel(kernel.kind, kernel.source);
+        if let Some(weight) = kernel.gcr_weight {
+            out.alpha_gcr = weight;
+        }
+        out
+    }
+
     /// The closure tolerance part of [`ObjectiveConfig::for_kernel`]: for a fitted target at
     /// most [`FITTED_CLOSED_PX`].
     pub fn for_source(&self, source: crate::skill::PointSource) -> Self {
@@ -774,6 +785,19 @@ pub(crate) mod tests {
 
     /// The cover check re-anchors on point kernels only, unless line kernels are asked for;
     /// the rules handed to the tracks carry both chain settings.
+    /// A kernel of a skill trains with its kind's settings and its own GCR weight, if any.
+    #[test]
+    fn kernel_settings_bring_their_gcr_weight() {
+        let base = ObjectiveConfig::default();
+        let rim = &crate::skill::Skill::builtin("rim").unwrap().kernels[0];
+        let expected =
+            ObjectiveConfig { alpha_gcr: crate::skill::RIM_GCR_WEIGHT, ..base.for_kernel(rim.kind, rim.source) };
+        assert_eq!(base.for_settings(rim), expected);
+        let sorting = &crate::skill::Skill::builtin("sorting").unwrap().kernels[0];
+        assert_eq!(base.for_settings(sorting), base.for_kernel(sorting.kind, sorting.source));
+        assert_eq!(base.for_settings(sorting).alpha_gcr, 0.1);
+    }
+
     #[test]
     fn cover_reanchoring_skips_line_kernels_by_default() {
         use crate::skill::PointSource;

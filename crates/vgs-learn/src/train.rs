@@ -416,11 +416,9 @@ pub fn train(
             }
             false => demo.kernel_frames(k),
         };
-        // The kernel's own objective settings (the closure tolerance of ellipse kernels).
-        let mut objective_config = config.objective.for_kernel(skill.kernels[k].kind, skill.kernels[k].source);
-        if let Some(weight) = skill.kernels[k].gcr_weight {
-            objective_config.alpha_gcr = weight;
-        }
+        // The kernel's own objective settings (the closure tolerance of ellipse kernels, its
+        // GCR weight).
+        let objective_config = config.objective.for_settings(&skill.kernels[k]);
         let current = match prepared.take() {
             Some(p) if p.kernel == k => p,
             _ => kernel_transitions(demo, skill, k, &frames, config, &objective_config)?,
