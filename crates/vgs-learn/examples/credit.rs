@@ -88,7 +88,7 @@ fn main() {
             let (changes_a, changes_b) = (&changes[i].forward, &changes[i].backward);
             let forward: Vec<f32> = changes_a.iter().zip(&keep_a).map(|(d, k)| if *k { *d } else { 0.0 }).collect();
             let backward: Vec<f32> = changes_b.iter().zip(&keep_b).map(|(d, k)| if *k { *d } else { 0.0 }).collect();
-            let changes_i = vgs_learn::objective::TransitionChanges { forward, backward, links: vec![] };
+            let changes_i = vgs_learn::objective::TransitionChanges { forward, backward, links: vec![], fit: None };
             for (j, d) in changes_i.forward.iter().enumerate() {
                 sum[a][j] += -(beta * d).tanh();
             }

@@ -99,6 +99,13 @@ fn main() {
         config.objective.still_lost_px = d;
     }
     // STILLTARGET=d: p2l / p2c candidates whose line or conic moves more than d px get no change.
+    // ASSOCFIT=0/1: the credit fit on each association's whole-demo credit; ASSOCSHARE=ρ.
+    if let Ok(v) = std::env::var("ASSOCFIT") {
+        config.objective.association_fit = v == "1";
+    }
+    if let Some(rho) = std::env::var("ASSOCSHARE").ok().and_then(|s| s.parse().ok()) {
+        config.objective.association_share = rho;
+    }
     if let Some(d) = std::env::var("STILLTARGET").ok().and_then(|s| s.parse().ok()) {
         config.objective.still_target_px = d;
     }

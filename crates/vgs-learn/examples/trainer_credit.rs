@@ -52,7 +52,7 @@ fn main() {
         pairs.extend(vgs_learn::train::from_start_transitions(&frames, config.max_frame_gap));
     }
     // As the trainer: on colour where the front end tracks on colour.
-    let tracked = vgs_learn::chain::chained_norms_on(
+    let (tracked, identities) = vgs_learn::chain::chained_norms_and_identities(
         skill.kernels[k].kind,
         &frames,
         &demo.grays,
@@ -61,11 +61,31 @@ fn main() {
         &vgs_vision::KltConfig::default(),
         &objective.track_rules(),
     );
-    let changes: Vec<TransitionChanges> = pairs
+    let mut changes: Vec<TransitionChanges> = pairs
         .iter()
         .zip(&tracked)
         .map(|(&(a, b), t)| TransitionChanges::new(frames[a], frames[b], t, objective.error_scale))
         .collect();
+    // As the trainer: with the association fit (the default; ASSOCFIT=0: each candidate's
+    // own credit) the credit shown is the association's, 0 on frames it does not fit.
+    if objective.association_fit && objective.credit_fit && std::env::var("ASSOCFIT").map_or(true, |v| v != "0") {
+        let moving = vgs_learn::train::moving_transitions(&changes);
+        vgs_learn::association::fit_associations(
+            &mut changes,
+            &pairs,
+            &frames,
+            skill.kernels[k].kind,
+            &identities,
+            &moving,
+            objective.association_share,
+        );
+        for c in &mut changes {
+            if let Some((f, b)) = c.fit.take() {
+                c.forward = if f.is_empty() { vec![0.0; c.forward.len()] } else { f };
+                c.backward = if b.is_empty() { vec![0.0; c.backward.len()] } else { b };
+            }
+        }
+    }
     // As the trainer: the from-start transitions' still test among themselves.
     let moving = moving_transitions_in_groups(&changes, ordinary);
     println!("{} transitions, {} moving", pairs.len(), moving.len());

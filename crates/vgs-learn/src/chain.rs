@@ -124,6 +124,10 @@ struct Track {
     /// A node of a fitted feature (a point on a detected ellipse): snapped to the next frame's
     /// detections (module docs).
     fitted: bool,
+    /// Which point it follows, for association keys: its own index, or that of a still
+    /// track that ended (covered) where this one started — the same piece of the scene,
+    /// seen again.
+    identity: usize,
 }
 
 /// A still track's cover-check window ([`window`]) and where it was taken.
@@ -193,6 +197,17 @@ impl Tracks {
                             (i, [p.x - at.x, p.y - at.y])
                         }
                         None => {
+                            let here = out.tracks.len();
+                            // Where a still point rested (covered or dragged off since),
+                            // a new detection is that point seen again (`Track::identity`).
+                            let identity = out
+                                .tracks
+                                .iter()
+                                .filter(|tr| tr.fitted == fitted && tr.template.is_some())
+                                .map(|tr| (nalgebra::distance(&tr.positions[0], p), tr.identity))
+                                .filter(|(d, _)| *d <= JOIN_RADIUS_PX)
+                                .min_by(|a, b| a.0.total_cmp(&b.0))
+                                .map_or(here, |(_, id)| id);
                             out.tracks.push(Track {
                                 first: step,
                                 positions: vec![*p],
@@ -201,6 +216,7 @@ impl Tracks {
                                 ended: false,
                                 last_member: step,
                                 fitted,
+                                identity,
                             });
                             (out.tracks.len() - 1, [0.0, 0.0])
                         }
@@ -394,6 +410,20 @@ pub fn chained_norms_on(
     config: &KltConfig,
     rules: &TrackRules,
 ) -> Vec<TrackedNorms> {
+    chained_norms_inner(kind, frames, grays, opponent, transitions, config, rules, None)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn chained_norms_inner(
+    kind: KernelKind,
+    frames: &[&KernelFrame],
+    grays: &[GrayImage],
+    opponent: &[[GrayImage; 2]],
+    transitions: &[(usize, usize)],
+    config: &KltConfig,
+    rules: &TrackRules,
+    identities: Option<&mut [Vec<Vec<u64>>; 2]>,
+) -> Vec<TrackedNorms> {
     let n = frames.len().min(grays.len());
     let pyramids: Vec<Pyramid> =
         (0..n).map(|t| crate::motion::tracking_pyramid(&grays[t], opponent.get(t), config.levels)).collect();
@@ -402,6 +432,10 @@ pub fn chained_norms_on(
     let horizon = transitions.iter().map(|&(a, b)| b.saturating_sub(a)).max().unwrap_or(0);
     let forward = Tracks::build(frames, grays, &pyramids, &ahead, horizon, config, rules.cover_reanchor_px);
     let backward = Tracks::build(frames, grays, &pyramids, &behind, horizon, config, rules.cover_reanchor_px);
+    if let Some(identities) = identities {
+        *identities =
+            [point_identities(&forward, &frames[..n], false), point_identities(&backward, &frames[..n], true)];
+    }
     transitions
         .iter()
         .map(|&(a, b)| {
@@ -419,6 +453,38 @@ pub fn chained_norms_on(
             }
         })
         .collect()
+}
+
+/// Per frame, per detected point: which point of the scene it is — the identity of the
+/// pass's track it lies on (the same identity on two frames = the same point, followed or
+/// seen again where it rested).
+fn point_identities(tracks: &Tracks, frames: &[&KernelFrame], reversed: bool) -> Vec<Vec<u64>> {
+    let n = frames.len();
+    (0..n)
+        .map(|t| {
+            let members = tracks.members.get(if reversed { n - 1 - t } else { t });
+            (0..frames[t].points.len())
+                .map(|i| members.and_then(|m| m.get(i)).map_or(u64::MAX, |&(tr, _)| tracks.tracks[tr].identity as u64))
+                .collect()
+        })
+        .collect()
+}
+
+/// [`chained_norms_on`], and per frame the identity of every detected point
+/// ([`point_identities`]) on the forward pass's tracks and on the backward pass's
+/// ([`crate::association`]).
+pub fn chained_norms_and_identities(
+    kind: KernelKind,
+    frames: &[&KernelFrame],
+    grays: &[GrayImage],
+    opponent: &[[GrayImage; 2]],
+    transitions: &[(usize, usize)],
+    config: &KltConfig,
+    rules: &TrackRules,
+) -> (Vec<TrackedNorms>, [Vec<Vec<u64>>; 2]) {
+    let mut identities = [vec![], vec![]];
+    let norms = chained_norms_inner(kind, frames, grays, opponent, transitions, config, rules, Some(&mut identities));
+    (norms, identities)
 }
 
 /// The 11 × 11 grey window around `p` (borders clamped), as the cover check compares it.
@@ -538,6 +604,32 @@ mod tests {
         assert_eq!(strict[0].forward[0], norms[1].forward[0]);
         assert!(tracks.covered_still(0, 2, 7, 3.0));
         assert!(!tracks.covered_still(0, 1, 7, 3.0) && !tracks.covered_still(0, 0, 7, 3.0), "followed to the end");
+    }
+
+    /// A detection where a covered still point rested is that point seen again: the same
+    /// identity, though on a new track; a detection elsewhere is a new point.
+    #[test]
+    fn a_still_point_seen_again_where_it_rested_keeps_its_identity() {
+        let grays: Vec<GrayImage> = (0..8).map(scene).collect();
+        let first = frame(vec![Point2::new(10.0, 20.0), Point2::new(120.0, 60.0), Point2::new(60.0, 100.0)]);
+        let last = frame(vec![Point2::new(60.5, 100.5), Point2::new(90.0, 10.0)]);
+        let empty = frame(vec![]);
+        let frames: Vec<&KernelFrame> =
+            std::iter::once(&first).chain(std::iter::repeat_n(&empty, 6)).chain(std::iter::once(&last)).collect();
+        let (_, [forward, _]) = chained_norms_and_identities(
+            KernelKind::P2p,
+            &frames,
+            &grays,
+            &[],
+            &[(0, 7)],
+            &KltConfig::default(),
+            &rules(),
+        );
+        // The covered corner's track ended before frame 7 (`chains_follow_movers_…`).
+        assert_eq!(forward[7][0], forward[0][2], "{forward:?}");
+        assert!(!forward[0].contains(&forward[7][1]), "{forward:?}");
+        assert_eq!(forward[0].len(), 3);
+        assert!(forward[1].is_empty());
     }
 
     /// With `still_target_px`, a p2l candidate whose line runs through the moving corner gets
@@ -663,6 +755,7 @@ mod tests {
                 ended: false,
                 last_member: 0,
                 fitted: false,
+                identity: 0,
             }],
             members: vec![],
         }

@@ -1540,6 +1540,71 @@
 //!     0.943 against 0.934 / 0.891; l2l 7.2 / 12.7 % against 31.6 / 23.1 %;
 //!   - seed 4: p2p 87.8 / 92.5 % against 91.5 / 88.8 %, with conAcc 0.958 / 0.921 against
 //!     0.996 / 0.971; l2l 24.3 / 35.9 % against 44.5 / 29.6 %.
+//!
+//! **Session 21: the credit fit on associations; Sorting's first learned selection.** One
+//! default changed: the built-in Sorting kernel fits each *association's* whole-demo credit
+//! ([`association`], [`skill::SORTING_ASSOCIATION_FIT`]). (This session's machine, one thread
+//! per run, two runs sharing the two cores, 400 iterations per network; `QUICK=1 --example
+//! sorting -- sorting 400`: background 11, 12 / random-target 21, 22; weights seed 0 unless
+//! said.)
+//! - *Three world and track levers first, none kept* (code not kept):
+//!   - *a slot with play* (vgs-sim: the slot 8 mm wider than the block on every side, so its
+//!     corner stays in view ≈ 10 px from the block's at the goal; a pale slot, a dark L mark,
+//!     an ink edge round every block face): the truth still ranks 32–42nd on the first
+//!     frames (T-junctions of the arm over the table's far edge win there); trained 0 % on
+//!     all four, with colour detection and tracking 0 % too, and with session 15's
+//!     configuration (no fit, 4 px closure) 0 %: the top-1 took the tray's back-right
+//!     corner with a hand point (Σ r 5.29 against the truth's 4.40).
+//!   - *a smaller overshoot* (the human's last leg overshooting by 1–2 % instead of 5–9 %):
+//!     the credit ranks were no better (truth 19–37th on frames 0–40, 105–645th on the goal
+//!     frames). Not trained.
+//!   - *T-junctions give no change* (a point whose track slides along an edge of the demo's
+//!     median background — gradient ≥ 8 grey levels per pixel, ≥ 70 % of its moving steps
+//!     within 0.35 of the edge's direction): it removed the arm-over-edge pairs from the
+//!     first frames' credit (top credit 1.31 → 0.26 at frame 0), but trained 0.3, 0 / 1.3,
+//!     0 % (colour 0 %): the top-1 took the tray's back-right corner with a block point.
+//! - *What was wrong with the fit.* In every run above (and in session 20's) the trained
+//!   top-1 earned *less* than the truth under hard selection (oracle Σ r 2.52–4.14 against
+//!   4.22–4.81) with the credit fit, and more without it. The fit pulls each frame towards
+//!   that frame's best-credited candidates, and those differ from frame to frame: arm
+//!   junctions first, the truth on the approach, a hand point onto a tray corner at the
+//!   goal. The network fits the mixture.
+//! - *The association fit* ([`association`]): every detected point gets the identity of the
+//!   chained track it lies on (a detection where a still point rested is that point seen
+//!   again), a candidate's association is its set of identities, and each candidate is
+//!   fitted to its association's credit summed over every moving transition, forward and
+//!   backward (the larger of the two passes). The trainer's credit (`--example
+//!   trainer_credit -- sorting`) then ranks the truth **1st on every frame 0–90** (credit
+//!   0.77: the L mark's inner corner with the block point nearest the labelled corner,
+//!   followed from frame 0 to 95), where each candidate's own credit ranked it 5th–49th.
+//!   On frames 100–149 the truth's tracks have ended (the block point is lost at frame 95,
+//!   the L corner is dragged 6 px by the landing block and ends at 117), and the best there
+//!   is a hand point with the tray's back-right corner (credit 0.58).
+//!   - all frames fitted: demo hits 10 per 10 frames on frames 0–90 and 0 after; test 5.3,
+//!     1.3 / 23.3, 30.7 % (seed 0) and 0.7, 0 / 1.3, 31.3 % (seed 1) on the forward pass's
+//!     identities alone, 3.3, 0.7 / 38.0, 44.7 % (seed 0) and 1.3, 1.3 / 2.7, 46.7 %
+//!     (seed 1) with the backward pass's too;
+//!   - **a frame whose best association earns less than 0.9 of the demo's best gets no fit**
+//!     ([`objective::ObjectiveConfig::association_share`]; the reward term still acts
+//!     there): seed 0 **60.0, 2.7 / 76.0, 62.7 %** (conAcc 0.827, 0.295 / 0.987, 0.967),
+//!     the demo right on frames 0–90 and 120–149; seed 1 0, 0 / 7.3, 41.3 % (the goal
+//!     frames wrong on the demo too); an earlier build of the same rule (identities only for
+//!     points seen again after their track *ended*) gave seeds 0–3 28.7 / 39.0, 0.3 / 17.7,
+//!     16.0 / 53.7 and 16.3 / 30.3 % (background / random-target means);
+//!   - the goal frames taught instead by the best association's still point with the
+//!     partners that close on it now (within 12 px): the credit then ranks the truth 1st
+//!     at frames 100, 120 and 130, but trained 1.3, 1.3 / 10.0, 25.3 % (seed 0) and 0,
+//!     0.7 / 0, 32.0 % (seed 1), the demo's goal frames wrong. Not kept;
+//!   - with colour detection and tracking: 0, 0 / 0.7, 0.7 % (its top-1 a slot corner with
+//!     the wrong block corner). With two members (`MEMBERS=2`, seed 1): 1.3, 1.3 / 6.7,
+//!     74.0 %, in 117 s of training (the budget is 120 s for all of `vgs learn`).
+//! - *Elsewhere it does not help, so it is Sorting's alone.* Insertion (built-in skill,
+//!   full protocol, seed 0): p2p background 100, 98.0, 96.7, 63.3, 99.3 % (91.5 %, as
+//!   before), random-target 100, 31.3, 7.3, 76.7, 85.3 % (60.1 % against 91.6 %); l2l
+//!   unchanged (no credit fit on lines). Rim (full protocol): the demo's top-1 wrong on
+//!   every frame, background 34.0, 18.7, 0, 4.7, 0 %: its ellipse nodes are snapped to
+//!   re-fitted ellipses and keep no identity, so [`objective::ObjectiveConfig::for_kernel`]
+//!   leaves kernels with fitted nodes out of it.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

@@ -6,11 +6,12 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, insertion = p2p as four plain + four masked networks, gated, + l2l as one + one, folding, screw, edge = p2l, rim = p2c from ellipses, one plain + one masked network, α_gcr 30) and the TOML format |
+//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, fitted to associations, insertion = p2p as four plain + four masked networks, gated, + l2l as one + one, folding, screw, edge = p2l, rim = p2c from ellipses, one plain + one masked network, α_gcr 30) and the TOML format |
 //! | [`data`] | [`FrontEnd`] and [`Demo`]: per frame and kernel the node points, patches, valid candidates and their errors `E_j`, computed once |
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
 //! | [`chain`] | chained point tracks for long transitions (shared tracks, covered points end; `RewardForm::Chained`) |
+//! | [`association`] | the credit fit's target summed over each association's whole demo (the built-in Sorting's default since session 21) |
 //! | [`objective`] | select-out statistics (`‖Ec‖`, RSW, `b̄`) and the objective `J` with RSW, GCR, closure and credit-fit switches |
 //! | [`augment`] | augmentation of training patches: a random colour transform per frame (off by default) and a per-patch rotation (±35° by default since session 5, not for segment endpoints), both measured |
 //! | [`mask`] | surface masking: each video's dominant colours (the table) set to grey in the patches, in training and at inference (for all patches an option since session 12, off by default; for masked members the default of Insertion p2p since session 14) |
@@ -159,6 +160,17 @@
 //!   demo's wood shows and 0.65–0.85 under a spotlight (`--example surface_check`). Insertion p2p on new tables: 51.5 →
 //!   **91.5 %** (new target poses 91.6 %, unchanged); Rim 28.4 → 35.9 %; Insertion l2l
 //!   23.7 → 31.6 %. Measured in the session-17 section of [`history`].
+//! * **the association fit for Sorting, the default since session 21**
+//!   ([`association`], [`objective::ObjectiveConfig::association_fit`],
+//!   [`skill::SORTING_ASSOCIATION_FIT`]): each candidate is fitted to the credit of its
+//!   *association* (its points' track identities) summed over the whole demo, and a frame
+//!   whose best association earns less than 0.9 of the demo's best is not fitted. Each
+//!   frame's own best-credited candidates differ from frame to frame (arm junctions, the
+//!   truth, a hand point onto a tray corner), and the network had fitted their mixture;
+//!   now the demo's top-1 is the truth on every frame up to the landing. Sorting (`QUICK`,
+//!   weights seed 0) 0.7–2 % → 60.0, 2.7 / 76.0, 62.7 %. On Insertion's p2p it cost new
+//!   target poses 31 points and on Rim the demo, so they keep each candidate's own credit.
+//!   Measured in the session-21 section of [`history`].
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -211,6 +223,7 @@
 #![deny(missing_docs)]
 
 pub mod adam;
+pub mod association;
 pub mod augment;
 pub mod best;
 pub mod chain;

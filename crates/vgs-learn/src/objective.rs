@@ -223,6 +223,19 @@ pub struct ObjectiveConfig {
     /// configuration it reads as false: such a file was written before the term existed.
     #[serde(default)]
     pub credit_fit: bool,
+    /// Fit each candidate to its *association's* credit over the whole demo instead of its
+    /// own over one transition ([`crate::association`], a deviation; [`RewardForm::Chained`]
+    /// with the credit fit only). Default false; a kernel may ask for it
+    /// ([`crate::skill::KernelSettings::association_fit`]), and the built-in Sorting does
+    /// ([`crate::skill::SORTING_ASSOCIATION_FIT`]: its demo's top-1 became the truth on every
+    /// frame up to the landing; on Insertion's p2p it cost new target poses 31 points,
+    /// [`crate::history`], session 21). Missing from a saved configuration it reads as false.
+    #[serde(default)]
+    pub association_fit: bool,
+    /// With [`ObjectiveConfig::association_fit`]: a frame whose best association earns less
+    /// than this share of the demo's best association's credit gets no fit. Default 0.9.
+    #[serde(default = "default_association_share")]
+    pub association_share: f64,
     /// Also fit kernels with a line role (l2l, p2l) to their credits. Default false: on
     /// Insertion l2l, whose credit does not rank its truth first, the fit lowered random-target
     /// Acc from 28.3 to 8.4 % (mean of weights seeds 0, 2, 3).
@@ -262,6 +275,8 @@ impl Default for ObjectiveConfig {
             closure_window: 5,
             closure_end_only: true,
             credit_fit: true,
+            association_fit: false,
+            association_share: default_association_share(),
             credit_fit_lines: false,
             credit_fit_weight: 1.0,
             credit_fit_temperature: 0.1,
@@ -281,6 +296,11 @@ impl Default for ObjectiveConfig {
 /// demo 60 %, random-target 51.3 / 57.3 %, background 0 / 0 % at 4 px ([`crate::history`]).
 pub const FITTED_CLOSED_PX: f64 = 4.0;
 
+/// [`ObjectiveConfig::association_share`]'s default (also for saved configurations without it).
+fn default_association_share() -> f64 {
+    0.9
+}
+
 impl ObjectiveConfig {
     /// The rules the chained tracks follow ([`crate::chain::chained_norms`]).
     pub fn track_rules(&self) -> crate::chain::TrackRules {
@@ -296,9 +316,15 @@ impl ObjectiveConfig {
     /// [`FITTED_CLOSED_PX`]; a kernel with a line role gets the credit fit only with
     /// [`ObjectiveConfig::credit_fit_lines`], and re-anchors the cover check
     /// ([`ObjectiveConfig::cover_reanchor_px`]) only with
-    /// [`ObjectiveConfig::cover_reanchor_lines`].
+    /// [`ObjectiveConfig::cover_reanchor_lines`]; a kernel with fitted nodes fits each
+    /// candidate's own credit, not its association's (on Rim, whose ellipse nodes are
+    /// snapped to re-fitted ellipses and so lose their identities, the association fit left
+    /// the demo's top-1 wrong on every frame: [`crate::history`], session 21).
     pub fn for_kernel(&self, kind: vgs_geometry::KernelKind, source: crate::skill::PointSource) -> Self {
         let mut out = self.for_source(source);
+        if source.fitted_nodes() {
+            out.association_fit = false;
+        }
         let has_line = kind.spec().has_role(vgs_geometry::kernel::Primitive::Line);
         if has_line && !self.credit_fit_lines {
             out.credit_fit = false;
@@ -310,12 +336,16 @@ impl ObjectiveConfig {
     }
 
     /// The settings one kernel of a skill trains with: [`ObjectiveConfig::for_kernel`] for its
-    /// kind and point source, and its own GCR weight where it has one
-    /// ([`crate::skill::KernelSettings::gcr_weight`]).
+    /// kind and point source, and its own GCR weight and association fit where it has them
+    /// ([`crate::skill::KernelSettings::gcr_weight`],
+    /// [`crate::skill::KernelSettings::association_fit`]).
     pub fn for_settings(&self, kernel: &crate::skill::KernelSettings) -> Self {
         let mut out = self.for_kernel(kernel.kind, kernel.source);
         if let Some(weight) = kernel.gcr_weight {
             out.alpha_gcr = weight;
+        }
+        if let Some(fit) = kernel.association_fit {
+            out.association_fit = fit;
         }
         out
     }
@@ -344,6 +374,7 @@ impl ObjectiveConfig {
             && finite_nonneg(self.still_lost_px)
             && finite_nonneg(self.cover_reanchor_px)
             && finite_nonneg(self.still_target_px)
+            && (0.0..=1.0).contains(&self.association_share)
             && finite_nonneg(self.gamma_closure)
             && finite_pos(self.closure_epsilon)
             && self.closure_window >= 1
@@ -506,6 +537,10 @@ pub struct TransitionChanges {
     /// ([`crate::motion::TrackedNorms::links`]), kept only where `|forward[j]|` is at least
     /// the transition's mean `|forward|` (an association that moves).
     pub links: Vec<(u32, u32)>,
+    /// What the credit fit is fitted to instead of `forward` / `backward` (first frame,
+    /// second frame), where set ([`ObjectiveConfig::association_fit`]): each candidate's
+    /// association's credit over the whole demo; an empty side is not fitted.
+    pub fit: Option<(Vec<f32>, Vec<f32>)>,
 }
 
 impl TransitionChanges {
@@ -538,7 +573,7 @@ impl TransitionChanges {
             .copied()
             .filter(|&(j, _)| forward.get(j as usize).is_some_and(|d| d.abs() >= mean_change && *d != 0.0))
             .collect();
-        Self { forward, backward, links }
+        Self { forward, backward, links, fit: None }
     }
 }
 
@@ -659,9 +694,16 @@ pub fn objective(
         }
         if let (true, Some(c)) = (config.credit_fit, changes.map(|c| c[i])) {
             let eta = config.credit_fit_temperature;
-            let fit = ((credit_cross_entropy(&s0.scores, &c.forward, eta)?
-                + credit_cross_entropy(&s1.scores, &c.backward, eta)?)?
-                * 0.5)?;
+            let (first, second) = c.fit.as_ref().map_or((&c.forward, &c.backward), |(f, b)| (f, b));
+            // The association fit leaves a side empty where it teaches nothing.
+            let side = |scores: &Tensor, credit: &[f32]| -> Result<Tensor> {
+                if credit.is_empty() {
+                    Ok(Tensor::new(0f32, scores.device())?)
+                } else {
+                    credit_cross_entropy(scores, credit, eta)
+                }
+            };
+            let fit = ((side(&s0.scores, first)? + side(&s1.scores, second)?)? * 0.5)?;
             log.credit_fit += f64::from(fit.to_scalar::<f32>()?);
             term = (term - (fit * config.credit_fit_weight)?)?;
         }
@@ -781,11 +823,30 @@ pub(crate) mod tests {
         // The closure tolerance still follows the source.
         let ellipses = ObjectiveConfig::default().for_kernel(KernelKind::P2c, PointSource::KeypointsEllipses);
         assert_eq!(ellipses.error_scale, ErrorScale::Log { floor_px: 1.0, closed_px: FITTED_CLOSED_PX });
+        // The association fit: off by default, and off for fitted nodes when asked for.
+        assert!(!ObjectiveConfig::default().for_kernel(KernelKind::P2p, PointSource::Keypoints).association_fit);
+        let asked = ObjectiveConfig { association_fit: true, ..ObjectiveConfig::default() };
+        assert!(asked.for_kernel(KernelKind::P2p, PointSource::Keypoints).association_fit);
+        assert!(!asked.for_kernel(KernelKind::P2c, PointSource::KeypointsEllipses).association_fit);
     }
 
-    /// The cover check re-anchors on point kernels only, unless line kernels are asked for;
-    /// the rules handed to the tracks carry both chain settings.
-    /// A kernel of a skill trains with its kind's settings and its own GCR weight, if any.
+    /// A configuration saved before the association fit existed reads without it; the share
+    /// is checked.
+    #[test]
+    fn the_association_fit_reads_as_off_from_an_older_file() {
+        let mut json = serde_json::to_value(ObjectiveConfig::default()).unwrap();
+        let map = json.as_object_mut().unwrap();
+        map.remove("association_fit");
+        map.remove("association_share");
+        let old: ObjectiveConfig = serde_json::from_value(json).unwrap();
+        assert!(!old.association_fit);
+        assert_eq!(old.association_share, 0.9);
+        assert!(ObjectiveConfig { association_share: 1.5, ..ObjectiveConfig::default() }.validate().is_err());
+        assert!(ObjectiveConfig::default().validate().is_ok());
+    }
+
+    /// A kernel of a skill trains with its kind's settings and its own GCR weight and
+    /// association fit, if any.
     #[test]
     fn kernel_settings_bring_their_gcr_weight() {
         let base = ObjectiveConfig::default();
@@ -794,10 +855,15 @@ pub(crate) mod tests {
             ObjectiveConfig { alpha_gcr: crate::skill::RIM_GCR_WEIGHT, ..base.for_kernel(rim.kind, rim.source) };
         assert_eq!(base.for_settings(rim), expected);
         let sorting = &crate::skill::Skill::builtin("sorting").unwrap().kernels[0];
-        assert_eq!(base.for_settings(sorting), base.for_kernel(sorting.kind, sorting.source));
+        let expected = ObjectiveConfig { association_fit: true, ..base.for_kernel(sorting.kind, sorting.source) };
+        assert_eq!(base.for_settings(sorting), expected);
         assert_eq!(base.for_settings(sorting).alpha_gcr, 0.1);
+        let insertion = &crate::skill::Skill::builtin("insertion").unwrap().kernels[0];
+        assert!(!base.for_settings(insertion).association_fit);
     }
 
+    /// The cover check re-anchors on point kernels only, unless line kernels are asked for;
+    /// the rules handed to the tracks carry both chain settings.
     #[test]
     fn cover_reanchoring_skips_line_kernels_by_default() {
         use crate::skill::PointSource;
@@ -843,8 +909,12 @@ pub(crate) mod tests {
         let net = small_net();
         let (a, b) = (frame([50.0, 50.0, 50.0]), frame([50.0, 50.0, 50.0]));
         let config = ObjectiveConfig { top_p: 1, ec_temperature: 1.0, ..ObjectiveConfig::default() };
-        let changes =
-            TransitionChanges { forward: vec![0.0, -0.3, 0.1], backward: vec![0.0, -0.3, 0.1], links: vec![] };
+        let changes = TransitionChanges {
+            forward: vec![0.0, -0.3, 0.1],
+            backward: vec![0.0, -0.3, 0.1],
+            links: vec![],
+            fit: None,
+        };
         let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
         let independent: f32 = reward_delta(&stats[0], &stats[1], None).unwrap().to_scalar().unwrap();
         assert!(independent.abs() < 1e-6);
@@ -882,7 +952,7 @@ pub(crate) mod tests {
         let net = small_net();
         let (a, b) = (frame([50.0, 50.0, 50.0]), frame([50.0, 50.0, 50.0]));
         let config = ObjectiveConfig { rsw: false, gcr: false, credit_fit: true, ..ObjectiveConfig::default() };
-        let c = TransitionChanges { forward: changes.to_vec(), backward: changes.to_vec(), links: vec![] };
+        let c = TransitionChanges { forward: changes.to_vec(), backward: changes.to_vec(), links: vec![], fit: None };
         let mut adam = Adam::new(net.vars(), 0.02).unwrap();
         for _ in 0..40 {
             let stats = frame_stats(&net, &[&a, &b], &config).unwrap();
@@ -965,7 +1035,7 @@ pub(crate) mod tests {
         assert!((f64::from(same) - expect).abs() < 1e-5, "{same} vs {expect}");
         let none: f32 = tracked_consistency(&stats[0], &stats[1], &[]).unwrap().to_scalar().unwrap();
         assert_eq!(none, 0.0);
-        let changes = TransitionChanges { forward: vec![0.0; 3], backward: vec![0.0; 3], links };
+        let changes = TransitionChanges { forward: vec![0.0; 3], backward: vec![0.0; 3], links, fit: None };
         let value =
             |config: &ObjectiveConfig| objective(&stats, &[(0, 1)], Some(&[&changes]), None, 10.0, config).unwrap().1;
         let off = value(&base);
@@ -983,8 +1053,12 @@ pub(crate) mod tests {
         let g0 = crate::infer::relevance(&net, &a).unwrap();
         let g1 = crate::infer::relevance(&net, &b).unwrap();
         let top = |g: &[f64]| vgs_geometry::select::top_p_indices(g, 1)[0];
-        let changes =
-            TransitionChanges { forward: vec![-0.2, 0.3, -0.5], backward: vec![0.1, -0.4, 0.6], links: vec![] };
+        let changes = TransitionChanges {
+            forward: vec![-0.2, 0.3, -0.5],
+            backward: vec![0.1, -0.4, 0.6],
+            links: vec![],
+            fit: None,
+        };
         let delta = |config: &ObjectiveConfig| {
             let stats = frame_stats(&net, &[&a, &b], config).unwrap();
             f64::from(reward_delta(&stats[0], &stats[1], Some(&changes)).unwrap().to_scalar::<f32>().unwrap())

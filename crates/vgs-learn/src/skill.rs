@@ -3,7 +3,7 @@
 //!
 //! Built in ([`Skill::builtin`]): `sorting`, `folding`, `screw` (p2p), `insertion`
 //! (p2p as an ensemble of [`INSERTION_P2P_MEMBERS`] networks and as many masked ones, gated;
-//! and l2l, one network and [`INSERTION_L2L_MASKED_MEMBERS`] masked), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated; GCR weight [`RIM_GCR_WEIGHT`]).
+//! and l2l, one network and [`INSERTION_L2L_MASKED_MEMBERS`] masked), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated; GCR weight [`RIM_GCR_WEIGHT`]); `sorting` fits associations ([`SORTING_ASSOCIATION_FIT`]).
 //! A skill file is TOML:
 //!
 //! ```toml
@@ -30,6 +30,7 @@
 //! members = 1                       # networks trained, their scores averaged (an ensemble; default 1)
 //! masked_members = 0                # more networks, on surface-masked patches, gated against them (default 0)
 //! gcr_weight = 30.0                 # this kernel's α_gcr instead of the objective's (default: the objective's)
+//! association_fit = true            # fit each association's whole-demo credit (default: the objective's)
 //! ```
 //! Omitted fields take the kind's defaults ([`KernelSettings::for_kind`]); unknown fields are
 //! errors.
@@ -122,6 +123,15 @@ pub const RIM_MASKED_MEMBERS: usize = 1;
 /// Rim's alone ([`crate::history`], session 20).
 pub const RIM_GCR_WEIGHT: f64 = 30.0;
 
+/// Whether the built-in Sorting kernel fits each association's whole-demo credit
+/// ([`KernelSettings::association_fit`], since session 21; [`crate::association`]). Over
+/// weights seeds 0–3 (`QUICK`: background 11, 12 / random-target 21, 22) Sorting's Acc rose
+/// from 0.7–2 % to 31.3 / 69.3 % (seed 0) and 0 / 24.3 % (seed 1) with this build, its demo's
+/// top-1 the truth on every frame up to the landing. On Insertion's p2p the same fit cost new
+/// target poses 31 points (91.6 → 60.1 %, new tables 91.5 % either way), and on Rim it left
+/// the demo wrong on every frame, so it is Sorting's alone ([`crate::history`], session 21).
+pub const SORTING_ASSOCIATION_FIT: bool = true;
+
 /// One kernel of a skill and its front-end settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct KernelSettings {
@@ -188,6 +198,12 @@ pub struct KernelSettings {
     /// [`crate::objective::ObjectiveConfig::gcr`]. The built-in Rim sets [`RIM_GCR_WEIGHT`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gcr_weight: Option<f64>,
+    /// Whether this kernel's credit fit is fitted to each association's whole-demo credit
+    /// ([`crate::objective::ObjectiveConfig::association_fit`]), in place of the objective's
+    /// setting; `None` (the default, what a file without the field reads): the objective's.
+    /// The built-in Sorting sets it ([`SORTING_ASSOCIATION_FIT`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub association_fit: Option<bool>,
 }
 
 impl KernelSettings {
@@ -219,6 +235,7 @@ impl KernelSettings {
             members: 1,
             masked_members: 0,
             gcr_weight: None,
+            association_fit: None,
         }
     }
 
@@ -315,7 +332,15 @@ impl Skill {
     /// One of [`BUILTIN_SKILLS`]; `None` for another name.
     pub fn builtin(name: &str) -> Option<Self> {
         Some(match name {
-            "sorting" | "folding" | "screw" => Self::single(name, KernelKind::P2p),
+            "sorting" => Self {
+                name: name.into(),
+                kernels: vec![KernelSettings {
+                    association_fit: Some(SORTING_ASSOCIATION_FIT),
+                    ..KernelSettings::for_kind(KernelKind::P2p)
+                }],
+                colour: false,
+            },
+            "folding" | "screw" => Self::single(name, KernelKind::P2p),
             "insertion" => Self {
                 name: name.into(),
                 kernels: vec![
@@ -385,6 +410,7 @@ impl Skill {
                     members: k.members.unwrap_or(d.members),
                     masked_members: k.masked_members.unwrap_or(d.masked_members),
                     gcr_weight: k.gcr_weight.or(d.gcr_weight),
+                    association_fit: k.association_fit.or(d.association_fit),
                 })
             })
             .collect::<Result<Vec<_>>>()?;
@@ -466,6 +492,7 @@ struct KernelFile {
     members: Option<usize>,
     masked_members: Option<usize>,
     gcr_weight: Option<f64>,
+    association_fit: Option<bool>,
 }
 
 /// Serialises a [`KernelKind`] by its short name.
@@ -506,6 +533,8 @@ mod tests {
         assert_eq!(rim.gcr_weight, Some(RIM_GCR_WEIGHT));
         let sorting = &Skill::builtin("sorting").unwrap().kernels[0];
         assert_eq!(sorting.gcr_weight, None, "other kernels take the objective's weight");
+        assert_eq!(sorting.association_fit, Some(SORTING_ASSOCIATION_FIT));
+        assert_eq!(rim.association_fit, None, "other kernels take the objective's setting");
         // Units: the four plain p2p members, the four masked ones, then l2l.
         let units = insertion.units();
         assert_eq!(units.len(), INSERTION_P2P_MEMBERS + INSERTION_P2P_MASKED_MEMBERS + 2);
@@ -572,6 +601,13 @@ mod tests {
             Skill::from_toml(&text.replace("members = 3\n", "members = 3\ngcr_weight = 30.0\n"), Path::new("x.toml"))
                 .unwrap();
         assert_eq!(weighted.kernels[0].gcr_weight, Some(30.0));
+        let fitted = Skill::from_toml(
+            &text.replace("members = 3\n", "members = 3\nassociation_fit = true\n"),
+            Path::new("x.toml"),
+        )
+        .unwrap();
+        assert_eq!((fitted.kernels[0].association_fit, fitted.kernels[1].association_fit), (Some(true), None));
+        assert!(!serde_json::to_string(&skill.kernels[0]).unwrap().contains("association_fit"));
         assert!(!serde_json::to_string(&skill.kernels[0]).unwrap().contains("gcr_weight"));
         // `colour` is off unless the file asks; a skill without it (an older JSON) reads false.
         assert!(!skill.colour);

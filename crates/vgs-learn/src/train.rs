@@ -711,7 +711,21 @@ fn tracked_changes(
         )));
     }
     let klt = vgs_vision::KltConfig::default();
+    let mut identities = None;
     let norms = match form {
+        RewardForm::Chained if config.association_fit && config.credit_fit => {
+            let (norms, ids) = crate::chain::chained_norms_and_identities(
+                kind,
+                frames,
+                &demo.grays,
+                &demo.opponent,
+                pairs,
+                &klt,
+                &config.track_rules(),
+            );
+            identities = Some(ids);
+            norms
+        }
         RewardForm::Chained => crate::chain::chained_norms_on(
             kind,
             frames,
@@ -723,11 +737,25 @@ fn tracked_changes(
         ),
         _ => crate::motion::tracked_norms_on(kind, frames, &demo.grays, &demo.opponent, pairs, &klt),
     };
-    Ok(pairs
+    let mut changes: Vec<TransitionChanges> = pairs
         .iter()
         .zip(&norms)
         .map(|(&(a, b), tracked)| TransitionChanges::new(frames[a], frames[b], tracked, config.error_scale))
-        .collect())
+        .collect();
+    if let Some(ids) = identities {
+        // The same transitions the trainer keeps (`TrainConfig::skip_still`) carry the credit.
+        let moving = moving_transitions(&changes);
+        crate::association::fit_associations(
+            &mut changes,
+            pairs,
+            frames,
+            kind,
+            &ids,
+            &moving,
+            config.association_share,
+        );
+    }
+    Ok(changes)
 }
 
 /// Indices of the transitions with motion (see [`TrainConfig::skip_still`]).
@@ -813,9 +841,10 @@ mod tests {
 
     #[test]
     fn still_transitions_are_dropped() {
-        let moving = TransitionChanges { forward: vec![-0.2, 0.1], backward: vec![-0.1, 0.0], links: vec![] };
-        let still = TransitionChanges { forward: vec![0.001, 0.0], backward: vec![0.0, 0.0], links: vec![] };
-        let none = TransitionChanges { forward: vec![0.0, 0.0], backward: vec![0.0, 0.0], links: vec![] };
+        let moving =
+            TransitionChanges { forward: vec![-0.2, 0.1], backward: vec![-0.1, 0.0], links: vec![], fit: None };
+        let still = TransitionChanges { forward: vec![0.001, 0.0], backward: vec![0.0, 0.0], links: vec![], fit: None };
+        let none = TransitionChanges { forward: vec![0.0, 0.0], backward: vec![0.0, 0.0], links: vec![], fit: None };
         let changes = vec![moving.clone(), still, moving.clone(), none, moving];
         assert_eq!(moving_transitions(&changes), vec![0, 2, 4]);
         assert!(moving_transitions(&[]).is_empty());

@@ -1,0 +1,182 @@
+//! Association credit: the credit fit's target summed over each association's whole demo
+//! ([`crate::objective::ObjectiveConfig::association_fit`], a deviation, on by default since
+//! session 21).
+//!
+//! **Why.** The credit fit ([`crate::objective::credit_cross_entropy`]) pulls each frame's
+//! scores towards that frame's best-credited candidates, credited over one chained
+//! transition. Frame by frame the winners differ: on Sorting's first frames, pairs of
+//! T-junctions where the arm crosses the table's far edge; on its approach, the truth; at its
+//! goal, a hand point onto a tray corner ([`crate::history`], sessions 13–20). The network
+//! learns the mixture and selects none of them on new videos (Sorting 0.7–2 %). But the
+//! demonstrator closes *one* association over the whole demo.
+//!
+//! **What.** Every detected point has an identity: the chained track it lies on
+//! ([`crate::chain::chained_norms_and_identities`], per pass, forward and backward), where a
+//! detection at the spot a still point rested (covered or dragged off since) is that point
+//! seen again. An *association* is a candidate's set of point identities; the same set on two
+//! frames is the same association. Its credit is the sum of the chained changes of all its
+//! candidates over all moving transitions, forward and backward, divided by the number of
+//! sides summed (two per transition), so it is on the scale of one transition's change. A
+//! candidate's fitted credit is the larger of its association's on the two passes.
+//!
+//! **Frames that teach nothing.** On a frame where no candidate's association earns at least
+//! [`crate::objective::ObjectiveConfig::association_share`] of the demo's best association's
+//! credit, the fit is left out (an empty side of [`crate::objective::TransitionChanges::fit`]):
+//! there the demo's best association is not on the frame — on Sorting its tracks end as the
+//! block lands — and the next best is a rival that lives long (the hand onto a tray corner).
+//! The reward term still acts on those frames.
+//!
+//! **Measured** (Sorting, `QUICK=1 --example sorting -- sorting 400`, background 11, 12 /
+//! random-target 21, 22; weights seeds 0–3): the demo's top-1 is the truth on every frame up
+//! to the landing (frames 0–95, every seed; before, 0 %), and with the share the goal frames
+//! too on seeds 0, 2 and 3. Numbers in [`crate::history`], session 21.
+
+use std::collections::HashMap;
+
+use vgs_geometry::KernelKind;
+
+use crate::data::KernelFrame;
+use crate::objective::TransitionChanges;
+
+/// Sets every transition's [`TransitionChanges::fit`] from its candidates' associations'
+/// credits (module docs). `identities[pass][t][i]`: the identity of frame `t`'s point `i` on
+/// the forward (0) and backward (1) pass; `moving`: the transitions the credit sums over;
+/// `share`: [`crate::objective::ObjectiveConfig::association_share`].
+pub fn fit_associations(
+    changes: &mut [TransitionChanges],
+    pairs: &[(usize, usize)],
+    frames: &[&KernelFrame],
+    kind: KernelKind,
+    identities: &[Vec<Vec<u64>>; 2],
+    moving: &[usize],
+    share: f64,
+) {
+    let k = kind.spec().node_count();
+    // Per pass, frame and candidate: the sorted identities of its points.
+    let keys: Vec<Vec<Vec<Vec<u64>>>> = identities
+        .iter()
+        .map(|pass| {
+            frames
+                .iter()
+                .enumerate()
+                .map(|(t, frame)| {
+                    frame
+                        .candidates
+                        .chunks_exact(k)
+                        .map(|candidate| {
+                            let mut key: Vec<u64> = candidate
+                                .iter()
+                                .map(|&i| pass.get(t).and_then(|ids| ids.get(i as usize)).copied().unwrap_or(u64::MAX))
+                                .collect();
+                            key.sort_unstable();
+                            key
+                        })
+                        .collect()
+                })
+                .collect()
+        })
+        .collect();
+    let sides = (2 * moving.len()).max(1) as f64;
+    let totals: Vec<HashMap<&[u64], f64>> = keys
+        .iter()
+        .map(|pass| {
+            let mut total: HashMap<&[u64], f64> = HashMap::new();
+            for &i in moving {
+                let (Some(&(a, b)), Some(c)) = (pairs.get(i), changes.get(i)) else { continue };
+                for (side, t) in [(&c.forward, a), (&c.backward, b)] {
+                    for (key, &d) in pass.get(t).into_iter().flatten().zip(side) {
+                        *total.entry(key.as_slice()).or_insert(0.0) += f64::from(d) / sides;
+                    }
+                }
+            }
+            total
+        })
+        .collect();
+    // Changes are negative for closing: the best association has the smallest total.
+    let best = totals.iter().flat_map(|t| t.values().copied()).fold(0.0f64, f64::min);
+    let credit_on = |t: usize, len: usize| -> Vec<f32> {
+        let credit: Vec<f32> = (0..len)
+            .map(|j| {
+                let on = |pass: usize| {
+                    keys[pass].get(t).and_then(|f| f.get(j)).and_then(|key| totals[pass].get(key.as_slice()))
+                };
+                on(0).into_iter().chain(on(1)).copied().fold(0.0f64, f64::min) as f32
+            })
+            .collect();
+        let best_here = credit.iter().copied().fold(0.0f32, f32::min);
+        if best < 0.0 && f64::from(best_here) <= share * best {
+            credit
+        } else {
+            vec![]
+        }
+    };
+    for (c, &(a, b)) in changes.iter_mut().zip(pairs) {
+        c.fit = Some((credit_on(a, c.forward.len()), credit_on(b, c.backward.len())));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use vgs_geometry::Point2;
+
+    /// A p2p frame of three points, candidates (0, 1), (0, 2), (1, 2).
+    fn frame() -> KernelFrame {
+        KernelFrame {
+            points: (0..3).map(|i| Point2::new(10.0 * f64::from(i), 0.0)).collect(),
+            candidates: vec![0, 1, 0, 2, 1, 2],
+            norms: vec![10.0, 20.0, 10.0],
+            ..KernelFrame::default()
+        }
+    }
+
+    #[test]
+    fn an_association_is_credited_with_its_whole_demo_and_weak_frames_teach_nothing() {
+        // Three frames of three points (candidates (0,1), (0,2), (1,2)); transitions (0,1)
+        // and (1,2). Points 0 and 1 keep their identities 7 and 8 throughout; point 2 is a
+        // new point (identity 20 + t) on every frame.
+        let frames = [frame(), frame(), frame()];
+        let refs: Vec<&KernelFrame> = frames.iter().collect();
+        let ids: Vec<Vec<u64>> = (0..3).map(|t| vec![7, 8, 20 + t as u64]).collect();
+        let identities = [ids.clone(), ids];
+        let pairs = [(0, 1), (1, 2)];
+        // Candidate (0,1) closes a little on every side; (0,2) closes much, once.
+        let mut changes = vec![
+            TransitionChanges {
+                forward: vec![-0.2, -1.0, 0.0],
+                backward: vec![-0.2, 0.0, 0.0],
+                links: vec![],
+                fit: None,
+            },
+            TransitionChanges {
+                forward: vec![-0.2, 0.0, 0.0],
+                backward: vec![-0.2, 0.0, 0.0],
+                links: vec![],
+                fit: None,
+            },
+        ];
+        fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &identities, &[0, 1], 0.9);
+        let (forward, backward) = changes[0].fit.clone().unwrap();
+        // (7, 8): four sides of −0.2 over four sides; (7, 20): −1.0 over four.
+        assert!((forward[0] + 0.2).abs() < 1e-6 && (forward[1] + 0.25).abs() < 1e-6, "{forward:?}");
+        assert_eq!(forward[2], 0.0);
+        // Frame 1's best is (7, 8) at −0.2, below 0.9 of the demo's best (−0.25): no fit.
+        assert!(backward.is_empty(), "{backward:?}");
+        // With a lower share every frame is fitted.
+        fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &identities, &[0, 1], 0.5);
+        let (_, backward) = changes[0].fit.clone().unwrap();
+        assert!((backward[0] + 0.2).abs() < 1e-6, "{backward:?}");
+    }
+
+    #[test]
+    fn a_demo_without_closing_credit_fits_nothing() {
+        let frames = [frame(), frame()];
+        let refs: Vec<&KernelFrame> = frames.iter().collect();
+        let ids: Vec<Vec<u64>> = (0..2).map(|_| vec![1, 2, 3]).collect();
+        let mut changes =
+            vec![TransitionChanges { forward: vec![0.3, 0.0, 0.1], backward: vec![0.0; 3], links: vec![], fit: None }];
+        fit_associations(&mut changes, &[(0, 1)], &refs, KernelKind::P2p, &[ids.clone(), ids], &[0], 0.9);
+        let (forward, backward) = changes[0].fit.clone().unwrap();
+        assert!(forward.is_empty() && backward.is_empty());
+    }
+}
