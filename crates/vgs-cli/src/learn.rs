@@ -75,7 +75,7 @@ pub struct LearnArgs {
     /// Networks trained per kernel on surface-masked patches, gated against the plain
     /// members at inference (masked member j is plain member j on the masked patches; 0:
     /// none). Default: the skill's (`masked_members` in a skill TOML; built-ins: 4 for
-    /// Insertion's p2p, 0 otherwise).
+    /// Insertion's p2p, 1 for Insertion's l2l, Sorting and Rim, 0 otherwise).
     #[arg(long)]
     pub(crate) masked_members: Option<usize>,
 }

@@ -60,10 +60,23 @@ enum Command {
 /// to the bit.
 const CANDLE_SPIN_LIMIT: &str = "1000";
 
+/// The worker count of candle's CPU barrier pool, set unless the user's environment sets it
+/// (`CANDLE_NUM_THREADS`; 1 = the pool's ops run inline on the calling thread).
+///
+/// Why: the trainer takes a batch's two transitions on two threads (vgs-learn's
+/// `train`), and candle's one process-wide barrier pool serves one caller at a time, so the
+/// two would queue for it. With the ops inline on each thread `vgs learn` on the Sorting demo
+/// takes 34.6 s instead of 66.7 s (one run each, nothing else running, the same weights file;
+/// BENCHMARKS.md, session 21). Inference runs on vgs-model's fused network, not on candle.
+const CANDLE_THREADS: &str = "1";
+
 fn main() -> ExitCode {
     // Before any candle op creates the pool, and while this process has one thread.
     if std::env::var_os("CANDLE_BARRIER_POOL_SPIN_LIMIT").is_none() {
         std::env::set_var("CANDLE_BARRIER_POOL_SPIN_LIMIT", CANDLE_SPIN_LIMIT);
+    }
+    if std::env::var_os("CANDLE_NUM_THREADS").is_none() {
+        std::env::set_var("CANDLE_NUM_THREADS", CANDLE_THREADS);
     }
     let cli = Cli::parse();
     let result = match cli.command {

@@ -136,7 +136,9 @@ fn learn_then_infer_write_a_model_and_per_frame_errors() {
     let plain = dir.path().join("plain");
     let pm = plain.to_str().unwrap();
     let args = ["learn", d, "--skill", "sorting", "--out", pm, "--iterations", "2", "--no-credit-fit"];
-    let res = vgs(&[&args[..], &["--plain-patches", "--no-cover-reanchor", "--colour", "--colour-tracking"]].concat());
+    // (`--masked-members 0`: the built-in Sorting's masked network left out, so one half.)
+    let switches = ["--plain-patches", "--no-cover-reanchor", "--colour", "--colour-tracking", "--masked-members", "0"];
+    let res = vgs(&[&args[..], &switches[..]].concat());
     assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
     let meta: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(plain.with_extension("json")).unwrap()).unwrap();
@@ -145,6 +147,9 @@ fn learn_then_infer_write_a_model_and_per_frame_errors() {
     assert_eq!(meta["front_end"]["colour_tracking"], true);
     assert_eq!(meta["training"]["objective"]["credit_fit"], false);
     assert_eq!(meta["training"]["objective"]["cover_reanchor_px"], 0.0);
+    assert_eq!(meta["kernels"][0]["settings"]["masked_members"].as_u64(), Some(0));
+    // The built-in Sorting kernel keeps its association fit in the model file.
+    assert_eq!(meta["kernels"][0]["settings"]["association_fit"], true);
     let res = vgs(&["infer", pm, d, "--out", dir.path().join("plain_out").to_str().unwrap()]);
     assert!(res.status.success(), "{}", String::from_utf8_lossy(&res.stderr));
 

@@ -1,6 +1,6 @@
 //! Association credit: the credit fit's target summed over each association's whole demo
-//! ([`crate::objective::ObjectiveConfig::association_fit`], a deviation, on by default since
-//! session 21).
+//! ([`crate::objective::ObjectiveConfig::association_fit`], a deviation; the built-in Sorting
+//! kernel's default since session 21).
 //!
 //! **Why.** The credit fit ([`crate::objective::credit_cross_entropy`]) pulls each frame's
 //! scores towards that frame's best-credited candidates, credited over one chained
@@ -28,8 +28,12 @@
 //!
 //! **Measured** (Sorting, `QUICK=1 --example sorting -- sorting 400`, background 11, 12 /
 //! random-target 21, 22; weights seeds 0–3): the demo's top-1 is the truth on every frame up
-//! to the landing (frames 0–95, every seed; before, 0 %), and with the share the goal frames
-//! too on seeds 0, 2 and 3. Numbers in [`crate::history`], session 21.
+//! to the landing (frames 0–95, every seed; before, on none), and with the share the goal
+//! frames too on seeds 0, 2 and 3. Acc over the four seeds 17.3 / 48.3 % (before 0.7–2 %);
+//! with the built-in skill's masked member as well, the full protocol gives 39.6 / 59.6 %
+//! (seed 0). On Insertion's p2p it cost new target poses 31 points and on Rim the whole demo,
+//! so only the built-in Sorting asks for it ([`crate::skill::SORTING_ASSOCIATION_FIT`]).
+//! Numbers in [`crate::history`], session 21.
 
 use std::collections::HashMap;
 

@@ -62,6 +62,11 @@
 //! whose rim edges are ≈ 6 px apart), and a near-circle's points, placed by its ill-defined
 //! major axis, may turn along the curve and end their tracks.
 //!
+//! **Points have identities** ([`chained_norms_and_identities`], for [`crate::association`]):
+//! the track a detection lies on, except that a detection starting a new track where a still
+//! point rested is that point again — a slot corner the landing block covered and uncovered,
+//! an L mark's corner whose track the block dragged off.
+//!
 //! **Tracks are shared.** Following every frame's detections separately over `H` frames costs
 //! `n·H` KLT steps. Instead one forward and one backward pass each keep a set of live tracks:
 //! every frame, the live tracks are followed one step ([`crate::motion::follow`]: the
@@ -124,9 +129,10 @@ struct Track {
     /// A node of a fitted feature (a point on a detected ellipse): snapped to the next frame's
     /// detections (module docs).
     fitted: bool,
-    /// Which point it follows, for association keys: its own index, or that of a still
-    /// track that ended (covered) where this one started — the same piece of the scene,
-    /// seen again.
+    /// Which point of the scene it follows ([`point_identities`]): its own index, or the
+    /// identity of a still track whose resting place it started at (within
+    /// [`JOIN_RADIUS_PX`]) — that point seen again after something covered it or dragged
+    /// its track off.
     identity: usize,
 }
 

@@ -1541,9 +1541,11 @@
 //!   - seed 4: p2p 87.8 / 92.5 % against 91.5 / 88.8 %, with conAcc 0.958 / 0.921 against
 //!     0.996 / 0.971; l2l 24.3 / 35.9 % against 44.5 / 29.6 %.
 //!
-//! **Session 21: the credit fit on associations; Sorting's first learned selection.** One
-//! default changed: the built-in Sorting kernel fits each *association's* whole-demo credit
-//! ([`association`], [`skill::SORTING_ASSOCIATION_FIT`]). (This session's machine, one thread
+//! **Session 21: the credit fit on associations; Sorting's first learned selection; a
+//! batch on two threads.** Three defaults changed: the built-in Sorting kernel fits each
+//! *association's* whole-demo credit ([`association`], [`skill::SORTING_ASSOCIATION_FIT`])
+//! and has a masked member ([`skill::SORTING_MASKED_MEMBERS`]), and the trainer takes a
+//! batch's transitions on their own threads. (This session's machine, one thread
 //! per run, two runs sharing the two cores, 400 iterations per network; `QUICK=1 --example
 //! sorting -- sorting 400`: background 11, 12 / random-target 21, 22; weights seed 0 unless
 //! said.)
@@ -1604,7 +1606,42 @@
 //!   unchanged (no credit fit on lines). Rim (full protocol): the demo's top-1 wrong on
 //!   every frame, background 34.0, 18.7, 0, 4.7, 0 %: its ellipse nodes are snapped to
 //!   re-fitted ellipses and keep no identity, so [`objective::ObjectiveConfig::for_kernel`]
-//!   leaves kernels with fitted nodes out of it.
+//!   leaves kernels with fitted nodes out of it. Edge (`FITLINES=1`, the credit fit on its
+//!   p2l kernel too, with associations): 2.7, 0 / 0, 7.3 %, the demo wrong throughout.
+//!   Insertion's l2l alone (`KERNEL=1 FITLINES=1`, one network and one masked): 55.3, 56.0
+//!   / 16.7, 89.3 % (seed 0) against 70.0, 12.0 / 7.3, 90.7 % without (41.0 / 49.0
+//!   against 55.7 / 53.0 %), and 32.7, 30.0 / 6.0, 84.0 % on seed 1 (its baseline not
+//!   run): not made a default.
+//! - *Also tried on Sorting's landing frames, not kept:* leaving out of training the
+//!   transitions the association fit teaches on neither side (seed 1: the landing frames
+//!   stay wrong, background 11 0 %; seed 2: 2.0, 3.3 % on the new tables).
+//! - **One masked member for Sorting** ([`skill::SORTING_MASKED_MEMBERS`], the session-14
+//!   gate and the session-17 surface check, as Insertion's): with the association fit,
+//!   `QUICK` 80.7, 33.3 / 76.0, 64.0 % (seed 0) and 83.3, 76.7 / 20.0, 66.0 % (seed 1),
+//!   against 60.0, 2.7 / 76.0, 62.7 % and 0, 0 / 7.3, 41.3 % with one network; both at
+//!   300 iterations 50.0, 46.0 / 69.3, 51.3 % (seed 0). Its cost was the budget: `vgs
+//!   learn` took 113.5 and 116.0 s for the two networks. So:
+//! - **A batch's two transitions now train on two threads** ([`train`](mod@train)): `J` is
+//!   a mean of per-transition terms, each transition's gradient is taken on its own thread
+//!   with its own single-thread pool, and the two are averaged in order (equal to the joint
+//!   graph's within 10⁻⁴ relative, `a_batch_split_over_threads_matches_the_joint_graph`;
+//!   resuming still gives the uninterrupted run's weights). Candle's CPU barrier pool serves
+//!   one caller at a time, so `vgs` sets `CANDLE_NUM_THREADS=1`: `vgs learn` on the Sorting
+//!   demo 64.6 → **35.4 s** for one network, **72.0 s** for the built-in two (BENCHMARKS.md,
+//!   session 21), the weights the same with any thread setting.
+//! - **Sorting with both defaults** (association fit, one plain and one masked network;
+//!   the full protocol, weights seed 0): new tables 53.3, 37.3, 12.7, 65.3, 29.3 %
+//!   (**39.6 %**, conAcc 0.819), new target poses 75.3, 54.0, 75.3, 82.0, 11.3 % (**59.6 %**,
+//!   conAcc 0.915); robot random-target 9.3, 38.0 %, camera 1.3, 12.7 %, occlusion 0, 2.0 %.
+//!   At the start of the session: 0.7–2 % on the human videos, 0–1.3 % on the robot's.
+//!   Weights seed 1: new tables 86.0, 74.0, 50.7, 74.7, 10.7 % (**59.2 %**, conAcc 0.757),
+//!   new target poses 40.7, 58.7, 83.3, 81.3, 51.3 % (**63.1 %**, conAcc 0.725); robot
+//!   random-target 6.0, 72.0 %, camera 0.7, 30.0 %, occlusion 0, 0.7 %.
+//! - *Insertion with the two threads* (built-in skill, full protocol, seed 0; the gradients
+//!   summed in another order train other weights): p2p new tables 98.7, 96.7, 98.7, 65.3,
+//!   97.3 % (91.3 %, before 91.5 %), new target poses 100, 98.7, 85.3, 94.7, 100 %
+//!   (**95.7 %**, before 91.6 %); l2l 67.3, 16.7, 64.0, 0, 0 % (29.6 %) and 8.0, 91.3, 3.3,
+//!   59.3, 0 % (32.4 %), before 31.6 / 23.1 %.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

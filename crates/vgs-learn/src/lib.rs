@@ -6,7 +6,7 @@
 //!
 //! | module | what it holds |
 //! |---|---|
-//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, fitted to associations, insertion = p2p as four plain + four masked networks, gated, + l2l as one + one, folding, screw, edge = p2l, rim = p2c from ellipses, one plain + one masked network, α_gcr 30) and the TOML format |
+//! | [`skill`] | [`Skill`]: named kernel lists, the built-ins (sorting, fitted to associations, one plain + one masked network, insertion = p2p as four plain + four masked networks, gated, + l2l as one + one, folding, screw, edge = p2l, rim = p2c from ellipses, one plain + one masked network, α_gcr 30) and the TOML format |
 //! | [`data`] | [`FrontEnd`] and [`Demo`]: per frame and kernel the node points, patches, valid candidates and their errors `E_j`, computed once |
 //! | [`inmaxent`] | the InMaxEnt likelihood: closed form (§4.2 table as a test) and the seeded Monte-Carlo estimator |
 //! | [`motion`] | tracked error changes: each candidate's own error across a transition, by KLT (training only) |
@@ -168,9 +168,11 @@
 //!   frame's own best-credited candidates differ from frame to frame (arm junctions, the
 //!   truth, a hand point onto a tray corner), and the network had fitted their mixture;
 //!   now the demo's top-1 is the truth on every frame up to the landing. Sorting (`QUICK`,
-//!   weights seed 0) 0.7–2 % → 60.0, 2.7 / 76.0, 62.7 %. On Insertion's p2p it cost new
-//!   target poses 31 points and on Rim the demo, so they keep each candidate's own credit.
-//!   Measured in the session-21 section of [`history`].
+//!   weights seed 0) 0.7–2 % → 60.0, 2.7 / 76.0, 62.7 %; with **one masked member as well**
+//!   ([`skill::SORTING_MASKED_MEMBERS`], gated as Insertion's) the full protocol gives 39.6 %
+//!   on new tables and 59.6 % on new target poses. On Insertion's p2p the association fit
+//!   cost new target poses 31 points and on Rim the demo, so they keep each candidate's own
+//!   credit. Measured in the session-21 section of [`history`].
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -187,33 +189,34 @@
 //! | inference, textured 640×480 frame with N = 60 (1,770 pairs): front end 5.7 ms + network 4.6 ms | **9.0 ms (111 fps)** (candle: 25.0 ms) |
 //! | the same, Insertion p2p's four plain + four masked members, gated | 34.6 ms (29 fps) |
 //! | inference, textured frame with N = 200 (19,900 pairs) | 43.1 ms (candle: 153 ms) |
-//! | `vgs learn` on the Sorting demo (150 frames, 400 iterations; wall) | 60.3 s (72 s user) |
+//! | `vgs learn` on the Sorting demo (150 frames, 400 iterations; wall) | 60.3 s (72 s user); session 21, a batch's transitions on two threads: 35.4 s for one network, **72.0 s** for the built-in skill's two (one plain, one masked) |
 //!
 //! [`Inference`] runs CPU networks on `vgs_model::FusedNet` (a plain-Rust forward pass over a
 //! snapshot of the weights, same scores as candle to ≈ 1e-6), so the ≥ 60 fps target at N = 60
 //! holds with a ≈ 1.8× margin (111 fps; the network alone is ≈ 4× faster than candle's, 4.6
 //! against 18.3 ms: per-op allocation and dispatch dominate there, DESIGN.md §5). Training
-//! runs on candle. `vgs learn` on the Sorting demo (chained reward, trainable convolutions,
-//! the tracks' precompute included) takes 60.3 s, inside the 120 s budget; the same weights
-//! file as sessions 16 and 17 (SHA-256 `5fa624f3…`). Session 5's table (training step
+//! runs on candle, a batch's two transitions on two threads (since session 21, [`train`](mod@train)).
+//! `vgs learn` on the Sorting demo (chained reward, trainable convolutions, the tracks'
+//! precompute included) takes 72.0 s for the built-in skill's plain and masked networks
+//! (35.4 s for one; session 19: 60.3 s for one), inside the 120 s budget. Session 5's table (training step
 //! ≈ 127 ms, 128 fps at N = 60 on a loaded machine) and the sessions between are in
 //! BENCHMARKS.md.
 //!
 //!
-//! ## Where issue 4 stands (session 20)
+//! ## Where issue 4 stands (session 21)
 //!
 //! Of issue 4's accuracy bars only Insertion p2p's is met, and on new target poses for
-//! weights seed 0 only. The accuracy figures below come from `--example sorting`, which
+//! weights seed 0 only. Sorting moved from 0.7–2 % to 40 / 60 % (session 21). The accuracy figures below come from `--example sorting`, which
 //! calls the same [`train()`] and [`Inference`] as `vgs learn` and `vgs infer`; [`history`]
 //! has how each was measured and every lever tried since session 1 (kept or not, with its
 //! numbers).
 //!
 //! | bar | now | where it fails |
 //! |---|---|---|
-//! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | defaults 0.7–2 %; colour detection and tracking 26.0, 1.3 / 27.3, 22.0 % (background 11, 12 / random-target 21, 22; weights seed 0 only) | the true corner pair ends the demo 10–13 px apart (the slot corner lies under the block, the block's own corner is not detected), rival pairs 6–26 px: the demo's error does not single it out; track rules that follow the truth to the end rank it 1st–3rd, in near ties, and train no better (session 20) |
-//! | Sorting robot Acc ≥ 90 % | 0–1.3 % | as above |
-//! | Insertion p2p ≥ 90 % | 91.5 % new tables, 91.6 % new target poses (weights seed 0); seeds 4, 8: 88.8, 87.7 % on new target poses | new tables on seeds 0, 4, 8 (91.5, 91.5, 91.7 %); new target poses on seed 0 only (mean over the three 89.4 %: video 23, a cap whose opening shows as a dark hole) |
-//! | Insertion l2l ≥ 90 % | 23–54 % | the pen's arc crosses the cap's line of sight, so the demo's l2l error dips and rises before it closes |
+//! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | full protocol, weights seed 0: new tables 53.3, 37.3, 12.7, 65.3, 29.3 % (39.6 %, conAcc 0.819), new target poses 75.3, 54.0, 75.3, 82.0, 11.3 % (59.6 %, conAcc 0.915); seed 1: 59.2 / 63.1 % (conAcc 0.757 / 0.725) (session 21: the association fit and a masked member; before 0.7–2 %) | the demo's landing frames (100–120, the overshoot) are wrong, where the truth's tracks have ended; single videos fail (10.7–12.7 %) |
+//! | Sorting robot Acc ≥ 90 % | seeds 0 / 1: random-target 23.7 / 39.0 %, camera 7.0 / 15.3 %, occlusion 1.0 / 0.3 % | as above, and the robot's arm is not the demo's |
+//! | Insertion p2p ≥ 90 % | 91.3 % new tables, 95.7 % new target poses (weights seed 0, session 21's two-thread trainer; before 91.5 / 91.6 %); seeds 4, 8 (session 20's build): 88.8, 87.7 % on new target poses | met on seed 0; seeds 4 and 8 not re-measured with this build (their new target poses were below the bar: video 23, a cap whose opening shows as a dark hole) |
+//! | Insertion l2l ≥ 90 % | 23–54 % (session 21, seed 0: 29.6 / 32.4 %) | the pen's arc crosses the cap's line of sight, so the demo's l2l error dips and rises before it closes |
 //! | Edge p2l ≥ 80 % | 0–15 % on one video in four | the stylus tip reaches the edge's line of sight halfway and slides along it |
 //! | Rim p2c ≥ 80 % | 32–59 % (full protocol; α_gcr 30, weights seeds 0, 1, 2: 36.0 / 55.2, 37.2 / 58.4, 33.3 / 55.1 %) | right up to the contact, wrong after: the tip's track ends there, and stylus points above the tip lie on the rim's image ellipse too |
 //! | RSW off: residual mass far larger | in the paper's top-p select-out only: three of eight networks without RSW leave 56–85 % outside the top-10, with it all ≤ 5.4 % (Insertion p2p, session 18); by default 31.8 % with RSW off against 32.0 % on, on the demo | the default charges every candidate ([`objective::EcForm::All`]) and the credit fit spreads the mass; that top-p form does not learn (demo Acc 0–11 %) |

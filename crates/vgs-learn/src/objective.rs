@@ -652,6 +652,48 @@ pub struct BatchLog {
     pub objective: f64,
 }
 
+impl BatchLog {
+    /// Adds `other`'s values to these (for averaging the logs of a batch's parts).
+    pub fn add(&mut self, other: &BatchLog) {
+        for (a, b) in self.values_mut().into_iter().zip(other.values()) {
+            *a += b;
+        }
+    }
+
+    /// Multiplies every value by `factor`.
+    pub fn scale(&mut self, factor: f64) {
+        for a in self.values_mut() {
+            *a *= factor;
+        }
+    }
+
+    fn values(&self) -> [f64; 8] {
+        [
+            self.log_likelihood,
+            self.reward,
+            self.rsw,
+            self.gcr,
+            self.consistency,
+            self.closure_ratio,
+            self.credit_fit,
+            self.objective,
+        ]
+    }
+
+    fn values_mut(&mut self) -> [&mut f64; 8] {
+        [
+            &mut self.log_likelihood,
+            &mut self.reward,
+            &mut self.rsw,
+            &mut self.gcr,
+            &mut self.consistency,
+            &mut self.closure_ratio,
+            &mut self.credit_fit,
+            &mut self.objective,
+        ]
+    }
+}
+
 /// `J` for `transitions` (pairs of indices into `stats`; with `changes`, one per transition,
 /// the reward is [`RewardForm::Tracked`]'s) and, when the closure term is on, the
 /// `(start, end)` frames `closure` (indices into `stats`). Returns the tensor to maximise and
@@ -760,7 +802,7 @@ pub(crate) mod tests {
     use vgs_geometry::{ErrorVec, KernelKind, Point2};
     use vgs_model::ModelConfig;
 
-    fn frame(norms: [f32; 3]) -> KernelFrame {
+    pub(crate) fn frame(norms: [f32; 3]) -> KernelFrame {
         let patches: Vec<f32> = (0..3 * 3 * 8 * 8).map(|i| ((i * 37 % 101) as f32 / 50.0) - 1.0).collect();
         KernelFrame {
             points: vec![Point2::new(0.0, 0.0), Point2::new(10.0, 0.0), Point2::new(0.0, 10.0)],

@@ -3,7 +3,7 @@
 //!
 //! Built in ([`Skill::builtin`]): `sorting`, `folding`, `screw` (p2p), `insertion`
 //! (p2p as an ensemble of [`INSERTION_P2P_MEMBERS`] networks and as many masked ones, gated;
-//! and l2l, one network and [`INSERTION_L2L_MASKED_MEMBERS`] masked), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated; GCR weight [`RIM_GCR_WEIGHT`]); `sorting` fits associations ([`SORTING_ASSOCIATION_FIT`]).
+//! and l2l, one network and [`INSERTION_L2L_MASKED_MEMBERS`] masked), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated; GCR weight [`RIM_GCR_WEIGHT`]); `sorting` fits associations ([`SORTING_ASSOCIATION_FIT`]; one network and [`SORTING_MASKED_MEMBERS`] masked, gated).
 //! A skill file is TOML:
 //!
 //! ```toml
@@ -131,6 +131,16 @@ pub const RIM_GCR_WEIGHT: f64 = 30.0;
 /// target poses 31 points (91.6 → 60.1 %, new tables 91.5 % either way), and on Rim it left
 /// the demo wrong on every frame, so it is Sorting's alone ([`crate::history`], session 21).
 pub const SORTING_ASSOCIATION_FIT: bool = true;
+
+/// Masked members of the built-in Sorting kernel ([`KernelSettings::masked_members`], since
+/// session 21: one plain network and one masked, gated, with the surface check handing a new
+/// table to the masked one). With the association fit, on `QUICK` (background 11, 12 /
+/// random-target 21, 22) it raised new tables from 31.3 to 57.0 % (weights seed 0) and from
+/// 0 to 80.0 % (seed 1), new target poses 69.3 → 70.0 % and 24.3 → 43.0 %; on the full
+/// protocol (seed 0) 39.6 % on new tables against 14.0 %, 59.6 % on new target poses
+/// against 47.2 %. `vgs learn` on the Sorting demo takes 72 s with it (35 s without; the
+/// budget is 120 s) since the trainer runs a batch's transitions on two threads.
+pub const SORTING_MASKED_MEMBERS: usize = 1;
 
 /// One kernel of a skill and its front-end settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -336,6 +346,7 @@ impl Skill {
                 name: name.into(),
                 kernels: vec![KernelSettings {
                     association_fit: Some(SORTING_ASSOCIATION_FIT),
+                    masked_members: SORTING_MASKED_MEMBERS,
                     ..KernelSettings::for_kind(KernelKind::P2p)
                 }],
                 colour: false,
@@ -527,13 +538,15 @@ mod tests {
         let insertion = Skill::builtin("insertion").unwrap();
         let masked: Vec<_> = insertion.kernels.iter().map(|k| k.masked_members).collect();
         assert_eq!(masked, [INSERTION_P2P_MASKED_MEMBERS, INSERTION_L2L_MASKED_MEMBERS]);
-        assert!(insertion.has_masked_members() && !Skill::builtin("sorting").unwrap().has_masked_members());
+        assert!(insertion.has_masked_members() && Skill::builtin("sorting").unwrap().has_masked_members());
+        assert!(!Skill::builtin("screw").unwrap().has_masked_members());
         let rim = &Skill::builtin("rim").unwrap().kernels[0];
         assert_eq!((rim.members, rim.masked_members, rim.networks()), (1, RIM_MASKED_MEMBERS, 2));
         assert_eq!(rim.gcr_weight, Some(RIM_GCR_WEIGHT));
         let sorting = &Skill::builtin("sorting").unwrap().kernels[0];
         assert_eq!(sorting.gcr_weight, None, "other kernels take the objective's weight");
         assert_eq!(sorting.association_fit, Some(SORTING_ASSOCIATION_FIT));
+        assert_eq!((sorting.members, sorting.masked_members), (1, SORTING_MASKED_MEMBERS));
         assert_eq!(rim.association_fit, None, "other kernels take the objective's setting");
         // Units: the four plain p2p members, the four masked ones, then l2l.
         let units = insertion.units();

@@ -11,6 +11,15 @@
 //! `(seed, k, i)`. A run resumed from a checkpoint therefore computes exactly what the
 //! uninterrupted run computes (same thread count: candle's CPU reductions are not reordered).
 //!
+//! **A batch's transitions on their own threads** (since session 21): `J` is the mean of one
+//! term per transition, so each transition's gradient is taken on its own thread, with its
+//! own single-thread pool for the numeric kernels, and the gradients are averaged in the
+//! batch's order (the closure term, off by default, keeps the batch one graph). The result
+//! does not depend on the machine's thread count. Candle's CPU barrier pool serves one
+//! caller at a time, so a caller should run its elementwise ops inline (`CANDLE_NUM_THREADS=1`,
+//! which `vgs` sets): `vgs learn` on the Sorting demo then takes 34.6 s against 64.6 s
+//! before (one network; the same weights either way with or without the variable).
+//!
 //! **Ensembles** ([`crate::skill::KernelSettings::members`], since session 11): a kernel with
 //! `R` members trains `R` networks one after the other on the same precomputed transitions.
 //! Member `r` uses `seed + r` wherever a single network uses `seed` (its weights start from
@@ -399,6 +408,10 @@ pub fn train(
     let mut stopped = false;
     // The current kernel's precomputed transitions, shared by its members.
     let mut prepared: Option<KernelTransitions> = None;
+    // One single-thread pool per transition of a batch (`BatchStep::pools`); none where they
+    // cannot be built (the batch then runs as one graph on the caller's pool).
+    let pools: Vec<rayon::ThreadPool> =
+        (0..config.batch).map_while(|_| rayon::ThreadPoolBuilder::new().num_threads(1).build().ok()).collect();
     for u in state.kernel..units.len() {
         let unit_started = Instant::now();
         let (k, r) = units[u];
@@ -443,33 +456,22 @@ pub fn train(
         for it in first..config.iterations {
             let chosen = batch_indices(seed, k, it, config.batch, pairs.len());
             let closure = closure_frames(config, seed, k, it, &non_empty);
-            let mut wanted: Vec<usize> = chosen.iter().flat_map(|&i| [pairs[i].0, pairs[i].1]).collect();
-            if let Some((a, b)) = closure {
-                // The end-only closure term never reads its start frame: don't run the net on it.
-                if !config.objective.closure_end_only {
-                    wanted.push(a);
-                }
-                wanted.push(b);
-            }
-            wanted.sort_unstable();
-            wanted.dedup();
-            let subset: Vec<&KernelFrame> = wanted.iter().map(|&t| frames[t]).collect();
-            let position = |t: usize| wanted.binary_search(&t).unwrap_or(0);
-            let augment = kernel_augment.any().then(|| FrameAugment {
+            let step = BatchStep {
+                net,
+                frames: &frames,
+                pairs,
+                changes: changes.as_deref(),
+                objective: &objective_config,
+                augment: kernel_augment.any().then_some(&kernel_augment),
                 patch: &front.patch,
-                config: &kernel_augment,
-                seeds: wanted.iter().map(|&t| mix(seed, k as u64, (it * frames.len() + t) as u64, 3)).collect(),
-                surface: Some(&demo.surface),
-            });
-            let stats = frame_stats_with(net, &subset, &objective_config, augment.as_ref())?;
-            let batch_pairs: Vec<(usize, usize)> =
-                chosen.iter().map(|&i| (position(pairs[i].0), position(pairs[i].1))).collect();
-            let closure_pos = closure.map(|(a, b)| (position(a), position(b)));
-            let batch_changes: Option<Vec<&TransitionChanges>> =
-                changes.as_ref().map(|all| chosen.iter().map(|&i| &all[i]).collect());
-            let (j, log) =
-                objective(&stats, &batch_pairs, batch_changes.as_deref(), closure_pos, beta, &objective_config)?;
-            let grads = j.neg()?.backward()?;
+                surface: &demo.surface,
+                seed,
+                kernel: k,
+                iteration: it,
+                beta,
+                pools: &pools,
+            };
+            let (grads, log) = step.gradients(&chosen, closure)?;
             adam.step(&grads, config.clip_norm)?;
             logs.push(log);
             let done = it + 1;
@@ -554,6 +556,121 @@ pub fn train(
     model.meta.metrics = serde_json::to_value(&reports).unwrap_or(serde_json::Value::Null);
     model.meta.demo = ModelDemo { surface: demo.surface.clone() }.to_json()?;
     Ok(TrainOutcome { model, kernels: reports, stopped })
+}
+
+/// One training step's inputs: everything but the batch it is run on.
+struct BatchStep<'a> {
+    net: &'a KernelNet,
+    frames: &'a [&'a KernelFrame],
+    pairs: &'a [(usize, usize)],
+    changes: Option<&'a [TransitionChanges]>,
+    objective: &'a ObjectiveConfig,
+    augment: Option<&'a AugmentConfig>,
+    patch: &'a vgs_vision::PatchConfig,
+    surface: &'a crate::surface::SurfaceColours,
+    seed: u64,
+    kernel: usize,
+    iteration: usize,
+    beta: f64,
+    /// One single-thread pool per transition of a batch: the numeric kernels of each
+    /// transition's graph run on its own pool, so the two transitions do not compete for one
+    /// shared pool (measured: `vgs learn` on the Sorting demo 66.7 s with the shared pool,
+    /// 40.9 s with one thread each, the same weights file).
+    pools: &'a [rayon::ThreadPool],
+}
+
+impl BatchStep<'_> {
+    /// The gradient of `−J` over the transitions `chosen` (indices into `pairs`) and the
+    /// batch's log. `J` is the mean of one term per transition (with the closure term off),
+    /// so each transition's gradient is taken on its own thread — the batch's two run on the
+    /// two cores — and the gradients are averaged in the batch's order: the same result on
+    /// any machine, and within float rounding of the joint graph. With the closure term the
+    /// batch is one graph.
+    fn gradients(
+        &self,
+        chosen: &[usize],
+        closure: Option<(usize, usize)>,
+    ) -> Result<(candle_core::backprop::GradStore, BatchLog)> {
+        if closure.is_some() || chosen.len() < 2 || self.pools.len() < chosen.len() {
+            return self.joint(chosen, closure);
+        }
+        let parts: Vec<Result<(candle_core::backprop::GradStore, BatchLog)>> = std::thread::scope(|scope| {
+            let handles: Vec<_> = chosen
+                .iter()
+                .zip(self.pools)
+                .map(|(&i, pool)| scope.spawn(move || pool.install(|| self.joint(&[i], None))))
+                .collect();
+            handles
+                .into_iter()
+                .map(|h| {
+                    h.join().unwrap_or_else(|_| Err(LearnError::InvalidConfig("a training thread panicked".into())))
+                })
+                .collect()
+        });
+        let mut parts = parts.into_iter().collect::<Result<Vec<_>>>()?.into_iter();
+        let Some((mut grads, mut log)) = parts.next() else {
+            return Err(LearnError::InvalidConfig("objective needs at least one transition".into()));
+        };
+        let count = chosen.len() as f64;
+        let rest: Vec<_> = parts.collect();
+        for (_, var) in self.net.vars() {
+            let var = var.as_tensor();
+            let mut sum = grads.remove(var);
+            for (other, _) in &rest {
+                sum = match (sum, other.get(var)) {
+                    (Some(a), Some(b)) => Some((a + b)?),
+                    (a, b) => a.or_else(|| b.cloned()),
+                };
+            }
+            if let Some(sum) = sum {
+                grads.insert(var, (sum / count)?);
+            }
+        }
+        for (_, other) in &rest {
+            log.add(other);
+        }
+        log.scale(1.0 / count);
+        Ok((grads, log))
+    }
+
+    /// The gradient of `−J` over `chosen` (and the closure frames) as one graph.
+    fn joint(
+        &self,
+        chosen: &[usize],
+        closure: Option<(usize, usize)>,
+    ) -> Result<(candle_core::backprop::GradStore, BatchLog)> {
+        let (pairs, frames) = (self.pairs, self.frames);
+        let mut wanted: Vec<usize> = chosen.iter().flat_map(|&i| [pairs[i].0, pairs[i].1]).collect();
+        if let Some((a, b)) = closure {
+            // The end-only closure term never reads its start frame: don't run the net on it.
+            if !self.objective.closure_end_only {
+                wanted.push(a);
+            }
+            wanted.push(b);
+        }
+        wanted.sort_unstable();
+        wanted.dedup();
+        let subset: Vec<&KernelFrame> = wanted.iter().map(|&t| frames[t]).collect();
+        let position = |t: usize| wanted.binary_search(&t).unwrap_or(0);
+        let augment = self.augment.map(|config| FrameAugment {
+            patch: self.patch,
+            config,
+            seeds: wanted
+                .iter()
+                .map(|&t| mix(self.seed, self.kernel as u64, (self.iteration * frames.len() + t) as u64, 3))
+                .collect(),
+            surface: Some(self.surface),
+        });
+        let stats = frame_stats_with(self.net, &subset, self.objective, augment.as_ref())?;
+        let batch_pairs: Vec<(usize, usize)> =
+            chosen.iter().map(|&i| (position(pairs[i].0), position(pairs[i].1))).collect();
+        let closure_pos = closure.map(|(a, b)| (position(a), position(b)));
+        let batch_changes: Option<Vec<&TransitionChanges>> =
+            self.changes.map(|all| chosen.iter().map(|&i| &all[i]).collect());
+        let (j, log) =
+            objective(&stats, &batch_pairs, batch_changes.as_deref(), closure_pos, self.beta, self.objective)?;
+        Ok((j.neg()?.backward()?, log))
+    }
 }
 
 /// A kernel's training transitions and their tracked changes, computed once and shared by
@@ -838,6 +955,63 @@ fn tail_mean(logs: &[BatchLog]) -> BatchLog {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A batch's transitions taken on their own threads give the joint graph's gradient and
+    /// log, to float rounding; without pools (or with the closure term) the batch is one graph.
+    #[test]
+    fn a_batch_split_over_threads_matches_the_joint_graph() {
+        use crate::objective::tests::{frame, small_net};
+        let net = small_net();
+        let frames_owned = [frame([30.0, 20.0, 5.0]), frame([28.0, 9.0, 4.0]), frame([25.0, 12.0, 2.0])];
+        let frames: Vec<&KernelFrame> = frames_owned.iter().collect();
+        let pairs = [(0, 1), (1, 2), (0, 2)];
+        let changes: Vec<TransitionChanges> = (0..3)
+            .map(|i| TransitionChanges {
+                forward: vec![-0.1 * i as f32, -0.4, 0.2],
+                backward: vec![0.3, -0.2 * i as f32, -0.5],
+                links: vec![],
+                fit: None,
+            })
+            .collect();
+        let objective = ObjectiveConfig::default();
+        let (patch, surface) = (vgs_vision::PatchConfig::default(), crate::surface::SurfaceColours::default());
+        let pools: Vec<rayon::ThreadPool> =
+            (0..2).map(|_| rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap()).collect();
+        let step = |pools| BatchStep {
+            net: &net,
+            frames: &frames,
+            pairs: &pairs,
+            changes: Some(&changes),
+            objective: &objective,
+            augment: None,
+            patch: &patch,
+            surface: &surface,
+            seed: 0,
+            kernel: 0,
+            iteration: 0,
+            beta: 1.0,
+            pools,
+        };
+        let chosen = [0, 2];
+        let (split, split_log) = step(&pools).gradients(&chosen, None).unwrap();
+        let (joint, joint_log) = step(&[]).gradients(&chosen, None).unwrap();
+        let mut compared = 0;
+        for var in net.vars().values() {
+            let (Some(a), Some(b)) = (split.get(var.as_tensor()), joint.get(var.as_tensor())) else { continue };
+            let diff = (a - b).unwrap().abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
+            let size = b.abs().unwrap().max_all().unwrap().to_scalar::<f32>().unwrap();
+            assert!(diff <= 1e-4 * size.max(1e-3), "{diff} against {size}");
+            compared += 1;
+        }
+        assert!(compared > 5, "{compared} gradients compared");
+        assert!((split_log.objective - joint_log.objective).abs() < 1e-6, "{split_log:?} {joint_log:?}");
+        assert!((split_log.credit_fit - joint_log.credit_fit).abs() < 1e-6);
+        // One transition, or the closure term, runs as one graph whatever the pools.
+        let (one, _) = step(&pools).gradients(&[1], None).unwrap();
+        let (one_joint, _) = step(&[]).gradients(&[1], None).unwrap();
+        let var = net.vars().values().next().unwrap().as_tensor();
+        assert_eq!(one.get(var).map(|g| g.to_vec1::<f32>().ok()), one_joint.get(var).map(|g| g.to_vec1::<f32>().ok()));
+    }
 
     #[test]
     fn still_transitions_are_dropped() {

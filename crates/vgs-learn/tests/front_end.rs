@@ -215,6 +215,6 @@ fn a_new_table_is_found_and_detected_on_masked() {
     // No check without the demo's colours or without masked members.
     let (check, frame) = frame_of(&skill, &config, None, &tiles);
     assert_eq!((check, frame.new_surface), (None, false));
-    let (check, frame) = frame_of(&Skill::builtin("sorting").unwrap(), &config, demo, &tiles);
+    let (check, frame) = frame_of(&Skill::builtin("screw").unwrap(), &config, demo, &tiles);
     assert_eq!((check, frame.new_surface), (None, false));
 }

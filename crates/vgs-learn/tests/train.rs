@@ -16,9 +16,12 @@ use vgs_sim::{Setting, Task};
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
+/// The built-in Sorting skill (its association fit included) with one network and 16
+/// keypoints: the tests below count its units and members themselves.
 fn skill() -> Skill {
     let mut skill = Skill::builtin("sorting").unwrap();
     skill.kernels[0].max_points = 16;
+    skill.kernels[0].masked_members = 0;
     skill
 }
 
