@@ -1636,7 +1636,12 @@
 //!   At the start of the session: 0.7–2 % on the human videos, 0–1.3 % on the robot's.
 //!   Weights seed 1: new tables 86.0, 74.0, 50.7, 74.7, 10.7 % (**59.2 %**, conAcc 0.757),
 //!   new target poses 40.7, 58.7, 83.3, 81.3, 51.3 % (**63.1 %**, conAcc 0.725); robot
-//!   random-target 6.0, 72.0 %, camera 0.7, 30.0 %, occlusion 0, 0.7 %.
+//!   random-target 6.0, 72.0 %, camera 0.7, 30.0 %, occlusion 0, 0.7 %. Weights seed 2:
+//!   18.0, 58.7, 50.0, 64.7, 0 % (**38.3 %**, conAcc 0.851) and 30.7, 60.0, 65.3, 82.7,
+//!   10.7 % (**49.9 %**, conAcc 0.915). Over seeds 0–2: 45.7 / 57.5 %.
+//! - *Rim with the two threads* (full protocol, seed 0): background 54.7, 26.0, 40.7, 9.3,
+//!   38.7 % (33.9 %, before 36.0 %), random-target 56.0, 57.3, 54.7, 52.7, 57.3 % (55.6 %,
+//!   before 55.2 %); conAcc 0.658 / 0.822.
 //! - *Insertion with the two threads* (built-in skill, full protocol, seed 0; the gradients
 //!   summed in another order train other weights): p2p new tables 98.7, 96.7, 98.7, 65.3,
 //!   97.3 % (91.3 %, before 91.5 %), new target poses 100, 98.7, 85.3, 94.7, 100 %

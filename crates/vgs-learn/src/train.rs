@@ -613,7 +613,7 @@ impl BatchStep<'_> {
         };
         let count = chosen.len() as f64;
         let rest: Vec<_> = parts.collect();
-        for (_, var) in self.net.vars() {
+        for var in self.net.vars().values() {
             let var = var.as_tensor();
             let mut sum = grads.remove(var);
             for (other, _) in &rest {
