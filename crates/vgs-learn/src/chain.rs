@@ -476,9 +476,9 @@ fn point_identities(tracks: &Tracks, frames: &[&KernelFrame], reversed: bool) ->
         .collect()
 }
 
-/// [`chained_norms_on`], and per frame the identity of every detected point
-/// ([`point_identities`]) on the forward pass's tracks and on the backward pass's
-/// ([`crate::association`]).
+/// [`chained_norms_on`], and per frame the identity of every detected point on the forward
+/// pass's tracks and on the backward pass's (`[pass][frame][point]`; module docs,
+/// [`crate::association`]).
 pub fn chained_norms_and_identities(
     kind: KernelKind,
     frames: &[&KernelFrame],
