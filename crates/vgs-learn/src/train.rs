@@ -572,10 +572,12 @@ struct BatchStep<'a> {
     kernel: usize,
     iteration: usize,
     beta: f64,
-    /// One single-thread pool per transition of a batch: the numeric kernels of each
-    /// transition's graph run on its own pool, so the two transitions do not compete for one
-    /// shared pool (measured: `vgs learn` on the Sorting demo 66.7 s with the shared pool,
-    /// 40.9 s with one thread each, the same weights file).
+    /// One single-thread pool per transition of a batch: the rayon-parallel kernels (`gemm`)
+    /// of each transition's graph run on its own pool, so the two transitions do not compete
+    /// for the global one. Measured (`vgs learn` on the Sorting demo, one run each, the same
+    /// weights file every time): these pools with candle's barrier pool inline
+    /// (`CANDLE_NUM_THREADS=1`, as `vgs` sets) 34.6 s; without these pools, everything on one
+    /// thread per transition (`RAYON_NUM_THREADS=1`) 40.9 s; the shared pools 66.7–70.0 s.
     pools: &'a [rayon::ThreadPool],
 }
 
