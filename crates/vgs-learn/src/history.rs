@@ -1638,7 +1638,9 @@
 //!   new target poses 40.7, 58.7, 83.3, 81.3, 51.3 % (**63.1 %**, conAcc 0.725); robot
 //!   random-target 6.0, 72.0 %, camera 0.7, 30.0 %, occlusion 0, 0.7 %. Weights seed 2:
 //!   18.0, 58.7, 50.0, 64.7, 0 % (**38.3 %**, conAcc 0.851) and 30.7, 60.0, 65.3, 82.7,
-//!   10.7 % (**49.9 %**, conAcc 0.915). Over seeds 0–2: 45.7 / 57.5 %.
+//!   10.7 % (**49.9 %**, conAcc 0.915). Weights seed 3: 54.7, 69.3, 39.3, 86.7, 3.3 %
+//!   (**50.7 %**, conAcc 0.829) and 52.7, 66.7, 72.7, 76.7, 52.0 % (**64.1 %**, conAcc
+//!   0.917). Over seeds 0–3: **47.0 / 59.2 %**.
 //! - *Rim with the two threads* (full protocol, seed 0): background 54.7, 26.0, 40.7, 9.3,
 //!   38.7 % (33.9 %, before 36.0 %), random-target 56.0, 57.3, 54.7, 52.7, 57.3 % (55.6 %,
 //!   before 55.2 %); conAcc 0.658 / 0.822.
@@ -1646,7 +1648,9 @@
 //!   summed in another order train other weights): p2p new tables 98.7, 96.7, 98.7, 65.3,
 //!   97.3 % (91.3 %, before 91.5 %), new target poses 100, 98.7, 85.3, 94.7, 100 %
 //!   (**95.7 %**, before 91.6 %); l2l 67.3, 16.7, 64.0, 0, 0 % (29.6 %) and 8.0, 91.3, 3.3,
-//!   59.3, 0 % (32.4 %), before 31.6 / 23.1 %.
+//!   59.3, 0 % (32.4 %), before 31.6 / 23.1 %. Weights seed 4: p2p 98.7, 98.0, 96.7, 65.3,
+//!   97.3 % (**91.2 %**) and 100, 98.7, 86.7, 97.3, 96.7 % (**95.9 %**; session 20's build
+//!   91.5 / 88.8 %); l2l 28.0 / 35.6 %.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

@@ -205,17 +205,18 @@
 //!
 //! ## Where issue 4 stands (session 21)
 //!
-//! Of issue 4's accuracy bars only Insertion p2p's is met, and on new target poses for
-//! weights seed 0 only. Sorting moved from 0.7–2 % to 40 / 60 % (session 21). The accuracy figures below come from `--example sorting`, which
+//! Of issue 4's accuracy bars only Insertion p2p's is met (weights seeds 0 and 4 with session
+//! 21's trainer). Sorting moved from 0.7–2 % to 47 / 59 % over four weights seeds
+//! (session 21). The accuracy figures below come from `--example sorting`, which
 //! calls the same [`train()`] and [`Inference`] as `vgs learn` and `vgs infer`; [`history`]
 //! has how each was measured and every lever tried since session 1 (kept or not, with its
 //! numbers).
 //!
 //! | bar | now | where it fails |
 //! |---|---|---|
-//! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | full protocol, weights seed 0: new tables 53.3, 37.3, 12.7, 65.3, 29.3 % (39.6 %, conAcc 0.819), new target poses 75.3, 54.0, 75.3, 82.0, 11.3 % (59.6 %, conAcc 0.915); seed 1: 59.2 / 63.1 % (conAcc 0.757 / 0.725); seed 2: 38.3 / 49.9 % (session 21: the association fit and a masked member; before 0.7–2 %) | the demo's landing frames (100–120, the overshoot) are wrong, where the truth's tracks have ended; single videos fail (10.7–12.7 %) |
+//! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | full protocol, weights seed 0: new tables 53.3, 37.3, 12.7, 65.3, 29.3 % (39.6 %, conAcc 0.819), new target poses 75.3, 54.0, 75.3, 82.0, 11.3 % (59.6 %, conAcc 0.915); seed 1: 59.2 / 63.1 % (conAcc 0.757 / 0.725); seed 2: 38.3 / 49.9 %; seed 3: 50.7 / 64.1 %; seeds 0–3 47.0 / 59.2 % (session 21: the association fit and a masked member; before 0.7–2 %) | the demo's landing frames (100–120, the overshoot) are wrong, where the truth's tracks have ended; single videos fail (10.7–12.7 %) |
 //! | Sorting robot Acc ≥ 90 % | seeds 0 / 1: random-target 23.7 / 39.0 %, camera 7.0 / 15.3 %, occlusion 1.0 / 0.3 % | as above, and the robot's arm is not the demo's |
-//! | Insertion p2p ≥ 90 % | 91.3 % new tables, 95.7 % new target poses (weights seed 0, session 21's two-thread trainer; before 91.5 / 91.6 %); seeds 4, 8 (session 20's build): 88.8, 87.7 % on new target poses | met on seed 0; seeds 4 and 8 not re-measured with this build (their new target poses were below the bar: video 23, a cap whose opening shows as a dark hole) |
+//! | Insertion p2p ≥ 90 % | session 21's two-thread trainer: weights seed 0 91.3 % new tables, 95.7 % new target poses; seed 4 91.2 / 95.9 % (session 20's build: 91.5 / 91.6 % and 91.5 / 88.8 %) | met on seeds 0 and 4; seed 8 not re-measured with this build (87.7 % on new target poses before: video 23, a cap whose opening shows as a dark hole) |
 //! | Insertion l2l ≥ 90 % | 23–54 % (session 21, seed 0: 29.6 / 32.4 %) | the pen's arc crosses the cap's line of sight, so the demo's l2l error dips and rises before it closes |
 //! | Edge p2l ≥ 80 % | 0–15 % on one video in four | the stylus tip reaches the edge's line of sight halfway and slides along it |
 //! | Rim p2c ≥ 80 % | 32–59 % (full protocol; α_gcr 30, weights seeds 0, 1, 2: 36.0 / 55.2, 37.2 / 58.4, 33.3 / 55.1 %; session 21's trainer, seed 0: 33.9 / 55.6 %) | right up to the contact, wrong after: the tip's track ends there, and stylus points above the tip lie on the rim's image ellipse too |
