@@ -1641,6 +1641,10 @@
 //!   10.7 % (**49.9 %**, conAcc 0.915). Weights seed 3: 54.7, 69.3, 39.3, 86.7, 3.3 %
 //!   (**50.7 %**, conAcc 0.829) and 52.7, 66.7, 72.7, 76.7, 52.0 % (**64.1 %**, conAcc
 //!   0.917). Over seeds 0–3: **47.0 / 59.2 %**.
+//! - *The share* ([`objective::ObjectiveConfig::association_share`], the built-in skill,
+//!   `QUICK`; the default 0.9 gives 45.3 / 64.7 % on seed 0 and 80.0 / 49.7 % on seed 1):
+//!   0.95 the same to the digit on both seeds; 0.8 49.7 / 68.0 % and 81.3 / 20.7 %. 0.9
+//!   stays.
 //! - *Rim with the two threads* (full protocol, seed 0): background 54.7, 26.0, 40.7, 9.3,
 //!   38.7 % (33.9 %, before 36.0 %), random-target 56.0, 57.3, 54.7, 52.7, 57.3 % (55.6 %,
 //!   before 55.2 %); conAcc 0.658 / 0.822.
