@@ -51,43 +51,31 @@ fn main() {
     if from_start {
         pairs.extend(vgs_learn::train::from_start_transitions(&frames, config.max_frame_gap));
     }
-    // As the trainer: on colour where the front end tracks on colour.
-    let (tracked, identities) = vgs_learn::chain::chained_norms_and_identities(
+    // As the trainer (on colour where the front end tracks on colour), with the association
+    // fit where the kernel has it (ASSOCFIT=0: each candidate's own credit); the credit shown
+    // is then the association's, 0 on frames it does not fit.
+    let mut objective = objective;
+    if std::env::var("ASSOCFIT").is_ok_and(|v| v == "0") {
+        objective.association_fit = false;
+    }
+    let mut changes = vgs_learn::train::tracked_changes(
+        &demo,
         skill.kernels[k].kind,
         &frames,
-        &demo.grays,
-        &demo.opponent,
         &pairs,
-        &vgs_vision::KltConfig::default(),
-        &objective.track_rules(),
-    );
-    let mut changes: Vec<TransitionChanges> = pairs
-        .iter()
-        .zip(&tracked)
-        .map(|(&(a, b), t)| TransitionChanges::new(frames[a], frames[b], t, objective.error_scale))
-        .collect();
-    // As the trainer: with the association fit (the default; ASSOCFIT=0: each candidate's
-    // own credit) the credit shown is the association's, 0 on frames it does not fit.
-    if objective.association_fit && objective.credit_fit && std::env::var("ASSOCFIT").map_or(true, |v| v != "0") {
-        let moving = vgs_learn::train::moving_transitions(&changes);
-        vgs_learn::association::fit_associations(
-            &mut changes,
-            &pairs,
-            &frames,
-            skill.kernels[k].kind,
-            &identities,
-            &moving,
-            objective.association_share,
-        );
-        for c in &mut changes {
-            if let Some((f, b)) = c.fit.take() {
-                c.forward = if f.is_empty() { vec![0.0; c.forward.len()] } else { f };
-                c.backward = if b.is_empty() { vec![0.0; c.backward.len()] } else { b };
-            }
+        &objective,
+        vgs_learn::objective::RewardForm::Chained,
+    )
+    .unwrap();
+    // As the trainer: the from-start transitions' still test among themselves, on the
+    // candidates' own changes.
+    let moving = moving_transitions_in_groups(&changes, ordinary);
+    for c in &mut changes {
+        if let Some((f, b)) = c.fit.take() {
+            c.forward = if f.is_empty() { vec![0.0; c.forward.len()] } else { f };
+            c.backward = if b.is_empty() { vec![0.0; c.backward.len()] } else { b };
         }
     }
-    // As the trainer: the from-start transitions' still test among themselves.
-    let moving = moving_transitions_in_groups(&changes, ordinary);
     println!("{} transitions, {} moving", pairs.len(), moving.len());
     // Rank (1-based) of the best correct candidate by credit −d, and the top candidate.
     let describe = |t: usize, credit: &[f32]| -> String {

@@ -416,11 +416,13 @@ pub fn chained_norms_on(
     config: &KltConfig,
     rules: &TrackRules,
 ) -> Vec<TrackedNorms> {
-    chained_norms_inner(kind, frames, grays, opponent, transitions, config, rules, None)
+    chained_norms_and_identities(kind, frames, grays, opponent, transitions, config, rules).0
 }
 
-#[allow(clippy::too_many_arguments)]
-fn chained_norms_inner(
+/// [`chained_norms_on`], and per frame the identity of every detected point on the forward
+/// pass's tracks and on the backward pass's (`[pass][frame][point]`; module docs,
+/// [`crate::association`]).
+pub fn chained_norms_and_identities(
     kind: KernelKind,
     frames: &[&KernelFrame],
     grays: &[GrayImage],
@@ -428,8 +430,7 @@ fn chained_norms_inner(
     transitions: &[(usize, usize)],
     config: &KltConfig,
     rules: &TrackRules,
-    identities: Option<&mut [Vec<Vec<u64>>; 2]>,
-) -> Vec<TrackedNorms> {
+) -> (Vec<TrackedNorms>, [Vec<Vec<u64>>; 2]) {
     let n = frames.len().min(grays.len());
     let pyramids: Vec<Pyramid> =
         (0..n).map(|t| crate::motion::tracking_pyramid(&grays[t], opponent.get(t), config.levels)).collect();
@@ -438,11 +439,8 @@ fn chained_norms_inner(
     let horizon = transitions.iter().map(|&(a, b)| b.saturating_sub(a)).max().unwrap_or(0);
     let forward = Tracks::build(frames, grays, &pyramids, &ahead, horizon, config, rules.cover_reanchor_px);
     let backward = Tracks::build(frames, grays, &pyramids, &behind, horizon, config, rules.cover_reanchor_px);
-    if let Some(identities) = identities {
-        *identities =
-            [point_identities(&forward, &frames[..n], false), point_identities(&backward, &frames[..n], true)];
-    }
-    transitions
+    let identities = [point_identities(&forward, &frames[..n], false), point_identities(&backward, &frames[..n], true)];
+    let norms = transitions
         .iter()
         .map(|&(a, b)| {
             if a >= n || b >= n || a >= b {
@@ -458,7 +456,8 @@ fn chained_norms_inner(
                 links: vec![],
             }
         })
-        .collect()
+        .collect();
+    (norms, identities)
 }
 
 /// Per frame, per detected point: which point of the scene it is — the identity of the
@@ -474,23 +473,6 @@ fn point_identities(tracks: &Tracks, frames: &[&KernelFrame], reversed: bool) ->
                 .collect()
         })
         .collect()
-}
-
-/// [`chained_norms_on`], and per frame the identity of every detected point on the forward
-/// pass's tracks and on the backward pass's (`[pass][frame][point]`; module docs,
-/// [`crate::association`]).
-pub fn chained_norms_and_identities(
-    kind: KernelKind,
-    frames: &[&KernelFrame],
-    grays: &[GrayImage],
-    opponent: &[[GrayImage; 2]],
-    transitions: &[(usize, usize)],
-    config: &KltConfig,
-    rules: &TrackRules,
-) -> (Vec<TrackedNorms>, [Vec<Vec<u64>>; 2]) {
-    let mut identities = [vec![], vec![]];
-    let norms = chained_norms_inner(kind, frames, grays, opponent, transitions, config, rules, Some(&mut identities));
-    (norms, identities)
 }
 
 /// The 11 × 11 grey window around `p` (borders clamped), as the cover check compares it.

@@ -813,8 +813,11 @@ fn differing_settings(prefix: &str, saved: &serde_json::Value, asked: &serde_jso
 }
 
 /// Per transition of a `kind` kernel, the tracked per-candidate changes ([`crate::motion`],
-/// or [`crate::chain`] for [`RewardForm::Chained`]).
-fn tracked_changes(
+/// or [`crate::chain`] for [`RewardForm::Chained`]), with the association fit's targets
+/// where `config` asks for them ([`crate::association`]): what the trainer fits, for
+/// diagnostics to show (`--example trainer_credit`). `config` is the kernel's own
+/// ([`ObjectiveConfig::for_settings`]).
+pub fn tracked_changes(
     demo: &Demo,
     kind: vgs_geometry::KernelKind,
     frames: &[&KernelFrame],
@@ -832,7 +835,7 @@ fn tracked_changes(
     let klt = vgs_vision::KltConfig::default();
     let mut identities = None;
     let norms = match form {
-        RewardForm::Chained if config.association_fit && config.credit_fit => {
+        RewardForm::Chained => {
             let (norms, ids) = crate::chain::chained_norms_and_identities(
                 kind,
                 frames,
@@ -842,18 +845,9 @@ fn tracked_changes(
                 &klt,
                 &config.track_rules(),
             );
-            identities = Some(ids);
+            identities = (config.association_fit && config.credit_fit).then_some(ids);
             norms
         }
-        RewardForm::Chained => crate::chain::chained_norms_on(
-            kind,
-            frames,
-            &demo.grays,
-            &demo.opponent,
-            pairs,
-            &klt,
-            &config.track_rules(),
-        ),
         _ => crate::motion::tracked_norms_on(kind, frames, &demo.grays, &demo.opponent, pairs, &klt),
     };
     let mut changes: Vec<TransitionChanges> = pairs
