@@ -15,6 +15,10 @@
 //! their points' backward tracks ends — which point's track stops a goal frame's credit;
 //! `FOLLOW=1`: also, for frames 0, 30 and 60, where the forward tracks of the truth's and the
 //! top's points end when followed to the demo's end (past the trainer's horizon);
+//! `IDS=1`: instead, the forward-pass identities of frame 0's best-credited correct
+//! candidate's points, and on frames 90, 100, …, which detections carry them and the
+//! identities of the points of that frame's correct candidates (does the association reach the
+//! goal frames?);
 //! `REANCHOR=d`: `ObjectiveConfig::cover_reanchor_px`, which kernels with a line role
 //! ignore, as in training; `DEMO=s`: the demo of render seed `s`, default 1).
 #[path = "../tests/common/mod.rs"]
@@ -42,6 +46,13 @@ fn main() {
     let objective = config.objective.for_settings(&skill.kernels[k]);
     if let Some(t) = std::env::var("PROBE").ok().and_then(|s| s.parse::<usize>().ok()) {
         probe(t.clamp(45, frames.len().saturating_sub(1).max(45)), &frames, &demo, &video, &skill, &objective);
+        return;
+    }
+    // IDS=1: the forward-pass identities of frame 0's best-credited correct candidate's
+    // points, and on frames 90, 100, …: the detections carrying them and the detected points
+    // of that frame's correct candidates, with their identities.
+    if std::env::var("IDS").is_ok_and(|v| v == "1") {
+        identity_report(&frames, &demo, &video, &objective, config.max_frame_gap);
         return;
     }
     let mut pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap);
@@ -146,8 +157,15 @@ fn follow_report(
     let klt = vgs_vision::KltConfig::default();
     let pyramids = tracking_pyramids(demo, n, klt.levels);
     let ahead: Vec<usize> = (0..n).collect();
-    let reanchor = objective.track_rules().cover_reanchor_px;
-    let fwd = vgs_learn::chain::Tracks::build(frames, &demo.grays, &pyramids, &ahead, n, &klt, reanchor);
+    let fwd = vgs_learn::chain::Tracks::build(
+        frames,
+        &demo.grays,
+        &pyramids,
+        &ahead,
+        n,
+        &klt,
+        objective.track_rules().cover_reanchor_px,
+    );
     for t in [0usize, 30, 60] {
         let Some(&i) = moving.iter().find(|&&i| pairs[i].0 == t) else { continue };
         let (credit, f) = (&changes[i].forward, frames[t]);
@@ -223,5 +241,56 @@ fn probe(
             let end = end.map_or("-".into(), |(s, q)| format!("{}, at ({:.0}, {:.0})", n - 1 - s, q.x, q.y));
             println!("  point ({:.0}, {:.0}): followed back to frame {end}", p.x, p.y);
         }
+    }
+}
+
+/// `IDS=1` (see `main`).
+fn identity_report(
+    frames: &[&vgs_learn::data::KernelFrame],
+    demo: &Demo,
+    video: &common::Rendered,
+    objective: &vgs_learn::objective::ObjectiveConfig,
+    gap: usize,
+) {
+    let pairs: Vec<(usize, usize)> = (0..frames.len().saturating_sub(gap)).map(|t| (t, t + gap)).collect();
+    let klt = vgs_vision::KltConfig::default();
+    let (norms, ids) = vgs_learn::chain::chained_norms_and_identities(
+        vgs_geometry::KernelKind::P2p,
+        frames,
+        &demo.grays,
+        &demo.opponent,
+        &pairs,
+        &klt,
+        &objective.track_rules(),
+    );
+    let f0 = frames[0];
+    let Some(best) = (0..f0.len())
+        .filter(|&c| video.correct(0, 0, &f0.candidate_points(c)) && norms[0].forward[c].is_finite())
+        .min_by(|&a, &b| (norms[0].forward[a] - f0.norms[a]).total_cmp(&(norms[0].forward[b] - f0.norms[b])))
+    else {
+        println!("no followed correct candidate on frame 0");
+        return;
+    };
+    let k = 2;
+    let truth_ids: Vec<u64> = f0.candidates[best * k..best * k + k].iter().map(|&i| ids[0][0][i as usize]).collect();
+    let p = f0.candidate_points(best);
+    println!("frame 0 truth ({:.0},{:.0})-({:.0},{:.0}) identities {truth_ids:?}", p[0].x, p[0].y, p[1].x, p[1].y);
+    for t in (90..frames.len()).step_by(10) {
+        let f = frames[t];
+        let carrying: Vec<String> = (0..f.points.len())
+            .filter(|&i| truth_ids.contains(&ids[0][t][i]))
+            .map(|i| format!("({:.0},{:.0}) id {}", f.points[i].x, f.points[i].y, ids[0][t][i]))
+            .collect();
+        let mut in_truth: Vec<usize> = (0..f.len())
+            .filter(|&c| video.correct(t, 0, &f.candidate_points(c)))
+            .flat_map(|c| f.candidates[c * k..c * k + k].iter().map(|&i| i as usize).collect::<Vec<_>>())
+            .collect();
+        in_truth.sort_unstable();
+        in_truth.dedup();
+        let near: Vec<String> = in_truth
+            .iter()
+            .map(|&i| format!("({:.0},{:.0}) id {}", f.points[i].x, f.points[i].y, ids[0][t][i]))
+            .collect();
+        println!("t{t}: carrying {} | correct candidates' points {}", carrying.join(", "), near.join(", "));
     }
 }

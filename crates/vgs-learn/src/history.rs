@@ -1655,6 +1655,77 @@
 //!   59.3, 0 % (32.4 %), before 31.6 / 23.1 %. Weights seed 4: p2p 98.7, 98.0, 96.7, 65.3,
 //!   97.3 % (**91.2 %**) and 100, 98.7, 86.7, 97.3, 96.7 % (**95.9 %**; session 20's build
 //!   91.5 / 88.8 %); l2l 28.0 / 35.6 %.
+//!
+//! **Session 22: the association fit's own temperature; the landing frames carried, not
+//! kept.** One default changed: [`objective::ObjectiveConfig::association_temperature`]
+//! (0.02). (This session's machine, one thread per run, two runs sharing the two cores,
+//! 400 iterations per network; `--example sorting` now writes its model with `SAVE=path`
+//! and tests a written one with `LOAD=path`, so a model's dump is taken without training
+//! it again; `--example trainer_credit` prints, with `IDS=1`, the identities of the truth's
+//! points on the landing and goal frames.)
+//! - *Where the full protocol failed* (session 21's defaults, weights seed 0, `TOPDUMP=10`):
+//!   on the approach (frames 0–80) the top-1 is the truth on most videos; from frame 90 on
+//!   it is wrong on most, its target point right (the L mark's inner corner) and its block
+//!   point elsewhere, often a point of the sleeve (y ≈ 60–75). The relevances were flat:
+//!   the top-1 took 0.01–0.25 of the mass, 70–89 % of it outside the top-10.
+//! - *The fit's target was spread over rival associations.* The association credits are
+//!   means over every moving transition's two sides, so they lie close together: at frame 0
+//!   the truth 0.77, the same block point with the L's outer corner 0.73, with another L
+//!   point 0.65. At the per-candidate temperature η = 0.1 the target `softmax(c/η)` gave the
+//!   truth ≈ 40 % of its mass. Sorting, `QUICK`, weights seed 0, by the fit's η (background
+//!   11, 12 / random-target 21, 22):
+//!
+//!   | η | Acc | residual mass outside the top-10 (test) |
+//!   |---|---|---|
+//!   | 0.1 (session 21) | 53.3, 37.3 / 75.3, 54.0 % | 67–84 % |
+//!   | **0.02** | **79.3, 59.3 / 62.7, 69.3 %** | 0.2–3 % |
+//!   | 0.005 | 56.0, 68.0 / 38.0, 17.3 % | 0.00 % |
+//!
+//!   Weights seed 1 at 0.02: 86.7, 51.3 / 42.7, 60.7 % (at 0.1: 80.0 / 49.7 % means). So
+//!   the association fit takes its own temperature,
+//!   [`objective::ObjectiveConfig::association_temperature`], 0.02 (the per-candidate fit
+//!   of Insertion p2p and Rim keeps 0.1). The full protocol (new tables / new target poses,
+//!   conAcc in brackets):
+//!
+//!   | weights seed | new tables | new target poses |
+//!   |---|---|---|
+//!   | 0 | 79.3, 59.3, 56.0, 83.3, 52.7 % (**66.1 %**, 0.756) | 62.7, 69.3, 66.7, 85.3, 22.7 % (**61.3 %**, 0.859) |
+//!   | 1 | 86.7, 51.3, 60.0, 56.0, 43.3 % (**59.5 %**, 0.785) | 42.7, 60.7, 64.7, 76.7, 49.3 % (**58.8 %**, 0.857) |
+//!   | 2 | 75.3, 42.7, 80.0, 83.3, 51.3 % (**66.5 %**, 0.750) | 40.0, 72.0, 85.3, 83.3, 15.3 % (**59.2 %**, 0.755) |
+//!   | 3 | 50.0, 44.0, 49.3, 74.7, 18.0 % (**47.2 %**, 0.735) | 38.0, 8.0, 64.0, 75.3, 52.0 % (**47.5 %**, 0.746) |
+//!   | mean | **59.8 %** (session 21: 47.0 %) | **56.7 %** (session 21: 59.2 %) |
+//!
+//!   Robot videos (seed 0): random-target 16.7, 27.3 %, camera 42.0, 9.3 %, occlusion 11.3,
+//!   31.3 % (session 21: 9.3, 38.0 / 1.3, 12.7 / 0, 2.0 %). The test frames' residual mass
+//!   outside the top-10 fell from 62–89 % to 0.0–3.0 %. New tables gain 13 points, new
+//!   target poses lose 2.5; conAcc is lower (0.76 / 0.86 on seed 0 against 0.82 / 0.92).
+//!   The failures stay on the landing and goal frames (90–149).
+//! - *Carrying the block's points through the landing* (code not kept): session 20's
+//!   free-mover, carry and deviation rules (a point that rested loses its cover window
+//!   20 px from where it rested; a lost mover takes the median step of the ≥ 3 movers KLT
+//!   followed within 30 px; a mover straying 1.5 px from that median takes it), and a new
+//!   detection within 4 px of a live moving track that no detection joined taking that
+//!   track's identity. The stripe's foot is then followed to frame 149 (ending at
+//!   (418, 250), 7 px from the block's corner), the detection at (421, 252) on the goal
+//!   frames takes its identity, and the trainer's credit ranks the truth first on every
+//!   fitted frame but 98–110 (where a tray point with a moving point scores 0.77 against
+//!   0.83). The demo's top-1 is then right on 141 of 150 frames, and on the test videos the
+//!   goal frames are right more often, but the approach is not: `QUICK`, seed 0, 54.3 /
+//!   68.7 % (against 69.3 / 66.0 %), seed 1 25.3 / 43.3 % (against 69.0 / 51.7 %), the
+//!   residual mass 14–51 %. At η = 0.1: 17.7 / 34.3 % and 33.0 / 29.0 %; the rules without
+//!   the identities 37.0 / 21.7 %. The approach's top-1 then takes a tray or slot corner as
+//!   its target.
+//! - *With labels* (`--example supervised -- sorting`, `LCN=1`, the judge's correct
+//!   candidates on every frame; demo / background 11, 12 / random-target 21, 22): with the
+//!   trainer's augmentation (±35° rotation, no colour transform: `ROT=35 NOAUG=1`) 100 /
+//!   84.7, 43.3 / 88.7, 92.0 % (seed 0) and 98.7 / 41.3, 26.7 / 96.7, 66.0 % (seed 1);
+//!   with the colour transform and no rotation 97.3 / 18.7, 22.7 / 67.3, 20.7 % and 90.7 /
+//!   8.7, 2.0 / 58.0, 5.3 %; with the colour transform and rotation 91.3 / 82.0, 44.7 /
+//!   49.3, 32.7 % (seed 0); with the surface randomisation instead of rotation 92.7 / 65.3,
+//!   18.7 / 70.7, 6.0 %. So labels on every frame would lift new target poses (the goal
+//!   frames), and new tables are bound by the network as much as by the labels.
+//! - *Longer training* (550 iterations, η 0.02, `QUICK`, seed 0): 71.3 / 43.7 % against
+//!   69.3 / 66.0 % at 400.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

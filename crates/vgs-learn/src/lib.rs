@@ -173,6 +173,13 @@
 //!   on new tables and 59.6 % on new target poses. On Insertion's p2p the association fit
 //!   cost new target poses 31 points and on Rim the demo, so they keep each candidate's own
 //!   credit. Measured in the session-21 section of [`history`].
+//!   **Its own temperature since session 22**
+//!   ([`objective::ObjectiveConfig::association_temperature`], 0.02 against the
+//!   per-candidate 0.1): the associations' credits are whole-demo means and lie close
+//!   together (the truth 0.77, its rivals 0.65–0.73), and at 0.1 the target gave the truth
+//!   ≈ 40 % of its mass. Full protocol over weights seeds 0–3: new tables 47.0 → 59.8 %,
+//!   new target poses 59.2 → 56.7 %; the test frames' mass outside the top-10 62–89 % →
+//!   0–3 %. Measured in the session-22 section of [`history`].
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -203,19 +210,19 @@
 //! BENCHMARKS.md.
 //!
 //!
-//! ## Where issue 4 stands (session 21)
+//! ## Where issue 4 stands (session 22)
 //!
 //! Of issue 4's accuracy bars only Insertion p2p's is met (weights seeds 0 and 4 with session
 //! 21's trainer). Sorting moved from 0.7–2 % to 47 / 59 % over four weights seeds
-//! (session 21). The accuracy figures below come from `--example sorting`, which
+//! (session 21), and to 60 / 57 % (session 22). The accuracy figures below come from `--example sorting`, which
 //! calls the same [`train()`] and [`Inference`] as `vgs learn` and `vgs infer`; [`history`]
 //! has how each was measured and every lever tried since session 1 (kept or not, with its
 //! numbers).
 //!
 //! | bar | now | where it fails |
 //! |---|---|---|
-//! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | full protocol, weights seed 0: new tables 53.3, 37.3, 12.7, 65.3, 29.3 % (39.6 %, conAcc 0.819), new target poses 75.3, 54.0, 75.3, 82.0, 11.3 % (59.6 %, conAcc 0.915); seed 1: 59.2 / 63.1 % (conAcc 0.757 / 0.725); seed 2: 38.3 / 49.9 %; seed 3: 50.7 / 64.1 %; seeds 0–3 47.0 / 59.2 % (session 21: the association fit and a masked member; before 0.7–2 %) | the demo's landing frames (100–120, the overshoot) are wrong, where the truth's tracks have ended; single videos fail (10.7–12.7 %) |
-//! | Sorting robot Acc ≥ 90 % | seeds 0 / 1: random-target 23.7 / 39.0 %, camera 7.0 / 15.3 %, occlusion 1.0 / 0.3 % | as above, and the robot's arm is not the demo's |
+//! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | full protocol, weights seed 0: new tables 79.3, 59.3, 56.0, 83.3, 52.7 % (66.1 %, conAcc 0.756), new target poses 62.7, 69.3, 66.7, 85.3, 22.7 % (61.3 %, conAcc 0.859); seed 1: 59.5 / 58.8 %; seed 2: 66.5 / 59.2 %; seed 3: 47.2 / 47.5 %; seeds 0–3 **59.8 / 56.7 %** (session 22, the association fit's temperature 0.02; session 21 47.0 / 59.2 %; before 0.7–2 %) | the landing and goal frames (90–149): the target point right, the block point elsewhere (the demo's landing frames are not fitted: the truth's tracks end there); single videos (8–23 %) |
+//! | Sorting robot Acc ≥ 90 % | seed 0: random-target 22.0 %, camera 25.7 %, occlusion 21.3 % (session 22; session 21 seeds 0 / 1: 23.7 / 39.0, 7.0 / 15.3, 1.0 / 0.3 %) | as above, and the robot's arm is not the demo's |
 //! | Insertion p2p ≥ 90 % | session 21's two-thread trainer: weights seed 0 91.3 % new tables, 95.7 % new target poses; seed 4 91.2 / 95.9 % (session 20's build: 91.5 / 91.6 % and 91.5 / 88.8 %) | met on seeds 0 and 4; seed 8 not re-measured with this build (87.7 % on new target poses before: video 23, a cap whose opening shows as a dark hole) |
 //! | Insertion l2l ≥ 90 % | 23–54 % (session 21, seed 0: 29.6 / 32.4 %) | the pen's arc crosses the cap's line of sight, so the demo's l2l error dips and rises before it closes |
 //! | Edge p2l ≥ 80 % | 0–15 % on one video in four | the stylus tip reaches the edge's line of sight halfway and slides along it |

@@ -236,6 +236,15 @@ pub struct ObjectiveConfig {
     /// than this share of the demo's best association's credit gets no fit. Default 0.9.
     #[serde(default = "default_association_share")]
     pub association_share: f64,
+    /// With [`ObjectiveConfig::association_fit`]: η of the fit's target `softmax(c/η)`, `c`
+    /// the associations' credits. They are means over every moving transition's two sides,
+    /// so the gaps between rival associations are a fraction of one transition's (Sorting's
+    /// demo: the truth 0.77–0.83, its nearest rivals 0.65–0.73), and the per-candidate
+    /// temperature ([`ObjectiveConfig::credit_fit_temperature`], 0.1) spread the target
+    /// over them. Default 0.02 (measured in [`crate::history`], session 22). Missing from a
+    /// saved configuration it reads as 0.1, the temperature such a file trained with.
+    #[serde(default = "default_association_temperature")]
+    pub association_temperature: f64,
     /// Also fit kernels with a line role (l2l, p2l) to their credits. Default false: on
     /// Insertion l2l, whose credit does not rank its truth first, the fit lowered random-target
     /// Acc from 28.3 to 8.4 % (mean of weights seeds 0, 2, 3).
@@ -277,6 +286,7 @@ impl Default for ObjectiveConfig {
             credit_fit: true,
             association_fit: false,
             association_share: default_association_share(),
+            association_temperature: 0.02,
             credit_fit_lines: false,
             credit_fit_weight: 1.0,
             credit_fit_temperature: 0.1,
@@ -295,6 +305,12 @@ impl Default for ObjectiveConfig {
 /// points following detections): demo 0 % and test 0 % on all four videos at 12 px;
 /// demo 60 %, random-target 51.3 / 57.3 %, background 0 / 0 % at 4 px ([`crate::history`]).
 pub const FITTED_CLOSED_PX: f64 = 4.0;
+
+/// [`ObjectiveConfig::association_temperature`] of a saved configuration without it: the
+/// per-candidate temperature it trained with.
+fn default_association_temperature() -> f64 {
+    0.1
+}
 
 /// [`ObjectiveConfig::association_share`]'s default (also for saved configurations without it).
 fn default_association_share() -> f64 {
@@ -381,6 +397,7 @@ impl ObjectiveConfig {
             && finite_pos(self.ec_temperature)
             && finite_nonneg(self.credit_fit_weight)
             && finite_pos(self.credit_fit_temperature)
+            && finite_pos(self.association_temperature)
             && self.beta.is_none_or(finite_pos);
         if self.credit_fit && self.reward_form == RewardForm::Independent {
             return Err(LearnError::InvalidConfig(
@@ -735,8 +752,12 @@ pub fn objective(
             term = (term + (same * config.alpha_consistency)?)?;
         }
         if let (true, Some(c)) = (config.credit_fit, changes.map(|c| c[i])) {
-            let eta = config.credit_fit_temperature;
-            let (first, second) = c.fit.as_ref().map_or((&c.forward, &c.backward), |(f, b)| (f, b));
+            // The association fit's credits have their own temperature (their scale is a
+            // mean over the demo's transitions).
+            let (eta, (first, second)) = match c.fit.as_ref() {
+                Some((f, b)) => (config.association_temperature, (f, b)),
+                None => (config.credit_fit_temperature, (&c.forward, &c.backward)),
+            };
             // The association fit leaves a side empty where it teaches nothing.
             let side = |scores: &Tensor, credit: &[f32]| -> Result<Tensor> {
                 if credit.is_empty() {
@@ -880,10 +901,15 @@ pub(crate) mod tests {
         let map = json.as_object_mut().unwrap();
         map.remove("association_fit");
         map.remove("association_share");
+        map.remove("association_temperature");
         let old: ObjectiveConfig = serde_json::from_value(json).unwrap();
         assert!(!old.association_fit);
         assert_eq!(old.association_share, 0.9);
+        // A file from before session 22 trained its association fit at the per-candidate η.
+        assert_eq!(old.association_temperature, 0.1);
+        assert_eq!(ObjectiveConfig::default().association_temperature, 0.02);
         assert!(ObjectiveConfig { association_share: 1.5, ..ObjectiveConfig::default() }.validate().is_err());
+        assert!(ObjectiveConfig { association_temperature: 0.0, ..ObjectiveConfig::default() }.validate().is_err());
         assert!(ObjectiveConfig::default().validate().is_ok());
     }
 
@@ -1004,6 +1030,34 @@ pub(crate) mod tests {
         }
         let g = crate::infer::relevance(&net, &a).unwrap();
         assert!(g[1] > 0.9, "{g:?}");
+    }
+
+    /// The association fit's targets take [`ObjectiveConfig::association_temperature`], a
+    /// candidate's own credit [`ObjectiveConfig::credit_fit_temperature`]: the logged fit
+    /// term is the cross-entropy at the matching η.
+    #[test]
+    fn the_association_fit_has_its_own_temperature() {
+        let net = small_net();
+        let (a, b) = (frame([50.0, 50.0, 50.0]), frame([50.0, 50.0, 50.0]));
+        let config = ObjectiveConfig { rsw: false, gcr: false, credit_fit: true, ..ObjectiveConfig::default() };
+        let credit = vec![-0.8f32, -0.7, 0.0];
+        let own = TransitionChanges { forward: credit.clone(), backward: credit.clone(), links: vec![], fit: None };
+        let fitted = TransitionChanges { fit: Some((credit.clone(), vec![])), ..own.clone() };
+        let mut stats = frame_stats(&net, &[&a, &b], &config).unwrap();
+        // Distinct scores, so that the two temperatures' targets cost differently.
+        for s in &mut stats {
+            s.scores = Tensor::new(&[1.0f32, -0.5, 0.3], &Device::Cpu).unwrap();
+        }
+        let fit_term =
+            |c: &TransitionChanges| objective(&stats, &[(0, 1)], Some(&[c]), None, 1e-6, &config).unwrap().1.credit_fit;
+        let h = |eta: f64| -> f64 {
+            f64::from(credit_cross_entropy(&stats[0].scores, &credit, eta).unwrap().to_scalar::<f32>().unwrap())
+        };
+        let h1 = f64::from(credit_cross_entropy(&stats[1].scores, &credit, 0.1).unwrap().to_scalar::<f32>().unwrap());
+        assert!((fit_term(&own) - 0.5 * (h(0.1) + h1)).abs() < 1e-5);
+        // The second side is empty: it teaches nothing.
+        assert!((fit_term(&fitted) - 0.5 * h(0.02)).abs() < 1e-5, "{} vs {}", fit_term(&fitted), h(0.02));
+        assert!((h(0.02) - h(0.1)).abs() > 0.1, "the temperatures must differ in effect: {} {}", h(0.02), h(0.1));
     }
 
     #[test]
