@@ -3,7 +3,7 @@
 //! settings `background` (seeds 11–15) and `random-target` (seeds 21–25).
 //! `cargo run --release -p vgs-learn --example sorting -- [task] [iterations] [closure 0/1]`
 //! Environment knobs for ablations: `QUICK` (2 + 2 test videos), `PIXELS` (paper's pixel
-//! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr of every kernel, the built-in Rim's own weight included), `GAMMA`, `NORSW`, `LASTWEIGHTS` (the last weights, not the best by `J`), `CREDITFIT=α` / `ETA=η` / `AETA=η` / `FITLINES` (the credit-fit term's weight, 0 = off; its temperature; the association fit's temperature; line kernels too), `FROMSTART` (transitions from the demo's first frame),
+//! errors and §4.1 β), `LOGR=f` (log floor), `BETA`, `LR`, `GCR` (α_gcr of every kernel, the built-in Rim's own weight included), `GAMMA`, `NORSW`, `LASTWEIGHTS` (the last weights, not the best by `J`), `CREDITFIT=α` / `ETA=η` / `AETA=η` / `ACARRY=0/1` / `FITLINES` (the credit-fit term's weight, 0 = off; its temperature; the association fit's temperature and its carried extension; line kernels too), `FROMSTART` (transitions from the demo's first frame),
 //! `TOPP` (top-p Ec), `AUG` / `NOAUG` (augmentation on / off), `CONS` (α_c of the tracked consistency), `MAXGAP`, `HORIZON` / `CLOSED` (chained reward over H frames, closure tolerance), `STILLTARGET=d` (`ObjectiveConfig::still_target_px`), `ROT` (patch rotation, degrees), `PATCH` (patch side), `ROUNDS` (T), `WIDTH` / `CONV` (network widths, `common::model_from_knobs`), `LAMBDA` (λ of RSW), `SEED` (weights and batches), `CENTER` (centred GCR), `TAU` (temperature inside Ec), `ORIENT` (segment patches turned to their segment), `ELLROBUST` (the ellipse detector's occlusion steps), `NMS` (the keypoint detector's suppression radius), `CENTREPATCH` (patches centred on their own mean, not standardised), `LCNPATCH=0/1` (patches standardised per channel, the default since session 9), `TOPDUMP=n` (every n-th test frame's top-1 points, its `g`, and the best correct candidate's rank and `g`), `DEMO=s` (train on the demo of render seed s, default 1), `HELDOUT=1` (human seeds 31, 32 on random-target, background and camera instead of the protocol's videos), `MEMBERS=R` (every kernel an ensemble of R; the built-in Insertion p2p has 4 since session 11, `MEMBERS=1` gives the single networks measured before), `MASKED=m0,m1,…` (masked members per kernel in skill order, `KernelSettings::masked_members`; the built-in Insertion has 4,1 since session 14), `NOSURFACECHECK=1` (test videos gated frame by frame even where the surface is new, `vgs_learn::mask::surface_is_new`), `VIDEOS=setting:s1,s2;…` (these human test videos instead), `SAVE=path` / `LOAD=path` (write the trained model / test a written one instead of training), `KERNEL=i` (the skill's kernel i alone, trained and judged against the scene's kernel i; `MASKED` then names its count first).
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -170,6 +170,10 @@ fn main() {
         config.objective.credit_fit_weight = a;
     }
     config.objective.credit_fit_temperature = common::env("ETA", config.objective.credit_fit_temperature);
+    // ACARRY=0 / ACARRY=1: the association fit's carried extension off / on.
+    if let Ok(v) = std::env::var("ACARRY") {
+        config.objective.association_carry = v == "1";
+    }
     // AETA=η: the association fit's temperature.
     config.objective.association_temperature = common::env("AETA", config.objective.association_temperature);
     config.objective.credit_fit_lines = std::env::var("FITLINES").is_ok();

@@ -69,6 +69,10 @@ fn main() {
     if std::env::var("ASSOCFIT").is_ok_and(|v| v == "0") {
         objective.association_fit = false;
     }
+    // ACARRY=0: without the association fit's carried extension.
+    if std::env::var("ACARRY").is_ok_and(|v| v == "0") {
+        objective.association_carry = false;
+    }
     let mut changes = vgs_learn::train::tracked_changes(
         &demo,
         skill.kernels[k].kind,
@@ -157,15 +161,8 @@ fn follow_report(
     let klt = vgs_vision::KltConfig::default();
     let pyramids = tracking_pyramids(demo, n, klt.levels);
     let ahead: Vec<usize> = (0..n).collect();
-    let fwd = vgs_learn::chain::Tracks::build(
-        frames,
-        &demo.grays,
-        &pyramids,
-        &ahead,
-        n,
-        &klt,
-        objective.track_rules().cover_reanchor_px,
-    );
+    let fwd =
+        vgs_learn::chain::Tracks::build(frames, &demo.grays, &pyramids, &ahead, n, &klt, &objective.track_rules());
     for t in [0usize, 30, 60] {
         let Some(&i) = moving.iter().find(|&&i| pairs[i].0 == t) else { continue };
         let (credit, f) = (&changes[i].forward, frames[t]);
@@ -228,8 +225,7 @@ fn probe(
     );
     let pyramids = tracking_pyramids(demo, n, klt.levels);
     let behind: Vec<usize> = (0..n).rev().collect();
-    let back =
-        vgs_learn::chain::Tracks::build(frames, &demo.grays, &pyramids, &behind, 45, &klt, rules.cover_reanchor_px);
+    let back = vgs_learn::chain::Tracks::build(frames, &demo.grays, &pyramids, &behind, 45, &klt, &rules);
     let f = frames[t];
     let correct = (0..f.len()).filter(|&c| video.correct(t, k, &f.candidate_points(c)));
     for c in correct.take(4) {

@@ -26,6 +26,19 @@
 //! block lands — and the next best is a rival that lives long (the hand onto a tray corner).
 //! The reward term still acts on those frames.
 //!
+//! **The carried extension** ([`crate::objective::ObjectiveConfig::association_carry`],
+//! [`carry_best_association`]). Those empty frames are exactly where the demonstrator's
+//! association is closed: on Sorting the block lands and the tracks of its edge points end
+//! (the cover check, then KLT, lose them as the slot's dark edge passes under them), so the
+//! goal frames' detections are new points. There the points are followed again with the
+//! *mover rules* ([`crate::chain::TrackRules::with_movers`]: a lost moving point takes its
+//! moving neighbours' median step, and a new detection near a moving track that no
+//! detection confirms is that point), only to name them: a frame the fit left empty gives
+//! the demo's best association's credit to the candidates whose carried identities are the
+//! best association's, and nothing to the others. The credits and the fitted frames stay
+//! as they were: the mover rules' own identities everywhere (the rivals' too) trained worse
+//! ([`crate::history`], session 22).
+//!
 //! **Measured** (Sorting, `QUICK=1 --example sorting -- sorting 400`, background 11, 12 /
 //! random-target 21, 22; weights seeds 0–3): the demo's top-1 is the truth on every frame up
 //! to the landing (frames 0–95, every seed; before, on none), and with the share the goal
@@ -56,8 +69,34 @@ pub fn fit_associations(
     share: f64,
 ) {
     let k = kind.spec().node_count();
-    // Per pass, frame and candidate: the sorted identities of its points.
-    let keys: Vec<Vec<Vec<Vec<u64>>>> = identities
+    let keys = association_keys(identities, frames, k);
+    let totals = association_totals(&keys, changes, pairs, moving);
+    // Changes are negative for closing: the best association has the smallest total.
+    let best = totals.iter().flat_map(|t| t.values().copied()).fold(0.0f64, f64::min);
+    let credit_on = |t: usize, len: usize| -> Vec<f32> {
+        let credit: Vec<f32> = (0..len)
+            .map(|j| {
+                let on = |pass: usize| {
+                    keys[pass].get(t).and_then(|f| f.get(j)).and_then(|key| totals[pass].get(key.as_slice()))
+                };
+                on(0).into_iter().chain(on(1)).copied().fold(0.0f64, f64::min) as f32
+            })
+            .collect();
+        let best_here = credit.iter().copied().fold(0.0f32, f32::min);
+        if best < 0.0 && f64::from(best_here) <= share * best {
+            credit
+        } else {
+            vec![]
+        }
+    };
+    for (c, &(a, b)) in changes.iter_mut().zip(pairs) {
+        c.fit = Some((credit_on(a, c.forward.len()), credit_on(b, c.backward.len())));
+    }
+}
+
+/// Per pass, frame and candidate: the sorted identities of its points (its association).
+fn association_keys(identities: &[Vec<Vec<u64>>; 2], frames: &[&KernelFrame], k: usize) -> Vec<Vec<Vec<Vec<u64>>>> {
+    identities
         .iter()
         .map(|pass| {
             frames
@@ -79,10 +118,19 @@ pub fn fit_associations(
                 })
                 .collect()
         })
-        .collect();
+        .collect()
+}
+
+/// Per pass, each association's credit: its candidates' changes summed over the moving
+/// transitions' two sides, divided by the number of sides (module docs).
+fn association_totals<'a>(
+    keys: &'a [Vec<Vec<Vec<u64>>>],
+    changes: &[TransitionChanges],
+    pairs: &[(usize, usize)],
+    moving: &[usize],
+) -> Vec<HashMap<&'a [u64], f64>> {
     let sides = (2 * moving.len()).max(1) as f64;
-    let totals: Vec<HashMap<&[u64], f64>> = keys
-        .iter()
+    keys.iter()
         .map(|pass| {
             let mut total: HashMap<&[u64], f64> = HashMap::new();
             for &i in moving {
@@ -95,27 +143,69 @@ pub fn fit_associations(
             }
             total
         })
-        .collect();
-    // Changes are negative for closing: the best association has the smallest total.
-    let best = totals.iter().flat_map(|t| t.values().copied()).fold(0.0f64, f64::min);
-    let credit_on = |t: usize, len: usize| -> Vec<f32> {
-        let credit: Vec<f32> = (0..len)
-            .map(|j| {
-                let on = |pass: usize| {
-                    keys[pass].get(t).and_then(|f| f.get(j)).and_then(|key| totals[pass].get(key.as_slice()))
-                };
-                on(0).into_iter().chain(on(1)).copied().fold(0.0f64, f64::min) as f32
-            })
-            .collect();
-        let best_here = credit.iter().copied().fold(0.0f32, f32::min);
-        if best < 0.0 && f64::from(best_here) <= share * best {
-            credit
-        } else {
-            vec![]
+        .collect()
+}
+
+/// The carried extension ([`crate::objective::ObjectiveConfig::association_carry`]): on
+/// every side [`fit_associations`] left empty, the candidates whose *carried* association
+/// (`carried`: the identities of a pass with [`crate::chain::TrackRules::with_movers`]) is
+/// the demo's best association's get its credit, the others 0; a side without such a
+/// candidate stays empty. The best association (by `identities`, the pass and key with the
+/// smallest total) is found in the carried identities by its candidates: the carried key
+/// most of them have. Call after [`fit_associations`] with the same arguments.
+#[allow(clippy::too_many_arguments)]
+pub fn carry_best_association(
+    changes: &mut [TransitionChanges],
+    pairs: &[(usize, usize)],
+    frames: &[&KernelFrame],
+    kind: KernelKind,
+    identities: &[Vec<Vec<u64>>; 2],
+    carried: &[Vec<Vec<u64>>; 2],
+    moving: &[usize],
+) {
+    let k = kind.spec().node_count();
+    let keys = association_keys(identities, frames, k);
+    let totals = association_totals(&keys, changes, pairs, moving);
+    let Some((pass, best_key, best)) = totals
+        .iter()
+        .enumerate()
+        .flat_map(|(p, t)| t.iter().map(move |(key, &v)| (p, *key, v)))
+        .filter(|(_, key, v)| *v < 0.0 && !key.contains(&u64::MAX))
+        .min_by(|a, b| a.2.total_cmp(&b.2).then_with(|| a.1.cmp(b.1)))
+    else {
+        return;
+    };
+    let carried_keys = association_keys(carried, frames, k);
+    // The carried key most of the best association's candidates have.
+    let mut votes: HashMap<&[u64], usize> = HashMap::new();
+    for (plain, moved) in keys[pass].iter().zip(&carried_keys[pass]) {
+        for (key, carried_key) in plain.iter().zip(moved) {
+            if key.as_slice() == best_key {
+                *votes.entry(carried_key.as_slice()).or_insert(0) += 1;
+            }
         }
+    }
+    let Some(target) = votes.into_iter().max_by(|a, b| a.1.cmp(&b.1).then_with(|| b.0.cmp(a.0))).map(|(key, _)| key)
+    else {
+        return;
+    };
+    let side = |t: usize, len: usize| -> Vec<f32> {
+        let Some(frame_keys) = carried_keys[pass].get(t) else { return vec![] };
+        if frame_keys.len() != len || !frame_keys.iter().any(|key| key.as_slice() == target) {
+            return vec![];
+        }
+        frame_keys.iter().map(|key| if key.as_slice() == target { best as f32 } else { 0.0 }).collect()
     };
     for (c, &(a, b)) in changes.iter_mut().zip(pairs) {
-        c.fit = Some((credit_on(a, c.forward.len()), credit_on(b, c.backward.len())));
+        let (len_a, len_b) = (c.forward.len(), c.backward.len());
+        if let Some((first, second)) = c.fit.as_mut() {
+            if first.is_empty() {
+                *first = side(a, len_a);
+            }
+            if second.is_empty() {
+                *second = side(b, len_b);
+            }
+        }
     }
 }
 
@@ -170,6 +260,55 @@ mod tests {
         fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &identities, &[0, 1], 0.5);
         let (_, backward) = changes[0].fit.clone().unwrap();
         assert!((backward[0] + 0.2).abs() < 1e-6, "{backward:?}");
+    }
+
+    /// A frame the fit leaves empty, where the best association's block point has a new
+    /// identity (its track ended), is taught by the carried identities: the candidate that
+    /// carries the best association there takes its credit, the others 0. A frame where no
+    /// candidate carries it stays empty, and fitted frames keep their fit.
+    #[test]
+    fn the_best_association_is_carried_onto_the_frames_the_fit_leaves_empty() {
+        let frames = [frame(), frame(), frame(), frame()];
+        let refs: Vec<&KernelFrame> = frames.iter().collect();
+        // Point 1 is the best association's second point on frames 0 and 1, lost after.
+        let plain: Vec<Vec<u64>> = vec![vec![7, 8, 20], vec![7, 8, 21], vec![7, 30, 31], vec![7, 40, 41]];
+        // Carried, it keeps one identity on frame 2; on frame 3 nothing carries it.
+        let carried: Vec<Vec<u64>> =
+            vec![vec![100, 101, 200], vec![100, 101, 201], vec![100, 101, 202], vec![100, 300, 301]];
+        let pairs = [(0, 1), (1, 2), (2, 3)];
+        let change = |forward: [f32; 3], backward: [f32; 3]| TransitionChanges {
+            forward: forward.to_vec(),
+            backward: backward.to_vec(),
+            links: vec![],
+            fit: None,
+        };
+        let mut changes = vec![
+            change([-0.2, 0.0, 0.0], [-0.2, 0.0, 0.0]),
+            change([-0.2, 0.0, 0.0], [0.0; 3]),
+            change([0.0; 3], [0.0; 3]),
+        ];
+        let ids = [plain.clone(), plain];
+        let moving = [0, 1, 2];
+        fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &ids, &moving, 0.9);
+        assert!(changes[1].fit.as_ref().unwrap().1.is_empty(), "frame 2 is below the share");
+        let before = changes[0].fit.clone();
+        carry_best_association(
+            &mut changes,
+            &pairs,
+            &refs,
+            KernelKind::P2p,
+            &ids,
+            &[carried.clone(), carried],
+            &moving,
+        );
+        // (7, 8): three sides of −0.2 over six sides.
+        let (_, frame2) = changes[1].fit.clone().unwrap();
+        assert_eq!(frame2.len(), 3);
+        assert!((frame2[0] + 0.1).abs() < 1e-6 && frame2[1] == 0.0 && frame2[2] == 0.0, "{frame2:?}");
+        let (frame2_ahead, frame3) = changes[2].fit.clone().unwrap();
+        assert_eq!(frame2_ahead, frame2);
+        assert!(frame3.is_empty(), "nothing carries the association on frame 3: {frame3:?}");
+        assert_eq!(changes[0].fit, before, "fitted frames keep their fit");
     }
 
     #[test]

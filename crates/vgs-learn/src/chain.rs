@@ -67,6 +67,27 @@
 //! point rested is that point again — a slot corner the landing block covered and uncovered,
 //! an L mark's corner whose track the block dragged off.
 //!
+//! **The mover rules** ([`TrackRules::with_movers`]; off in the trainer's credit, on for the
+//! association fit's carried extension, [`crate::association::carry_best_association`]). A
+//! carried part's edge points are lost as the background under their windows changes: on
+//! Sorting the block's points as it lands on the slot's dark edge (the cover check ends
+//! them, since they rested before the grasp; freed of it, KLT's forward–backward check
+//! does three frames later). With the rules:
+//! * *free movers*: a point that rested and has since moved more than
+//!   [`TrackRules::free_mover_px`] from where it rested loses its cover window;
+//! * *carry*: a moving keypoint (its last step ≥ [`STILL_PX`]) that KLT loses takes the
+//!   median step of the ≥ [`CARRY_NEIGHBOURS`] moving keypoints KLT followed within
+//!   [`TrackRules::carry_radius_px`] (the rest of the part: the block's print, the hand);
+//! * *deviation*: a moving keypoint whose step strays more than
+//!   [`TrackRules::deviation_px`] from that median takes the median (it was sliding along
+//!   an edge);
+//! * *carried identities*: a new detection within [`TrackRules::carried_identity_px`] of a
+//!   live moving track that no detection joined takes its identity (the detector's corner
+//!   shifts by a few pixels when the background behind the part changes).
+//!
+//! On Sorting's demo the stripe's foot is then followed to the last frame and the goal
+//! frames' detection beside it carries its identity.
+//!
 //! **Tracks are shared.** Following every frame's detections separately over `H` frames costs
 //! `n·H` KLT steps. Instead one forward and one backward pass each keep a set of live tracks:
 //! every frame, the live tracks are followed one step ([`crate::motion::follow`]: the
@@ -161,7 +182,7 @@ impl Tracks {
     /// Follows the detections of `frames` in the order given by `order` (indices into
     /// `frames`, consecutive in time), sharing tracks between frames. A track is followed at
     /// most `horizon` frames past the last detection that joined it (nothing reads it later).
-    /// `reanchor_px`: [`TrackRules::cover_reanchor_px`].
+    /// `rules`: the cover re-anchoring and the mover rules ([`TrackRules`]).
     pub fn build(
         frames: &[&KernelFrame],
         grays: &[GrayImage],
@@ -169,7 +190,7 @@ impl Tracks {
         order: &[usize],
         horizon: usize,
         config: &KltConfig,
-        reanchor_px: f64,
+        rules: &TrackRules,
     ) -> Tracks {
         let mut out = Tracks::default();
         for (step, &t) in order.iter().enumerate() {
@@ -177,7 +198,7 @@ impl Tracks {
                 track.alive = false;
             }
             if step > 0 {
-                out.advance(order[step - 1], t, frames[t], grays, pyramids, config, reanchor_px);
+                out.advance(order[step - 1], t, frames[t], grays, pyramids, config, rules);
             }
             let fitted_from = frames[t].fitted_from();
             let members = frames[t]
@@ -213,7 +234,32 @@ impl Tracks {
                                 .map(|tr| (nalgebra::distance(&tr.positions[0], p), tr.identity))
                                 .filter(|(d, _)| *d <= JOIN_RADIUS_PX)
                                 .min_by(|a, b| a.0.total_cmp(&b.0))
-                                .map_or(here, |(_, id)| id);
+                                .map(|(_, id)| id);
+                            // With the mover rules: near a moving track no detection
+                            // confirms (carried, or followed where the detector no longer
+                            // fires), a new detection is that point, seen again where
+                            // another background shifts the detector's corner.
+                            let carried = || {
+                                out.tracks
+                                    .iter()
+                                    .filter(|tr| {
+                                        tr.alive
+                                            && !tr.fitted
+                                            && !fitted
+                                            && tr.template.is_none()
+                                            && tr.first < step
+                                            && tr.last_member < step
+                                    })
+                                    .map(|tr| {
+                                        (nalgebra::distance(&tr.positions[tr.positions.len() - 1], p), tr.identity)
+                                    })
+                                    .filter(|(d, _)| *d <= rules.carried_identity_px)
+                                    .min_by(|a, b| a.0.total_cmp(&b.0))
+                                    .map(|(_, id)| id)
+                            };
+                            let identity = identity
+                                .or_else(|| if rules.carried_identity_px > 0.0 { carried() } else { None })
+                                .unwrap_or(here);
                             out.tracks.push(Track {
                                 first: step,
                                 positions: vec![*p],
@@ -244,7 +290,7 @@ impl Tracks {
         grays: &[GrayImage],
         pyramids: &[Pyramid],
         config: &KltConfig,
-        reanchor_px: f64,
+        rules: &TrackRules,
     ) {
         let fitted_from = frame.fitted_from();
         let fitted_nodes = &frame.points[fitted_from..];
@@ -253,43 +299,110 @@ impl Tracks {
             live.iter().map(|&i| self.tracks[i].positions[self.tracks[i].positions.len() - 1]).collect();
         // Only keypoints rescue a lost track: a fitted node is not the same kind of point.
         let moved = follow(&points, &frame.points[..fitted_from], &pyramids[from], &pyramids[to], config);
+        // Per live track: where KLT (and the cover check) put it this step.
+        let mut stepped: Vec<Option<Point2<f64>>> = Vec::with_capacity(live.len());
         for (&i, m) in live.iter().zip(moved) {
             let track = &mut self.tracks[i];
             if track.fitted {
                 // The next frame's fitted nodes decide: near where the node was (a still
                 // feature), else near where KLT puts it (a moving one; module docs).
                 let at = track.positions[track.positions.len() - 1];
-                match snap(&at, fitted_nodes).or_else(|| m.and_then(|p| snap(&p, fitted_nodes))) {
-                    Some(d) => track.positions.push(d),
-                    None => {
-                        track.alive = false;
-                        track.ended = true;
-                    }
-                }
+                stepped.push(snap(&at, fitted_nodes).or_else(|| m.and_then(|p| snap(&p, fitted_nodes))));
                 continue;
             }
             let Some(p) = m else {
-                track.alive = false;
-                track.ended = true;
+                stepped.push(None);
                 continue;
             };
             if track.positions.len() == 1 && nalgebra::distance(&p, &track.positions[0]) < STILL_PX {
                 track.template = Some(CoverWindow::take(&grays[from], track.positions[0]));
             }
+            if rules.free_mover_px > 0.0 && track.template.is_some() {
+                let last = track.positions[track.positions.len() - 1];
+                if nalgebra::distance(&last, &track.positions[0]) > rules.free_mover_px {
+                    // It rested, then left: a carried part, whose window's background
+                    // changes by design (module docs, the mover rules).
+                    track.template = None;
+                }
+            }
             if let Some(template) = &track.template {
                 if ncc(&template.pixels, &window(&grays[to], &p)) < COVERED_NCC {
-                    track.alive = false;
-                    track.ended = true;
+                    stepped.push(None);
                     continue;
                 }
-                if reanchor_px > 0.0 && nalgebra::distance(&p, &template.at) > reanchor_px {
+                if rules.cover_reanchor_px > 0.0 && nalgebra::distance(&p, &template.at) > rules.cover_reanchor_px {
                     // KLT moved it and its window still matches: it is settling or starting
                     // to move, not covered where it rested. Its window here is what later
                     // steps must match (module docs).
                     track.template = Some(CoverWindow::take(&grays[to], p));
                 }
             }
-            track.positions.push(p);
+            stepped.push(Some(p));
+        }
+        if rules.carry_radius_px > 0.0 {
+            self.carry_movers(&live, &mut stepped, rules);
+        }
+        for (&i, p) in live.iter().zip(stepped) {
+            let track = &mut self.tracks[i];
+            match p {
+                Some(p) => track.positions.push(p),
+                None => {
+                    track.alive = false;
+                    track.ended = true;
+                }
+            }
+        }
+    }
+
+    /// The mover rules ([`TrackRules::carry_radius_px`], [`TrackRules::deviation_px`]):
+    /// a moving keypoint (its last step at least [`STILL_PX`]) that KLT lost, or whose step
+    /// strays more than `deviation_px` from its moving neighbours', takes the median step of
+    /// the ≥ [`CARRY_NEIGHBOURS`] moving keypoints within `carry_radius_px` that KLT
+    /// followed. A point covered where it rested is not a mover (its track still ends).
+    fn carry_movers(&self, live: &[usize], stepped: &mut [Option<Point2<f64>>], rules: &TrackRules) {
+        let last = |i: usize| self.tracks[i].positions[self.tracks[i].positions.len() - 1];
+        let mover = |i: usize| {
+            let tr = &self.tracks[i];
+            let n = tr.positions.len();
+            !tr.fitted && n >= 2 && nalgebra::distance(&tr.positions[n - 1], &tr.positions[n - 2]) >= STILL_PX
+        };
+        let followed: Vec<(usize, Point2<f64>, [f64; 2])> = live
+            .iter()
+            .zip(stepped.iter())
+            .filter(|(&i, _)| mover(i))
+            .filter_map(|(&i, p)| p.map(|p| (i, last(i), [p.x - last(i).x, p.y - last(i).y])))
+            .collect();
+        let before: Vec<Option<Point2<f64>>> = stepped.to_vec();
+        for (slot, (&i, own)) in stepped.iter_mut().zip(live.iter().zip(before)) {
+            if !mover(i) {
+                continue;
+            }
+            let at = last(i);
+            let (mut xs, mut ys): (Vec<f64>, Vec<f64>) = followed
+                .iter()
+                .filter(|(j, q, _)| *j != i && nalgebra::distance(q, &at) <= rules.carry_radius_px)
+                .map(|(_, _, d)| (d[0], d[1]))
+                .unzip();
+            if xs.len() < CARRY_NEIGHBOURS {
+                continue;
+            }
+            let median = |v: &mut Vec<f64>| {
+                v.sort_by(f64::total_cmp);
+                let m = v.len() / 2;
+                if v.len() % 2 == 1 {
+                    v[m]
+                } else {
+                    0.5 * (v[m - 1] + v[m])
+                }
+            };
+            let carried = Point2::new(at.x + median(&mut xs), at.y + median(&mut ys));
+            *slot = match own {
+                None => Some(carried),
+                Some(p) if rules.deviation_px > 0.0 && nalgebra::distance(&p, &carried) > rules.deviation_px => {
+                    Some(carried)
+                }
+                Some(p) => Some(p),
+            };
         }
     }
 
@@ -377,6 +490,33 @@ pub struct TrackRules {
     /// candidate whose target points (the line's, the conic's: [`target_nodes`]) move more
     /// than this over the transition gets no change.
     pub still_target_px: f64,
+    /// The mover rules ([`TrackRules::with_movers`]; 0 = off): a point that rested
+    /// and has since moved more than this from where it rested loses its cover window.
+    pub free_mover_px: f64,
+    /// The mover rules (0 = off): a moving point KLT
+    /// loses takes the median step of the moving points followed within this radius.
+    pub carry_radius_px: f64,
+    /// The mover rules (0 = off; with the carry only): a
+    /// moving point whose step strays more than this from that median takes the median.
+    pub deviation_px: f64,
+    /// The mover rules (0 = off): a new detection
+    /// this close to a live moving track that no detection joined takes its identity.
+    pub carried_identity_px: f64,
+}
+
+/// Fewest followed moving neighbours whose median step carries a mover (module docs).
+pub const CARRY_NEIGHBOURS: usize = 3;
+
+impl TrackRules {
+    /// These rules with the mover rules on (module docs; [`crate::association`]'s carried
+    /// extension): a point that rested loses its cover window 20 px from where it rested, a
+    /// lost mover takes the median step of the movers followed within 30 px, a mover
+    /// straying 1.5 px from it takes it, and a new detection within 4 px of a live moving
+    /// track no detection joined takes its identity (session 20's rules and session 22's
+    /// identities, [`crate::history`]).
+    pub fn with_movers(&self) -> Self {
+        Self { free_mover_px: 20.0, carry_radius_px: 30.0, deviation_px: 1.5, carried_identity_px: 4.0, ..*self }
+    }
 }
 
 /// The nodes of a kernel's target role when it brings a point onto another primitive: the
@@ -437,8 +577,8 @@ pub fn chained_norms_and_identities(
     let ahead: Vec<usize> = (0..n).collect();
     let behind: Vec<usize> = (0..n).rev().collect();
     let horizon = transitions.iter().map(|&(a, b)| b.saturating_sub(a)).max().unwrap_or(0);
-    let forward = Tracks::build(frames, grays, &pyramids, &ahead, horizon, config, rules.cover_reanchor_px);
-    let backward = Tracks::build(frames, grays, &pyramids, &behind, horizon, config, rules.cover_reanchor_px);
+    let forward = Tracks::build(frames, grays, &pyramids, &ahead, horizon, config, rules);
+    let backward = Tracks::build(frames, grays, &pyramids, &behind, horizon, config, rules);
     let identities = [point_identities(&forward, &frames[..n], false), point_identities(&backward, &frames[..n], true)];
     let norms = transitions
         .iter()
@@ -567,7 +707,7 @@ mod tests {
         // The covered track ends at the last frame its window still matched the first, in place.
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
         let order: Vec<usize> = (0..8).collect();
-        let tracks = Tracks::build(&frames, &grays, &pyramids, &order, 7, &KltConfig::default(), reanchor());
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &order, 7, &KltConfig::default(), &rules());
         let (last, at) = tracks.reach(0, 2, 7).unwrap();
         assert!((2..7).contains(&last), "the covered track reached frame {last}");
         assert!(nalgebra::distance(&at, &Point2::new(60.0, 100.0)) < 0.5, "covered point moved to {at:?}");
@@ -659,12 +799,12 @@ mod tests {
         let c = frame(vec![]);
         let frames = [&a, &b, &c];
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
-        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 2, &KltConfig::default(), reanchor());
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 2, &KltConfig::default(), &rules());
         assert_eq!(tracks.members[1][0].0, tracks.members[0][0].0, "joined the moving corner's track");
         assert!((tracks.members[1][0].1[0] - 0.5).abs() < 0.3);
         assert_ne!(tracks.members[1][1].0, tracks.members[0][1].0, "4 px away: a new track");
         // With a horizon of 0 no track is followed past its own frame: nothing to join.
-        let unfollowed = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 0, &KltConfig::default(), reanchor());
+        let unfollowed = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2], 0, &KltConfig::default(), &rules());
         assert_ne!(unfollowed.members[1][0].0, unfollowed.members[0][0].0);
         assert_eq!(unfollowed.reach(0, 0, 2).map(|r| r.0), Some(0));
         // The joined detection is followed on with its offset: frame 2's corner is at 22.
@@ -691,7 +831,7 @@ mod tests {
         let d = fitted(vec![], 0);
         let frames = [&a, &b, &c, &d];
         let pyramids: Vec<Pyramid> = grays.iter().map(|g| Pyramid::new(g, 3)).collect();
-        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2, 3], 3, &KltConfig::default(), reanchor());
+        let tracks = Tracks::build(&frames, &grays, &pyramids, &[0, 1, 2, 3], 3, &KltConfig::default(), &rules());
         // The keypoint rides the square to frame 3 (x 28).
         let (last, at) = tracks.reach(0, 0, 3).unwrap();
         assert_eq!(last, 3);
@@ -720,13 +860,13 @@ mod tests {
         for (template, alive) in [(window(&grays[0], &far), true), (window(&grays[0], &Point2::new(30.0, 40.0)), false)]
         {
             let mut tracks = resting(far, template);
-            tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), reanchor());
+            tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), &rules());
             assert_eq!(tracks.tracks[0].alive, alive);
             assert_eq!(tracks.tracks[0].positions.len(), if alive { 3 } else { 2 });
         }
         // A point still on its first step gets its template then.
         let mut tracks = one_track(vec![far], None);
-        tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), reanchor());
+        tracks.advance(0, 1, &next, &grays, &pyramids, &KltConfig::default(), &rules());
         let template = tracks.tracks[0].template.as_ref();
         assert_eq!(template.map(|w| w.pixels.as_slice()), Some(window(&grays[0], &far).as_slice()));
         assert_eq!(template.map(|w| w.at), Some(far));
@@ -749,6 +889,86 @@ mod tests {
         }
     }
 
+    /// The mover rules: of five moving tracks 10 px apart, stepping (3, 0), KLT loses one
+    /// and sends one 5 px astray; both take their neighbours' median step. A lost still
+    /// track, and a lost mover with too few neighbours in reach, still end; without the
+    /// rules the lost mover ends too.
+    #[test]
+    fn the_mover_rules_carry_lost_and_straying_movers_with_their_neighbours() {
+        let mover = |x: f64, y: f64| Track {
+            first: 0,
+            positions: vec![Point2::new(x - 3.0, y), Point2::new(x, y)],
+            template: None,
+            alive: true,
+            ended: false,
+            last_member: 0,
+            fitted: false,
+            identity: 0,
+        };
+        let mut tracks = Tracks::default();
+        for i in 0..5 {
+            tracks.tracks.push(mover(10.0 * f64::from(i), 0.0));
+        }
+        // A still track among them, and a lone mover far away.
+        tracks.tracks.push(Track { positions: vec![Point2::new(15.0, 5.0); 2], ..mover(0.0, 0.0) });
+        tracks.tracks.push(mover(200.0, 0.0));
+        let live: Vec<usize> = (0..7).collect();
+        let step = |i: usize, dx: f64| Some(Point2::new(10.0 * i as f64 + dx, 0.0));
+        let klt = vec![step(0, 3.0), step(1, 3.2), None, step(3, 8.0), step(4, 2.9), None, None];
+        let on = TrackRules { carry_radius_px: 30.0, deviation_px: 1.5, ..rules() };
+        let mut stepped = klt.clone();
+        tracks.carry_movers(&live, &mut stepped, &on);
+        let at = |p: Option<Point2<f64>>| p.map(|p| (p.x, p.y));
+        // Track 2's neighbours stepped 3, 3.2, 8 and 2.9: the median is 3.1.
+        assert_eq!(at(stepped[2]), Some((23.1, 0.0)), "{stepped:?}");
+        // Track 3's neighbours 3, 3.2, 2.9: it strayed 5 px and takes 3.
+        assert_eq!(at(stepped[3]), Some((33.0, 0.0)), "{stepped:?}");
+        assert_eq!(stepped[0], klt[0]);
+        assert_eq!(stepped[1], klt[1]);
+        assert_eq!(stepped[5], None, "a still track is not carried");
+        assert_eq!(stepped[6], None, "no neighbours in reach");
+        // Without the deviation rule the stray keeps KLT's step; without the rules nothing is
+        // carried.
+        let mut stepped = klt.clone();
+        tracks.carry_movers(&live, &mut stepped, &TrackRules { deviation_px: 0.0, ..on });
+        assert_eq!(stepped[3], klt[3]);
+        assert!(stepped[2].is_some());
+        assert_eq!(rules().carry_radius_px, 0.0, "the rules are off by default");
+    }
+
+    /// With [`TrackRules::carried_identity_px`] a detection that appears 2.5 px from the
+    /// moving square's corner track (too far to join it, which no detection confirms there)
+    /// is that corner: its identity; without it, a new point.
+    #[test]
+    fn a_detection_near_an_unconfirmed_mover_takes_its_identity() {
+        let grays: Vec<GrayImage> = (0..3).map(scene).collect();
+        let first = frame(vec![Point2::new(10.0, 20.0), Point2::new(120.0, 60.0)]);
+        // The corner is at (22, 20) on frame 2.
+        let last = frame(vec![Point2::new(24.5, 20.0), Point2::new(120.0, 60.0)]);
+        let empty = frame(vec![]);
+        let frames: Vec<&KernelFrame> = vec![&first, &empty, &last];
+        let identities = |rules: &TrackRules| {
+            let (_, [forward, _]) = chained_norms_and_identities(
+                KernelKind::P2p,
+                &frames,
+                &grays,
+                &[],
+                &[(0, 2)],
+                &KltConfig::default(),
+                rules,
+            );
+            forward
+        };
+        let inherited = identities(&TrackRules { carried_identity_px: 4.0, ..rules() });
+        assert_eq!(inherited[2][0], inherited[0][0], "{inherited:?}");
+        assert_eq!(inherited[2][1], inherited[0][1], "{inherited:?}");
+        let plain = identities(&rules());
+        assert!(!plain[0].contains(&plain[2][0]), "{plain:?}");
+        // Not within 2 px: a new point either way.
+        let far = identities(&TrackRules { carried_identity_px: 2.0, ..rules() });
+        assert!(!far[0].contains(&far[2][0]), "{far:?}");
+    }
+
     /// A templated track (it rested on its first step) at `start`, its template `template`.
     fn resting(start: Point2<f64>, template: Vec<f64>) -> Tracks {
         one_track(vec![start, start], Some(CoverWindow { pixels: template, at: start }))
@@ -768,7 +988,15 @@ mod tests {
         let rested = window(&grays[1], &corner);
         for reanchor_px in [0.0, reanchor()] {
             let mut tracks = resting(corner, rested.clone());
-            tracks.advance(1, 2, &next, &grays, &pyramids, &KltConfig::default(), reanchor_px);
+            tracks.advance(
+                1,
+                2,
+                &next,
+                &grays,
+                &pyramids,
+                &KltConfig::default(),
+                &TrackRules { cover_reanchor_px: reanchor_px, ..rules() },
+            );
             let track = &tracks.tracks[0];
             assert!(track.alive, "re-anchoring {reanchor_px}");
             let at = track.positions[2];
@@ -782,7 +1010,7 @@ mod tests {
         let stale = window(&grays[0], &Point2::new(30.0, 40.0));
         for start in [corner, Point2::new(120.0, 60.0)] {
             let mut tracks = resting(start, stale.clone());
-            tracks.advance(1, 2, &next, &grays, &pyramids, &KltConfig::default(), reanchor());
+            tracks.advance(1, 2, &next, &grays, &pyramids, &KltConfig::default(), &rules());
             assert!(!tracks.tracks[0].alive, "from {start:?}");
         }
     }
@@ -809,7 +1037,15 @@ mod tests {
         for (frames, alive) in [(&plain, true), (&grays, false)] {
             for reanchor_px in [0.0, reanchor()] {
                 let mut tracks = resting(corner, rested.clone());
-                tracks.advance(1, 2, &frame(vec![]), frames, &pyramids, &KltConfig::default(), reanchor_px);
+                tracks.advance(
+                    1,
+                    2,
+                    &frame(vec![]),
+                    frames,
+                    &pyramids,
+                    &KltConfig::default(),
+                    &TrackRules { cover_reanchor_px: reanchor_px, ..rules() },
+                );
                 assert_eq!(tracks.tracks[0].alive, alive);
                 assert_eq!(tracks.tracks[0].positions.len(), if alive { 3 } else { 2 });
             }

@@ -1656,9 +1656,10 @@
 //!   97.3 % (**91.2 %**) and 100, 98.7, 86.7, 97.3, 96.7 % (**95.9 %**; session 20's build
 //!   91.5 / 88.8 %); l2l 28.0 / 35.6 %.
 //!
-//! **Session 22: the association fit's own temperature; the landing frames carried, not
-//! kept.** One default changed: [`objective::ObjectiveConfig::association_temperature`]
-//! (0.02). (This session's machine, one thread per run, two runs sharing the two cores,
+//! **Session 22: the association fit's own temperature; the best association carried onto
+//! the landing and goal frames.** Two defaults changed:
+//! [`objective::ObjectiveConfig::association_temperature`] (0.02) and
+//! [`objective::ObjectiveConfig::association_carry`] (on). (This session's machine, one thread per run, two runs sharing the two cores,
 //! 400 iterations per network; `--example sorting` now writes its model with `SAVE=path`
 //! and tests a written one with `LOAD=path`, so a model's dump is taken without training
 //! it again; `--example trainer_credit` prints, with `IDS=1`, the identities of the truth's
@@ -1700,7 +1701,7 @@
 //!   outside the top-10 fell from 62–89 % to 0.0–3.0 %. New tables gain 13 points, new
 //!   target poses lose 2.5; conAcc is lower (0.76 / 0.86 on seed 0 against 0.82 / 0.92).
 //!   The failures stay on the landing and goal frames (90–149).
-//! - *Carrying the block's points through the landing* (code not kept): session 20's
+//! - *Carrying the block's points through the landing, for every association*: session 20's
 //!   free-mover, carry and deviation rules (a point that rested loses its cover window
 //!   20 px from where it rested; a lost mover takes the median step of the ≥ 3 movers KLT
 //!   followed within 30 px; a mover straying 1.5 px from that median takes it), and a new
@@ -1714,7 +1715,7 @@
 //!   68.7 % (against 69.3 / 66.0 %), seed 1 25.3 / 43.3 % (against 69.0 / 51.7 %), the
 //!   residual mass 14–51 %. At η = 0.1: 17.7 / 34.3 % and 33.0 / 29.0 %; the rules without
 //!   the identities 37.0 / 21.7 %. The approach's top-1 then takes a tray or slot corner as
-//!   its target.
+//!   its target. So the rules do not touch the credits or the fitted frames (next item).
 //! - *With labels* (`--example supervised -- sorting`, `LCN=1`, the judge's correct
 //!   candidates on every frame; demo / background 11, 12 / random-target 21, 22): with the
 //!   trainer's augmentation (±35° rotation, no colour transform: `ROT=35 NOAUG=1`) 100 /
@@ -1726,6 +1727,36 @@
 //!   frames), and new tables are bound by the network as much as by the labels.
 //! - *Longer training* (550 iterations, η 0.02, `QUICK`, seed 0): 71.3 / 43.7 % against
 //!   69.3 / 66.0 % at 400.
+//! - **The carried extension** ([`objective::ObjectiveConfig::association_carry`],
+//!   [`association::carry_best_association`]; the default since this session). The same
+//!   mover rules, kept this time as [`chain::TrackRules::with_movers`], but used only to
+//!   *name* the points of the frames the association fit leaves empty: there the candidates
+//!   whose carried identities are the demo's best association's take its credit, the others
+//!   none; the credits and the fitted frames stay as they were. The trainer's credit then
+//!   ranks the truth first on every frame but 105–110 (where the stripe's foot is not
+//!   detected), and the demo's top-1 is right on 145–150 of its 150 frames (before: 135).
+//!   `QUICK`: seed 0 93.3, 51.3 / 64.0, 53.3 % (72.3 / 58.7 %, against 69.3 / 66.0 %), seed
+//!   1 96.7, 61.3 / 84.0, 61.3 % (79.0 / 72.7 %, against 69.0 / 51.7 %). The full protocol:
+//!
+//!   | weights seed | new tables | new target poses |
+//!   |---|---|---|
+//!   | 0 | 93.3, 51.3, 50.0, 84.7, 22.0 % (**60.3 %**, 0.727) | 64.0, 53.3, 94.7, 97.3, 20.7 % (**66.0 %**, 0.855) |
+//!   | 1 | 96.7, 61.3, 69.3, 36.0, 18.7 % (**56.4 %**, 0.829) | 84.0, 61.3, 66.0, 84.7, 68.7 % (**72.9 %**, 0.877) |
+//!   | 2 | 57.3, 86.0, 51.3, 44.7, 21.3 % (**52.1 %**, 0.794) | 57.3, 38.7, 89.3, 88.0, 28.0 % (**60.3 %**, 0.863) |
+//!   | 3 | 88.0, 51.3, 74.7, 90.0, 17.3 % (**64.3 %**, 0.774) | 70.0, 47.3, 70.0, 83.3, 56.0 % (**65.3 %**, 0.887) |
+//!   | mean | **58.3 %** (η 0.02 alone: 59.8 %) | **66.1 %** (η 0.02 alone: 56.7 %) |
+//!
+//!   Mean conAcc 0.781 / 0.871 (η 0.02 alone 0.757 / 0.804). The goal frames are now right
+//!   on most videos. What fails is the block point on some videos' approach and goal: it
+//!   takes a point of the arm, confidently (g 0.6–0.97). On random-target 25 the sleeve is
+//!   dark red, and its cuff over the skin looks like the label's dark red stripe ending on
+//!   the white block, which is what the block point is (the demo's sleeve is magenta).
+//!   Background 15 fails the same way from frame 80 on (17–22 % on every seed).
+//! - *Two plain and two masked members at 300 iterations* (η 0.02, `QUICK`, seed 0, 178 s
+//!   of training): 36.3 / 46.3 %. *RSW off* (η 0.02, `QUICK`, seed 0): 56.7 / 58.7 %, the
+//!   residual mass outside the top-10 0.58 / 0.03 % (with RSW 1.84 / 0.18 %): with the sharp
+//!   fit the mass is concentrated with or without RSW. *The surface randomisation* cannot be
+//!   trained with standardised patches (the trainer refuses it).
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

@@ -245,6 +245,18 @@ pub struct ObjectiveConfig {
     /// saved configuration it reads as 0.1, the temperature such a file trained with.
     #[serde(default = "default_association_temperature")]
     pub association_temperature: f64,
+    /// With [`ObjectiveConfig::association_fit`]: teach the frames it leaves unfitted (the
+    /// demo's landing and goal, where the best association's tracks have ended) by that
+    /// association *carried* there: the points are followed again with the mover rules
+    /// ([`crate::chain::TrackRules::with_movers`]), and on such a frame the candidates whose
+    /// carried identities are the best association's take its credit, the others none
+    /// ([`crate::association`]). Default true since session 22 (it acts only where the
+    /// association fit does: the built-in Sorting; full protocol over weights seeds 0–3, new
+    /// target poses 56.7 → 66.1 %, new tables 59.8 → 58.3 %, the demo's top-1 right on
+    /// 145–150 of its 150 frames; [`crate::history`]). Missing from a saved configuration it
+    /// reads as false: such a file was trained without it.
+    #[serde(default)]
+    pub association_carry: bool,
     /// Also fit kernels with a line role (l2l, p2l) to their credits. Default false: on
     /// Insertion l2l, whose credit does not rank its truth first, the fit lowered random-target
     /// Acc from 28.3 to 8.4 % (mean of weights seeds 0, 2, 3).
@@ -287,6 +299,7 @@ impl Default for ObjectiveConfig {
             association_fit: false,
             association_share: default_association_share(),
             association_temperature: 0.02,
+            association_carry: true,
             credit_fit_lines: false,
             credit_fit_weight: 1.0,
             credit_fit_temperature: 0.1,
@@ -324,6 +337,10 @@ impl ObjectiveConfig {
             still_lost_px: self.still_lost_px,
             cover_reanchor_px: self.cover_reanchor_px,
             still_target_px: self.still_target_px,
+            free_mover_px: 0.0,
+            carry_radius_px: 0.0,
+            deviation_px: 0.0,
+            carried_identity_px: 0.0,
         }
     }
 
@@ -902,12 +919,15 @@ pub(crate) mod tests {
         map.remove("association_fit");
         map.remove("association_share");
         map.remove("association_temperature");
+        map.remove("association_carry");
         let old: ObjectiveConfig = serde_json::from_value(json).unwrap();
         assert!(!old.association_fit);
+        assert!(!old.association_carry);
         assert_eq!(old.association_share, 0.9);
         // A file from before session 22 trained its association fit at the per-candidate η.
         assert_eq!(old.association_temperature, 0.1);
         assert_eq!(ObjectiveConfig::default().association_temperature, 0.02);
+        assert!(ObjectiveConfig::default().association_carry);
         assert!(ObjectiveConfig { association_share: 1.5, ..ObjectiveConfig::default() }.validate().is_err());
         assert!(ObjectiveConfig { association_temperature: 0.0, ..ObjectiveConfig::default() }.validate().is_err());
         assert!(ObjectiveConfig::default().validate().is_ok());
@@ -940,7 +960,15 @@ pub(crate) mod tests {
         let point = reanchor(&config, KernelKind::P2p);
         assert_eq!(
             point,
-            crate::chain::TrackRules { still_lost_px: 2.0, cover_reanchor_px: 0.5, still_target_px: 0.0 }
+            crate::chain::TrackRules {
+                still_lost_px: 2.0,
+                cover_reanchor_px: 0.5,
+                still_target_px: 0.0,
+                free_mover_px: 0.0,
+                carry_radius_px: 0.0,
+                deviation_px: 0.0,
+                carried_identity_px: 0.0
+            }
         );
         assert_eq!(reanchor(&config, KernelKind::P2c).cover_reanchor_px, 0.5);
         assert_eq!(reanchor(&config, KernelKind::L2l).cover_reanchor_px, 0.0);

@@ -128,8 +128,9 @@ pub const RIM_GCR_WEIGHT: f64 = 30.0;
 /// weights seeds 0–3 (`QUICK`: background 11, 12 / random-target 21, 22) Sorting's Acc rose
 /// from 0.7–2 % to 31.3 / 69.3 % (seed 0) and 0 / 24.3 % (seed 1) with this build, its demo's
 /// top-1 the truth on every frame up to the landing (since session 22 at its own temperature,
-/// [`crate::objective::ObjectiveConfig::association_temperature`]: full protocol, weights
-/// seeds 0–3, 59.8 / 56.7 %). On Insertion's p2p the same fit cost new
+/// [`crate::objective::ObjectiveConfig::association_temperature`], and carried onto the
+/// landing and goal frames, [`crate::objective::ObjectiveConfig::association_carry`]: full
+/// protocol, weights seeds 0–3, 58.3 / 66.1 %). On Insertion's p2p the same fit cost new
 /// target poses 31 points (91.6 → 60.1 %, new tables 91.5 % either way), and on Rim it left
 /// the demo wrong on every frame, so it is Sorting's alone ([`crate::history`], session 21).
 pub const SORTING_ASSOCIATION_FIT: bool = true;

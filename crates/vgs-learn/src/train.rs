@@ -834,6 +834,7 @@ pub fn tracked_changes(
     }
     let klt = vgs_vision::KltConfig::default();
     let mut identities = None;
+    let mut carried = None;
     let norms = match form {
         RewardForm::Chained => {
             let (norms, ids) = crate::chain::chained_norms_and_identities(
@@ -846,6 +847,21 @@ pub fn tracked_changes(
                 &config.track_rules(),
             );
             identities = (config.association_fit && config.credit_fit).then_some(ids);
+            if config.association_carry && identities.is_some() {
+                // The same points followed with the mover rules, for their identities only
+                // (one transition over the whole demo: tracks live to its end).
+                let whole = [(0, frames.len().saturating_sub(1))];
+                let (_, moved) = crate::chain::chained_norms_and_identities(
+                    kind,
+                    frames,
+                    &demo.grays,
+                    &demo.opponent,
+                    &whole,
+                    &klt,
+                    &config.track_rules().with_movers(),
+                );
+                carried = Some(moved);
+            }
             norms
         }
         _ => crate::motion::tracked_norms_on(kind, frames, &demo.grays, &demo.opponent, pairs, &klt),
@@ -867,6 +883,9 @@ pub fn tracked_changes(
             &moving,
             config.association_share,
         );
+        if let Some(carried) = carried {
+            crate::association::carry_best_association(&mut changes, pairs, frames, kind, &ids, &carried, &moving);
+        }
     }
     Ok(changes)
 }
