@@ -52,7 +52,7 @@ fn main() {
     // points, and on frames 90, 100, …: the detections carrying them and the detected points
     // of that frame's correct candidates, with their identities.
     if std::env::var("IDS").is_ok_and(|v| v == "1") {
-        identity_report(&frames, &demo, &video, &objective, config.max_frame_gap);
+        identity_report(skill.kernels[k].kind, &frames, &demo, &video, &objective, config.max_frame_gap);
         return;
     }
     let mut pairs = transitions(&frames, config.frame_gap..=config.max_frame_gap);
@@ -242,6 +242,7 @@ fn probe(
 
 /// `IDS=1` (see `main`).
 fn identity_report(
+    kind: vgs_geometry::KernelKind,
     frames: &[&vgs_learn::data::KernelFrame],
     demo: &Demo,
     video: &common::Rendered,
@@ -251,7 +252,7 @@ fn identity_report(
     let pairs: Vec<(usize, usize)> = (0..frames.len().saturating_sub(gap)).map(|t| (t, t + gap)).collect();
     let klt = vgs_vision::KltConfig::default();
     let (norms, ids) = vgs_learn::chain::chained_norms_and_identities(
-        vgs_geometry::KernelKind::P2p,
+        kind,
         frames,
         &demo.grays,
         &demo.opponent,
@@ -267,7 +268,7 @@ fn identity_report(
         println!("no followed correct candidate on frame 0");
         return;
     };
-    let k = 2;
+    let k = kind.spec().node_count();
     let truth_ids: Vec<u64> = f0.candidates[best * k..best * k + k].iter().map(|&i| ids[0][0][i as usize]).collect();
     let p = f0.candidate_points(best);
     println!("frame 0 truth ({:.0},{:.0})-({:.0},{:.0}) identities {truth_ids:?}", p[0].x, p[0].y, p[1].x, p[1].y);

@@ -1757,6 +1757,15 @@
 //!   residual mass outside the top-10 0.58 / 0.03 % (with RSW 1.84 / 0.18 %): with the sharp
 //!   fit the mass is concentrated with or without RSW. *The surface randomisation* cannot be
 //!   trained with standardised patches (the trainer refuses it).
+//! - *The share with the carried extension* (`ASSOCSHARE=0.97`, `QUICK`, seed 0): the same
+//!   figures as 0.9 to the digit (72.3 / 58.7 %).
+//! - *Insertion l2l with the association fit* (`KERNEL=1 FITLINES=1 ASSOCFIT=1`, one plain
+//!   and one masked network, `QUICK`; η 0.02 and the carried extension): seed 0 25.3, 24.7 /
+//!   4.7, 62.0 % (25.0 / 33.3 %; session 21's fit at η 0.1 55.7 / 53.0 %, no fit 41.0 /
+//!   49.0 %), seed 1 56.0, 44.7 / 6.0, 91.3 % (50.3 / 48.7 %). Session 21's missing
+//!   baseline, seed 1 without the fit: 72.7, 34.0 / 6.7, 88.7 % (53.3 / 47.7 %; with the fit
+//!   at η 0.1 31.4 / 45.0 %). Over the two seeds the fit does not help l2l at either η: l2l
+//!   keeps no credit fit.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]
