@@ -101,6 +101,9 @@ pub fn run(args: LearnArgs) -> Result<()> {
     let mut front_config = FrontEndConfig::default();
     front_config.patch.standardise = !args.plain_patches;
     front_config.detector.colour = args.colour || skill.colour;
+    if let Some(size) = skill.patch_size {
+        front_config.patch.size = size;
+    }
     front_config.colour_tracking = args.colour_tracking;
     if args.surface_mask {
         front_config.surface_mask = vgs_learn::mask::SurfaceMask::on();

@@ -102,6 +102,14 @@ fn benches(c: &mut Criterion) {
             });
         }
         if n == 60 {
+            // The same frame on the built-in Sorting's 48-pixel patches (`Skill::patch_size`).
+            let mut wide = front.clone();
+            wide.patch.size = vgs_learn::skill::SORTING_PATCH_SIZE;
+            let model = new_skill_model(&skill, &wide, &config.model, serde_json::Value::Null, &Device::Cpu).unwrap();
+            let mut wide_inference = Inference::new(model).unwrap();
+            c.bench_function(&format!("infer_textured_frame_640x480_n60_{count}_points_patch48"), |b| {
+                b.iter(|| wide_inference.infer(&textured).unwrap())
+            });
             // The same frame with surface masking (`vgs_learn::mask`, off by default).
             let masking = FrontEndConfig { surface_mask: vgs_learn::mask::SurfaceMask::on(), ..front.clone() };
             let model =

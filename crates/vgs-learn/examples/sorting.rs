@@ -47,6 +47,10 @@ fn main() {
     if std::env::var("COLOUR").is_err() {
         front_config.detector.colour = skill.colour;
     }
+    // The skill's patch size unless PATCH says otherwise.
+    if let (Some(size), Err(_)) = (skill.patch_size, std::env::var("PATCH")) {
+        front_config.patch.size = size;
+    }
     let t0 = Instant::now();
     let demo_seed: u64 = std::env::var("DEMO").ok().and_then(|s| s.parse().ok()).unwrap_or(1);
     let demo_video = common::render(task, Setting::Default, demo_seed, 150, 640, 480);

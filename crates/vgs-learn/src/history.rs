@@ -1766,6 +1766,25 @@
 //!   baseline, seed 1 without the fit: 72.7, 34.0 / 6.7, 88.7 % (53.3 / 47.7 %; with the fit
 //!   at η 0.1 31.4 / 45.0 %). Over the two seeds the fit does not help l2l at either η: l2l
 //!   keeps no credit fit.
+//! - **48-pixel patches for Sorting** ([`skill::Skill::patch_size`],
+//!   [`skill::SORTING_PATCH_SIZE`]; the default for the built-in Sorting since this
+//!   session; `PATCH=48`, with the carried extension). `QUICK`: seed 0 86.0 / 72.0 %
+//!   (against 72.3 / 58.7 %), seed 1 71.7 / 56.3 % (79.0 / 72.7 %). The full protocol:
+//!
+//!   | weights seed | new tables | new target poses |
+//!   |---|---|---|
+//!   | 0 | 77.3, 94.7, 97.3, 62.0, 14.0 % (**69.1 %**, 0.623) | 76.7, 67.3, 82.0, 83.3, 81.3 % (**78.1 %**, 0.834) |
+//!   | 1 | 88.7, 54.7, 58.0, 54.7, 16.7 % (**54.5 %**, 0.816) | 32.0, 80.7, 84.0, 74.7, 72.7 % (**68.8 %**, 0.742) |
+//!   | 2 | 81.3, 77.3, 72.0, 66.0, 12.0 % (**61.7 %**, 0.848) | 43.3, 38.7, 72.7, 76.0, 71.3 % (**60.4 %**, 0.462) |
+//!   | 3 | 93.3, 69.3, 78.0, 83.3, 1.3 % (**65.1 %**, 0.944) | 28.0, 78.7, 88.0, 87.3, 78.7 % (**72.1 %**, 0.876) |
+//!   | mean | **62.6 %** (32 px: 58.3 %) | **69.9 %** (32 px: 66.1 %) |
+//!
+//!   Three seeds of four gain; mean conAcc 0.808 / 0.729 (32 px: 0.781 / 0.871). Random-
+//!   target 25, the dark red sleeve, rises from 20.7 to 81.3 % (seed 0): the wider patch
+//!   sees the block's print beside the stripe. Background 15 stays the worst video (1–17 %).
+//!   Its cost (BENCHMARKS.md, session 22): `vgs learn` on the Sorting demo 69.3 → 93.8 s
+//!   (the budget is 120 s), inference at N = 60 10.7 → 12.9 ms a frame (78 fps). The
+//!   other skills keep the front end's 32 pixels.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

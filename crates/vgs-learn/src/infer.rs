@@ -344,7 +344,8 @@ pub fn skill_of(meta: &ModelMeta) -> Result<(Skill, FrontEndConfig)> {
         .collect::<Result<Vec<_>>>()?;
     let front: FrontEndConfig = serde_json::from_value(meta.front_end.clone())
         .map_err(|e| LearnError::InvalidConfig(format!("front-end settings: {e}")))?;
-    let skill = Skill { name: meta.skill.clone(), kernels, colour: front.detector.colour };
+    let skill =
+        Skill { name: meta.skill.clone(), kernels, colour: front.detector.colour, patch_size: Some(front.patch.size) };
     skill.validate()?;
     Ok((skill, front))
 }

@@ -185,7 +185,9 @@
 //!   and the goal, where the block's edge points are lost) are taught by the best
 //!   association followed there with the mover rules ([`chain::TrackRules::with_movers`]);
 //!   the demo's top-1 is then right on 145–150 of 150 frames, and new target poses rise to
-//!   66.1 % (new tables 58.3 %). Measured in the session-22 section of [`history`].
+//!   66.1 % (new tables 58.3 %). **And 48-pixel patches** ([`skill::SORTING_PATCH_SIZE`],
+//!   a skill's own [`skill::Skill::patch_size`]): 62.6 / 69.9 %. Measured in the
+//!   session-22 section of [`history`].
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -202,7 +204,7 @@
 //! | inference, textured 640×480 frame with N = 60 (1,770 pairs): front end 5.7 ms + network 4.6 ms | **9.0 ms (111 fps)** (candle: 25.0 ms) |
 //! | the same, Insertion p2p's four plain + four masked members, gated | 34.6 ms (29 fps) |
 //! | inference, textured frame with N = 200 (19,900 pairs) | 43.1 ms (candle: 153 ms) |
-//! | `vgs learn` on the Sorting demo (150 frames, 400 iterations; wall) | 60.3 s (72 s user); session 21, a batch's transitions on two threads: 35.4 s for one network, 72.0 s for the built-in skill's two (one plain, one masked); session 22, with the carried extension: **69.3 s** |
+//! | `vgs learn` on the Sorting demo (150 frames, 400 iterations; wall) | 60.3 s (72 s user); session 21, a batch's transitions on two threads: 35.4 s for one network, 72.0 s for the built-in skill's two (one plain, one masked); session 22, with the carried extension 69.3 s, and with 48-pixel patches **93.8 s** |
 //!
 //! [`Inference`] runs CPU networks on `vgs_model::FusedNet` (a plain-Rust forward pass over a
 //! snapshot of the weights, same scores as candle to ≈ 1e-6), so the ≥ 60 fps target at N = 60
@@ -220,14 +222,14 @@
 //!
 //! Of issue 4's accuracy bars only Insertion p2p's is met (weights seeds 0 and 4 with session
 //! 21's trainer). Sorting moved from 0.7–2 % to 47 / 59 % over four weights seeds
-//! (session 21), and to 58 / 66 % (session 22). The accuracy figures below come from `--example sorting`, which
+//! (session 21), and to 63 / 70 % (session 22). The accuracy figures below come from `--example sorting`, which
 //! calls the same [`train()`] and [`Inference`] as `vgs learn` and `vgs infer`; [`history`]
 //! has how each was measured and every lever tried since session 1 (kept or not, with its
 //! numbers).
 //!
 //! | bar | now | where it fails |
 //! |---|---|---|
-//! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | full protocol, weights seed 0: new tables 93.3, 51.3, 50.0, 84.7, 22.0 % (60.3 %, conAcc 0.727), new target poses 64.0, 53.3, 94.7, 97.3, 20.7 % (66.0 %, conAcc 0.855); seed 1: 56.4 / 72.9 %; seed 2: 52.1 / 60.3 %; seed 3: 64.3 / 65.3 %; seeds 0–3 **58.3 / 66.1 %**, conAcc 0.781 / 0.871 (session 22: the association fit's temperature and its carried extension; session 21 47.0 / 59.2 %; before 0.7–2 %) | the block point on some videos takes a point of the arm, confidently: a dark red sleeve's cuff looks like the label's stripe (random-target 25), background 15 from frame 80 on (17–22 % on every seed) |
+//! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | full protocol, weights seed 0: new tables 77.3, 94.7, 97.3, 62.0, 14.0 % (69.1 %, conAcc 0.623), new target poses 76.7, 67.3, 82.0, 83.3, 81.3 % (78.1 %, conAcc 0.834); seed 1: 54.5 / 68.8 %; seed 2: 61.7 / 60.4 %; seed 3: 65.1 / 72.1 %; seeds 0–3 **62.6 / 69.9 %**, conAcc 0.808 / 0.729 (session 22: the association fit's temperature, its carried extension, 48-pixel patches; session 21 47.0 / 59.2 %; before 0.7–2 %) | background 15 (1–17 % on every seed: the block point takes a point of the arm from frame 80 on); the spread between seeds (new target poses 60–78 %); conAcc |
 //! | Sorting robot Acc ≥ 90 % | seed 0: random-target 22.0 %, camera 25.7 %, occlusion 21.3 % (session 22; session 21 seeds 0 / 1: 23.7 / 39.0, 7.0 / 15.3, 1.0 / 0.3 %) | as above, and the robot's arm is not the demo's |
 //! | Insertion p2p ≥ 90 % | session 21's two-thread trainer: weights seed 0 91.3 % new tables, 95.7 % new target poses; seed 4 91.2 / 95.9 % (session 20's build: 91.5 / 91.6 % and 91.5 / 88.8 %) | met on seeds 0 and 4; seed 8 not re-measured with this build (87.7 % on new target poses before: video 23, a cap whose opening shows as a dark hole) |
 //! | Insertion l2l ≥ 90 % | 23–54 % (session 21, seed 0: 29.6 / 32.4 %) | the pen's arc crosses the cap's line of sight, so the demo's l2l error dips and rises before it closes |
@@ -236,7 +238,7 @@
 //! | RSW off: residual mass far larger | in the paper's top-p select-out only: three of eight networks without RSW leave 56–85 % outside the top-10, with it all ≤ 5.4 % (Insertion p2p, session 18); by default 31.8 % with RSW off against 32.0 % on, on the demo, and on Sorting since session 22 (the sharp association fit) 0.58 / 0.03 % off against 1.84 / 0.18 % on (test frames, `QUICK`, seed 0) | the default charges every candidate ([`objective::EcForm::All`]) and the credit fit spreads the mass; that top-p form does not learn (demo Acc 0–11 %) |
 //! | GCR off: conAcc drops | shown on Rim, whose built-in kernel takes α_gcr = 30 since session 20 ([`skill::RIM_GCR_WEIGHT`]): over three weights seeds conAcc 0.755 / 0.765 with GCR, 0.724 / 0.701 off. At the objective's α_gcr = 0.1 not reproduced on Sorting, Insertion p2p or Rim (not consistently lower off), nor with GCR on adjacent frames | α_gcr = 0.1 moves `J` by ≈ 10⁻³; 30 costs Insertion p2p 8 points on new tables (83.5 against 91.5 %, seed 0), so the other kernels keep 0.1 |
 //! | resume = uninterrupted | met (`train` tests) | — |
-//! | `vgs learn` Sorting ≤ 120 s; ≥ 60 fps at N = 60 | met: 69.3 s for the built-in two networks (session 22; one network 35.4 s in session 21); 111 fps | — |
+//! | `vgs learn` Sorting ≤ 120 s; ≥ 60 fps at N = 60 | met: 93.8 s for the built-in two networks on 48-pixel patches (session 22); 111 fps (session 19; session 22 re-measured 10.7 ms a frame, 12.9 ms on Sorting's 48-pixel patches, 78 fps) | — |
 #![deny(missing_docs)]
 
 pub mod adam;

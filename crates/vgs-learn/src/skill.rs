@@ -9,6 +9,7 @@
 //! ```toml
 //! name = "insertion"
 //! colour = false          # detect keypoints on colour too (luma + opponent channels); default false
+//! patch_size = 48         # patch side in pixels instead of the front end's (default: the front end's, 32)
 //!
 //! [[kernel]]
 //! kind = "p2p"            # p2p | p2l | l2l | p2c (required)
@@ -134,6 +135,20 @@ pub const RIM_GCR_WEIGHT: f64 = 30.0;
 /// target poses 31 points (91.6 → 60.1 %, new tables 91.5 % either way), and on Rim it left
 /// the demo wrong on every frame, so it is Sorting's alone ([`crate::history`], session 21).
 pub const SORTING_ASSOCIATION_FIT: bool = true;
+
+/// The patch side of the built-in Sorting skill ([`Skill::patch_size`], since session 22;
+/// the front end's default is 32). With 48-pixel patches the block's labelled corner is seen
+/// with more of the block's print around it. Full protocol (new tables / new target poses,
+/// [`crate::history`], session 22): over weights seeds 0–3 62.6 / 69.9 % against 58.3 / 66.1 %
+/// with 32-pixel patches (conAcc 0.808 / 0.729 against 0.781 / 0.871); `vgs learn` on the
+/// Sorting demo 93.8 s (69.3 s), inference 12.9 ms a frame at N = 60 (10.7 ms).
+pub const SORTING_PATCH_SIZE: usize = 48;
+
+/// The smallest and largest [`Skill::patch_size`] (the patch encoder halves its input three
+/// times; past 128 pixels a patch is a fifth of the frame).
+pub const MIN_PATCH_SIZE: usize = 8;
+/// See [`MIN_PATCH_SIZE`].
+pub const MAX_PATCH_SIZE: usize = 128;
 
 /// Masked members of the built-in Sorting kernel ([`KernelSettings::masked_members`], since
 /// session 21: one plain network and one masked, gated, with the surface check handing a new
@@ -331,6 +346,12 @@ pub struct Skill {
     /// it back from its front end.
     #[serde(default)]
     pub colour: bool,
+    /// The side of the patches it is learned on ([`vgs_vision::PatchConfig::size`]), in place
+    /// of the front end's; `vgs learn` sets it in the front end it stores in the model, so
+    /// inference cuts the same patches. `None` (the default): the front end's. The built-in
+    /// Sorting takes [`SORTING_PATCH_SIZE`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub patch_size: Option<usize>,
 }
 
 /// The built-in skill names.
@@ -339,7 +360,7 @@ pub const BUILTIN_SKILLS: [&str; 6] = ["sorting", "insertion", "folding", "screw
 impl Skill {
     /// A skill of one kernel with the kind's defaults.
     pub fn single(name: &str, kind: KernelKind) -> Self {
-        Self { name: name.into(), kernels: vec![KernelSettings::for_kind(kind)], colour: false }
+        Self { name: name.into(), kernels: vec![KernelSettings::for_kind(kind)], colour: false, patch_size: None }
     }
 
     /// One of [`BUILTIN_SKILLS`]; `None` for another name.
@@ -353,6 +374,7 @@ impl Skill {
                     ..KernelSettings::for_kind(KernelKind::P2p)
                 }],
                 colour: false,
+                patch_size: Some(SORTING_PATCH_SIZE),
             },
             "folding" | "screw" => Self::single(name, KernelKind::P2p),
             "insertion" => Self {
@@ -369,6 +391,7 @@ impl Skill {
                     },
                 ],
                 colour: false,
+                patch_size: None,
             },
             "edge" => Self::single(name, KernelKind::P2l),
             "rim" => Self {
@@ -379,6 +402,7 @@ impl Skill {
                     ..KernelSettings::for_kind(KernelKind::P2c)
                 }],
                 colour: false,
+                patch_size: None,
             },
             _ => return None,
         })
@@ -428,7 +452,8 @@ impl Skill {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
-        let skill = Self { name: file.name, kernels, colour: file.colour.unwrap_or(false) };
+        let skill =
+            Self { name: file.name, kernels, colour: file.colour.unwrap_or(false), patch_size: file.patch_size };
         skill.validate().map_err(|e| bad(e.to_string()))?;
         Ok(skill)
     }
@@ -470,6 +495,12 @@ impl Skill {
         if self.kernels.is_empty() {
             return Err(LearnError::InvalidConfig(format!("skill {} has no kernel", self.name)));
         }
+        if let Some(size) = self.patch_size.filter(|s| !(MIN_PATCH_SIZE..=MAX_PATCH_SIZE).contains(s)) {
+            return Err(LearnError::InvalidConfig(format!(
+                "skill {}: patch_size must be in {MIN_PATCH_SIZE}..={MAX_PATCH_SIZE}, got {size}",
+                self.name
+            )));
+        }
         for (i, k) in self.kernels.iter().enumerate() {
             k.validate()?;
             if self.kernels[..i].iter().any(|o| o.name == k.name) {
@@ -485,6 +516,7 @@ impl Skill {
 struct SkillFile {
     name: String,
     colour: Option<bool>,
+    patch_size: Option<usize>,
     #[serde(default)]
     kernel: Vec<KernelFile>,
 }
@@ -549,6 +581,8 @@ mod tests {
         let sorting = &Skill::builtin("sorting").unwrap().kernels[0];
         assert_eq!(sorting.gcr_weight, None, "other kernels take the objective's weight");
         assert_eq!(sorting.association_fit, Some(SORTING_ASSOCIATION_FIT));
+        assert_eq!(Skill::builtin("sorting").unwrap().patch_size, Some(SORTING_PATCH_SIZE));
+        assert_eq!(Skill::builtin("insertion").unwrap().patch_size, None);
         assert_eq!((sorting.members, sorting.masked_members), (1, SORTING_MASKED_MEMBERS));
         assert_eq!(rim.association_fit, None, "other kernels take the objective's setting");
         // Units: the four plain p2p members, the four masked ones, then l2l.
@@ -600,6 +634,20 @@ mod tests {
             "name = \"x\"\n[[kernel]]\nkind = \"p2c\"\nsource = \"keypoints+ellipses\"\nmax_ellipses = 0\n",
         ] {
             assert!(Skill::from_toml(bad, Path::new("bad.toml")).is_err(), "{bad}");
+        }
+    }
+
+    /// A skill file may name its patch side; out of range it is an error.
+    #[test]
+    fn a_skill_names_its_patch_size() {
+        let text = "name = \"s\"\npatch_size = 40\n[[kernel]]\nkind = \"p2p\"\n";
+        let skill = Skill::from_toml(text, Path::new("s.toml")).unwrap();
+        assert_eq!(skill.patch_size, Some(40));
+        let plain = Skill::from_toml(&text.replace("patch_size = 40\n", ""), Path::new("s.toml")).unwrap();
+        assert_eq!(plain.patch_size, None);
+        for bad in ["4", "400"] {
+            let err = Skill::from_toml(&text.replace("40", bad), Path::new("s.toml")).unwrap_err();
+            assert!(err.to_string().contains("patch_size"), "{err}");
         }
     }
 

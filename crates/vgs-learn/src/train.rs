@@ -365,6 +365,13 @@ pub fn train(
                 .into(),
         ));
     }
+    if let Some(size) = skill.patch_size.filter(|&s| s != front.patch.size) {
+        // The model stores `front`: inference must cut the patches the skill was learned on.
+        return Err(LearnError::InvalidConfig(format!(
+            "skill {} is learned on {size}-pixel patches but the front end cuts {}-pixel ones",
+            skill.name, front.patch.size
+        )));
+    }
     let config_json = settings_json(config)?;
     let model = new_skill_model(skill, front, &config.model, config_json.clone(), &options.device)?;
     let units = skill.units();

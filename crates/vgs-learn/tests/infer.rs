@@ -28,6 +28,7 @@ fn every_kind() -> Skill {
             kernel(KernelKind::P2c, 8),
         ],
         colour: false,
+        patch_size: None,
     }
 }
 

@@ -16,12 +16,13 @@ use vgs_sim::{Setting, Task};
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
-/// The built-in Sorting skill (its association fit included) with one network and 16
-/// keypoints: the tests below count its units and members themselves.
+/// The built-in Sorting skill (its association fit included) with one network, 16 keypoints
+/// and the front end's patches: the tests below count its units and members themselves.
 fn skill() -> Skill {
     let mut skill = Skill::builtin("sorting").unwrap();
     skill.kernels[0].max_points = 16;
     skill.kernels[0].masked_members = 0;
+    skill.patch_size = None;
     skill
 }
 
@@ -549,4 +550,14 @@ fn centred_patches_refuse_colour_augmentation() {
             assert!(matches!(err, vgs_learn::error::LearnError::InvalidConfig(_)), "{err}");
         }
     }
+}
+
+/// A skill learned on its own patch side refuses a front end that cuts another (the model
+/// stores the front end, so inference would cut the wrong patches).
+#[test]
+fn a_skill_refuses_a_front_end_with_another_patch_size() {
+    let (_, demo) = demo();
+    let skill = Skill { patch_size: Some(48), ..skill() };
+    let err = train(&skill, &FrontEndConfig::default(), demo, &config(), TrainOptions::default()).unwrap_err();
+    assert!(err.to_string().contains("48-pixel patches"), "{err}");
 }
