@@ -1784,7 +1784,10 @@
 //!   sees the block's print beside the stripe. Background 15 stays the worst video (1–17 %).
 //!   Its cost (BENCHMARKS.md, session 22): `vgs learn` on the Sorting demo 69.3 → 93.8 s
 //!   (the budget is 120 s), inference at N = 60 10.7 → 12.9 ms a frame (78 fps). The
-//!   other skills keep the front end's 32 pixels.
+//!   other skills keep the front end's 32 pixels. The robot videos (seed 0) do not gain:
+//!   random-target 2.7, 43.3 %, camera 38.0, 30.0 %, occlusion 19.3, 22.7 % (26.0 % over the
+//!   six, against 34.0 % with 32-pixel patches and the carried extension: 44.0, 44.7 /
+//!   27.3, 0.7 / 32.7, 54.7 %).
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]
