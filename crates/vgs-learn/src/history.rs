@@ -1788,6 +1788,10 @@
 //!   random-target 2.7, 43.3 %, camera 38.0, 30.0 %, occlusion 19.3, 22.7 % (26.0 % over the
 //!   six, against 34.0 % with 32-pixel patches and the carried extension: 44.0, 44.7 /
 //!   27.3, 0.7 / 32.7, 54.7 %).
+//!   *The other skills at 48 pixels* (`PATCH=48`, full protocol, weights seed 0): Rim
+//!   29.5 / 54.0 % (32 px: 33.9 / 55.6 %); Insertion p2p 95.3, 92.0, 99.3, 64.7, 94.7 %
+//!   (89.2 %) / 100, 96.7, 22.7, 98.7, 100 % (83.6 %) against 91.3 / 95.7 %, l2l 22.0 /
+//!   23.2 % against 29.6 / 32.4 %, training 373 s. So they keep 32 pixels.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]
