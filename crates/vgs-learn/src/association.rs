@@ -27,7 +27,7 @@
 //! The reward term still acts on those frames.
 //!
 //! **The carried extension** ([`crate::objective::ObjectiveConfig::association_carry`],
-//! [`carry_best_association`]). Those empty frames are exactly where the demonstrator's
+//! [`fit_associations`]' `carried`). Those empty frames are exactly where the demonstrator's
 //! association is closed: on Sorting the block lands and the tracks of its edge points end
 //! (the cover check, then KLT, lose them as the slot's dark edge passes under them), so the
 //! goal frames' detections are new points. There the points are followed again with the
@@ -57,14 +57,19 @@ use crate::objective::TransitionChanges;
 
 /// Sets every transition's [`TransitionChanges::fit`] from its candidates' associations'
 /// credits (module docs). `identities[pass][t][i]`: the identity of frame `t`'s point `i` on
-/// the forward (0) and backward (1) pass; `moving`: the transitions the credit sums over;
-/// `share`: [`crate::objective::ObjectiveConfig::association_share`].
+/// the forward (0) and backward (1) pass; `carried`: the same with
+/// [`crate::chain::TrackRules::with_movers`], for the carried extension
+/// ([`crate::objective::ObjectiveConfig::association_carry`]; `None`: without it); `moving`:
+/// the transitions the credit sums over; `share`:
+/// [`crate::objective::ObjectiveConfig::association_share`].
+#[allow(clippy::too_many_arguments)]
 pub fn fit_associations(
     changes: &mut [TransitionChanges],
     pairs: &[(usize, usize)],
     frames: &[&KernelFrame],
     kind: KernelKind,
     identities: &[Vec<Vec<u64>>; 2],
+    carried: Option<&[Vec<Vec<u64>>; 2]>,
     moving: &[usize],
     share: f64,
 ) {
@@ -91,6 +96,9 @@ pub fn fit_associations(
     };
     for (c, &(a, b)) in changes.iter_mut().zip(pairs) {
         c.fit = Some((credit_on(a, c.forward.len()), credit_on(b, c.backward.len())));
+    }
+    if let Some(carried) = carried {
+        carry_best_association(changes, pairs, frames, k, &keys, &totals, carried);
     }
 }
 
@@ -147,25 +155,21 @@ fn association_totals<'a>(
 }
 
 /// The carried extension ([`crate::objective::ObjectiveConfig::association_carry`]): on
-/// every side [`fit_associations`] left empty, the candidates whose *carried* association
-/// (`carried`: the identities of a pass with [`crate::chain::TrackRules::with_movers`]) is
-/// the demo's best association's get its credit, the others 0; a side without such a
-/// candidate stays empty. The best association (by `identities`, the pass and key with the
-/// smallest total) is found in the carried identities by its candidates: the carried key
-/// most of them have. Call after [`fit_associations`] with the same arguments.
-#[allow(clippy::too_many_arguments)]
-pub fn carry_best_association(
+/// every side the fit left empty, the candidates whose *carried* association (`carried`: the
+/// identities of a pass with [`crate::chain::TrackRules::with_movers`]) is the demo's best
+/// association's get its credit, the others 0; a side without such a candidate stays empty.
+/// The best association (by the tracked identities' `keys` and `totals`, the pass and key
+/// with the smallest total) is found in the carried identities by its candidates: the
+/// carried key most of them have.
+fn carry_best_association(
     changes: &mut [TransitionChanges],
     pairs: &[(usize, usize)],
     frames: &[&KernelFrame],
-    kind: KernelKind,
-    identities: &[Vec<Vec<u64>>; 2],
+    k: usize,
+    keys: &[Vec<Vec<Vec<u64>>>],
+    totals: &[HashMap<&[u64], f64>],
     carried: &[Vec<Vec<u64>>; 2],
-    moving: &[usize],
 ) {
-    let k = kind.spec().node_count();
-    let keys = association_keys(identities, frames, k);
-    let totals = association_totals(&keys, changes, pairs, moving);
     let Some((pass, best_key, best)) = totals
         .iter()
         .enumerate()
@@ -249,7 +253,7 @@ mod tests {
                 fit: None,
             },
         ];
-        fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &identities, &[0, 1], 0.9);
+        fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &identities, None, &[0, 1], 0.9);
         let (forward, backward) = changes[0].fit.clone().unwrap();
         // (7, 8): four sides of −0.2 over four sides; (7, 20): −1.0 over four.
         assert!((forward[0] + 0.2).abs() < 1e-6 && (forward[1] + 0.25).abs() < 1e-6, "{forward:?}");
@@ -257,7 +261,7 @@ mod tests {
         // Frame 1's best is (7, 8) at −0.2, below 0.9 of the demo's best (−0.25): no fit.
         assert!(backward.is_empty(), "{backward:?}");
         // With a lower share every frame is fitted.
-        fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &identities, &[0, 1], 0.5);
+        fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &identities, None, &[0, 1], 0.5);
         let (_, backward) = changes[0].fit.clone().unwrap();
         assert!((backward[0] + 0.2).abs() < 1e-6, "{backward:?}");
     }
@@ -289,18 +293,11 @@ mod tests {
         ];
         let ids = [plain.clone(), plain];
         let moving = [0, 1, 2];
-        fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &ids, &moving, 0.9);
+        fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &ids, None, &moving, 0.9);
         assert!(changes[1].fit.as_ref().unwrap().1.is_empty(), "frame 2 is below the share");
         let before = changes[0].fit.clone();
-        carry_best_association(
-            &mut changes,
-            &pairs,
-            &refs,
-            KernelKind::P2p,
-            &ids,
-            &[carried.clone(), carried],
-            &moving,
-        );
+        let carried = [carried.clone(), carried];
+        fit_associations(&mut changes, &pairs, &refs, KernelKind::P2p, &ids, Some(&carried), &moving, 0.9);
         // (7, 8): three sides of −0.2 over six sides.
         let (_, frame2) = changes[1].fit.clone().unwrap();
         assert_eq!(frame2.len(), 3);
@@ -318,7 +315,7 @@ mod tests {
         let ids: Vec<Vec<u64>> = (0..2).map(|_| vec![1, 2, 3]).collect();
         let mut changes =
             vec![TransitionChanges { forward: vec![0.3, 0.0, 0.1], backward: vec![0.0; 3], links: vec![], fit: None }];
-        fit_associations(&mut changes, &[(0, 1)], &refs, KernelKind::P2p, &[ids.clone(), ids], &[0], 0.9);
+        fit_associations(&mut changes, &[(0, 1)], &refs, KernelKind::P2p, &[ids.clone(), ids], None, &[0], 0.9);
         let (forward, backward) = changes[0].fit.clone().unwrap();
         assert!(forward.is_empty() && backward.is_empty());
     }

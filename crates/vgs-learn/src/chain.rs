@@ -68,7 +68,7 @@
 //! an L mark's corner whose track the block dragged off.
 //!
 //! **The mover rules** ([`TrackRules::with_movers`]; off in the trainer's credit, on for the
-//! association fit's carried extension, [`crate::association::carry_best_association`]). A
+//! association fit's carried extension, [`crate::association::fit_associations`]). A
 //! carried part's edge points are lost as the background under their windows changes: on
 //! Sorting the block's points as it lands on the slot's dark edge (the cover check ends
 //! them, since they rested before the grasp; freed of it, KLT's forward–backward check

@@ -1728,7 +1728,7 @@
 //! - *Longer training* (550 iterations, η 0.02, `QUICK`, seed 0): 71.3 / 43.7 % against
 //!   69.3 / 66.0 % at 400.
 //! - **The carried extension** ([`objective::ObjectiveConfig::association_carry`],
-//!   [`association::carry_best_association`]; the default since this session). The same
+//!   [`association::fit_associations`]; the default since this session). The same
 //!   mover rules, kept this time as [`chain::TrackRules::with_movers`], but used only to
 //!   *name* the points of the frames the association fit leaves empty: there the candidates
 //!   whose carried identities are the demo's best association's take its credit, the others

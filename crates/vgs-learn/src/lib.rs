@@ -181,7 +181,7 @@
 //!   new target poses 59.2 → 56.7 %; the test frames' mass outside the top-10 62–89 % →
 //!   0–3 %. **And the carried extension since session 22**
 //!   ([`objective::ObjectiveConfig::association_carry`],
-//!   [`association::carry_best_association`]): the frames the fit leaves empty (the landing
+//!   [`association::fit_associations`]): the frames the fit leaves empty (the landing
 //!   and the goal, where the block's edge points are lost) are taught by the best
 //!   association followed there with the mover rules ([`chain::TrackRules::with_movers`]);
 //!   the demo's top-1 is then right on 145–150 of 150 frames, and new target poses rise to

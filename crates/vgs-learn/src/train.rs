@@ -887,12 +887,10 @@ pub fn tracked_changes(
             frames,
             kind,
             &ids,
+            carried.as_ref(),
             &moving,
             config.association_share,
         );
-        if let Some(carried) = carried {
-            crate::association::carry_best_association(&mut changes, pairs, frames, kind, &ids, &carried, &moving);
-        }
     }
     Ok(changes)
 }
