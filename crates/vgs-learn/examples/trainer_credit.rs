@@ -249,7 +249,9 @@ fn identity_report(
     objective: &vgs_learn::objective::ObjectiveConfig,
     gap: usize,
 ) {
-    let pairs: Vec<(usize, usize)> = (0..frames.len().saturating_sub(gap)).map(|t| (t, t + gap)).collect();
+    // One transition of the trainer's longest gap: the tracks' horizon is the trainer's, and
+    // only frame 0's forward norms are read.
+    let pairs = [(0, gap)];
     let klt = vgs_vision::KltConfig::default();
     let (norms, ids) = vgs_learn::chain::chained_norms_and_identities(
         kind,
