@@ -1,6 +1,8 @@
 //! Augmentation of a frame's patches during training: photometric (off by default), a
 //! per-patch rotation ([`AugmentConfig::rotation_deg`], ±35° by default since session 5, not
-//! for segment endpoints; see "Rotation" below) and the surface randomisation of
+//! for segment endpoints; see "Rotation" below), context erasing
+//! ([`AugmentConfig::context_erase`], off by default, on for the built-in Sorting since
+//! session 23; see "Context erasing" below) and the surface randomisation of
 //! [`crate::surface`] ([`AugmentConfig::surface`], off by default: measured there).
 //!
 //! **Why it exists, and why it is off (measured).** One demo shows one table and one light.
@@ -74,6 +76,27 @@
 //! 8.0 / 92.7 → 8.7 / 91.3 %, background 0 / 40.7 → 0 / 0 %): a segment end's patch is
 //! oriented by its edge, and that orientation is part of what marks the pen's axis. Kernels fed
 //! by segments therefore train without it ([`AugmentConfig::rotate_segments`], default false).
+//!
+//! **Context erasing** ([`AugmentConfig::context_erase`], since session 23; a kernel can set
+//! its own, [`crate::skill::KernelSettings::context_erase`], and the built-in Sorting does,
+//! [`crate::skill::SORTING_CONTEXT_ERASE`]). With probability `p` a training patch loses one
+//! rectangle of its surroundings ([`erase_context`]): each side drawn from `S/4..=S/2`,
+//! placed where it leaves the central square of side `S/3` whole, set to 0 in every channel
+//! (the mean of a standardised patch). Why: one demo shows one hand, one table and one mask
+//! of them, and a 48-pixel patch around the block's corner is mostly those. On Sorting's
+//! marble table (`background` 15) the masked network then took the slot's corner with the
+//! L mark's outer corner on every approach frame (g 0.92–0.97; 1–17 % on every weights
+//! seed): the demo's masked frames hide the tan hand with the wood, the marble video's pink
+//! hand stays, and the block's own grey is half masked on marble. Erasing part of the
+//! surroundings teaches the scorer to find the part by what lies at its point. Measured on
+//! the full protocol ([`crate::history`], session 23; the mean over weights seeds 0–3, new
+//! tables / new target poses, conAcc in brackets):
+//!
+//! | context erasing on Sorting | Acc | conAcc |
+//! |---|---|---|
+//! | off (session 22) | 62.6 / 69.9 % | 0.808 / 0.729 |
+//! | **p = 0.5** | **67.9 / 71.8 %** | **0.879 / 0.803** |
+//! | p = 0.8 (seeds 0, 1 only; at 0.5 these two give 76.3 / 73.5 %) | 68.4 / 77.9 % | 0.838 / 0.809 |
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -115,6 +138,15 @@ pub struct AugmentConfig {
     /// Largest distance ([0, 1] RGB) of a pixel from a surface colour to count as surface.
     /// Default 0.12.
     pub surface_distance: f32,
+    /// Probability that a patch loses one rectangle of its surroundings (see "Context
+    /// erasing" in the module docs), whether or not `enabled` is. Default 0 (off).
+    pub context_erase: f32,
+    /// Largest per-patch zoom, as a factor's natural log: each patch is resampled about its
+    /// centre by `exp(U(−z, z))` (with its rotation, one bilinear pass), whether or not
+    /// `enabled` is. Default 0 (off): on Sorting, 0.2 with context erasing gained 2 points
+    /// of Acc within the weights seeds' spread and cost 0.08–0.10 of conAcc
+    /// ([`crate::history`], session 23).
+    pub scale_jitter: f32,
 }
 
 impl Default for AugmentConfig {
@@ -131,6 +163,8 @@ impl Default for AugmentConfig {
             surface: false,
             surface_probability: 0.8,
             surface_distance: 0.12,
+            context_erase: 0.0,
+            scale_jitter: 0.0,
         }
     }
 }
@@ -144,9 +178,20 @@ impl AugmentConfig {
         Self { rotation_deg, ..*self }
     }
 
+    /// The settings one kernel of a skill trains with: [`AugmentConfig::for_source`] for its
+    /// point source, and its own context erasing where it has one
+    /// ([`crate::skill::KernelSettings::context_erase`]).
+    pub fn for_kernel(&self, kernel: &crate::skill::KernelSettings) -> Self {
+        let mut out = self.for_source(kernel.source);
+        if let Some(p) = kernel.context_erase {
+            out.context_erase = p;
+        }
+        out
+    }
+
     /// Whether any part of the augmentation changes patches.
     pub fn any(&self) -> bool {
-        self.enabled || self.rotation_deg > 0.0 || self.surface
+        self.enabled || self.rotation_deg > 0.0 || self.surface || self.context_erase > 0.0 || self.scale_jitter > 0.0
     }
 
     /// Checks ranges.
@@ -160,11 +205,15 @@ impl AugmentConfig {
             self.rotation_deg,
             self.surface_probability,
             self.surface_distance,
+            self.context_erase,
+            self.scale_jitter,
         ];
         if fields.iter().all(|v| v.is_finite() && *v >= 0.0)
             && self.saturation <= 1.0
             && self.gain < 1.0
             && self.surface_probability <= 1.0
+            && self.context_erase <= 1.0
+            && self.scale_jitter <= 1.0
         {
             Ok(())
         } else {
@@ -252,11 +301,24 @@ pub fn augment_patches(
             randomise_surface(patches, frame.points, patch, frame.colours, config.surface_distance, &texture);
         }
     }
-    if config.rotation_deg > 0.0 {
+    if config.rotation_deg > 0.0 || config.scale_jitter > 0.0 {
+        // Two streams, so that the angles are those of a run without zoom.
         let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5bd1_e995);
+        let mut zoom_rng = ChaCha8Rng::seed_from_u64(seed ^ 0x85eb_ca6b);
         let half = config.rotation_deg.to_radians();
+        let z = config.scale_jitter;
         for one in patches.chunks_exact_mut(3 * plane) {
-            rotate_patch(one, patch.size, rng.random_range(-half..=half));
+            let angle = if half > 0.0 { rng.random_range(-half..=half) } else { 0.0 };
+            let zoom = if z > 0.0 { zoom_rng.random_range(-z..=z).exp() } else { 1.0 };
+            turn_and_zoom_patch(one, patch.size, angle, zoom);
+        }
+    }
+    if config.context_erase > 0.0 {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x9e37_79b9_7f4a_7c15);
+        for one in patches.chunks_exact_mut(3 * plane) {
+            if rng.random::<f32>() < config.context_erase {
+                erase_context(one, patch.size, &mut rng);
+            }
         }
     }
     if !config.enabled {
@@ -281,6 +343,13 @@ pub fn augment_patches(
 /// One `size`-square, 3-channel patch (`[3][S][S]`) turned by `angle` radians about its
 /// centre: bilinear, samples outside the patch clamped to its border.
 pub fn rotate_patch(patch: &mut [f32], size: usize, angle: f32) {
+    turn_and_zoom_patch(patch, size, angle, 1.0);
+}
+
+/// One `size`-square, 3-channel patch (`[3][S][S]`) turned by `angle` radians about its
+/// centre and magnified by `zoom` (> 1: the part looks larger), in one bilinear pass,
+/// samples outside the patch clamped to its border.
+pub fn turn_and_zoom_patch(patch: &mut [f32], size: usize, angle: f32, zoom: f32) {
     let plane = size * size;
     if size == 0 || patch.len() < 3 * plane {
         return;
@@ -292,8 +361,8 @@ pub fn rotate_patch(patch: &mut [f32], size: usize, angle: f32) {
     for row in 0..size {
         for col in 0..size {
             let (dx, dy) = (col as f32 - centre, row as f32 - centre);
-            let x = (cos * dx + sin * dy + centre).clamp(0.0, last);
-            let y = (-sin * dx + cos * dy + centre).clamp(0.0, last);
+            let x = ((cos * dx + sin * dy) / zoom + centre).clamp(0.0, last);
+            let y = ((-sin * dx + cos * dy) / zoom + centre).clamp(0.0, last);
             let (x0, y0) = (x.floor() as usize, y.floor() as usize);
             let (x1, y1) = ((x0 + 1).min(size - 1), (y0 + 1).min(size - 1));
             let (fx, fy) = (x - x0 as f32, y - y0 as f32);
@@ -304,6 +373,32 @@ pub fn rotate_patch(patch: &mut [f32], size: usize, angle: f32) {
                 patch[c * plane + row * size + col] = top * (1.0 - fy) + bottom * fy;
             }
         }
+    }
+}
+
+/// Sets one random rectangle of a `size`-square patch (`[3][S][S]`, normalised) to 0, the
+/// normalised mean: each side `U(S/4, S/2)`, placed uniformly where it leaves the central
+/// square of side `S/3` untouched (drawn again up to 16 times: about one patch in a hundred
+/// whose draws all cover the centre stays whole).
+pub fn erase_context(patch: &mut [f32], size: usize, rng: &mut impl Rng) {
+    let plane = size * size;
+    if size < 8 || patch.len() < 3 * plane {
+        return;
+    }
+    let (centre_lo, centre_hi) = (size / 3, size - size / 3);
+    for _ in 0..16 {
+        let (w, h) = (rng.random_range(size / 4..=size / 2), rng.random_range(size / 4..=size / 2));
+        let (x, y) = (rng.random_range(0..=size - w), rng.random_range(0..=size - h));
+        let apart = x + w <= centre_lo || x >= centre_hi || y + h <= centre_lo || y >= centre_hi;
+        if !apart {
+            continue;
+        }
+        for c in 0..3 {
+            for row in y..y + h {
+                patch[c * plane + row * size + x..c * plane + row * size + x + w].fill(0.0);
+            }
+        }
+        return;
     }
 }
 
@@ -394,6 +489,84 @@ mod tests {
         assert_eq!(run(&AugmentConfig { surface: false, ..on }, frame()), original);
         assert!(AugmentConfig { surface_probability: 1.5, ..on }.validate().is_err());
         assert!(AugmentConfig { surface_distance: f32::NAN, ..on }.validate().is_err());
+    }
+
+    /// Context erasing zeroes one rectangle of a patch's surroundings, the same in every
+    /// channel, never the central square; it is seeded, and at probability 0 does nothing.
+    #[test]
+    fn context_erasing_spares_the_centre() {
+        let size = 24;
+        let plane = size * size;
+        let original = vec![1.0f32; 3 * plane];
+        let config = AugmentConfig { rotation_deg: 0.0, context_erase: 1.0, ..AugmentConfig::default() };
+        assert!(config.any() && config.validate().is_ok());
+        assert!(AugmentConfig { context_erase: 1.5, ..config }.validate().is_err());
+        let p = PatchConfig { size, ..PatchConfig::default() };
+        let mut whole = 0;
+        for seed in 0..40u64 {
+            let mut data = original.clone();
+            augment_patches(&mut data, &p, &config, seed, None);
+            let erased: Vec<usize> = (0..plane).filter(|&i| data[i] == 0.0).collect();
+            let (w_min, w_max) = (size / 4, size / 2);
+            whole += erased.is_empty() as usize;
+            assert!(erased.is_empty() || (w_min * w_min..=w_max * w_max).contains(&erased.len()), "{}", erased.len());
+            assert!(erased.iter().all(|&i| (1..3).all(|c| data[c * plane + i] == 0.0)), "every channel");
+            let central = |i: &usize| (8..16).contains(&(i / size)) && (8..16).contains(&(i % size));
+            assert!(!erased.iter().any(central), "seed {seed}: the centre is kept");
+            let mut again = original.clone();
+            augment_patches(&mut again, &p, &config, seed, None);
+            assert_eq!(again, data, "seeded");
+        }
+        assert!(whole <= 3, "{whole} of 40 patches kept whole");
+        let mut off = original.clone();
+        augment_patches(&mut off, &p, &AugmentConfig { context_erase: 0.0, ..config }, 3, None);
+        assert_eq!(off, original);
+        // A kernel's own setting replaces the trainer's; without one the trainer's stays.
+        use crate::skill::KernelSettings;
+        let kernel = KernelSettings::for_kind(vgs_geometry::KernelKind::P2p);
+        let trainer = AugmentConfig { context_erase: 0.2, ..AugmentConfig::default() };
+        assert_eq!(trainer.for_kernel(&kernel).context_erase, 0.2);
+        let own = KernelSettings { context_erase: Some(0.7), ..kernel };
+        assert_eq!(trainer.for_kernel(&own).context_erase, 0.7);
+    }
+
+    /// A zoom of 2 doubles a centred square's side; zoom 1 without a turn leaves the patch
+    /// as it is; the zoom's draw leaves the rotation's angles as they were.
+    #[test]
+    fn patches_zoom_about_their_centre() {
+        let size = 16;
+        let plane = size * size;
+        // Channel 0: a bright 4 × 4 square at the centre.
+        let mut original = vec![0.0f32; 3 * plane];
+        for row in 6..10 {
+            original[row * size + 6..row * size + 10].fill(1.0);
+        }
+        let lit = |p: &[f32]| p[..plane].iter().filter(|&&v| v > 0.5).count();
+        let mut same = original.clone();
+        turn_and_zoom_patch(&mut same, size, 0.0, 1.0);
+        assert_eq!(same, original);
+        let mut big = original.clone();
+        turn_and_zoom_patch(&mut big, size, 0.0, 2.0);
+        assert!((56..=72).contains(&lit(&big)), "{} lit pixels, 64 expected", lit(&big));
+        let mut small = original.clone();
+        turn_and_zoom_patch(&mut small, size, 0.0, 0.5);
+        assert!(lit(&small) <= 4, "{}", lit(&small));
+        let p = PatchConfig { size, ..PatchConfig::default() };
+        let turned = AugmentConfig { rotation_deg: 30.0, ..AugmentConfig::default() };
+        let zoomed = AugmentConfig { scale_jitter: 0.3, ..turned };
+        assert!(zoomed.any() && zoomed.validate().is_ok());
+        assert!(AugmentConfig { scale_jitter: 2.0, ..turned }.validate().is_err());
+        let run = |config: &AugmentConfig| {
+            let mut data = original.clone();
+            augment_patches(&mut data, &p, config, 11, None);
+            data
+        };
+        assert_ne!(run(&zoomed), run(&turned));
+        assert_eq!(run(&zoomed), run(&zoomed), "seeded");
+        let mut by_hand = original.clone();
+        let angle = ChaCha8Rng::seed_from_u64(11 ^ 0x5bd1_e995).random_range(-30f32.to_radians()..=30f32.to_radians());
+        rotate_patch(&mut by_hand, size, angle);
+        assert_eq!(run(&turned), by_hand, "without zoom, the angle of the rotation stream");
     }
 
     /// Kernels fed by segment endpoints train without rotation unless asked to.

@@ -1792,6 +1792,61 @@
 //!   29.5 / 54.0 % (32 px: 33.9 / 55.6 %); Insertion p2p 95.3, 92.0, 99.3, 64.7, 94.7 %
 //!   (89.2 %) / 100, 96.7, 22.7, 98.7, 100 % (83.6 %) against 91.3 / 95.7 %, l2l 22.0 /
 //!   23.2 % against 29.6 / 32.4 %, training 373 s. So they keep 32 pixels.
+//!
+//! **Session 23: context erasing for Sorting.** One default changed: the built-in Sorting
+//! kernel trains with context erasing ([`augment`], "Context erasing";
+//! [`skill::SORTING_CONTEXT_ERASE`] 0.5). (This session's machine, one thread per run, two
+//! runs sharing the two cores, 400 iterations per network; `--example sorting -- sorting
+//! 400`, the full protocol unless said.)
+//! - *Why background 15 fails.* Marble is the one new table whose greys are the block's: the
+//!   surface check hands the video to the masked network, and its mask (distance 0.12)
+//!   speckles the block's face, which on this table renders (0.53, 0.59, 0.59) against the
+//!   marble centre (0.46, 0.50, 0.55). The demo's mask hides the tan hand with the wood; the
+//!   marble video's pink hand stays. Weights seed 0 took the slot's corner with the L mark's
+//!   outer corner on every approach frame (a still pair, 13 px apart, g 0.55–0.97); the
+//!   plain network alone (`MASKED=0`) 8.7 % on it, a far tray point with the slot corner.
+//! - *A tighter mask, not kept* (`SURFMASK`, no erasing): at 0.05 background 15, 11, 12
+//!   18.0, 93.3, 89.3 % (seed 0); at 0.08 the full protocol 98.0, 98.7, 93.3, 1.3, 17.3 %
+//!   (61.7 %, conAcc 0.908) / 20.7, 91.3, 68.7, 93.3, 69.3 % (68.7 %, 0.918) on seed 0 and
+//!   90.7, 80.7, 70.7, 4.7, 27.3 % (54.8 %) / 26.0, 70.7, 76.7, 88.7, 64.0 % (65.2 %) on
+//!   seed 1, against 69.1 / 78.1 and 54.5 / 68.8 % at 0.12: the block is whole on marble
+//!   and background 15 still fails; background 14 falls to 1–5 %.
+//! - **Context erasing** (`ERASE=p`): each training patch loses one rectangle of its
+//!   surroundings with probability `p`, the centre kept. At `p` = 0.5:
+//!
+//!   | weights seed | new tables | new target poses |
+//!   |---|---|---|
+//!   | 0 | 83.3, 97.3, 96.7, 77.3, 52.7 % (**81.5 %**, 0.833) | 45.3, 67.3, 62.7, 92.7, 74.0 % (**68.4 %**, 0.910) |
+//!   | 1 | 94.7, 68.7, 82.0, 58.7, 51.3 % (**71.1 %**, 0.894) | 62.7, 80.0, 80.7, 88.7, 80.7 % (**78.5 %**, 0.935) |
+//!   | 2 | 93.3, 77.3, 76.0, 87.3, 2.0 % (**67.2 %**, 0.905) | 20.0, 37.3, 98.7, 72.7, 59.3 % (**57.6 %**, 0.446) |
+//!   | 3 | 80.0, 77.3, 82.7, 17.3, 2.0 % (**51.9 %**, 0.885) | 68.0, 85.3, 76.7, 89.3, 93.3 % (**82.5 %**, 0.922) |
+//!   | mean | **67.9 %** (session 22: 62.6 %) | **71.8 %** (session 22: 69.9 %) |
+//!
+//!   Mean conAcc 0.879 / 0.803 (session 22: 0.808 / 0.729). Background 15 rises to 52.7 and
+//!   51.3 % on seeds 0 and 1 and stays at 2.0 % on seeds 2 and 3, where the block point
+//!   takes a point of the mustard sleeve's cuff, from frame 0 on (g 0.63–0.96; seed 2). At
+//!   `p` = 0.8: seed 0 76.7, 78.7, 99.3, 5.3, 18.0 % (55.6 %, 0.834) / 59.3, 96.0, 88.7,
+//!   71.3, 70.7 % (77.2 %, 0.843), seed 1 95.3, 75.3, 95.3, 83.3, 56.0 % (81.1 %, 0.841) /
+//!   44.0, 86.0, 94.0, 90.0, 78.7 % (78.5 %, 0.774): 73.1 % over the four means against
+//!   74.9 % at 0.5, so 0.5 is the default.
+//! - *The surface check with context erasing* (the saved seed-0 model, `NOSURFACECHECK=1`:
+//!   every background frame gated between the plain and the masked network): 89.3, 90.0,
+//!   80.0, 1.3, 26.7 % (57.5 %) against 81.5 % with the check. The check stays.
+//! - *Rim with context erasing* (`ERASE=0.5 -- rim`): weights seed 0 40.4 / 56.1 % (conAcc
+//!   0.663 / 0.771) against 33.9 / 55.6 % (0.658 / 0.822); seed 1 38.1 / 59.5 % (0.648 /
+//!   0.721) against 39.9 / 57.6 % (0.727 / 0.688), the baseline re-run with this build.
+//!   +1.8 points on the mean, conAcc down on three numbers of four: Rim keeps none.
+//! - *Robot videos* (seed 0, the new default): random-target 34.7, 43.3 %, camera 53.3,
+//!   60.7 %, occlusion 24.0, 25.3 % (40.2 % over the six; session 22 26.0 %).
+//! - *Zoom jitter with context erasing, not kept* (`SCALE=0.2`: each training patch
+//!   resampled by `exp(U(−0.2, 0.2))`, [`augment::AugmentConfig::scale_jitter`], off by
+//!   default): weights seed 0 78.7, 72.0, 88.7, 78.0, 48.0 % (73.1 %, conAcc 0.815) / 65.3,
+//!   95.3, 81.3, 92.0, 86.0 % (84.0 %, 0.922), robot 39.3, 44.0 / 42.0, 44.7 / 31.3, 33.3 %;
+//!   seed 1 73.1 / 76.5 % (0.809 / 0.751); seed 2 65.9 / 56.4 % (0.635 / 0.386); seed 3
+//!   70.1 / 77.2 % (0.923 / 0.740). Over seeds 0–3 70.6 / 73.5 % against 67.9 / 71.8 %,
+//!   but conAcc 0.796 / 0.700 against 0.879 / 0.803 (lower on three seeds of four on
+//!   either half), and the robot videos 39.1 against 40.2 %: within the seeds' spread on
+//!   Acc, and the consistency bar moves away.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

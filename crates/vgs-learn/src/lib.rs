@@ -188,6 +188,15 @@
 //!   66.1 % (new tables 58.3 %). **And 48-pixel patches** ([`skill::SORTING_PATCH_SIZE`],
 //!   a skill's own [`skill::Skill::patch_size`]): 62.6 / 69.9 %. Measured in the
 //!   session-22 section of [`history`].
+//! * **context erasing for Sorting, the default since session 23**
+//!   ([`augment::AugmentConfig::context_erase`], a kernel's own
+//!   [`skill::KernelSettings::context_erase`], [`skill::SORTING_CONTEXT_ERASE`] 0.5): half
+//!   the training patches lose a rectangle of their surroundings (never the centre), so the
+//!   scorer finds the block's corner by what lies at it rather than by the hand, table and
+//!   mask around it. Full protocol over weights seeds 0–3: 62.6 / 69.9 % → **67.9 /
+//!   71.8 %**, conAcc 0.808 / 0.729 → 0.879 / 0.803; robot videos (seed 0) 26.0 → 40.2 %.
+//!   On Rim it moved weights seeds 0 and 1 by +6.5 / +0.5 and −1.8 / +1.9 points, so Rim
+//!   keeps none. Measured in the session-23 section of [`history`].
 //!
 //! ## Measured (2 CPU cores shared with other builds, release, mimalloc, `RAYON_NUM_THREADS=1`)
 //!
@@ -218,23 +227,23 @@
 //! BENCHMARKS.md.
 //!
 //!
-//! ## Where issue 4 stands (session 22)
+//! ## Where issue 4 stands (session 23)
 //!
 //! Of issue 4's accuracy bars only Insertion p2p's is met (weights seeds 0 and 4 with session
 //! 21's trainer). Sorting moved from 0.7–2 % to 47 / 59 % over four weights seeds
-//! (session 21), and to 63 / 70 % (session 22). The accuracy figures below come from `--example sorting`, which
+//! (session 21), to 63 / 70 % (session 22) and to 68 / 72 % (session 23). The accuracy figures below come from `--example sorting`, which
 //! calls the same [`train()`] and [`Inference`] as `vgs learn` and `vgs infer`; [`history`]
 //! has how each was measured and every lever tried since session 1 (kept or not, with its
 //! numbers).
 //!
 //! | bar | now | where it fails |
 //! |---|---|---|
-//! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | full protocol, weights seed 0: new tables 77.3, 94.7, 97.3, 62.0, 14.0 % (69.1 %, conAcc 0.623), new target poses 76.7, 67.3, 82.0, 83.3, 81.3 % (78.1 %, conAcc 0.834); seed 1: 54.5 / 68.8 %; seed 2: 61.7 / 60.4 %; seed 3: 65.1 / 72.1 %; seeds 0–3 **62.6 / 69.9 %**, conAcc 0.808 / 0.729 (session 22: the association fit's temperature, its carried extension, 48-pixel patches; session 21 47.0 / 59.2 %; before 0.7–2 %) | background 15 (1–17 % on every seed: the block point takes a point of the arm from frame 80 on); the spread between seeds (new target poses 60–78 %); conAcc |
-//! | Sorting robot Acc ≥ 90 % | seed 0: random-target 23.0 %, camera 34.0 %, occlusion 21.0 % (session 22's defaults; 44.3 / 14.0 / 43.7 % with 32-pixel patches; session 21 seeds 0 / 1: 23.7 / 39.0, 7.0 / 15.3, 1.0 / 0.3 %) | the robot's arm is not the demo's; one video in six near 0 |
+//! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | full protocol, weights seed 0: new tables 83.3, 97.3, 96.7, 77.3, 52.7 % (81.5 %, conAcc 0.833), new target poses 45.3, 67.3, 62.7, 92.7, 74.0 % (68.4 %, conAcc 0.910); seed 1: 71.1 / 78.5 %; seed 2: 67.2 / 57.6 %; seed 3: 51.9 / 82.5 %; seeds 0–3 **67.9 / 71.8 %**, conAcc 0.879 / 0.803 (session 23: context erasing; session 22 62.6 / 69.9 %; session 21 47.0 / 59.2 %; before 0.7–2 %) | background 15 on seeds 2 and 3 (2 %: the block point takes a point of the sleeve's cuff); the spread between seeds (new target poses 58–83 %); conAcc |
+//! | Sorting robot Acc ≥ 90 % | seed 0: random-target 39.0 %, camera 57.0 %, occlusion 24.7 % (session 23's defaults; session 22: 23.0 / 34.0 / 21.0 %; session 21 seeds 0 / 1: 23.7 / 39.0, 7.0 / 15.3, 1.0 / 0.3 %) | the robot's gripper and arm are not the demo's hand; the occluder's board |
 //! | Insertion p2p ≥ 90 % | session 21's two-thread trainer: weights seed 0 91.3 % new tables, 95.7 % new target poses; seed 4 91.2 / 95.9 % (session 20's build: 91.5 / 91.6 % and 91.5 / 88.8 %) | met on seeds 0 and 4; seed 8 not re-measured with this build (87.7 % on new target poses before: video 23, a cap whose opening shows as a dark hole) |
 //! | Insertion l2l ≥ 90 % | 23–54 % (session 21, seed 0: 29.6 / 32.4 %) | the pen's arc crosses the cap's line of sight, so the demo's l2l error dips and rises before it closes |
 //! | Edge p2l ≥ 80 % | 0–15 % on one video in four | the stylus tip reaches the edge's line of sight halfway and slides along it |
-//! | Rim p2c ≥ 80 % | 32–59 % (full protocol; α_gcr 30, weights seeds 0, 1, 2: 36.0 / 55.2, 37.2 / 58.4, 33.3 / 55.1 %; session 21's trainer, seed 0: 33.9 / 55.6 %) | right up to the contact, wrong after: the tip's track ends there, and stylus points above the tip lie on the rim's image ellipse too |
+//! | Rim p2c ≥ 80 % | 32–59 % (full protocol; α_gcr 30, weights seeds 0, 1, 2: 36.0 / 55.2, 37.2 / 58.4, 33.3 / 55.1 %; session 21's trainer, seed 0: 33.9 / 55.6 %, seed 1: 39.9 / 57.6 % (session 23)) | right up to the contact, wrong after: the tip's track ends there, and stylus points above the tip lie on the rim's image ellipse too |
 //! | RSW off: residual mass far larger | in the paper's top-p select-out only: three of eight networks without RSW leave 56–85 % outside the top-10, with it all ≤ 5.4 % (Insertion p2p, session 18); by default 31.8 % with RSW off against 32.0 % on, on the demo, and on Sorting since session 22 (the sharp association fit) 0.58 / 0.03 % off against 1.84 / 0.18 % on (test frames, `QUICK`, seed 0) | the default charges every candidate ([`objective::EcForm::All`]) and the credit fit spreads the mass; that top-p form does not learn (demo Acc 0–11 %) |
 //! | GCR off: conAcc drops | shown on Rim, whose built-in kernel takes α_gcr = 30 since session 20 ([`skill::RIM_GCR_WEIGHT`]): over three weights seeds conAcc 0.755 / 0.765 with GCR, 0.724 / 0.701 off. At the objective's α_gcr = 0.1 not reproduced on Sorting, Insertion p2p or Rim (not consistently lower off), nor with GCR on adjacent frames | α_gcr = 0.1 moves `J` by ≈ 10⁻³; 30 costs Insertion p2p 8 points on new tables (83.5 against 91.5 %, seed 0), so the other kernels keep 0.1 |
 //! | resume = uninterrupted | met (`train` tests) | — |

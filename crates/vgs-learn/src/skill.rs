@@ -3,7 +3,7 @@
 //!
 //! Built in ([`Skill::builtin`]): `sorting`, `folding`, `screw` (p2p), `insertion`
 //! (p2p as an ensemble of [`INSERTION_P2P_MEMBERS`] networks and as many masked ones, gated;
-//! and l2l, one network and [`INSERTION_L2L_MASKED_MEMBERS`] masked), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated; GCR weight [`RIM_GCR_WEIGHT`]); `sorting` fits associations ([`SORTING_ASSOCIATION_FIT`]; one network and [`SORTING_MASKED_MEMBERS`] masked, gated).
+//! and l2l, one network and [`INSERTION_L2L_MASKED_MEMBERS`] masked), `edge` (p2l), `rim` (p2c, one network and [`RIM_MASKED_MEMBERS`] masked, gated; GCR weight [`RIM_GCR_WEIGHT`]); `sorting` fits associations ([`SORTING_ASSOCIATION_FIT`]; one network and [`SORTING_MASKED_MEMBERS`] masked, gated; [`SORTING_PATCH_SIZE`]-pixel patches; context erasing [`SORTING_CONTEXT_ERASE`]).
 //! A skill file is TOML:
 //!
 //! ```toml
@@ -32,6 +32,7 @@
 //! masked_members = 0                # more networks, on surface-masked patches, gated against them (default 0)
 //! gcr_weight = 30.0                 # this kernel's α_gcr instead of the objective's (default: the objective's)
 //! association_fit = true            # fit each association's whole-demo credit (default: the objective's)
+//! context_erase = 0.5               # share of training patches losing a rectangle of their surroundings (default: the trainer's, 0)
 //! ```
 //! Omitted fields take the kind's defaults ([`KernelSettings::for_kind`]); unknown fields are
 //! errors.
@@ -144,6 +145,12 @@ pub const SORTING_ASSOCIATION_FIT: bool = true;
 /// Sorting demo 93.8 s (69.3 s), inference 12.9 ms a frame at N = 60 (10.7 ms).
 pub const SORTING_PATCH_SIZE: usize = 48;
 
+/// The context erasing of the built-in Sorting kernel ([`KernelSettings::context_erase`],
+/// since session 23): half its training patches lose a rectangle of their surroundings, so
+/// the scorer learns a part by what lies at its point, not by the hand, table or mask around
+/// it. See [`crate::augment`] ("Context erasing") for the measurement.
+pub const SORTING_CONTEXT_ERASE: f32 = 0.5;
+
 /// The smallest and largest [`Skill::patch_size`] (the patch encoder halves its input three
 /// times; past 128 pixels a patch is a fifth of the frame).
 pub const MIN_PATCH_SIZE: usize = 8;
@@ -232,6 +239,12 @@ pub struct KernelSettings {
     /// The built-in Sorting sets it ([`SORTING_ASSOCIATION_FIT`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub association_fit: Option<bool>,
+    /// The probability that a training patch of this kernel loses a rectangle of its
+    /// surroundings ([`crate::augment::AugmentConfig::context_erase`]), in place of the
+    /// trainer's; `None` (the default, what a file without the field reads): the trainer's
+    /// (0, off). The built-in Sorting sets [`SORTING_CONTEXT_ERASE`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub context_erase: Option<f32>,
 }
 
 impl KernelSettings {
@@ -264,6 +277,7 @@ impl KernelSettings {
             masked_members: 0,
             gcr_weight: None,
             association_fit: None,
+            context_erase: None,
         }
     }
 
@@ -327,6 +341,9 @@ impl KernelSettings {
         if self.gcr_weight.is_some_and(|a| !a.is_finite() || a < 0.0) {
             return bad("gcr_weight must be finite and ≥ 0".into());
         }
+        if self.context_erase.is_some_and(|p| !(0.0..=1.0).contains(&p)) {
+            return bad("context_erase must be in 0..=1".into());
+        }
         self.candidate_config().validate()?;
         Ok(())
     }
@@ -371,6 +388,7 @@ impl Skill {
                 kernels: vec![KernelSettings {
                     association_fit: Some(SORTING_ASSOCIATION_FIT),
                     masked_members: SORTING_MASKED_MEMBERS,
+                    context_erase: Some(SORTING_CONTEXT_ERASE),
                     ..KernelSettings::for_kind(KernelKind::P2p)
                 }],
                 colour: false,
@@ -449,6 +467,7 @@ impl Skill {
                     masked_members: k.masked_members.unwrap_or(d.masked_members),
                     gcr_weight: k.gcr_weight.or(d.gcr_weight),
                     association_fit: k.association_fit.or(d.association_fit),
+                    context_erase: k.context_erase.or(d.context_erase),
                 })
             })
             .collect::<Result<Vec<_>>>()?;
@@ -539,6 +558,7 @@ struct KernelFile {
     masked_members: Option<usize>,
     gcr_weight: Option<f64>,
     association_fit: Option<bool>,
+    context_erase: Option<f32>,
 }
 
 /// Serialises a [`KernelKind`] by its short name.
@@ -581,6 +601,8 @@ mod tests {
         let sorting = &Skill::builtin("sorting").unwrap().kernels[0];
         assert_eq!(sorting.gcr_weight, None, "other kernels take the objective's weight");
         assert_eq!(sorting.association_fit, Some(SORTING_ASSOCIATION_FIT));
+        assert_eq!(sorting.context_erase, Some(SORTING_CONTEXT_ERASE));
+        assert_eq!(rim.context_erase, None, "other kernels take the trainer's erasing");
         assert_eq!(Skill::builtin("sorting").unwrap().patch_size, Some(SORTING_PATCH_SIZE));
         assert_eq!(Skill::builtin("insertion").unwrap().patch_size, None);
         assert_eq!((sorting.members, sorting.masked_members), (1, SORTING_MASKED_MEMBERS));
@@ -672,6 +694,13 @@ mod tests {
         .unwrap();
         assert_eq!((fitted.kernels[0].association_fit, fitted.kernels[1].association_fit), (Some(true), None));
         assert!(!serde_json::to_string(&skill.kernels[0]).unwrap().contains("association_fit"));
+        let erased = Skill::from_toml(
+            &text.replace("members = 3\n", "members = 3\ncontext_erase = 0.25\n"),
+            Path::new("x.toml"),
+        )
+        .unwrap();
+        assert_eq!((erased.kernels[0].context_erase, erased.kernels[1].context_erase), (Some(0.25), None));
+        assert!(!serde_json::to_string(&skill.kernels[0]).unwrap().contains("context_erase"));
         assert!(!serde_json::to_string(&skill.kernels[0]).unwrap().contains("gcr_weight"));
         // `colour` is off unless the file asks; a skill without it (an older JSON) reads false.
         assert!(!skill.colour);
@@ -705,6 +734,7 @@ mod tests {
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 17\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 9\nmasked_members = 8\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\ngcr_weight = -1.0\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\ncontext_erase = 1.5\n",
             "[[kernel",
         ] {
             let err = Skill::from_toml(bad, Path::new("bad.toml")).unwrap_err();

@@ -457,7 +457,7 @@ pub fn train(
             best = BestWeights::from_checkpoint(config.best_window, config.iterations, &state.best, &tensors);
         }
         let non_empty: Vec<usize> = (0..frames.len()).filter(|&t| !frames[t].is_empty()).collect();
-        let kernel_augment = config.augment.for_source(skill.kernels[k].source);
+        let kernel_augment = config.augment.for_kernel(&skill.kernels[k]);
         let mut logs: Vec<BatchLog> = Vec::new();
         let mut diagnosis: Option<Diagnosis> = None;
         for it in first..config.iterations {
