@@ -1847,6 +1847,10 @@
 //!   but conAcc 0.796 / 0.700 against 0.879 / 0.803 (lower on three seeds of four on
 //!   either half), and the robot videos 39.1 against 40.2 %: within the seeds' spread on
 //!   Acc, and the consistency bar moves away.
+//! - *Context erasing elsewhere, not kept* (`ERASE=0.5`, `QUICK`, weights seed 0):
+//!   Insertion l2l alone (`KERNEL=1`, one plain and one masked network) 54.7, 15.3 / 4.7,
+//!   67.3 % (35.0 / 36.0 %) against 70.0, 12.0 / 7.3, 90.7 % (41.0 / 49.0 %, session 21);
+//!   Edge 0 % on all four (before: 0–15 % on one video in four).
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]
