@@ -121,6 +121,7 @@ fn main() {
             config: &augment_config,
             seeds: ts.iter().map(|&t| (it * 1000 + t) as u64).collect(),
             surface: Some(&demo.surface),
+            rivals: Vec::new(),
         };
         let stats = frame_stats_with(net, &subset, &cfg, Some(&augment)).unwrap();
         let mut loss = Vec::new();

@@ -2,7 +2,9 @@
 //! per-patch rotation ([`AugmentConfig::rotation_deg`], ±35° by default since session 5, not
 //! for segment endpoints; see "Rotation" below), context erasing
 //! ([`AugmentConfig::context_erase`], off by default, on for the built-in Sorting since
-//! session 23; see "Context erasing" below) and the surface randomisation of
+//! session 23; see "Context erasing" below), rival recolouring
+//! ([`AugmentConfig::rival_recolour`], likewise; "Rival recolouring" below) and the surface
+//! randomisation of
 //! [`crate::surface`] ([`AugmentConfig::surface`], off by default: measured there).
 //!
 //! **Why it exists, and why it is off (measured).** One demo shows one table and one light.
@@ -97,6 +99,26 @@
 //! | off (session 22) | 62.6 / 69.9 % | 0.808 / 0.729 |
 //! | **p = 0.5** | **67.9 / 71.8 %** | **0.879 / 0.803** |
 //! | p = 0.8 (seeds 0, 1 only; at 0.5 these two give 76.3 / 73.5 %) | 68.4 / 77.9 % | 0.838 / 0.809 |
+//!
+//! **Rival recolouring** ([`AugmentConfig::rival_recolour`], since session 23; a kernel's own
+//! [`crate::skill::KernelSettings::rival_recolour`], [`crate::skill::SORTING_RIVAL_RECOLOUR`]
+//! 0.5 for the built-in Sorting). Context erasing left Sorting's block point taking a point
+//! of the sleeve's cuff on new videos (background 15 on two weights seeds, random-target 21
+//! on frames 20–70): in the demo the cuff with the slot's corner is a strong rival (its
+//! error falls with the truth's up to the landing), and the network told the two apart by
+//! the magenta of the demo's sleeve, which a new sleeve changes. The association fit knows,
+//! on each frame it teaches, which candidates it favours (the best association's, with at
+//! least half the best one's target: [`rival_nodes`]); every other point is a rival, and
+//! with probability `q` its patch gets a random hue ([`recolour_rivals`]: a rotation about
+//! the grey axis by `U(−π, π)` on the normalised values, centre and surroundings alike). The
+//! favoured points keep their colours, so colour stays the cue for the parts, and a rival
+//! comes in any colour. Frames the fit leaves empty, and kernels without the association
+//! fit, are not recoloured. Full protocol, with context erasing, over weights seeds 0–3:
+//!
+//! | rival recolouring on Sorting | Acc | conAcc |
+//! |---|---|---|
+//! | off (context erasing alone) | 67.9 / 71.8 % | 0.879 / 0.803 |
+//! | **q = 0.5** | **77.8 / 78.2 %** | **0.848 / 0.840** |
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -147,6 +169,11 @@ pub struct AugmentConfig {
     /// of Acc within the weights seeds' spread and cost 0.08–0.10 of conAcc
     /// ([`crate::history`], session 23).
     pub scale_jitter: f32,
+    /// Probability that a *rival* node's patch (a point of no candidate the credit fit
+    /// favours on its frame, [`crate::objective::FrameAugment::rivals`]) gets a random hue
+    /// (a rotation about the grey axis by `U(−π, π)`), whether or not `enabled` is: the
+    /// scorer then meets the rivals in colours the demo never showed them in. Default 0 (off).
+    pub rival_recolour: f32,
 }
 
 impl Default for AugmentConfig {
@@ -165,6 +192,7 @@ impl Default for AugmentConfig {
             surface_distance: 0.12,
             context_erase: 0.0,
             scale_jitter: 0.0,
+            rival_recolour: 0.0,
         }
     }
 }
@@ -179,19 +207,28 @@ impl AugmentConfig {
     }
 
     /// The settings one kernel of a skill trains with: [`AugmentConfig::for_source`] for its
-    /// point source, and its own context erasing where it has one
-    /// ([`crate::skill::KernelSettings::context_erase`]).
+    /// point source, and its own context erasing and rival recolouring where it has them
+    /// ([`crate::skill::KernelSettings::context_erase`],
+    /// [`crate::skill::KernelSettings::rival_recolour`]).
     pub fn for_kernel(&self, kernel: &crate::skill::KernelSettings) -> Self {
         let mut out = self.for_source(kernel.source);
         if let Some(p) = kernel.context_erase {
             out.context_erase = p;
+        }
+        if let Some(q) = kernel.rival_recolour {
+            out.rival_recolour = q;
         }
         out
     }
 
     /// Whether any part of the augmentation changes patches.
     pub fn any(&self) -> bool {
-        self.enabled || self.rotation_deg > 0.0 || self.surface || self.context_erase > 0.0 || self.scale_jitter > 0.0
+        self.enabled
+            || self.rotation_deg > 0.0
+            || self.surface
+            || self.context_erase > 0.0
+            || self.scale_jitter > 0.0
+            || self.rival_recolour > 0.0
     }
 
     /// Checks ranges.
@@ -207,6 +244,7 @@ impl AugmentConfig {
             self.surface_distance,
             self.context_erase,
             self.scale_jitter,
+            self.rival_recolour,
         ];
         if fields.iter().all(|v| v.is_finite() && *v >= 0.0)
             && self.saturation <= 1.0
@@ -214,6 +252,7 @@ impl AugmentConfig {
             && self.surface_probability <= 1.0
             && self.context_erase <= 1.0
             && self.scale_jitter <= 1.0
+            && self.rival_recolour <= 1.0
         {
             Ok(())
         } else {
@@ -402,6 +441,47 @@ pub fn erase_context(patch: &mut [f32], size: usize, rng: &mut impl Rng) {
     }
 }
 
+/// The rival nodes of a frame for [`recolour_rivals`]: every node of `points` but those of
+/// the candidates (`candidates`, flat, `node_count` per candidate) the credit fit favours,
+/// i.e. whose fitted change `fitted[j]` (the fit's credit is `−Δ`) lies within `margin` of
+/// the frame's lowest.
+pub fn rival_nodes(fitted: &[f32], candidates: &[u32], node_count: usize, points: usize, margin: f32) -> Vec<bool> {
+    let best = fitted.iter().copied().fold(f32::INFINITY, f32::min);
+    let mut rivals = vec![true; points];
+    for (j, &change) in fitted.iter().enumerate() {
+        if change <= best + margin {
+            for &n in candidates.get(j * node_count..(j + 1) * node_count).unwrap_or(&[]) {
+                if let Some(r) = rivals.get_mut(n as usize) {
+                    *r = false;
+                }
+            }
+        }
+    }
+    rivals
+}
+
+/// Gives each node `n` with `rivals[n]` (a patch of `patches`, `[count][3][S][S]`), with
+/// probability `probability`, its own random hue: the matrix of [`hue_saturation_matrix`]
+/// for `θ ~ U(−π, π)`, applied to the normalised values. Seeded by `seed`.
+pub fn recolour_rivals(patches: &mut [f32], size: usize, rivals: &[bool], probability: f32, seed: u64) {
+    let plane = size * size;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0xc2b2_ae35);
+    for (one, &rival) in patches.chunks_exact_mut(3 * plane).zip(rivals) {
+        // Two draws per node whatever it is, so one node's draw does not shift the others'.
+        let (chance, theta) = (rng.random::<f32>(), rng.random_range(-std::f32::consts::PI..=std::f32::consts::PI));
+        if !rival || chance >= probability {
+            continue;
+        }
+        let m = hue_saturation_matrix(theta, 1.0);
+        for p in 0..plane {
+            let v: [f32; 3] = std::array::from_fn(|c| one[c * plane + p]);
+            for (c, row) in m.iter().enumerate() {
+                one[c * plane + p] = row[0] * v[0] + row[1] * v[1] + row[2] * v[2];
+            }
+        }
+    }
+}
+
 /// One standard normal sample (Box–Muller; two uniforms per sample is cheap next to a patch).
 fn standard_normal(rng: &mut impl Rng) -> f32 {
     let u1: f32 = rng.random_range(f32::EPSILON..1.0);
@@ -526,8 +606,11 @@ mod tests {
         let kernel = KernelSettings::for_kind(vgs_geometry::KernelKind::P2p);
         let trainer = AugmentConfig { context_erase: 0.2, ..AugmentConfig::default() };
         assert_eq!(trainer.for_kernel(&kernel).context_erase, 0.2);
-        let own = KernelSettings { context_erase: Some(0.7), ..kernel };
+        let own = KernelSettings { context_erase: Some(0.7), ..kernel.clone() };
         assert_eq!(trainer.for_kernel(&own).context_erase, 0.7);
+        assert_eq!(trainer.for_kernel(&own).rival_recolour, 0.0);
+        let recolouring = KernelSettings { rival_recolour: Some(0.4), ..kernel };
+        assert_eq!(trainer.for_kernel(&recolouring).rival_recolour, 0.4);
     }
 
     /// A zoom of 2 doubles a centred square's side; zoom 1 without a turn leaves the patch
@@ -567,6 +650,43 @@ mod tests {
         let angle = ChaCha8Rng::seed_from_u64(11 ^ 0x5bd1_e995).random_range(-30f32.to_radians()..=30f32.to_radians());
         rotate_patch(&mut by_hand, size, angle);
         assert_eq!(run(&turned), by_hand, "without zoom, the angle of the rotation stream");
+    }
+
+    /// Rival recolouring turns only the rivals' hues, at probability 1 every rival's, keeps
+    /// grey pixels grey, and is seeded.
+    #[test]
+    fn only_rivals_are_recoloured() {
+        let size = 2;
+        let plane = size * size;
+        // Three nodes, each: one red pixel, three grey ones.
+        let node: Vec<f32> =
+            (0..3).flat_map(|c| (0..plane).map(move |p| if p == 0 && c == 0 { 1.0 } else { 0.2 })).collect();
+        let original: Vec<f32> = node.iter().cycle().take(3 * node.len()).copied().collect();
+        let rivals = [true, false, true];
+        let run = |probability: f32, seed: u64| {
+            let mut data = original.clone();
+            recolour_rivals(&mut data, size, &rivals, probability, seed);
+            data
+        };
+        let all = run(1.0, 4);
+        let node_of = |d: &[f32], n: usize| d[n * 3 * plane..(n + 1) * 3 * plane].to_vec();
+        assert_ne!(node_of(&all, 0), node_of(&original, 0));
+        assert_ne!(node_of(&all, 2), node_of(&original, 2));
+        assert_eq!(node_of(&all, 1), node_of(&original, 1), "not a rival");
+        for n in [0, 2] {
+            for p in 1..plane {
+                let grey: Vec<f32> = (0..3).map(|c| all[n * 3 * plane + c * plane + p]).collect();
+                assert!(grey.iter().all(|v| (v - 0.2).abs() < 1e-5), "{grey:?}");
+            }
+        }
+        assert_eq!(run(1.0, 4), all, "seeded");
+        assert_eq!(run(0.0, 4), original);
+        assert!(AugmentConfig { rival_recolour: 1.5, ..AugmentConfig::default() }.validate().is_err());
+        // Pairs (0, 1), (2, 3), (1, 4) of five nodes; the fit favours the first and the
+        // third (changes −0.5 and −0.49 within 0.02), so nodes 0, 1, 4 are kept.
+        let candidates = [0, 1, 2, 3, 1, 4];
+        assert_eq!(rival_nodes(&[-0.5, -0.1, -0.49], &candidates, 2, 5, 0.02), [false, false, true, true, false]);
+        assert_eq!(rival_nodes(&[-0.5, -0.1, -0.2], &candidates, 2, 5, 0.02), [false, false, true, true, true]);
     }
 
     /// Kernels fed by segment endpoints train without rotation unless asked to.

@@ -1793,9 +1793,10 @@
 //!   (89.2 %) / 100, 96.7, 22.7, 98.7, 100 % (83.6 %) against 91.3 / 95.7 %, l2l 22.0 /
 //!   23.2 % against 29.6 / 32.4 %, training 373 s. So they keep 32 pixels.
 //!
-//! **Session 23: context erasing for Sorting.** One default changed: the built-in Sorting
-//! kernel trains with context erasing ([`augment`], "Context erasing";
-//! [`skill::SORTING_CONTEXT_ERASE`] 0.5). (This session's machine, one thread per run, two
+//! **Session 23: context erasing and rival recolouring for Sorting.** Two defaults changed:
+//! the built-in Sorting kernel trains with context erasing ([`augment`], "Context erasing";
+//! [`skill::SORTING_CONTEXT_ERASE`] 0.5) and with rival recolouring ("Rival recolouring";
+//! [`skill::SORTING_RIVAL_RECOLOUR`] 0.5). (This session's machine, one thread per run, two
 //! runs sharing the two cores, 400 iterations per network; `--example sorting -- sorting
 //! 400`, the full protocol unless said.)
 //! - *Why background 15 fails.* Marble is the one new table whose greys are the block's: the
@@ -1837,7 +1838,9 @@
 //!   0.721) against 39.9 / 57.6 % (0.727 / 0.688), the baseline re-run with this build.
 //!   +1.8 points on the mean, conAcc down on three numbers of four: Rim keeps none.
 //! - *Robot videos* (seed 0, the new default): random-target 34.7, 43.3 %, camera 53.3,
-//!   60.7 %, occlusion 24.0, 25.3 % (40.2 % over the six; session 22 26.0 %).
+//!   60.7 %, occlusion 24.0, 25.3 % (40.2 % over the six; session 22 26.0 %); seed 1
+//!   random-target 22.3 %, camera 53.3 %, occlusion 33.7 % (means of two; 36.4 % over the
+//!   six).
 //! - *Zoom jitter with context erasing, not kept* (`SCALE=0.2`: each training patch
 //!   resampled by `exp(U(−0.2, 0.2))`, [`augment::AugmentConfig::scale_jitter`], off by
 //!   default): weights seed 0 78.7, 72.0, 88.7, 78.0, 48.0 % (73.1 %, conAcc 0.815) / 65.3,
@@ -1851,6 +1854,28 @@
 //!   Insertion l2l alone (`KERNEL=1`, one plain and one masked network) 54.7, 15.3 / 4.7,
 //!   67.3 % (35.0 / 36.0 %) against 70.0, 12.0 / 7.3, 90.7 % (41.0 / 49.0 %, session 21);
 //!   Edge 0 % on all four (before: 0–15 % on one video in four).
+//! - **Rival recolouring** (`RECOLOUR=q`, with context erasing): on each frame the
+//!   association fit teaches, the points of no candidate it favours (at least half the
+//!   best one's target) are rivals, and each rival's patch gets a random hue with
+//!   probability `q`. Why: the block point's remaining rival on new videos is the sleeve's
+//!   cuff (background 15 on seeds 2 and 3, random-target 21 frames 20–70 on seed 0), told
+//!   apart in the demo by the magenta of its sleeve. At `q` = 0.5 (a first build took the
+//!   highest fitted change for the best, so it recoloured nothing and gave the erasing
+//!   run's figures to the digit):
+//!
+//!   | weights seed | new tables | new target poses |
+//!   |---|---|---|
+//!   | 0 | 98.7, 98.7, 77.3, 97.3, 74.0 % (**89.2 %**, 0.945) | 74.7, 79.3, 79.3, 89.3, 83.3 % (**81.2 %**, 0.898) |
+//!   | 1 | 88.0, 83.3, 77.3, 98.7, 46.0 % (**78.7 %**, 0.838) | 19.3, 85.3, 97.3, 92.0, 64.7 % (**71.7 %**, 0.872) |
+//!   | 2 | 95.3, 96.7, 98.0, 88.7, 41.3 % (**84.0 %**, 0.778) | 54.7, 51.3, 95.3, 89.3, 98.7 % (**77.9 %**, 0.770) |
+//!   | 3 | 74.7, 96.7, 90.7, 24.0, 10.0 % (**59.2 %**, 0.831) | 45.3, 76.7, 94.0, 96.7, 96.7 % (**81.9 %**, 0.819) |
+//!   | mean | **77.8 %** (erasing alone: 67.9 %) | **78.2 %** (erasing alone: 71.8 %) |
+//!
+//!   Every seed gains (the four means of both halves: 85.2, 75.2, 81.0, 70.6 % against
+//!   75.0, 74.8, 62.4, 67.2 %). Mean conAcc 0.848 / 0.840 (erasing alone 0.879 / 0.803).
+//!   Background 15 is still the worst video (10–74 %), then random-target 21 (19–75 %).
+//!   Kernels without the association fit (Insertion, Rim, Edge) never recolour: their
+//!   frames have no fitted association to spare.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

@@ -461,6 +461,10 @@ pub struct FrameAugment<'a> {
     pub seeds: Vec<u64>,
     /// The demo's surface colours, for [`crate::augment::AugmentConfig::surface`].
     pub surface: Option<&'a crate::surface::SurfaceColours>,
+    /// Per frame, the nodes [`crate::augment::AugmentConfig::rival_recolour`] may recolour
+    /// (points of no candidate the credit fit favours there); `None` for a frame the fit
+    /// does not teach, or when the vector is shorter than the frames.
+    pub rivals: Vec<Option<Vec<bool>>>,
 }
 
 /// Runs the network on `frames` (one encoder call, one graph-network call) and returns each
@@ -491,6 +495,10 @@ pub fn frame_stats_with(
             let seed = a.seeds.get(i).copied().unwrap_or(i as u64);
             let surface = a.surface.map(|colours| crate::augment::FrameSurface { points: &frame.points, colours });
             crate::augment::augment_patches(&mut patches[start..], a.patch, a.config, seed, surface);
+            if let (true, Some(Some(rivals))) = (a.config.rival_recolour > 0.0, a.rivals.get(i)) {
+                let size = a.patch.size;
+                crate::augment::recolour_rivals(&mut patches[start..], size, rivals, a.config.rival_recolour, seed);
+            }
         }
         described.push(FrameCandidates {
             indices: &frame.candidates,

@@ -33,6 +33,7 @@
 //! gcr_weight = 30.0                 # this kernel's α_gcr instead of the objective's (default: the objective's)
 //! association_fit = true            # fit each association's whole-demo credit (default: the objective's)
 //! context_erase = 0.5               # share of training patches losing a rectangle of their surroundings (default: the trainer's, 0)
+//! rival_recolour = 0.5              # share of rival points' training patches given a random hue (default: the trainer's, 0)
 //! ```
 //! Omitted fields take the kind's defaults ([`KernelSettings::for_kind`]); unknown fields are
 //! errors.
@@ -151,6 +152,13 @@ pub const SORTING_PATCH_SIZE: usize = 48;
 /// it. See [`crate::augment`] ("Context erasing") for the measurement.
 pub const SORTING_CONTEXT_ERASE: f32 = 0.5;
 
+/// The rival recolouring of the built-in Sorting kernel ([`KernelSettings::rival_recolour`],
+/// since session 23): half the training patches of the points the association fit does not
+/// favour on their frame get a random hue, so the scorer meets the rivals (the sleeve's
+/// cuff, the hand, the tray's corners) in colours the demo never showed, while the block's
+/// corner and the slot's keep theirs. See [`crate::augment`] ("Rival recolouring").
+pub const SORTING_RIVAL_RECOLOUR: f32 = 0.5;
+
 /// The smallest and largest [`Skill::patch_size`] (the patch encoder halves its input three
 /// times; past 128 pixels a patch is a fifth of the frame).
 pub const MIN_PATCH_SIZE: usize = 8;
@@ -245,6 +253,12 @@ pub struct KernelSettings {
     /// (0, off). The built-in Sorting sets [`SORTING_CONTEXT_ERASE`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub context_erase: Option<f32>,
+    /// The probability that a rival node's training patch of this kernel gets a random hue
+    /// ([`crate::augment::AugmentConfig::rival_recolour`]; it acts only with the association
+    /// fit), in place of the trainer's; `None` (the default, what a file without the field
+    /// reads): the trainer's (0, off). The built-in Sorting sets [`SORTING_RIVAL_RECOLOUR`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rival_recolour: Option<f32>,
 }
 
 impl KernelSettings {
@@ -278,6 +292,7 @@ impl KernelSettings {
             gcr_weight: None,
             association_fit: None,
             context_erase: None,
+            rival_recolour: None,
         }
     }
 
@@ -344,6 +359,9 @@ impl KernelSettings {
         if self.context_erase.is_some_and(|p| !(0.0..=1.0).contains(&p)) {
             return bad("context_erase must be in 0..=1".into());
         }
+        if self.rival_recolour.is_some_and(|p| !(0.0..=1.0).contains(&p)) {
+            return bad("rival_recolour must be in 0..=1".into());
+        }
         self.candidate_config().validate()?;
         Ok(())
     }
@@ -389,6 +407,7 @@ impl Skill {
                     association_fit: Some(SORTING_ASSOCIATION_FIT),
                     masked_members: SORTING_MASKED_MEMBERS,
                     context_erase: Some(SORTING_CONTEXT_ERASE),
+                    rival_recolour: Some(SORTING_RIVAL_RECOLOUR),
                     ..KernelSettings::for_kind(KernelKind::P2p)
                 }],
                 colour: false,
@@ -468,6 +487,7 @@ impl Skill {
                     gcr_weight: k.gcr_weight.or(d.gcr_weight),
                     association_fit: k.association_fit.or(d.association_fit),
                     context_erase: k.context_erase.or(d.context_erase),
+                    rival_recolour: k.rival_recolour.or(d.rival_recolour),
                 })
             })
             .collect::<Result<Vec<_>>>()?;
@@ -559,6 +579,7 @@ struct KernelFile {
     gcr_weight: Option<f64>,
     association_fit: Option<bool>,
     context_erase: Option<f32>,
+    rival_recolour: Option<f32>,
 }
 
 /// Serialises a [`KernelKind`] by its short name.
@@ -602,6 +623,7 @@ mod tests {
         assert_eq!(sorting.gcr_weight, None, "other kernels take the objective's weight");
         assert_eq!(sorting.association_fit, Some(SORTING_ASSOCIATION_FIT));
         assert_eq!(sorting.context_erase, Some(SORTING_CONTEXT_ERASE));
+        assert_eq!((sorting.rival_recolour, rim.rival_recolour), (Some(SORTING_RIVAL_RECOLOUR), None));
         assert_eq!(rim.context_erase, None, "other kernels take the trainer's erasing");
         assert_eq!(Skill::builtin("sorting").unwrap().patch_size, Some(SORTING_PATCH_SIZE));
         assert_eq!(Skill::builtin("insertion").unwrap().patch_size, None);
@@ -700,6 +722,13 @@ mod tests {
         )
         .unwrap();
         assert_eq!((erased.kernels[0].context_erase, erased.kernels[1].context_erase), (Some(0.25), None));
+        let recoloured = Skill::from_toml(
+            &text.replace("members = 3\n", "members = 3\nrival_recolour = 0.75\n"),
+            Path::new("x.toml"),
+        )
+        .unwrap();
+        assert_eq!((recoloured.kernels[0].rival_recolour, recoloured.kernels[1].rival_recolour), (Some(0.75), None));
+        assert!(!serde_json::to_string(&skill.kernels[0]).unwrap().contains("rival_recolour"));
         assert!(!serde_json::to_string(&skill.kernels[0]).unwrap().contains("context_erase"));
         assert!(!serde_json::to_string(&skill.kernels[0]).unwrap().contains("gcr_weight"));
         // `colour` is off unless the file asks; a skill without it (an older JSON) reads false.
@@ -735,6 +764,7 @@ mod tests {
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nmembers = 9\nmasked_members = 8\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\ngcr_weight = -1.0\n",
             "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\ncontext_erase = 1.5\n",
+            "name = \"x\"\n[[kernel]]\nkind = \"p2p\"\nrival_recolour = -0.5\n",
             "[[kernel",
         ] {
             let err = Skill::from_toml(bad, Path::new("bad.toml")).unwrap_err();

@@ -642,6 +642,27 @@ impl BatchStep<'_> {
         Ok((grads, log))
     }
 
+    /// The nodes of frame `t` that rival recolouring may touch: those of no candidate whose
+    /// fitted credit (a transition of `chosen` that starts or ends at `t`) lies within
+    /// `η·ln 2` of the frame's best, i.e. with at least half the best one's fit target
+    /// ([`crate::augment::rival_nodes`]). `None` where no chosen transition fits frame `t`
+    /// (a frame the association fit leaves empty, or a kernel without the association fit).
+    fn rivals_of(&self, t: usize, chosen: &[usize], frame: &KernelFrame) -> Option<Vec<bool>> {
+        let changes = self.changes?;
+        let credits = chosen.iter().find_map(|&i| {
+            let fit = changes[i].fit.as_ref()?;
+            let side = match (self.pairs[i].0 == t, self.pairs[i].1 == t) {
+                (true, _) => &fit.0,
+                (_, true) => &fit.1,
+                _ => return None,
+            };
+            (!side.is_empty()).then_some(side)
+        })?;
+        let margin = (self.objective.association_temperature * 2f64.ln()) as f32;
+        let k = self.net.kind().spec().node_count();
+        Some(crate::augment::rival_nodes(credits, &frame.candidates, k, frame.points.len(), margin))
+    }
+
     /// The gradient of `−J` over `chosen` (and the closure frames) as one graph.
     fn joint(
         &self,
@@ -669,6 +690,10 @@ impl BatchStep<'_> {
                 .map(|&t| mix(self.seed, self.kernel as u64, (self.iteration * frames.len() + t) as u64, 3))
                 .collect(),
             surface: Some(self.surface),
+            rivals: match config.rival_recolour > 0.0 {
+                true => wanted.iter().map(|&t| self.rivals_of(t, chosen, frames[t])).collect(),
+                false => Vec::new(),
+            },
         });
         let stats = frame_stats_with(self.net, &subset, self.objective, augment.as_ref())?;
         let batch_pairs: Vec<(usize, usize)> =
