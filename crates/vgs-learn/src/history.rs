@@ -1876,6 +1876,12 @@
 //!   Background 15 is still the worst video (10–74 %), then random-target 21 (19–75 %).
 //!   Kernels without the association fit (Insertion, Rim, Edge) never recolour: their
 //!   frames have no fitted association to spare.
+//!   Robot videos (the new defaults): seed 0 random-target 36.0, 54.7 %, camera 63.3,
+//!   79.3 %, occlusion 35.3, 51.3 % (53.3 % over the six; erasing alone 40.2 %); seed 1
+//!   48.0, 66.7 / 43.3, 0.7 / 2.0, 2.7 % (27.2 %; erasing alone 36.4 %). `vgs demo`'s
+//!   Sorting model (90 demo frames, 100 iterations per network; its masked network right on
+//!   28 % of its own demo) scores 7.8 % on its new table (erasing alone 62.2 %, session 22
+//!   14.4 %): the recolouring needs the full training to pay.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]

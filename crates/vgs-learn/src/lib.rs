@@ -219,7 +219,7 @@
 //! | inference, textured 640×480 frame with N = 60 (1,770 pairs): front end 5.7 ms + network 4.6 ms | **9.0 ms (111 fps)** (candle: 25.0 ms) |
 //! | the same, Insertion p2p's four plain + four masked members, gated | 34.6 ms (29 fps) |
 //! | inference, textured frame with N = 200 (19,900 pairs) | 43.1 ms (candle: 153 ms) |
-//! | `vgs learn` on the Sorting demo (150 frames, 400 iterations; wall) | 60.3 s (72 s user); session 21, a batch's transitions on two threads: 35.4 s for one network, 72.0 s for the built-in skill's two (one plain, one masked); session 22, with the carried extension 69.3 s, and with 48-pixel patches **93.8 s** |
+//! | `vgs learn` on the Sorting demo (150 frames, 400 iterations; wall) | 60.3 s (72 s user); session 21, a batch's transitions on two threads: 35.4 s for one network, 72.0 s for the built-in skill's two (one plain, one masked); session 22, with the carried extension 69.3 s, and with 48-pixel patches **93.8 s**; session 23, with context erasing and rival recolouring, 82.5 s (session 22's settings 84.7 s on that machine) |
 //!
 //! [`Inference`] runs CPU networks on `vgs_model::FusedNet` (a plain-Rust forward pass over a
 //! snapshot of the weights, same scores as candle to ≈ 1e-6), so the ≥ 60 fps target at N = 60
@@ -245,7 +245,7 @@
 //! | bar | now | where it fails |
 //! |---|---|---|
 //! | Sorting human Acc ≥ 95 %, conAcc ≥ 0.9 | full protocol, weights seed 0: new tables 98.7, 98.7, 77.3, 97.3, 74.0 % (89.2 %, conAcc 0.945), new target poses 74.7, 79.3, 79.3, 89.3, 83.3 % (81.2 %, conAcc 0.898); seed 1: 78.7 / 71.7 %; seed 2: 84.0 / 77.9 %; seed 3: 59.2 / 81.9 %; seeds 0–3 **77.8 / 78.2 %**, conAcc 0.848 / 0.840 (session 23: context erasing and rival recolouring; session 22 62.6 / 69.9 %; session 21 47.0 / 59.2 %; before 0.7–2 %) | background 15 (10–74 %) and random-target 21 (19–75 %); the spread between seeds (new tables 59–89 %); conAcc |
-//! | Sorting robot Acc ≥ 90 % | seed 0: random-target 39.0 %, camera 57.0 %, occlusion 24.7 %; seed 1: 22.3, 53.3, 33.7 % (session 23's defaults; session 22: 23.0 / 34.0 / 21.0 %; session 21 seeds 0 / 1: 23.7 / 39.0, 7.0 / 15.3, 1.0 / 0.3 %) | the robot's gripper and arm are not the demo's hand; the occluder's board |
+//! | Sorting robot Acc ≥ 90 % | seed 0: random-target 45.3 %, camera 71.3 %, occlusion 43.3 % (53.3 % over the six); seed 1: 57.3, 22.0, 2.3 % (27.2 %) (session 23's defaults; session 22, seed 0: 23.0 / 34.0 / 21.0 %; session 21 seeds 0 / 1: 23.7 / 39.0, 7.0 / 15.3, 1.0 / 0.3 %) | the robot's gripper and arm are not the demo's hand; the occluder's board; one seed near 0 on occlusion |
 //! | Insertion p2p ≥ 90 % | session 21's two-thread trainer: weights seed 0 91.3 % new tables, 95.7 % new target poses; seed 4 91.2 / 95.9 % (session 20's build: 91.5 / 91.6 % and 91.5 / 88.8 %) | met on seeds 0 and 4; seed 8 not re-measured with this build (87.7 % on new target poses before: video 23, a cap whose opening shows as a dark hole) |
 //! | Insertion l2l ≥ 90 % | 23–54 % (session 21, seed 0: 29.6 / 32.4 %) | the pen's arc crosses the cap's line of sight, so the demo's l2l error dips and rises before it closes |
 //! | Edge p2l ≥ 80 % | 0–15 % on one video in four | the stylus tip reaches the edge's line of sight halfway and slides along it |
@@ -253,7 +253,7 @@
 //! | RSW off: residual mass far larger | in the paper's top-p select-out only: three of eight networks without RSW leave 56–85 % outside the top-10, with it all ≤ 5.4 % (Insertion p2p, session 18); by default 31.8 % with RSW off against 32.0 % on, on the demo, and on Sorting since session 22 (the sharp association fit) 0.58 / 0.03 % off against 1.84 / 0.18 % on (test frames, `QUICK`, seed 0) | the default charges every candidate ([`objective::EcForm::All`]) and the credit fit spreads the mass; that top-p form does not learn (demo Acc 0–11 %) |
 //! | GCR off: conAcc drops | shown on Rim, whose built-in kernel takes α_gcr = 30 since session 20 ([`skill::RIM_GCR_WEIGHT`]): over three weights seeds conAcc 0.755 / 0.765 with GCR, 0.724 / 0.701 off. At the objective's α_gcr = 0.1 not reproduced on Sorting, Insertion p2p or Rim (not consistently lower off), nor with GCR on adjacent frames | α_gcr = 0.1 moves `J` by ≈ 10⁻³; 30 costs Insertion p2p 8 points on new tables (83.5 against 91.5 %, seed 0), so the other kernels keep 0.1 |
 //! | resume = uninterrupted | met (`train` tests) | — |
-//! | `vgs learn` Sorting ≤ 120 s; ≥ 60 fps at N = 60 | met: 93.8 s for the built-in two networks on 48-pixel patches (session 22); 111 fps (session 19; session 22 re-measured 10.7 ms a frame, 12.9 ms on Sorting's 48-pixel patches, 78 fps) | — |
+//! | `vgs learn` Sorting ≤ 120 s; ≥ 60 fps at N = 60 | met: 93.8 s for the built-in two networks on 48-pixel patches (session 22), 82.5 s with session 23's erasing and recolouring (84.7 s for session 22's settings on the same machine); 111 fps (session 19; session 22 re-measured 10.7 ms a frame, 12.9 ms on Sorting's 48-pixel patches, 78 fps) | — |
 #![deny(missing_docs)]
 
 pub mod adam;
