@@ -1882,6 +1882,9 @@
 //!   Sorting model (90 demo frames, 100 iterations per network; its masked network right on
 //!   28 % of its own demo) scores 7.8 % on its new table (erasing alone 62.2 %, session 22
 //!   14.4 %): the recolouring needs the full training to pay.
+//!   At `q` = 1.0 (every rival recoloured): seed 0 59.3 / 52.9 % (conAcc 0.536 / 0.535),
+//!   seed 1 71.7 / 78.8 % (0.884 / 0.956), against 89.2 / 81.2 and 78.7 / 71.7 % at 0.5:
+//!   0.5 stays.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]
