@@ -37,10 +37,16 @@ pub struct DemoArgs {
     /// Seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Learning iterations for each network of each learned skill, Sorting, Insertion and Rim
-    /// (0 skips learning).
+    /// Learning iterations for each network of each learned skill, Insertion and Rim (and
+    /// Sorting where `--sorting-iterations` is 0; 0 skips learning).
     #[arg(long, default_value_t = 100)]
     learn_iterations: usize,
+    /// Learning iterations for each Sorting network, in place of `--learn-iterations` (0: the
+    /// same as it). Default 250: at 100 the demo's Sorting networks were under-trained for
+    /// their rival recolouring (session 23: 7.8 % on the test video at 100, 68.9 % at 250,
+    /// ≈ 30 s more).
+    #[arg(long, default_value_t = 250)]
+    sorting_iterations: usize,
     /// Overwrite a non-empty directory that `vgs demo` did not write.
     #[arg(long)]
     force: bool,
@@ -148,7 +154,10 @@ fn learn_and_infer(args: &DemoArgs) -> Result<()> {
             skill: task.into(),
             out: model.clone(),
             seed: args.seed,
-            iterations: Some(args.learn_iterations),
+            iterations: Some(match (task, args.sorting_iterations) {
+                ("sorting", n) if n > 0 => n,
+                _ => args.learn_iterations,
+            }),
             resume: false,
             reward: crate::learn::Reward::Chained,
             no_credit_fit: false,

@@ -1881,7 +1881,9 @@
 //!   48.0, 66.7 / 43.3, 0.7 / 2.0, 2.7 % (27.2 %; erasing alone 36.4 %). `vgs demo`'s
 //!   Sorting model (90 demo frames, 100 iterations per network; its masked network right on
 //!   28 % of its own demo) scores 7.8 % on its new table (erasing alone 62.2 %, session 22
-//!   14.4 %): the recolouring needs the full training to pay.
+//!   14.4 %): the recolouring needs the full training to pay. At 250 iterations: 68.9 %,
+//!   conAcc 0.996 (`vgs demo --learn-iterations 250`, and since this session `vgs demo`'s
+//!   own `--sorting-iterations`, default 250; the demo takes 170 s).
 //!   At `q` = 1.0 (every rival recoloured): seed 0 59.3 / 52.9 % (conAcc 0.536 / 0.535),
 //!   seed 1 71.7 / 78.8 % (0.884 / 0.956), against 89.2 / 81.2 and 78.7 / 71.7 % at 0.5:
 //!   0.5 stays.
