@@ -1886,7 +1886,12 @@
 //!   own `--sorting-iterations`, default 250; the demo takes 170 s).
 //!   At `q` = 1.0 (every rival recoloured): seed 0 59.3 / 52.9 % (conAcc 0.536 / 0.535),
 //!   seed 1 71.7 / 78.8 % (0.884 / 0.956), against 89.2 / 81.2 and 78.7 / 71.7 % at 0.5:
-//!   0.5 stays.
+//!   0.5 stays. At `q` = 0.25 (the last runs of the session, two seeds only, so not
+//!   made the default): seed 0 96.7, 88.7, 80.7, 88.7, 58.0 % (82.5 %, conAcc 0.767) /
+//!   92.0, 95.3, 92.7, 86.7, 77.3 % (88.8 %, 0.981); seed 1 97.3, 81.3, 74.7, 82.7,
+//!   58.0 % (78.8 %, 0.901) / 50.0, 90.0, 78.7, 92.0, 87.3 % (79.6 %, 0.883). The two
+//!   seeds' four means: 85.7, 79.2 % against 85.2, 75.2 % at 0.5, and background 15 at
+//!   58.0 % on both. Seeds 2 and 3 at 0.25 are the next measurement.
 
 // The notebook links to the crate's items by their short names.
 #[allow(unused_imports)]
