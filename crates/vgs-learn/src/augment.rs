@@ -368,9 +368,8 @@ pub fn augment_patches(
     for one in patches.chunks_exact_mut(3 * plane) {
         for p in 0..plane {
             let raw: [f32; 3] = std::array::from_fn(|c| one[c * plane + p] * patch.std[c] + patch.mean[c]);
-            for c in 0..3 {
-                let row = transform.matrix[c];
-                let mixed = row[0] * raw[0] + row[1] * raw[1] + row[2] * raw[2];
+            let mixed = mix_channels(&transform.matrix, raw);
+            for (c, mixed) in mixed.into_iter().enumerate() {
                 let jitter = if config.noise > 0.0 { config.noise * standard_normal(&mut rng) } else { 0.0 };
                 let value = (transform.gain * mixed + transform.offset + jitter).clamp(0.0, 1.0);
                 one[c * plane + p] = (value - patch.mean[c]) / patch.std[c];
@@ -474,12 +473,15 @@ pub fn recolour_rivals(patches: &mut [f32], size: usize, rivals: &[bool], probab
         }
         let m = hue_saturation_matrix(theta, 1.0);
         for p in 0..plane {
-            let v: [f32; 3] = std::array::from_fn(|c| one[c * plane + p]);
-            for (c, row) in m.iter().enumerate() {
-                one[c * plane + p] = row[0] * v[0] + row[1] * v[1] + row[2] * v[2];
-            }
+            let mixed = mix_channels(&m, std::array::from_fn(|c| one[c * plane + p]));
+            (0..3).for_each(|c| one[c * plane + p] = mixed[c]);
         }
     }
+}
+
+/// `m·v` for one pixel's three channels (row-major `m`).
+fn mix_channels(m: &[[f32; 3]; 3], v: [f32; 3]) -> [f32; 3] {
+    m.map(|row| row[0] * v[0] + row[1] * v[1] + row[2] * v[2])
 }
 
 /// One standard normal sample (Box–Muller; two uniforms per sample is cheap next to a patch).
@@ -494,7 +496,7 @@ mod tests {
     use super::*;
 
     fn apply(m: &[[f32; 3]; 3], v: [f32; 3]) -> [f32; 3] {
-        std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
+        mix_channels(m, v)
     }
 
     #[test]

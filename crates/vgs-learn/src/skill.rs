@@ -356,11 +356,10 @@ impl KernelSettings {
         if self.gcr_weight.is_some_and(|a| !a.is_finite() || a < 0.0) {
             return bad("gcr_weight must be finite and ≥ 0".into());
         }
-        if self.context_erase.is_some_and(|p| !(0.0..=1.0).contains(&p)) {
-            return bad("context_erase must be in 0..=1".into());
-        }
-        if self.rival_recolour.is_some_and(|p| !(0.0..=1.0).contains(&p)) {
-            return bad("rival_recolour must be in 0..=1".into());
+        for (field, share) in [("context_erase", self.context_erase), ("rival_recolour", self.rival_recolour)] {
+            if share.is_some_and(|p| !(0.0..=1.0).contains(&p)) {
+                return bad(format!("{field} must be in 0..=1"));
+            }
         }
         self.candidate_config().validate()?;
         Ok(())

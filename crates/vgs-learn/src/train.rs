@@ -647,7 +647,7 @@ impl BatchStep<'_> {
     /// `η·ln 2` of the frame's best, i.e. with at least half the best one's fit target
     /// ([`crate::augment::rival_nodes`]). `None` where no chosen transition fits frame `t`
     /// (a frame the association fit leaves empty, or a kernel without the association fit).
-    fn rivals_of(&self, t: usize, chosen: &[usize], frame: &KernelFrame) -> Option<Vec<bool>> {
+    fn rivals_of(&self, t: usize, chosen: &[usize]) -> Option<Vec<bool>> {
         let changes = self.changes?;
         let credits = chosen.iter().find_map(|&i| {
             let fit = changes[i].fit.as_ref()?;
@@ -660,6 +660,7 @@ impl BatchStep<'_> {
         })?;
         let margin = (self.objective.association_temperature * 2f64.ln()) as f32;
         let k = self.net.kind().spec().node_count();
+        let frame = self.frames[t];
         Some(crate::augment::rival_nodes(credits, &frame.candidates, k, frame.points.len(), margin))
     }
 
@@ -691,7 +692,7 @@ impl BatchStep<'_> {
                 .collect(),
             surface: Some(self.surface),
             rivals: match config.rival_recolour > 0.0 {
-                true => wanted.iter().map(|&t| self.rivals_of(t, chosen, frames[t])).collect(),
+                true => wanted.iter().map(|&t| self.rivals_of(t, chosen)).collect(),
                 false => Vec::new(),
             },
         });
